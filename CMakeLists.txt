@@ -1,0 +1,53 @@
+# LDTrack test bed: one build, one library target per top-level folder.
+cmake_minimum_required(VERSION 3.18)
+project(ldtrack_testbed VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LDTRACK_BUILD_TESTS "Build the unit and scenario tests" ON)
+option(LDTRACK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# warnings for our own code (third-party headers are included as SYSTEM by their targets)
+set(LDTRACK_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(mujoco REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+find_package(urdfdom REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio objdetect)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Torch REQUIRED)
+
+# the project's own source root, so includes read "sim/renderer.h"
+set(LDTRACK_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+# ldtrack_add_library(NAME SOURCES... ) : a static library with the project's include root and warnings
+function(ldtrack_add_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC ${LDTRACK_SOURCE_ROOT})
+  target_compile_options(${name} PRIVATE ${LDTRACK_WARNINGS})
+endfunction()
+
+add_subdirectory(common)
+add_subdirectory(robot)
+add_subdirectory(scenes)
+add_subdirectory(sim)
+add_subdirectory(tracker)
+add_subdirectory(scenarios)
+
+if(LDTRACK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,26 @@
+#pragma once
+// Atomic file output: content goes to "<path>.tmp-<pid>" and is renamed over <path> only when
+// complete, so an interrupted run never leaves a file that looks finished.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ldt {
+
+/// Writes `content` to `path` atomically (temporary file in the same folder, fsync-free rename).
+/// Creates missing parent folders. Throws ldt::InputError naming the path on failure.
+void WriteFileAtomic(const std::filesystem::path& path, const std::string& content);
+
+/// Same as WriteFileAtomic for binary data.
+void WriteFileAtomic(const std::filesystem::path& path, const std::vector<unsigned char>& bytes);
+
+/// Reads a whole file; throws ldt::InputError("<path>: cannot read ...") if it cannot.
+std::string ReadFile(const std::filesystem::path& path);
+
+/// The temporary name WriteFileAtomic uses for `path` (exposed so cleanup code can remove leftovers).
+std::filesystem::path TemporaryPathFor(const std::filesystem::path& path);
+
+/// Removes leftover temporary files ("*.tmp-*") under `folder`, recursively. Returns how many.
+int RemoveTemporaryFiles(const std::filesystem::path& folder);
+
+}  // namespace ldt

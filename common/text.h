@@ -1,0 +1,25 @@
+#pragma once
+// Small text helpers: splitting, trimming, strict number parsing.
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ldt {
+
+/// Splits `text` at every `sep` (empty fields kept).
+std::vector<std::string> Split(const std::string& text, char sep);
+
+/// Removes leading and trailing whitespace (space, tab, CR, LF).
+std::string Trim(const std::string& text);
+
+/// Parses the whole of `text` (after trimming) as a finite or non-finite double; nullopt if any
+/// character is left over or the text is empty.
+std::optional<double> ParseDouble(const std::string& text);
+
+/// Parses the whole of `text` (after trimming) as a base-10 integer; nullopt otherwise.
+std::optional<long long> ParseInt(const std::string& text);
+
+/// Formats a double with `digits` digits after the point.
+std::string FormatFixed(double value, int digits);
+
+}  // namespace ldt

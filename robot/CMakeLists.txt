@@ -1,0 +1,1 @@
+# ldtrack_robot (filled in by its issue)

@@ -1,0 +1,2 @@
+# scenarios/: scenario files and loader, runner, metrics, reports, and the ldtrack CLI.
+add_subdirectory(cli)

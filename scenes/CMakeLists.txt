@@ -1,0 +1,1 @@
+# ldtrack_scenes (filled in by its issue)

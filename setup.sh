@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs every dependency from Debian's packages and builds the project (Release).
+# Usage: ./setup.sh [--no-build]
+set -euo pipefail
+cd "$(dirname "$0")"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update
+$SUDO apt-get install -y --no-install-recommends \
+  build-essential cmake pkg-config \
+  libmujoco-dev libosmesa6-dev libgl-dev \
+  libopencv-dev libeigen3-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev \
+  libtorch-dev libopenblas0-pthread \
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev \
+  ffmpeg
+if [ "${1:-}" != "--no-build" ]; then
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+  cmake --build build -j"$(nproc)"
+fi

@@ -1,0 +1,1 @@
+# ldtrack_sim (filled in by its issue)
