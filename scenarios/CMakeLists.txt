@@ -1,2 +1,25 @@
 # scenarios/: scenario files and loader, runner, metrics, reports, and the ldtrack CLI.
+add_subdirectory(metrics)
+
+# the default scenario is embedded, so `ldtrack generate` works from any directory
+set(LDTRACK_DEFAULT_SCENARIO_FILE ${CMAKE_CURRENT_SOURCE_DIR}/suite/default.yaml)
+file(READ ${LDTRACK_DEFAULT_SCENARIO_FILE} LDTRACK_DEFAULT_SCENARIO_TEXT)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${LDTRACK_DEFAULT_SCENARIO_FILE})
+configure_file(scenario/default_scenario.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp @ONLY)
+
+ldtrack_add_library(ldtrack_scenarios
+  scenario/yaml_fields.cpp
+  scenario/scenario_loader.cpp
+  scenario/scenario_world.cpp
+  generate/generate_dataset.cpp
+  run/run_config.cpp
+  run/frame_source.cpp
+  run/frame_detector.cpp
+  run/overlay_video.cpp
+  run/run_report.cpp
+  run/run_tracking.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp)
+target_link_libraries(ldtrack_scenarios PUBLIC ldtrack_sim ldtrack_robot ldtrack_scenes
+  ldtrack_common yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(ldtrack_scenarios PUBLIC ldtrack_tracker ldtrack_metrics)
 add_subdirectory(cli)

@@ -13,4 +13,8 @@ function(ldtrack_add_test name)
 endfunction()
 
 add_subdirectory(common)
+add_subdirectory(robot)
+add_subdirectory(scenes)
+add_subdirectory(sim)
 add_subdirectory(tracker)
+add_subdirectory(scenarios)

@@ -1,0 +1,23 @@
+#pragma once
+// Each ldtrack subcommand lives in its own <name>_command.cpp and registers itself on the app.
+// A registered callback throws ldt::InputError for bad input; main() turns that into exit code 2.
+#include <CLI/CLI.hpp>
+
+namespace ldt::cli {
+
+/// Adds `ldtrack eval` (score MOTChallenge results against ground truth).
+void RegisterEvalCommand(CLI::App& app);
+
+/// Adds `ldtrack train` (train LDTrack on generated MOTChallenge sequences).
+void RegisterTrainCommand(CLI::App& app);
+
+/// Adds `ldtrack generate` (render a scenario to MOTChallenge sequences).
+void RegisterGenerateCommand(CLI::App& app);
+
+/// Adds `ldtrack train-reid` (train DeepSORT's re-identification CNN on generated sequences).
+void RegisterTrainReidCommand(CLI::App& app);
+
+/// Adds `ldtrack run` (track and score a scenario or a generated dataset).
+void RegisterRunCommand(CLI::App& app);
+
+}  // namespace ldt::cli

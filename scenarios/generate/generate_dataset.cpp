@@ -1,0 +1,118 @@
+#include "scenarios/generate/generate_dataset.h"
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/progress_bar.h"
+#include "scenarios/scenario/scenario_world.h"
+#include "sim/dataset/mot_sequence_writer.h"
+
+namespace ldt::scenarios {
+namespace fs = std::filesystem;
+namespace {
+
+// what identifies a run, so --resume refuses to mix two different runs
+nlohmann::json RunIdentity(const ScenarioSpec& spec) {
+  return {{"scenario", spec.name}, {"source", spec.source}, {"seed", spec.seed},
+          {"frames", spec.frames}, {"fps", spec.fps}, {"cameras", spec.cameras}};
+}
+
+bool IsEmptyFolder(const fs::path& p) {
+  return !fs::exists(p) || (fs::is_directory(p) && fs::directory_iterator(p) == fs::directory_iterator());
+}
+
+}  // namespace
+
+std::string SequenceName(const ScenarioSpec& spec, const std::string& camera) {
+  return spec.name + "-" + camera;
+}
+
+GenerateSummary GenerateDataset(const ScenarioSpec& spec, const GenerateOptions& options) {
+  const fs::path out = options.out;
+  if (fs::exists(out) && !fs::is_directory(out))
+    throw InputError(out.string() + ": exists and is not a folder");
+  const fs::path run_file = out / "generate.json";
+  const nlohmann::json identity = RunIdentity(spec);
+
+  // existing output: refuse, resume a matching run, or start over
+  if (!IsEmptyFolder(out)) {
+    if (options.existing == ExistingOutput::kRefuse)
+      throw InputError(out.string() + ": folder is not empty; use --resume to continue an interrupted run "
+                       "or --force to start over");
+    if (options.existing == ExistingOutput::kResume) {
+      if (!fs::exists(run_file))
+        throw InputError(out.string() + ": no generate.json, so nothing to resume (use --force to start over)");
+      nlohmann::json previous;
+      try {
+        previous = nlohmann::json::parse(ReadFile(run_file));
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError(run_file.string() + ": unreadable (" + e.what() + ")");
+      }
+      if (previous.value("run", nlohmann::json()) != identity)
+        throw InputError(run_file.string() + ": the folder holds a different run (" +
+                         previous.value("run", nlohmann::json()).dump() + "); use --force to start over");
+    } else {
+      // --force: remove what a run of this tool writes, keep anything else
+      for (const auto& camera : spec.cameras) fs::remove_all(out / SequenceName(spec, camera));
+      fs::remove(run_file);
+      fs::remove(out / "scenario.yaml");
+    }
+  }
+  fs::create_directories(out);
+  WriteFileAtomic(run_file, nlohmann::json{{"run", identity}, {"tool", "ldtrack generate"}}.dump(2) + "\n");
+  RemoveTemporaryFiles(out);
+
+  // one writer per camera; a resume starts at the first frame some camera lacks
+  GenerateSummary summary;
+  summary.cameras = static_cast<int>(spec.cameras.size());
+  std::vector<std::unique_ptr<sim::MotSequenceWriter>> writers;
+  int done = spec.frames;
+  for (const auto& camera : spec.cameras) {
+    const robot::CameraSpec& cam = spec.robot.Camera(camera);
+    sim::SequenceInfo info{SequenceName(spec, camera), spec.fps, spec.frames, cam.width, cam.height};
+    summary.sequences.push_back(info.name);
+    const fs::path dir = out / info.name;
+    auto writer = std::make_unique<sim::MotSequenceWriter>(
+        dir, info, sim::GtRules{spec.output.min_visibility, spec.output.jpeg_quality});
+    done = std::min(done, writer->Resume());
+    writers.push_back(std::move(writer));
+  }
+  bool all_finished = true;
+  for (const auto& s : summary.sequences) all_finished &= sim::MotSequenceWriter::IsFinished(out / s);
+  if (all_finished && options.existing == ExistingOutput::kResume) {
+    summary.frames_resumed = spec.frames;
+    return summary;
+  }
+  // every writer restarts from the common frame so the logs stay in step
+  for (size_t c = 0; c < writers.size(); ++c) {
+    std::error_code ec;
+    fs::remove(out / summary.sequences[c] / "seqinfo.ini", ec);
+    writers[c]->Resume(done);
+  }
+  summary.frames_resumed = done;
+
+  auto simulation = MakeSimulation(spec);
+  ldt::ProgressBar bar("generate " + spec.name, spec.frames, "frames/s");
+  const auto start = std::chrono::steady_clock::now();
+  for (int frame = 1; frame <= spec.frames; ++frame) {
+    simulation->AdvanceTo(frame);
+    if (frame <= done) continue;  // resumed: the crowd still advances, nothing is rendered
+    const auto cameras = simulation->RenderCameras(true);
+    for (size_t c = 0; c < cameras.size(); ++c) {
+      const sim::FrameRecord record = sim::MakeFrameRecord(
+          frame, simulation->time_s(), simulation->lighting_level(), cameras[c].view, cameras[c].people);
+      writers[c]->WriteFrame(cameras[c].images.bgr, record);
+    }
+    ++summary.frames_rendered;
+    if (options.progress) bar.Update(frame);
+  }
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (auto& w : writers) w->Finish();
+  for (auto& w : writers) w->RemoveProgressLog();
+  if (options.progress) bar.Finish();
+  return summary;
+}
+
+}  // namespace ldt::scenarios

@@ -1,0 +1,196 @@
+#include "scenarios/metrics/hota.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include "tracker/core/hungarian.h"
+
+namespace ldt::metrics {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// numpy's pairwise summation (as np.sum along a contiguous axis)
+double PairwiseSum(const double* a, size_t n, size_t stride) {
+  if (n < 8) {
+    double s = 0.0;
+    for (size_t i = 0; i < n; ++i) s += a[i * stride];
+    return s;
+  }
+  if (n <= 128) {
+    double r[8];
+    for (int k = 0; k < 8; ++k) r[k] = a[k * stride];
+    size_t i = 8;
+    for (; i < n - (n % 8); i += 8)
+      for (int k = 0; k < 8; ++k) r[k] += a[(i + k) * stride];
+    double s = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
+    for (; i < n; ++i) s += a[i * stride];
+    return s;
+  }
+  size_t n2 = n / 2;
+  n2 -= n2 % 8;
+  return PairwiseSum(a, n2, stride) + PairwiseSum(a + n2 * stride, n - n2, stride);
+}
+
+// state of one (gt id, tracker id) pair that ever overlapped
+struct PairState {
+  double potential = 0.0;      // sum of normalised similarities
+  double alignment = 0.0;      // global alignment score
+  AlphaArray matches{};        // matched timesteps per alpha
+};
+
+}  // namespace
+
+const AlphaArray& HotaAlphas() {
+  static const AlphaArray alphas = [] {
+    AlphaArray a{};
+    const double start = 0.05, step = (0.05 + 0.05) - 0.05;
+    for (int k = 0; k < kNumAlphas; ++k) a[k] = start + k * step;
+    return a;
+  }();
+  return alphas;
+}
+
+double AlphaMean(const AlphaArray& v) { return PairwiseSum(v.data(), v.size(), 1) / kNumAlphas; }
+
+HotaResult EvaluateHota(const SequenceData& data) {
+  HotaResult res;
+  if (data.num_tracker_dets == 0) {
+    res.HOTA_FN.fill(data.num_gt_dets);
+    res.LocA.fill(1.0);
+    res.LocA0 = 1.0;
+    return res;
+  }
+  if (data.num_gt_dets == 0) {
+    res.HOTA_FP.fill(data.num_tracker_dets);
+    res.LocA.fill(1.0);
+    res.LocA0 = 1.0;
+    return res;
+  }
+  const AlphaArray& alphas = HotaAlphas();
+  const long long T = data.num_tracker_ids;
+  std::unordered_map<long long, PairState> pairs;  // key gt * T + tracker
+  pairs.reserve(static_cast<size_t>(data.num_gt_ids) * 4 + 16);
+  std::vector<double> gt_id_count(data.num_gt_ids, 0.0), tracker_id_count(T, 0.0);
+
+  // pass 1: potential matches, normalised by the per-timestep similarity sums
+  std::vector<double> col_sum, row_sum;
+  for (int t = 0; t < data.num_timesteps; ++t) {
+    const auto& gt_ids = data.gt_ids[t];
+    const auto& tr_ids = data.tracker_ids[t];
+    const size_t ng = gt_ids.size(), nt = tr_ids.size();
+    const auto& sim = data.similarity[t];
+    if (ng > 0 && nt > 0) {
+      col_sum.assign(nt, 0.0);
+      row_sum.assign(ng, 0.0);
+      for (size_t i = 0; i < ng; ++i)
+        for (size_t j = 0; j < nt; ++j) col_sum[j] += sim[i * nt + j];
+      for (size_t i = 0; i < ng; ++i) row_sum[i] = PairwiseSum(&sim[i * nt], nt, 1);
+      for (size_t i = 0; i < ng; ++i) {
+        for (size_t j = 0; j < nt; ++j) {
+          const double s = sim[i * nt + j];
+          const double denom = col_sum[j] + row_sum[i] - s;
+          const double sim_iou = denom > 0.0 + kEps ? s / denom : 0.0;
+          if (s > 0.0) pairs[gt_ids[i] * T + tr_ids[j]].potential += sim_iou;
+        }
+      }
+    }
+    for (int g : gt_ids) gt_id_count[g] += 1;
+    for (int k : tr_ids) tracker_id_count[k] += 1;
+  }
+
+  // global alignment (Jaccard) score between ids
+  for (auto& [key, p] : pairs) {
+    const long long g = key / T, k = key % T;
+    p.alignment = p.potential / (gt_id_count[g] + tracker_id_count[k] - p.potential);
+  }
+
+  // pass 2: per-timestep matching on alignment * similarity, counted per alpha
+  std::vector<double> neg_score;
+  std::vector<PairState*> cell;
+  for (int t = 0; t < data.num_timesteps; ++t) {
+    const auto& gt_ids = data.gt_ids[t];
+    const auto& tr_ids = data.tracker_ids[t];
+    const int ng = static_cast<int>(gt_ids.size()), nt = static_cast<int>(tr_ids.size());
+    if (ng == 0) {
+      for (auto& fp : res.HOTA_FP) fp += nt;
+      continue;
+    }
+    if (nt == 0) {
+      for (auto& fn : res.HOTA_FN) fn += ng;
+      continue;
+    }
+    const auto& sim = data.similarity[t];
+    neg_score.assign(sim.size(), -0.0);
+    cell.assign(sim.size(), nullptr);
+    for (int i = 0; i < ng; ++i) {
+      for (int j = 0; j < nt; ++j) {
+        const size_t c = static_cast<size_t>(i) * nt + j;
+        if (sim[c] > 0.0) {
+          PairState* p = &pairs.at(gt_ids[i] * T + tr_ids[j]);
+          cell[c] = p;
+          neg_score[c] = -(p->alignment * sim[c]);
+        }
+      }
+    }
+    const auto assignment = tracker::SolveAssignment(neg_score, ng, nt);
+    for (int a = 0; a < kNumAlphas; ++a) {
+      int num_matches = 0;
+      double loc_sum = 0.0;
+      for (const auto& [i, j] : assignment) {
+        const size_t c = static_cast<size_t>(i) * nt + j;
+        if (sim[c] >= alphas[a] - kEps) {
+          ++num_matches;
+          loc_sum += sim[c];
+          cell[c]->matches[a] += 1;
+        }
+      }
+      res.HOTA_TP[a] += num_matches;
+      res.HOTA_FN[a] += ng - num_matches;
+      res.HOTA_FP[a] += nt - num_matches;
+      if (num_matches > 0) res.LocA[a] += loc_sum;
+    }
+  }
+
+  // association scores per alpha, summed over id pairs in row-major (gt, tracker) order
+  std::vector<std::pair<long long, const PairState*>> ordered;
+  ordered.reserve(pairs.size());
+  for (const auto& [key, p] : pairs) ordered.emplace_back(key, &p);
+  std::sort(ordered.begin(), ordered.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (int a = 0; a < kNumAlphas; ++a) {
+    double ass_a = 0, ass_re = 0, ass_pr = 0;
+    for (const auto& [key, p] : ordered) {
+      const double m = p->matches[a];
+      if (m == 0.0) continue;
+      const double gc = gt_id_count[key / T], tc = tracker_id_count[key % T];
+      ass_a += m * (m / std::max(1.0, gc + tc - m));
+      ass_re += m * (m / std::max(1.0, gc));
+      ass_pr += m * (m / std::max(1.0, tc));
+    }
+    const double tp = std::max(1.0, res.HOTA_TP[a]);
+    res.AssA[a] = ass_a / tp;
+    res.AssRe[a] = ass_re / tp;
+    res.AssPr[a] = ass_pr / tp;
+  }
+  for (int a = 0; a < kNumAlphas; ++a)
+    res.LocA[a] = std::max(1e-10, res.LocA[a]) / std::max(1e-10, res.HOTA_TP[a]);
+  ComputeHotaFinalFields(res);
+  return res;
+}
+
+void ComputeHotaFinalFields(HotaResult& r) {
+  for (int a = 0; a < kNumAlphas; ++a) {
+    r.DetRe[a] = r.HOTA_TP[a] / std::max(1.0, r.HOTA_TP[a] + r.HOTA_FN[a]);
+    r.DetPr[a] = r.HOTA_TP[a] / std::max(1.0, r.HOTA_TP[a] + r.HOTA_FP[a]);
+    r.DetA[a] = r.HOTA_TP[a] / std::max(1.0, r.HOTA_TP[a] + r.HOTA_FN[a] + r.HOTA_FP[a]);
+    r.HOTA[a] = std::sqrt(r.DetA[a] * r.AssA[a]);
+    r.OWTA[a] = std::sqrt(r.DetRe[a] * r.AssA[a]);
+  }
+  r.HOTA0 = r.HOTA[0];
+  r.LocA0 = r.LocA[0];
+  r.HOTALocA0 = r.HOTA0 * r.LocA0;
+}
+
+}  // namespace ldt::metrics

@@ -1,0 +1,383 @@
+#include "scenarios/run/frame_source.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/text.h"
+#include "scenarios/generate/generate_dataset.h"
+#include "scenarios/scenario/scenario_world.h"
+#include "sim/dataset/mot_sequence_writer.h"
+
+namespace ldt::scenarios {
+namespace fs = std::filesystem;
+
+double RoundAsWritten(double value, int decimals) {
+  // the same text round trip as the writers' printf, so online and --data agree to the bit
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, value);
+  return std::strtod(buf, nullptr);
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// online: render the scenario, write ground truth with the dataset writer of `ldtrack generate`
+
+class OnlineSource : public FrameSource {
+ public:
+  OnlineSource(const ScenarioSpec& spec, const fs::path& gt_root, bool keep_images)
+      : spec_(spec), gt_root_(gt_root), keep_images_(keep_images) {
+    simulation_ = MakeSimulation(spec_);
+    for (const std::string& camera : spec_.cameras) {
+      const robot::CameraSpec& cam = spec_.robot.Camera(camera);
+      SequenceDesc d{SequenceName(spec_, camera), camera, spec_.frames, spec_.fps, cam.width, cam.height};
+      sequences_.push_back(d);
+      writers_.push_back(std::make_unique<sim::MotSequenceWriter>(
+          gt_root_ / d.name, sim::SequenceInfo{d.name, d.fps, d.length, d.width, d.height},
+          sim::GtRules{spec_.output.min_visibility, spec_.output.jpeg_quality}));
+    }
+  }
+
+  const std::vector<SequenceDesc>& Sequences() const override { return sequences_; }
+  std::string ScenarioName() const override { return spec_.name; }
+  uint64_t Seed() const override { return spec_.seed; }
+  std::string Description() const override { return "online"; }
+
+  std::vector<SequenceFrame> Frame(int frame) override {
+    simulation_->AdvanceTo(frame);
+    const std::vector<sim::CameraFrame> cameras = simulation_->RenderCameras(true);
+    LDT_CHECK(cameras.size() == sequences_.size(), "rendered " << cameras.size() << " cameras");
+    std::vector<SequenceFrame> out(cameras.size());
+    for (size_t c = 0; c < cameras.size(); ++c) {
+      const sim::FrameRecord record = sim::MakeFrameRecord(
+          frame, simulation_->time_s(), simulation_->lighting_level(), cameras[c].view, cameras[c].people);
+      writers_[c]->WriteFrame(cameras[c].images.bgr, record);
+      SequenceFrame& f = out[c];
+      f.image = cameras[c].images.bgr.clone();
+      f.truth.frame_index = frame - 1;
+      f.truth.camera = sequences_[c].camera;
+      f.truth.image_width = sequences_[c].width;
+      f.truth.image_height = sequences_[c].height;
+      f.truth.lighting = std::clamp(RoundAsWritten(record.lighting, 4), 0.0, 1.0);
+      for (const sim::PersonTruth& p : record.people) {
+        // values as gt.txt (%.2f boxes, %.4f visibility) and extra.csv (%.0f visible box) hold them
+        tracker::GroundTruthObject o;
+        o.id = p.id;
+        o.full_box = {RoundAsWritten(p.full_box.x1, 2), RoundAsWritten(p.full_box.y1, 2),
+                      RoundAsWritten(p.full_box.Width(), 2), RoundAsWritten(p.full_box.Height(), 2)};
+        o.visible_box = {RoundAsWritten(p.visible_box.x1, 0), RoundAsWritten(p.visible_box.y1, 0),
+                         RoundAsWritten(p.visible_box.Width(), 0), RoundAsWritten(p.visible_box.Height(), 0)};
+        o.visibility = RoundAsWritten(p.visibility, 4);
+        o.distance_m = RoundAsWritten(p.distance_m, 3);
+        f.truth.objects.push_back(o);
+        f.gt_class.push_back(p.visibility < spec_.output.min_visibility ? 8 : 1);
+      }
+    }
+    return out;
+  }
+
+  void FinishGroundTruth() override {
+    for (size_t c = 0; c < writers_.size(); ++c) {
+      writers_[c]->Finish();
+      writers_[c]->RemoveProgressLog();
+      if (!keep_images_) {
+        // the images are in the overlay video; without them the COCO file points at nothing
+        fs::remove_all(gt_root_ / sequences_[c].name / "img1");
+        fs::remove(gt_root_ / sequences_[c].name / "annotations.coco.json");
+      }
+    }
+  }
+
+ private:
+  ScenarioSpec spec_;
+  fs::path gt_root_;
+  bool keep_images_;
+  std::unique_ptr<sim::Simulation> simulation_;
+  std::vector<SequenceDesc> sequences_;
+  std::vector<std::unique_ptr<sim::MotSequenceWriter>> writers_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// dataset: a folder written by `ldtrack generate`
+
+struct GtRow {
+  int id = 0;
+  tracker::Box box;
+  int cls = 1;
+  double visibility = 1;
+};
+
+struct ExtraRow {
+  tracker::Box visible_box;
+  double distance = 0;
+};
+
+struct DatasetSequence {
+  SequenceDesc desc;
+  fs::path dir;
+  std::string image_dir = "img1", image_ext = ".jpg";
+  std::string seqinfo_text;
+  std::vector<std::string> gt_lines;      // kept rows, as read
+  std::string extra_header;
+  std::vector<std::string> extra_lines;   // kept rows, as read (empty without extra.csv)
+  bool has_extra = false;
+  std::map<int, std::vector<GtRow>> gt;   // frame -> rows
+  std::map<std::pair<int, int>, ExtraRow> extra;  // (frame, id) -> attributes
+  std::map<int, double> lighting;         // frame -> lighting
+};
+
+// key=value lines of seqinfo.ini
+std::map<std::string, std::string> IniValues(const std::string& text) {
+  std::map<std::string, std::string> values;
+  for (const std::string& raw : Split(text, '\n')) {
+    const std::string line = Trim(raw);
+    const size_t eq = line.find('=');
+    if (line.empty() || line[0] == '[' || line[0] == ';' || eq == std::string::npos) continue;
+    values[Trim(line.substr(0, eq))] = Trim(line.substr(eq + 1));
+  }
+  return values;
+}
+
+int IniInt(const std::map<std::string, std::string>& values, const std::string& key, const fs::path& file) {
+  const auto it = values.find(key);
+  if (it == values.end()) throw InputError(file.string() + ": " + key + " missing");
+  const auto v = ParseInt(it->second);
+  if (!v || *v < 1) throw InputError(file.string() + ": " + key + " must be a positive integer, got '" + it->second + "'");
+  return static_cast<int>(*v);
+}
+
+double Field(const std::vector<std::string>& f, size_t k, const std::string& name, const std::string& where) {
+  const auto v = k < f.size() ? ParseDouble(f[k]) : std::nullopt;
+  if (!v || !std::isfinite(*v))
+    throw InputError(where + ": field '" + name + "' is not a number: '" + (k < f.size() ? f[k] : "") + "'");
+  return *v;
+}
+
+void ReadSequence(DatasetSequence* s, int max_frames) {
+  const fs::path seqinfo = s->dir / "seqinfo.ini";
+  if (!fs::is_regular_file(seqinfo))
+    throw InputError(s->dir.string() + ": malformed sequence folder: seqinfo.ini missing (an unfinished `ldtrack generate` run?)");
+  s->seqinfo_text = ReadFile(seqinfo);
+  const auto ini = IniValues(s->seqinfo_text);
+  s->desc.length = IniInt(ini, "seqLength", seqinfo);
+  s->desc.width = IniInt(ini, "imWidth", seqinfo);
+  s->desc.height = IniInt(ini, "imHeight", seqinfo);
+  if (ini.count("frameRate")) {
+    const auto fps = ParseDouble(ini.at("frameRate"));
+    if (!fps || !(*fps > 0)) throw InputError(seqinfo.string() + ": frameRate must be a positive number");
+    s->desc.fps = *fps;
+  }
+  if (ini.count("imDir")) s->image_dir = ini.at("imDir");
+  if (ini.count("imExt")) s->image_ext = ini.at("imExt");
+  if (!fs::is_directory(s->dir / s->image_dir))
+    throw InputError((s->dir / s->image_dir).string() + ": image folder missing");
+  if (max_frames > 0 && max_frames < s->desc.length) {
+    s->desc.length = max_frames;
+    // the truncated sequence's seqinfo.ini says its new length
+    std::string text;
+    for (const std::string& line : Split(s->seqinfo_text, '\n')) {
+      if (line.empty()) continue;
+      text += (Trim(line).rfind("seqLength", 0) == 0 ? "seqLength=" + std::to_string(max_frames) : line) + "\n";
+    }
+    s->seqinfo_text = text;
+  }
+
+  // gt.txt: frame,id,left,top,width,height,conf,class,visibility
+  const fs::path gt_path = s->dir / "gt" / "gt.txt";
+  if (!fs::is_regular_file(gt_path)) throw InputError(gt_path.string() + ": ground truth file missing");
+  const std::vector<std::string> lines = Split(ReadFile(gt_path), '\n');
+  static const char* kGt[9] = {"frame", "id", "left", "top", "width", "height", "conf", "class", "visibility"};
+  for (size_t n = 0; n < lines.size(); ++n) {
+    const std::string line = Trim(lines[n]);
+    if (line.empty()) continue;
+    const std::string where = gt_path.string() + ":" + std::to_string(n + 1);
+    const std::vector<std::string> f = Split(line, ',');
+    if (f.size() < 9)
+      throw InputError(where + ": expected 9 fields (frame,id,left,top,width,height,conf,class,visibility), got " +
+                       std::to_string(f.size()));
+    double v[9];
+    for (int k = 0; k < 9; ++k) v[k] = Field(f, k, kGt[k], where);
+    const int frame = static_cast<int>(v[0]);
+    if (frame < 1 || frame != v[0]) throw InputError(where + ": field 'frame' must be an integer >= 1");
+    if (v[4] < 0 || v[5] < 0) throw InputError(where + ": negative box size");
+    if (frame > s->desc.length) continue;
+    s->gt_lines.push_back(line);
+    s->gt[frame].push_back(GtRow{static_cast<int>(v[1]), {v[2], v[3], v[4], v[5]}, static_cast<int>(v[7]), v[8]});
+  }
+
+  // extra.csv (optional): visible boxes, lighting and distance by column name
+  const fs::path extra_path = s->dir / "gt" / "extra.csv";
+  if (!fs::is_regular_file(extra_path)) return;
+  s->has_extra = true;
+  const std::vector<std::string> extra = Split(ReadFile(extra_path), '\n');
+  if (extra.empty() || Trim(extra[0]).empty()) throw InputError(extra_path.string() + ":1: header missing");
+  s->extra_header = Trim(extra[0]);
+  const std::vector<std::string> header = Split(s->extra_header, ',');
+  std::map<std::string, size_t> col;
+  for (size_t k = 0; k < header.size(); ++k) col[Trim(header[k])] = k;
+  for (const char* name : {"frame", "id", "lighting", "distance", "visible_left", "visible_top",
+                           "visible_width", "visible_height"})
+    if (!col.count(name)) throw InputError(extra_path.string() + ":1: column '" + name + "' missing");
+  for (size_t n = 1; n < extra.size(); ++n) {
+    const std::string line = Trim(extra[n]);
+    if (line.empty()) continue;
+    const std::string where = extra_path.string() + ":" + std::to_string(n + 1);
+    const std::vector<std::string> f = Split(line, ',');
+    const int frame = static_cast<int>(Field(f, col["frame"], "frame", where));
+    if (frame > s->desc.length) continue;
+    s->extra_lines.push_back(line);
+    const int id = static_cast<int>(Field(f, col["id"], "id", where));
+    s->extra[{frame, id}] = ExtraRow{{Field(f, col["visible_left"], "visible_left", where),
+                                      Field(f, col["visible_top"], "visible_top", where),
+                                      Field(f, col["visible_width"], "visible_width", where),
+                                      Field(f, col["visible_height"], "visible_height", where)},
+                                     Field(f, col["distance"], "distance", where)};
+    s->lighting[frame] = Field(f, col["lighting"], "lighting", where);
+  }
+}
+
+class DatasetSource : public FrameSource {
+ public:
+  DatasetSource(const fs::path& dir, int max_frames, const std::vector<std::string>& cameras,
+                std::optional<uint64_t> seed, const fs::path& gt_root)
+      : dir_(dir), gt_root_(gt_root) {
+    if (!fs::exists(dir)) throw InputError("--data " + dir.string() + ": dataset folder does not exist");
+    if (!fs::is_directory(dir)) throw InputError("--data " + dir.string() + ": not a folder");
+    // the run record of `ldtrack generate` names the scenario and its seed
+    std::string scenario;
+    std::optional<uint64_t> recorded_seed;
+    for (const fs::path& run_file : {dir / "generate.json", dir.parent_path() / "generate.json"}) {
+      if (!fs::is_regular_file(run_file)) continue;
+      try {
+        const nlohmann::json j = nlohmann::json::parse(ReadFile(run_file)).at("run");
+        scenario = j.at("scenario").get<std::string>();
+        recorded_seed = j.at("seed").get<uint64_t>();
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError(run_file.string() + ": malformed run record (" + e.what() + ")");
+      }
+      break;
+    }
+    // one sequence folder, or a folder of them
+    std::vector<fs::path> dirs;
+    if (fs::exists(dir / "gt" / "gt.txt") || fs::exists(dir / "seqinfo.ini")) {
+      dirs.push_back(dir);
+    } else {
+      for (const auto& e : fs::directory_iterator(dir))
+        if (e.is_directory() && (fs::exists(e.path() / "gt") || fs::exists(e.path() / "seqinfo.ini")))
+          dirs.push_back(e.path());
+      std::sort(dirs.begin(), dirs.end());
+    }
+    if (dirs.empty())
+      throw InputError("--data " + dir.string() +
+                       ": malformed dataset folder: no sequence (<seq>/gt/gt.txt + seqinfo.ini) in it");
+    scenario_ = scenario.empty() ? dir.filename().string() : scenario;
+    seed_ = seed ? *seed : recorded_seed ? *recorded_seed : 1;
+    if (!seed && !recorded_seed)
+      std::cerr << "note: " << dir.string() << " has no generate.json; the detector seed is 1 (set --seed)\n";
+    for (const fs::path& d : dirs) {
+      DatasetSequence s;
+      s.dir = d;
+      s.desc.name = d.filename().string();
+      const std::string prefix = scenario + "-";
+      const size_t dash = s.desc.name.rfind('-');
+      s.desc.camera = !scenario.empty() && s.desc.name.rfind(prefix, 0) == 0 ? s.desc.name.substr(prefix.size())
+                      : dash != std::string::npos                              ? s.desc.name.substr(dash + 1)
+                                                                               : s.desc.name;
+      if (!cameras.empty() && std::find(cameras.begin(), cameras.end(), s.desc.camera) == cameras.end()) continue;
+      ReadSequence(&s, max_frames);
+      sequences_.push_back(std::move(s));
+    }
+    for (const std::string& camera : cameras) {
+      const bool found = std::any_of(sequences_.begin(), sequences_.end(),
+                                     [&](const DatasetSequence& s) { return s.desc.camera == camera; });
+      if (!found) {
+        std::string have;
+        for (const fs::path& d : dirs) have += (have.empty() ? "" : ", ") + d.filename().string();
+        throw InputError("--data " + dir.string() + ": no sequence of camera '" + camera + "' (sequences: " + have + ")");
+      }
+    }
+    for (const auto& s : sequences_) descs_.push_back(s.desc);
+  }
+
+  const std::vector<SequenceDesc>& Sequences() const override { return descs_; }
+  std::string ScenarioName() const override { return scenario_; }
+  uint64_t Seed() const override { return seed_; }
+  std::string Description() const override { return "data " + dir_.string(); }
+
+  std::vector<SequenceFrame> Frame(int frame) override {
+    std::vector<SequenceFrame> out(sequences_.size());
+    for (size_t k = 0; k < sequences_.size(); ++k) {
+      const DatasetSequence& s = sequences_[k];
+      if (frame > s.desc.length) continue;
+      char name[32];
+      std::snprintf(name, sizeof(name), "%06d", frame);
+      const fs::path image_path = s.dir / s.image_dir / (name + s.image_ext);
+      SequenceFrame& f = out[k];
+      f.image = cv::imread(image_path.string(), cv::IMREAD_COLOR);
+      if (f.image.empty()) throw InputError(image_path.string() + ": image missing or unreadable");
+      f.truth.frame_index = frame - 1;
+      f.truth.camera = s.desc.camera;
+      f.truth.image_width = f.image.cols;
+      f.truth.image_height = f.image.rows;
+      const auto light = s.lighting.find(frame);
+      f.truth.lighting = light == s.lighting.end() ? 1.0 : std::clamp(light->second, 0.0, 1.0);
+      const auto rows = s.gt.find(frame);
+      if (rows == s.gt.end()) continue;
+      for (const GtRow& r : rows->second) {
+        tracker::GroundTruthObject o;
+        o.id = r.id;
+        o.full_box = r.box;
+        o.visibility = r.visibility;
+        const auto extra = s.extra.find({frame, r.id});
+        o.visible_box = extra == s.extra.end() ? r.box : extra->second.visible_box;
+        o.distance_m = extra == s.extra.end() ? 0.0 : extra->second.distance;
+        f.truth.objects.push_back(o);
+        f.gt_class.push_back(r.cls);
+      }
+    }
+    return out;
+  }
+
+  void FinishGroundTruth() override {
+    for (const DatasetSequence& s : sequences_) {
+      const fs::path out = gt_root_ / s.desc.name;
+      std::string gt;
+      for (const std::string& line : s.gt_lines) gt += line + "\n";
+      WriteFileAtomic(out / "gt" / "gt.txt", gt);
+      if (s.has_extra) {
+        std::string extra = s.extra_header + "\n";
+        for (const std::string& line : s.extra_lines) extra += line + "\n";
+        WriteFileAtomic(out / "gt" / "extra.csv", extra);
+      }
+      WriteFileAtomic(out / "seqinfo.ini", s.seqinfo_text);
+    }
+  }
+
+ private:
+  fs::path dir_, gt_root_;
+  std::string scenario_;
+  uint64_t seed_ = 1;
+  std::vector<DatasetSequence> sequences_;
+  std::vector<SequenceDesc> descs_;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> MakeOnlineSource(const ScenarioSpec& spec, const fs::path& gt_root, bool keep_images) {
+  return std::make_unique<OnlineSource>(spec, gt_root, keep_images);
+}
+
+std::unique_ptr<FrameSource> MakeDatasetSource(const fs::path& dir, int max_frames,
+                                               const std::vector<std::string>& cameras,
+                                               std::optional<uint64_t> seed, const fs::path& gt_root) {
+  return std::make_unique<DatasetSource>(dir, max_frames, cameras, seed, gt_root);
+}
+
+}  // namespace ldt::scenarios

@@ -1,0 +1,249 @@
+#include "scenarios/run/run_tracking.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/progress_bar.h"
+#include "common/text.h"
+#include "scenarios/metrics/evaluation.h"
+#include "scenarios/metrics/report.h"
+#include "scenarios/run/frame_detector.h"
+#include "scenarios/run/frame_source.h"
+#include "scenarios/run/overlay_video.h"
+#include "scenarios/run/run_report.h"
+#include "tracker/core/tracker_factory.h"
+
+namespace ldt::scenarios {
+namespace fs = std::filesystem;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+bool IsEmptyFolder(const fs::path& p) {
+  return !fs::exists(p) || (fs::is_directory(p) && fs::directory_iterator(p) == fs::directory_iterator());
+}
+
+// one MOTChallenge result row: frame,id,left,top,width,height,score,-1,-1,-1
+void AppendRow(std::string* out, int frame, const tracker::Track& t) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "%d,%d,%.2f,%.2f,%.2f,%.2f,%.4f,-1,-1,-1\n", frame, t.id, t.box.left, t.box.top,
+                t.box.width, t.box.height, t.score);
+  *out += buf;
+}
+
+// removes the partial folder (and OUT when this run created it) unless the run finished
+class PartialOutput {
+ public:
+  PartialOutput(const fs::path& out) : out_(out) {
+    created_out_ = !fs::exists(out_);
+    fs::create_directories(out_);
+    dir_ = out_ / (".partial-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  ~PartialOutput() {
+    std::error_code ec;
+    if (!committed_) {
+      fs::remove_all(dir_, ec);
+      if (created_out_ && IsEmptyFolder(out_)) fs::remove(out_, ec);
+    }
+  }
+  const fs::path& dir() const { return dir_; }
+  /// Moves every entry of the partial folder into OUT (replacing same-named ones).
+  void Commit() {
+    for (const auto& e : fs::directory_iterator(dir_)) {
+      const fs::path target = out_ / e.path().filename();
+      if (fs::exists(target)) fs::remove_all(target);
+      fs::rename(e.path(), target);
+    }
+    fs::remove_all(dir_);
+    committed_ = true;
+  }
+
+ private:
+  fs::path out_, dir_;
+  bool created_out_ = false, committed_ = false;
+};
+
+}  // namespace
+
+void CheckRunOptions(const RunOptions& o) {
+  if (o.trackers.empty()) throw InputError("give at least one --tracker (valid trackers: " + JoinNames(tracker::TrackerNames()) + ")");
+  const std::vector<std::string> valid = tracker::TrackerNames();
+  for (size_t k = 0; k < o.trackers.size(); ++k) {
+    if (std::find(valid.begin(), valid.end(), o.trackers[k]) == valid.end())
+      throw InputError("unknown tracker '" + o.trackers[k] + "' (valid trackers: " + JoinNames(valid) + ")");
+    if (std::find(o.trackers.begin(), o.trackers.begin() + k, o.trackers[k]) != o.trackers.begin() + k)
+      throw InputError("tracker '" + o.trackers[k] + "' given twice");
+  }
+  const std::vector<std::string> detectors = DetectorNames();
+  if (std::find(detectors.begin(), detectors.end(), o.detector) == detectors.end())
+    throw InputError("unknown detector '" + o.detector + "' (valid detectors: " + JoinNames(detectors) + ")");
+  if (!o.video_tracker.empty() && std::find(o.trackers.begin(), o.trackers.end(), o.video_tracker) == o.trackers.end())
+    throw InputError("--video-tracker '" + o.video_tracker + "' is not one of the run's trackers (" + JoinNames(o.trackers) + ")");
+  if (!o.scenario && o.data.empty()) throw InputError("give a SCENARIO (or none for the default) or --data DIR");
+  if (o.out.empty()) throw InputError("give -o OUT");
+  if (fs::exists(o.out) && !fs::is_directory(o.out)) throw InputError(o.out.string() + ": exists and is not a folder");
+  if (!IsEmptyFolder(o.out) && !o.force)
+    throw InputError(o.out.string() + ": output folder is not empty; use --force to replace its contents");
+  o.config.Validate();
+}
+
+RunSummary RunTracking(const RunOptions& o) {
+  CheckRunOptions(o);
+  const auto run_start = Clock::now();
+  PartialOutput partial(o.out);
+  const fs::path work = partial.dir();
+
+  // frames, detector, one tracker per (tracker, sequence)
+  std::unique_ptr<FrameSource> source =
+      o.scenario ? MakeOnlineSource(*o.scenario, work / "gt", o.keep_images)
+                 : MakeDatasetSource(o.data, o.max_frames, o.cameras, o.seed, work / "gt");
+  const std::vector<SequenceDesc>& sequences = source->Sequences();
+  std::unique_ptr<FrameDetector> detector = MakeFrameDetector(o.detector, o.config, source->Seed());
+  const size_t nt = o.trackers.size(), ns = sequences.size();
+  std::vector<std::vector<std::unique_ptr<tracker::Tracker>>> trackers(nt);
+  for (size_t t = 0; t < nt; ++t)
+    for (size_t s = 0; s < ns; ++s) trackers[t].push_back(tracker::MakeTracker(o.trackers[t], o.config.trackers));
+  const std::string video_tracker = o.video_tracker.empty() ? o.trackers.front() : o.video_tracker;
+  const size_t video_t = std::find(o.trackers.begin(), o.trackers.end(), video_tracker) - o.trackers.begin();
+  std::vector<std::unique_ptr<OverlayVideo>> videos;
+  if (o.video) {
+    fs::create_directories(work / "videos");
+    for (const SequenceDesc& d : sequences)
+      videos.push_back(std::make_unique<OverlayVideo>(work / "videos" / d.name, d.fps, d.width, d.height));
+  }
+
+  // every frame: all sequences, the detector once, each tracker on the same detections
+  RunSummary summary;
+  for (const SequenceDesc& d : sequences) {
+    summary.sequences.push_back(d.name);
+    summary.frames = std::max(summary.frames, d.length);
+  }
+  summary.trackers.resize(nt);
+  for (size_t t = 0; t < nt; ++t) summary.trackers[t].name = o.trackers[t];
+  std::vector<std::vector<std::string>> rows(nt, std::vector<std::string>(ns));
+  ProgressBar bar("run " + source->ScenarioName() + " (" + std::to_string(ns) + " cameras)", summary.frames,
+                  "frames/s");
+  for (int frame = 1; frame <= summary.frames; ++frame) {
+    auto start = Clock::now();
+    const std::vector<SequenceFrame> frames = source->Frame(frame);
+    summary.source_seconds += Since(start);
+    for (size_t s = 0; s < ns; ++s) {
+      if (frame > sequences[s].length) continue;
+      start = Clock::now();
+      const std::vector<tracker::Detection> detections = detector->Detect(frames[s]);
+      summary.detector_seconds += Since(start);
+      tracker::FrameInput input;
+      input.image = &frames[s].image;
+      input.detections = detections;
+      input.frame_index = frame - 1;
+      for (size_t t = 0; t < nt; ++t) {
+        start = Clock::now();
+        const std::vector<tracker::Track> tracks = trackers[t][s]->Update(input);
+        summary.trackers[t].seconds += Since(start);
+        ++summary.trackers[t].frames;
+        for (const tracker::Track& track : tracks) AppendRow(&rows[t][s], frame, track);
+        if (o.video && t == video_t)
+          videos[s]->Write(frames[s], tracks, o.trackers[t] + " / " + o.detector + "  frame " + std::to_string(frame));
+      }
+    }
+    if (o.progress) {
+      std::string status;
+      for (const TrackerTiming& t : summary.trackers)
+        status += (status.empty() ? "" : ", ") + t.name + " " +
+                  FormatFixed(t.seconds > 0 ? t.frames / t.seconds : 0.0, 0) + " f/s";
+      bar.Update(frame, status);
+    }
+  }
+  if (o.progress) bar.Finish();
+  for (auto& v : videos) v->Close();
+  if (!videos.empty()) summary.video_codec = videos.front()->codec();
+
+  // ground truth and results in TrackEval's layout
+  source->FinishGroundTruth();
+  for (size_t t = 0; t < nt; ++t)
+    for (size_t s = 0; s < ns; ++s)
+      WriteFileAtomic(work / "trackers" / o.trackers[t] / "data" / (sequences[s].name + ".txt"), rows[t][s]);
+
+  // scores: the project's evaluator with MOT17 preprocessing
+  std::vector<TrackerResult> results;
+  metrics::EvalOptions eval;
+  eval.benchmark = metrics::Benchmark::kMOT17;
+  eval.breakdown = o.breakdown;
+  nlohmann::json tracker_json = nlohmann::json::object();
+  for (size_t t = 0; t < nt; ++t) {
+    std::vector<metrics::SequenceInput> inputs;
+    for (const SequenceDesc& d : sequences) {
+      metrics::SequenceInput in;
+      in.name = d.name;
+      in.gt_file = work / "gt" / d.name / "gt" / "gt.txt";
+      in.result_file = work / "trackers" / o.trackers[t] / "data" / (d.name + ".txt");
+      in.seqinfo = work / "gt" / d.name / "seqinfo.ini";
+      if (fs::exists(work / "gt" / d.name / "gt" / "extra.csv")) in.extra_csv = work / "gt" / d.name / "gt" / "extra.csv";
+      inputs.push_back(in);
+    }
+    TrackerResult r;
+    r.name = o.trackers[t];
+    r.report = metrics::Evaluate(inputs, eval, r.name);
+    const TrackerTiming& timing = summary.trackers[t];
+    r.frames_per_second = timing.seconds > 0 ? timing.frames / timing.seconds : 0.0;
+    tracker_json[r.name] = metrics::ReportToJson(r.report);
+    results.push_back(std::move(r));
+  }
+
+  // report.json and report.md
+  summary.total_seconds = Since(run_start);
+  nlohmann::json timing = {{"total_s", summary.total_seconds},
+                           {"source_s", summary.source_seconds},
+                           {"detector_s", summary.detector_seconds}};
+  for (const TrackerTiming& t : summary.trackers)
+    timing["trackers"][t.name] = {{"update_s", t.seconds}, {"camera_frames", t.frames},
+                                  {"frames_per_second", t.seconds > 0 ? t.frames / t.seconds : 0.0}};
+  const nlohmann::json report = {{"tool", "ldtrack run"},
+                                 {"scenario", source->ScenarioName()},
+                                 {"source", source->Description()},
+                                 {"seed", source->Seed()},
+                                 {"detector", o.detector},
+                                 {"benchmark", "MOT17"},
+                                 {"frames", summary.frames},
+                                 {"sequence_names", summary.sequences},
+                                 {"tracker_names", o.trackers},
+                                 {"video_tracker", o.video ? video_tracker : ""},
+                                 {"video_codec", summary.video_codec},
+                                 {"trackers", tracker_json},
+                                 {"timing", timing}};
+  WriteFileAtomic(work / "report.json", report.dump(2) + "\n");
+  const std::vector<std::string> header = {
+      "- scenario: `" + source->ScenarioName() + "` (" + source->Description() + "), seed " +
+          std::to_string(source->Seed()) + ", " + std::to_string(summary.frames) + " frames",
+      "- sequences: " + JoinNames(summary.sequences),
+      "- detector: `" + o.detector + "`; trackers: " + JoinNames(o.trackers),
+      "- evaluation: the project's TrackEval-exact evaluator, MOT17 preprocessing (distractors removed)",
+      "- wall time " + FormatFixed(summary.total_seconds, 1) + " s (frames " + FormatFixed(summary.source_seconds, 1) +
+          " s, detector " + FormatFixed(summary.detector_seconds, 1) + " s)"};
+  summary.table = CombinedTable(results);
+  WriteFileAtomic(work / "report.md", ReportMarkdown("ldtrack run: " + source->ScenarioName(), header, results));
+
+  partial.Commit();
+  summary.report_md = o.out / "report.md";
+  return summary;
+}
+
+}  // namespace ldt::scenarios

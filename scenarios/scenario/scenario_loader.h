@@ -1,0 +1,31 @@
+#pragma once
+// Reads scenario YAML into a validated ScenarioSpec. Every error names the file, line and key
+// path with the reason; nothing invalid gets through.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenarios/scenario/scenario_spec.h"
+
+namespace ldt::scenarios {
+
+/// Parses scenario text. `source_name` appears in errors; relative URDF paths resolve against
+/// `base_dir`. Throws ldt::InputError.
+ScenarioSpec ParseScenario(const std::string& yaml_text, const std::string& source_name,
+                           const std::string& base_dir = ".");
+
+/// Reads and parses a scenario file.
+ScenarioSpec LoadScenarioFile(const std::string& path);
+
+/// The embedded default scenario (scenarios/suite/default.yaml at build time).
+ScenarioSpec LoadDefaultScenario();
+
+/// The default scenario's YAML text.
+const std::string& DefaultScenarioYaml();
+
+/// Applies command-line overrides: frames (> 0), seed, camera subset. Throws InputError naming
+/// the flag for bad values.
+void ApplyOverrides(ScenarioSpec* spec, std::optional<int> frames, std::optional<uint64_t> seed,
+                    const std::vector<std::string>& cameras);
+
+}  // namespace ldt::scenarios

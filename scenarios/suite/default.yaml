@@ -1,0 +1,37 @@
+# The default scenario (embedded in the ldtrack binary): the robot drives slowly down a corridor
+# while people walk past it in both directions, overtaking and crossing in front of its cameras.
+name: default_corridor
+description: >
+  Corridor, robot translating at 0.4 m/s, eight people walking both ways; crossings and short
+  occlusions by other people in the front and back cameras.
+scene: corridor
+fps: 30
+frames: 150
+seed: 7
+robot:
+  urdf: default
+  motion:
+    type: translation
+    start: [-3.0, 0.0, 0.0]
+    velocity: [0.4, 0.0]
+cameras: [front, left, back, right]
+people:
+  - count: 4
+    spawn_region: spawn_east
+    goal_region: goal_west
+    spawn_interval: 0.8
+  - count: 3
+    spawn_region: spawn_west
+    goal_region: goal_east
+    start_time: 0.0
+    spawn_interval: 1.0
+  - count: 1
+    spawn: [2.0, 0.9]
+    behaviour: stand
+render:
+  offsamples: 0
+  shadowsize: 1024
+  shadows: false
+output:
+  min_visibility: 0.1
+  jpeg_quality: 95

@@ -1,0 +1,275 @@
+#include "sim/ground_truth/ground_truth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+namespace ldt::sim {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+// fourteen unit directions: six axes and eight diagonals
+const std::vector<Vec3>& SphereDirections() {
+  static const std::vector<Vec3> dirs = [] {
+    std::vector<Vec3> d = {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0),
+                           Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)};
+    for (int sx : {-1, 1})
+      for (int sy : {-1, 1})
+        for (int sz : {-1, 1}) d.push_back(Vec3(sx, sy, sz).normalized());
+    return d;
+  }();
+  return dirs;
+}
+
+// surface sample points of geom g, in the geom's own frame
+std::vector<Vec3> LocalSamples(const mjModel* m, int g) {
+  const mjtNum* s = m->geom_size + 3 * g;
+  std::vector<Vec3> pts;
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE:
+      for (const Vec3& d : SphereDirections()) pts.push_back(s[0] * d);
+      break;
+    case mjGEOM_ELLIPSOID:
+      for (const Vec3& d : SphereDirections()) pts.push_back(Vec3(s[0] * d.x(), s[1] * d.y(), s[2] * d.z()));
+      break;
+    case mjGEOM_CAPSULE:
+    case mjGEOM_CYLINDER: {
+      const double r = s[0], hl = s[1];
+      const int rings = hl > 2 * r ? 5 : 3;
+      for (int k = 0; k < rings; ++k) {
+        const double z = -hl + 2 * hl * k / (rings - 1);
+        for (int a = 0; a < 6; ++a) {
+          const double ang = a * M_PI / 3 + (k % 2) * M_PI / 6;
+          pts.push_back(Vec3(r * std::cos(ang), r * std::sin(ang), z));
+        }
+      }
+      const double cap = m->geom_type[g] == mjGEOM_CAPSULE ? r : 0.0;
+      pts.push_back(Vec3(0, 0, hl + cap));
+      pts.push_back(Vec3(0, 0, -hl - cap));
+      break;
+    }
+    case mjGEOM_BOX:
+      for (int axis = 0; axis < 3; ++axis)
+        for (int sign : {-1, 1}) {
+          Vec3 p = Vec3::Zero();
+          p[axis] = sign * s[axis];
+          pts.push_back(p);
+        }
+      for (int sx : {-1, 1})
+        for (int sy : {-1, 1})
+          for (int sz : {-1, 1}) pts.push_back(0.95 * Vec3(sx * s[0], sy * s[1], sz * s[2]));
+      break;
+    default:
+      pts.push_back(Vec3::Zero());
+  }
+  return pts;
+}
+
+struct GeomPose {
+  Vec3 pos;
+  Eigen::Matrix3d rot;
+};
+
+GeomPose PoseOf(const mjData* d, int g) {
+  GeomPose p;
+  p.pos = Eigen::Map<const Vec3>(d->geom_xpos + 3 * g);
+  p.rot = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * g);
+  return p;
+}
+
+// grows `box` by the projection of a sphere (centre c_W, radius r): exact for its centre depth
+void AddSphere(const CameraView& view, const Vec3& c_W, double r, PixelBox* box, bool* any) {
+  double depth = 0;
+  const Eigen::Vector2d uv = view.Project(c_W, &depth);
+  if (depth - r <= view.near) {
+    // partly behind the near plane: fall back to its front-most points
+    if (depth + r <= view.near) return;
+  }
+  const double z = std::max(depth, view.near);
+  const double rx = view.fx * r / z, ry = view.fy * r / z;
+  if (!*any) {
+    *box = PixelBox{uv.x() - rx, uv.y() - ry, uv.x() + rx, uv.y() + ry};
+    *any = true;
+    return;
+  }
+  box->x1 = std::min(box->x1, uv.x() - rx);
+  box->y1 = std::min(box->y1, uv.y() - ry);
+  box->x2 = std::max(box->x2, uv.x() + rx);
+  box->y2 = std::max(box->y2, uv.y() + ry);
+}
+
+void AddPoint(const CameraView& view, const Vec3& p_W, PixelBox* box, bool* any) {
+  double depth = 0;
+  const Eigen::Vector2d uv = view.Project(p_W, &depth);
+  if (depth <= view.near) return;
+  if (!*any) {
+    *box = PixelBox{uv.x(), uv.y(), uv.x(), uv.y()};
+    *any = true;
+    return;
+  }
+  box->x1 = std::min(box->x1, uv.x());
+  box->y1 = std::min(box->y1, uv.y());
+  box->x2 = std::max(box->x2, uv.x());
+  box->y2 = std::max(box->y2, uv.y());
+}
+
+// amodal box of one geom's projected geometry
+void AddGeomExtent(const mjModel* m, const mjData* d, int g, const CameraView& view, PixelBox* box,
+                   bool* any) {
+  const GeomPose pose = PoseOf(d, g);
+  const mjtNum* s = m->geom_size + 3 * g;
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE:
+      AddSphere(view, pose.pos, s[0], box, any);
+      break;
+    case mjGEOM_CAPSULE:
+    case mjGEOM_CYLINDER: {
+      const Vec3 axis = pose.rot.col(2);
+      AddSphere(view, pose.pos + s[1] * axis, s[0], box, any);
+      AddSphere(view, pose.pos - s[1] * axis, s[0], box, any);
+      break;
+    }
+    default:
+      for (const Vec3& p : LocalSamples(m, g)) AddPoint(view, pose.pos + pose.rot * p, box, any);
+  }
+}
+
+PixelBox Clip(const PixelBox& b, int width, int height) {
+  return PixelBox{std::clamp(b.x1, 0.0, double(width)), std::clamp(b.y1, 0.0, double(height)),
+                  std::clamp(b.x2, 0.0, double(width)), std::clamp(b.y2, 0.0, double(height))};
+}
+
+}  // namespace
+
+const char* OccluderName(Occluder o) {
+  switch (o) {
+    case Occluder::kNone: return "none";
+    case Occluder::kPerson: return "person";
+    case Occluder::kScene: return "scene";
+    case Occluder::kRobot: return "robot";
+    case Occluder::kBorder: return "border";
+  }
+  return "none";
+}
+
+int SurfaceSampleCount(const mjModel* model, const PersonBinding& person) {
+  int n = 0;
+  for (int g : person.geoms) n += static_cast<int>(LocalSamples(model, g).size());
+  return n;
+}
+
+std::vector<PersonTruth> ComputeGroundTruth(const mjModel* m, const mjData* d, const World& world,
+                                            const CameraView& view, const CameraImages& images,
+                                            const std::vector<AgentState>& agents,
+                                            const GroundTruthConfig& config) {
+  std::unordered_map<int, const AgentState*> agent_by_id;
+  for (const auto& a : agents) agent_by_id[a.id] = &a;
+
+  // visible boxes: one pass over the id image
+  struct PixelStats {
+    int x1 = 1 << 30, y1 = 1 << 30, x2 = -1, y2 = -1, count = 0;
+  };
+  std::unordered_map<int, PixelStats> pixels;
+  const bool have_ids = !images.geom_id.empty();
+  if (have_ids) {
+    for (int r = 0; r < images.geom_id.rows; ++r) {
+      const int* row = images.geom_id.ptr<int>(r);
+      for (int c = 0; c < images.geom_id.cols; ++c) {
+        const int g = row[c];
+        if (g < 0 || world.geom_person[g] == 0) continue;
+        PixelStats& s = pixels[world.geom_person[g]];
+        s.x1 = std::min(s.x1, c);
+        s.y1 = std::min(s.y1, r);
+        s.x2 = std::max(s.x2, c);
+        s.y2 = std::max(s.y2, r);
+        ++s.count;
+      }
+    }
+  }
+
+  std::vector<PersonTruth> out;
+  for (const PersonBinding& person : world.people) {
+    auto it = agent_by_id.find(person.id);
+    if (it == agent_by_id.end() || !it->second->present) continue;
+
+    // amodal box from the projected geometry
+    PixelBox full;
+    bool any = false;
+    for (int g : person.geoms) AddGeomExtent(m, d, g, view, &full, &any);
+    if (!any) continue;  // entirely behind the camera
+    const PixelBox clipped = Clip(full, view.width, view.height);
+    if (clipped.Empty()) continue;  // outside the field of view
+
+    // visibility: surface samples inside the image and not hidden by something nearer
+    int total = 0, visible = 0, by_person = 0, by_scene = 0, by_robot = 0, border = 0;
+    std::map<int, int> occluding_people;
+    for (int g : person.geoms) {
+      const GeomPose pose = PoseOf(d, g);
+      for (const Vec3& local : LocalSamples(m, g)) {
+        ++total;
+        double depth = 0;
+        const Eigen::Vector2d uv = view.Project(pose.pos + pose.rot * local, &depth);
+        const int u = static_cast<int>(std::floor(uv.x())), v = static_cast<int>(std::floor(uv.y()));
+        if (depth <= view.near || u < 0 || v < 0 || u >= view.width || v >= view.height) {
+          ++border;
+          continue;
+        }
+        const int seen = have_ids ? images.geom_id.at<int>(v, u) : -1;
+        if (seen >= 0 && world.geom_person[seen] == person.id) {
+          ++visible;  // the person's own surface (self-occlusion is not occlusion)
+          continue;
+        }
+        const float rendered = images.depth_m.at<float>(v, u);
+        if (rendered >= depth - config.depth_tolerance_m || seen < 0) {
+          ++visible;
+          continue;
+        }
+        switch (world.geom_owner[seen]) {
+          case GeomOwner::kPerson:
+            ++by_person;
+            ++occluding_people[world.geom_person[seen]];
+            break;
+          case GeomOwner::kRobot: ++by_robot; break;
+          case GeomOwner::kScene: ++by_scene; break;
+        }
+      }
+    }
+    PersonTruth t;
+    t.id = person.id;
+    t.full_box = clipped;
+    const auto px = pixels.find(person.id);
+    if (px != pixels.end()) {
+      t.visible_box = PixelBox{double(px->second.x1), double(px->second.y1), double(px->second.x2 + 1),
+                               double(px->second.y2 + 1)};
+      t.visible_pixels = px->second.count;
+    }
+    t.visibility = total > 0 ? double(visible) / total : 0.0;
+    t.occluded_by_person = total > 0 ? double(by_person) / total : 0.0;
+    t.occluded_by_scene = total > 0 ? double(by_scene + by_robot) / total : 0.0;
+    t.truncated = total > 0 ? double(border) / total : 0.0;
+    const int hidden_max = std::max({by_person, by_scene, by_robot, border});
+    if (visible == total || hidden_max == 0) {
+      t.occluder = Occluder::kNone;
+    } else if (hidden_max == by_person) {
+      t.occluder = Occluder::kPerson;
+      t.occluder_person = std::max_element(occluding_people.begin(), occluding_people.end(),
+                                           [](auto& a, auto& b) { return a.second < b.second; })
+                              ->first;
+    } else if (hidden_max == by_scene) {
+      t.occluder = Occluder::kScene;
+    } else if (hidden_max == border) {
+      t.occluder = Occluder::kBorder;
+    } else {
+      t.occluder = Occluder::kRobot;
+    }
+    const Vec3 pelvis = Eigen::Map<const Vec3>(d->xpos + 3 * person.root_body);
+    t.distance_m = (pelvis - view.position_W).norm();
+    t.pose = it->second->pose;
+    out.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace ldt::sim

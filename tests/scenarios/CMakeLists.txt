@@ -1,0 +1,2 @@
+add_subdirectory(metrics)
+add_subdirectory(run)

@@ -1,0 +1,17 @@
+ldtrack_add_test(scenarios_metrics_test
+  SOURCES mot_file_test.cpp clear_mot_test.cpp preprocessing_test.cpp properties_test.cpp
+          breakdown_test.cpp tud_campus_test.cpp
+  LIBS ldtrack_metrics opencv_imgcodecs)
+
+# end to end through the ldtrack binary
+ldtrack_add_test(scenarios_cli_eval_test SOURCES cli_eval_test.cpp LIBS ldtrack_common nlohmann_json::nlohmann_json)
+target_compile_definitions(scenarios_cli_eval_test PRIVATE LDTRACK_BINARY="$<TARGET_FILE:ldtrack>")
+add_dependencies(scenarios_cli_eval_test ldtrack)
+
+# speed target (not a ctest): all metrics on 10,000 frames x 20 objects
+if(LDTRACK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(metrics_benchmark metrics_benchmark.cpp)
+  target_compile_options(metrics_benchmark PRIVATE ${LDTRACK_WARNINGS})
+  target_link_libraries(metrics_benchmark PRIVATE ldtrack_metrics benchmark::benchmark)
+endif()

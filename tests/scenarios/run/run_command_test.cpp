@@ -1,0 +1,206 @@
+// `ldtrack run` end to end through the binary on a tiny scenario (one camera, 8 frames, 160 x 120):
+// the TrackEval layout, the report, several trackers on one call, --data on a generated dataset,
+// and the bad-input messages.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "common/atomic_file.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+RunResult RunLdtrack(const std::string& args) {
+  const std::string cmd = std::string(LDTRACK_BINARY) + " " + args + " 2>&1";
+  RunResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kScenario = std::string(LDTRACK_SOURCE_DIR) + "/tests/scenarios/run/tiny_corridor.yaml";
+const std::string kSeq = "tiny_corridor-front";
+
+class CliRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("ldtrack_cli_run_" + std::to_string(::getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  std::string Path(const std::string& name) const { return (root_ / name).string(); }
+  fs::path root_;
+};
+
+// every tracker of the report has per-sequence and COMBINED_SEQ metrics with sane values
+void ExpectReport(const fs::path& out, const std::vector<std::string>& trackers) {
+  const nlohmann::json report = nlohmann::json::parse(ldt::ReadFile(out / "report.json"));
+  EXPECT_EQ(report["benchmark"], "MOT17");
+  EXPECT_EQ(report["detector"], "sim");
+  EXPECT_EQ(report["tracker_names"], trackers);
+  for (const std::string& t : trackers) {
+    SCOPED_TRACE(t);
+    const nlohmann::json& seqs = report["trackers"][t]["sequences"];
+    ASSERT_TRUE(seqs.contains(kSeq)) << seqs.dump();
+    ASSERT_TRUE(seqs.contains("COMBINED_SEQ"));
+    for (const char* s : {"COMBINED_SEQ", kSeq.c_str()}) {
+      const nlohmann::json& m = seqs[s];
+      for (const char* field : {"MOTA", "MOTP", "MOTP*", "IDF1", "HOTA", "IDSW", "CLR_FP", "CLR_FN", "GT_Dets"})
+        ASSERT_TRUE(m.contains(field)) << s << " lacks " << field;
+      EXPECT_LE(m["MOTA"].get<double>(), 1.0);
+      EXPECT_GE(m["HOTA"].get<double>(), 0.0);
+      EXPECT_LE(m["HOTA"].get<double>(), 1.0);
+      EXPECT_GT(m["GT_Dets"].get<double>(), 0.0) << "the tiny scenario must show people";
+    }
+    EXPECT_TRUE(fs::exists(out / "trackers" / t / "data" / (kSeq + ".txt")));
+  }
+  const std::string md = ldt::ReadFile(out / "report.md");
+  EXPECT_NE(md.find("| Tracker | HOTA | MOTA | MOTP | MOTP* | IDF1 |"), std::string::npos) << md;
+  for (const std::string& t : trackers) EXPECT_NE(md.find("| " + t + " |"), std::string::npos) << md;
+}
+
+TEST_F(CliRun, OnlineRunWritesTrackEvalLayoutReportAndVideo) {
+  const fs::path out = Path("out");
+  const RunResult r = RunLdtrack("run " + kScenario + " --tracker sort --detector sim -q -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "gt" / kSeq / "gt" / "gt.txt"));
+  EXPECT_TRUE(fs::exists(out / "gt" / kSeq / "gt" / "extra.csv"));
+  EXPECT_NE(ldt::ReadFile(out / "gt" / kSeq / "seqinfo.ini").find("seqLength=8"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "gt" / kSeq / "img1")) << "frames are only kept with --keep-images";
+  ExpectReport(out, {"sort"});
+  // one overlay video, not empty; nothing partial left behind
+  const nlohmann::json report = nlohmann::json::parse(ldt::ReadFile(out / "report.json"));
+  const std::string ext = report["video_codec"] == "MJPG" ? ".avi" : ".mp4";
+  ASSERT_TRUE(fs::exists(out / "videos" / (kSeq + ext))) << r.output;
+  EXPECT_GT(fs::file_size(out / "videos" / (kSeq + ext)), 1000u);
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+  // result rows are MOTChallenge's: frame,id,l,t,w,h,score,-1,-1,-1
+  const std::string rows = ldt::ReadFile(out / "trackers" / "sort" / "data" / (kSeq + ".txt"));
+  if (!rows.empty()) EXPECT_NE(rows.substr(0, rows.find('\n')).find(",-1,-1,-1"), std::string::npos) << rows;
+}
+
+TEST_F(CliRun, SeveralTrackersRunOnTheSameFrames) {
+  const fs::path out = Path("out");
+  const RunResult r = RunLdtrack("run " + kScenario + " --tracker sort,bytetrack --tracker deepsort --no-video -q -o " +
+                                 out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ExpectReport(out, {"sort", "bytetrack", "deepsort"});
+  // every tracker is scored against the same ground truth
+  const nlohmann::json report = nlohmann::json::parse(ldt::ReadFile(out / "report.json"));
+  const auto gt = report["trackers"]["sort"]["sequences"]["COMBINED_SEQ"]["GT_Dets"];
+  EXPECT_EQ(report["trackers"]["bytetrack"]["sequences"]["COMBINED_SEQ"]["GT_Dets"], gt);
+  EXPECT_EQ(report["trackers"]["deepsort"]["sequences"]["COMBINED_SEQ"]["GT_Dets"], gt);
+  EXPECT_FALSE(fs::exists(out / "videos"));
+}
+
+TEST_F(CliRun, DataFolderGivesTheSameGroundTruthAndTracksAsOnline) {
+  const fs::path data = Path("data"), online = Path("online"), offline = Path("offline");
+  ASSERT_EQ(RunLdtrack("generate " + kScenario + " -q -o " + data.string()).exit_code, 0);
+  const RunResult a = RunLdtrack("run " + kScenario + " --tracker sort,bytetrack --no-video -q -o " + online.string());
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const RunResult b =
+      RunLdtrack("run --data " + data.string() + " --tracker sort,bytetrack --no-video -q -o " + offline.string());
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const fs::path gt = fs::path("gt") / kSeq / "gt" / "gt.txt";
+  EXPECT_EQ(ldt::ReadFile(online / gt), ldt::ReadFile(data / kSeq / "gt" / "gt.txt"));
+  EXPECT_EQ(ldt::ReadFile(online / gt), ldt::ReadFile(offline / gt));
+  // the sim detector sees the same (rounded) truth with the same seed: identical tracks
+  for (const char* t : {"sort", "bytetrack"}) {
+    const fs::path res = fs::path("trackers") / t / "data" / (kSeq + ".txt");
+    EXPECT_EQ(ldt::ReadFile(online / res), ldt::ReadFile(offline / res)) << t;
+  }
+  // --frames truncates a dataset: gt and seqinfo.ini say 5 frames
+  const fs::path part = Path("part");
+  ASSERT_EQ(RunLdtrack("run --data " + data.string() + " --frames 5 --tracker sort --no-video -q -o " +
+                       part.string()).exit_code, 0);
+  EXPECT_NE(ldt::ReadFile(part / "gt" / kSeq / "seqinfo.ini").find("seqLength=5"), std::string::npos);
+  const nlohmann::json report = nlohmann::json::parse(ldt::ReadFile(part / "report.json"));
+  EXPECT_EQ(report["frames"], 5);
+}
+
+TEST_F(CliRun, UnknownTrackerListsValidNames) {
+  const RunResult r = RunLdtrack("run " + kScenario + " --tracker kalmanator -o " + Path("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown tracker 'kalmanator' (valid trackers: sort, deepsort, bytetrack"),
+            std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+TEST_F(CliRun, UnknownDetectorListsValidNames) {
+  const RunResult r = RunLdtrack("run " + kScenario + " --tracker sort --detector yolo -o " + Path("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown detector 'yolo' (valid detectors: sim, hog, ldtrack)"), std::string::npos)
+      << r.output;
+}
+
+TEST_F(CliRun, MissingOrMalformedDataFolderIsNamed) {
+  const std::string missing = Path("no_such_dataset");
+  RunResult r = RunLdtrack("run --data " + missing + " --tracker sort -o " + Path("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--data " + missing + ": dataset folder does not exist"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(Path("out"))) << "a failed run leaves no OUT behind";
+  // a sequence folder without seqinfo.ini (an unfinished generate run)
+  fs::create_directories(root_ / "broken" / "seq-front" / "gt");
+  ldt::WriteFileAtomic(root_ / "broken" / "seq-front" / "gt" / "gt.txt", "1,1,10,10,20,40,1,1,1.0\n");
+  r = RunLdtrack("run --data " + Path("broken") + " --tracker sort -o " + Path("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(Path("broken") + "/seq-front: malformed sequence folder: seqinfo.ini missing"),
+            std::string::npos) << r.output;
+  // a malformed gt row names its file and line
+  ldt::WriteFileAtomic(root_ / "broken" / "seq-front" / "seqinfo.ini",
+                       "[Sequence]\nname=seq-front\nimDir=img1\nframeRate=30\nseqLength=2\nimWidth=64\nimHeight=48\nimExt=.jpg\n");
+  fs::create_directories(root_ / "broken" / "seq-front" / "img1");
+  ldt::WriteFileAtomic(root_ / "broken" / "seq-front" / "gt" / "gt.txt", "1,1,10,10,20,40,1,1,1.0\n1,2,x,10,20,40,1,1,1\n");
+  r = RunLdtrack("run --data " + Path("broken") + " --tracker sort -o " + Path("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(Path("broken") + "/seq-front/gt/gt.txt:2: field 'left' is not a number: 'x'"),
+            std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+TEST_F(CliRun, NonEmptyOutputIsRefusedWithoutForce) {
+  fs::create_directories(root_ / "out");
+  ldt::WriteFileAtomic(root_ / "out" / "keep.txt", "mine\n");
+  RunResult r = RunLdtrack("run " + kScenario + " --tracker sort --no-video -q -o " + Path("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(Path("out") + ": output folder is not empty; use --force"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(root_ / "out" / "report.json"));
+  r = RunLdtrack("run " + kScenario + " --tracker sort --no-video --force -q -o " + Path("out"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(root_ / "out" / "report.json"));
+}
+
+TEST_F(CliRun, InvalidScenarioAndConfigAreReported) {
+  ldt::WriteFileAtomic(root_ / "bad.yaml", "name: x\nscene: corridor\nfps: fast\n");
+  RunResult r = RunLdtrack("run " + Path("bad.yaml") + " --tracker sort -o " + Path("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml:3: fps"), std::string::npos) << r.output;
+  ldt::WriteFileAtomic(root_ / "tune.yaml", "sort: {max_agee: 2}\n");
+  r = RunLdtrack("run " + kScenario + " --tracker sort --config " + Path("tune.yaml") + " -o " + Path("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("sort.max_agee: unknown key"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+}  // namespace

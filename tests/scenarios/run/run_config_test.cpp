@@ -1,0 +1,64 @@
+// The run config file of `ldtrack run --config`: values land in the right struct, unknown keys and
+// bad values are errors that name the key path.
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "scenarios/run/run_config.h"
+
+namespace ldt::scenarios {
+namespace {
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseRunConfig(text, "tune.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunConfig, ReadsEverySection) {
+  const RunConfig c = ParseRunConfig(
+      "sort: {max_age: 4, iou_threshold: 0.25}\n"
+      "deepsort: {n_init: 2, reid_weights: ''}\n"
+      "bytetrack: {track_thresh: 0.6, fuse_score: false}\n"
+      "ldtrack: {sigma_cls: 0.35, n_reid: 8}\n"
+      "sim_detector: {p_max: 0.9}\n"
+      "hog: {upscale: 2.0}\n",
+      "tune.yaml");
+  EXPECT_EQ(c.trackers.sort.max_age, 4);
+  EXPECT_DOUBLE_EQ(c.trackers.sort.iou_threshold, 0.25);
+  EXPECT_EQ(c.trackers.sort.min_hits, 3);  // untouched default
+  EXPECT_EQ(c.trackers.deepsort.n_init, 2);
+  EXPECT_EQ(c.trackers.deepsort.reid_weights, "");
+  EXPECT_DOUBLE_EQ(c.trackers.bytetrack.track_thresh, 0.6);
+  EXPECT_FALSE(c.trackers.bytetrack.fuse_score);
+  EXPECT_TRUE(c.ldtrack_given);
+  EXPECT_DOUBLE_EQ(c.ldtrack.sigma_cls, 0.35);
+  EXPECT_EQ(c.ldtrack.n_reid, 8);
+  EXPECT_DOUBLE_EQ(c.sim_detector.p_max, 0.9);
+  EXPECT_DOUBLE_EQ(c.hog.upscale, 2.0);
+}
+
+TEST(RunConfig, EmptyFileKeepsDefaults) {
+  const RunConfig c = ParseRunConfig("", "tune.yaml");
+  EXPECT_EQ(c.trackers.sort.max_age, 1);
+  EXPECT_EQ(c.trackers.deepsort.reid_weights, "default");
+  EXPECT_FALSE(c.ldtrack_given);
+}
+
+TEST(RunConfig, UnknownKeysAndBadValuesNameTheKey) {
+  EXPECT_EQ(ErrorOf("sort:\n  max_agee: 3\n"),
+            "tune.yaml:2: sort.max_agee: unknown key (known keys: iou_threshold, max_age, min_detection_score, "
+            "min_hits)");
+  EXPECT_NE(ErrorOf("kalman: {q: 1}\n").find("kalman: unknown key (known keys: sort, deepsort, bytetrack, ldtrack, "
+                                             "sim_detector, hog)"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("bytetrack:\n  track_thresh: high\n").find("tune.yaml:2: bytetrack.track_thresh"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("ldtrack: {sigma_cls: 1.5}\n").find("ldtrack.sigma_cls must be in (0, 1)"), std::string::npos);
+  EXPECT_NE(ErrorOf("sort: [1, 2]\n").find("sort: expected a mapping"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ldt::scenarios

@@ -1,0 +1,1 @@
+ldtrack_add_test(camera_model_test SOURCES camera_model_test.cpp LIBS ldtrack_camera_model)

@@ -1,0 +1,1 @@
+ldtrack_add_test(sim_humanoid_test SOURCES humanoid_test.cpp LIBS ldtrack_sim)

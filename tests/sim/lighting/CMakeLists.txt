@@ -1,0 +1,1 @@
+ldtrack_add_test(lighting_test SOURCES lighting_schedule_test.cpp LIBS ldtrack_lighting)

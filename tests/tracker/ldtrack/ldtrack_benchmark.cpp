@@ -1,0 +1,80 @@
+// LDTrack speed: inference frames/s per profile at its resolution (SFEN + ITRN + track manager,
+// N_bx box queries and 10 track queries), peak resident memory, and training iterations/s.
+// Run: ldtrack_benchmark [--benchmark_filter=Small] ; threads from LDTRACK_THREADS (default 2).
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <torch/torch.h>
+
+#include <cstdlib>
+
+#include <opencv2/imgproc.hpp>
+
+#include "tracker/ldtrack/ld_tracker.h"
+#include "tracker/ldtrack/mot_data.h"
+#include "tracker/ldtrack/trainer.h"
+
+namespace ldt::tracker::ldtrack {
+namespace {
+
+int Threads() {
+  const char* env = std::getenv("LDTRACK_THREADS");
+  return env != nullptr ? std::atoi(env) : 2;
+}
+
+double PeakRssMb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+cv::Mat Frame(int width, int height, int shift) {
+  cv::Mat img(height, width, CV_8UC3, cv::Scalar(60, 60, 60));
+  for (int i = 0; i < 6; ++i) {
+    cv::rectangle(img, cv::Rect(width / 8 * i + shift, height / 4, width / 16, height / 2),
+                  cv::Scalar(200, 180, 160), cv::FILLED);
+  }
+  return img;
+}
+
+void BM_Inference(benchmark::State& state, const std::string& profile) {
+  at::set_num_threads(Threads());
+  LdTrackConfig c = LdTrackConfig::Profile(profile);
+  c.tracking.sigma_cls = 0.005;  // untrained: keep about ten live tracks so track queries run
+  torch::manual_seed(0);
+  LdTracker tracker(LdTrackNet(c.model), c, torch::kCPU, 1);
+  int frame = 0;
+  for (auto _ : state) {
+    const cv::Mat img = Frame(c.model.input_width, c.model.input_height, frame % 7);
+    FrameInput in{&img, {}, frame++};
+    benchmark::DoNotOptimize(tracker.Update(in));
+    if (tracker.Manager().Queries().size() > 10) tracker.Reset();
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                      benchmark::Counter::kIsRate);
+  state.counters["peak_rss_MB"] = PeakRssMb();
+  state.counters["threads"] = Threads();
+}
+
+void BM_TrainStep(benchmark::State& state, const std::string& profile) {
+  at::set_num_threads(Threads());
+  LdTrackConfig c = LdTrackConfig::Profile(profile);
+  Trainer trainer(c, torch::kCPU);
+  SyntheticPairSource source(c);
+  std::mt19937_64 rng(1);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(trainer.Step({source.Sample(rng)}).total);
+  }
+  state.counters["iterations_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                          benchmark::Counter::kIsRate);
+  state.counters["peak_rss_MB"] = PeakRssMb();
+}
+
+BENCHMARK_CAPTURE(BM_Inference, Small, std::string("small"))->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_Inference, Paper, std::string("paper"))->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK_CAPTURE(BM_TrainStep, Small, std::string("small"))->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK_CAPTURE(BM_TrainStep, Paper, std::string("paper"))->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+}  // namespace ldt::tracker::ldtrack
+
+BENCHMARK_MAIN();

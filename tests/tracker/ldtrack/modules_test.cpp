@@ -1,0 +1,118 @@
+// Tensor shapes through every LDTrack module (tiny profile) and config validation messages.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <random>
+
+#include "common/error.h"
+#include "tracker/ldtrack/backbone.h"
+#include "tracker/ldtrack/config.h"
+#include "tracker/ldtrack/itrn.h"
+#include "tracker/ldtrack/lfen.h"
+#include "tracker/ldtrack/network.h"
+#include "tracker/ldtrack/sfen.h"
+
+namespace ldt::tracker::ldtrack {
+namespace {
+
+TEST(LdTrackConfig, ProfilesValidateAndUnknownNamesAreRejected) {
+  EXPECT_NO_THROW(LdTrackConfig::Profile("small").Validate());
+  EXPECT_NO_THROW(LdTrackConfig::Profile("paper").Validate());
+  const LdTrackConfig paper = LdTrackConfig::Profile("paper");
+  EXPECT_EQ(paper.model.hidden_dim, 288);
+  EXPECT_EQ(paper.model.num_boxes, 500);
+  EXPECT_EQ(paper.model.encoder_layers, 6);
+  try {
+    LdTrackConfig::Profile("huge");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "ldtrack profile 'huge': unknown (expected small, paper or tiny)");
+  }
+  LdTrackConfig c = LdTrackConfig::Profile("small");
+  c.tracking.sigma_cls = 1.5;
+  try {
+    c.Validate();
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "ldtrack config: tracking.sigma_cls: must be in (0, 1)");
+  }
+}
+
+TEST(LdTrackConfig, JsonRoundTripKeepsTheModel) {
+  LdTrackConfig c = LdTrackConfig::Profile("tiny");
+  c.tracking.n_reid = 9;
+  const LdTrackConfig back = ConfigFromJson(ToJson(c));
+  EXPECT_EQ(ToJson(back)["model"], ToJson(c)["model"]);
+  EXPECT_EQ(back.tracking.n_reid, 9);
+}
+
+TEST(LdTrackModules, BackboneReturnsTheLastStagesAtStrides8To32) {
+  torch::manual_seed(0);
+  ResNet18 net(std::vector<int>{8, 16, 16, 32}, 3);
+  auto maps = net(torch::randn({1, 3, 64, 96}));
+  ASSERT_EQ(maps.size(), 3u);
+  EXPECT_EQ(maps[0].sizes(), (std::vector<int64_t>{1, 16, 8, 12}));
+  EXPECT_EQ(maps[1].sizes(), (std::vector<int64_t>{1, 16, 4, 6}));
+  EXPECT_EQ(maps[2].sizes(), (std::vector<int64_t>{1, 32, 2, 3}));
+}
+
+TEST(LdTrackModules, SfenFlattensFeatureMapsIntoTokens) {
+  torch::manual_seed(0);
+  const ModelConfig c = LdTrackConfig::Profile("tiny").model;  // 64 x 48, levels 2
+  Sfen sfen(c);
+  Memory m = sfen(torch::randn({1, 3, 48, 64}));
+  ASSERT_EQ(m.shapes.size(), 2u);
+  EXPECT_EQ(m.shapes[0].height, 3);
+  EXPECT_EQ(m.shapes[0].width, 4);
+  EXPECT_EQ(m.shapes[1].height, 2);
+  EXPECT_EQ(m.shapes[1].width, 2);
+  EXPECT_EQ(m.tokens.sizes(), (std::vector<int64_t>{1, 12 + 4, c.hidden_dim}));
+  EXPECT_EQ(SinePositionalEncoding(3, 4, 32).sizes(), (std::vector<int64_t>{12, 32}));
+}
+
+TEST(LdTrackModules, LfenMapsBoxesToLatents) {
+  torch::manual_seed(0);
+  Lfen lfen(32);
+  EXPECT_EQ(lfen(torch::rand({1, 7, 4})).sizes(), (std::vector<int64_t>{1, 7, 32}));
+  EXPECT_EQ(BoxSineEmbedding(torch::rand({5, 4}), 32).sizes(), (std::vector<int64_t>{5, 32}));
+}
+
+TEST(LdTrackModules, ItrnOutputsPerLayerLogitsBoxesAndEmbeddings) {
+  torch::manual_seed(0);
+  const ModelConfig c = LdTrackConfig::Profile("tiny").model;
+  Sfen sfen(c);
+  Itrn itrn(c);
+  Memory m = sfen(torch::randn({1, 3, 48, 64}));
+  const int64_t n = 15;
+  auto boxes = torch::rand({1, n, 4}) * 0.5 + 0.25;
+  DecoderOutput out = itrn(torch::randn({1, n, c.hidden_dim}), boxes, m, torch::tensor({500.0f}));
+  ASSERT_EQ(out.logits.size(), static_cast<size_t>(c.decoder_layers));
+  EXPECT_EQ(out.logits.back().sizes(), (std::vector<int64_t>{1, n}));
+  EXPECT_EQ(out.boxes.back().sizes(), (std::vector<int64_t>{1, n, 4}));
+  EXPECT_EQ(out.embeddings.sizes(), (std::vector<int64_t>{1, n, c.hidden_dim}));
+  EXPECT_GE(out.boxes.back().min().item<float>(), 0.0f);
+  EXPECT_LE(out.boxes.back().max().item<float>(), 1.0f);
+}
+
+TEST(LdTrackModules, NetworkInferSplitsBoxAndTrackQueries) {
+  torch::manual_seed(0);
+  const ModelConfig c = LdTrackConfig::Profile("tiny").model;
+  LdTrackNet net(c);
+  net->eval();
+  TrackQueries tracks;
+  tracks.embeddings = torch::randn({1, 3, c.hidden_dim});
+  tracks.boxes = torch::full({1, 3, 4}, 0.3f);
+  std::mt19937_64 rng(5);
+  FramePrediction p = net->Infer(torch::randn({1, 3, 48, 64}), tracks, rng);
+  EXPECT_EQ(p.box_scores.sizes(), (std::vector<int64_t>{c.num_boxes}));
+  EXPECT_EQ(p.boxes.sizes(), (std::vector<int64_t>{c.num_boxes, 4}));
+  EXPECT_EQ(p.box_embeddings.sizes(), (std::vector<int64_t>{c.num_boxes, c.hidden_dim}));
+  EXPECT_EQ(p.track_scores.sizes(), (std::vector<int64_t>{3}));
+  EXPECT_EQ(p.track_boxes.sizes(), (std::vector<int64_t>{3, 4}));
+  EXPECT_EQ(p.track_embeddings.sizes(), (std::vector<int64_t>{3, c.hidden_dim}));
+  FramePrediction empty = net->Infer(torch::randn({1, 3, 48, 64}), net->NoTracks(torch::kCPU), rng);
+  EXPECT_EQ(empty.track_scores.size(0), 0);
+}
+
+}  // namespace
+}  // namespace ldt::tracker::ldtrack

@@ -1,0 +1,170 @@
+// Track-management rules (paper eq. 4-5, TrackFormer) on scripted per-frame outputs.
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "tracker/ldtrack/track_manager.h"
+
+namespace ldt::tracker::ldtrack {
+namespace {
+
+QueryOutput Out(double left, double score, float tag = 0.0f) {
+  return QueryOutput{Box{left, 10.0, 20.0, 50.0}, score, {tag}};
+}
+
+// track outputs for every live query, all with the given score at their current box
+FrameOutputs TracksAt(const TrackManager& m, double score) {
+  FrameOutputs f;
+  for (const TrackQuery& q : m.Queries()) f.tracks.push_back({q.box, score, q.embedding});
+  return f;
+}
+
+TrackManagementConfig Config(int n_reid = 2) {
+  TrackManagementConfig c;
+  c.sigma_cls = 0.4;
+  c.sigma_iou = 0.9;
+  c.n_reid = n_reid;
+  return c;
+}
+
+TEST(TrackManager, NewTracksComeFromBoxQueriesAboveSigmaCls) {
+  TrackManager m(Config());
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9, 1.0f), Out(100, 0.39), Out(200, 0.41, 2.0f), Out(300, 0.4)};
+  const auto tracks = m.Step(f);
+  ASSERT_EQ(tracks.size(), 2u);
+  EXPECT_EQ(tracks[0].id, 1);
+  EXPECT_DOUBLE_EQ(tracks[0].box.left, 0.0);
+  EXPECT_EQ(tracks[1].id, 2);
+  EXPECT_DOUBLE_EQ(tracks[1].box.left, 200.0);
+  ASSERT_EQ(m.Queries().size(), 2u);
+  EXPECT_EQ(m.Queries()[1].embedding, std::vector<float>{2.0f});
+}
+
+TEST(TrackManager, TracksKeepTheirIdsAndFollowTheirQueries) {
+  TrackManager m(Config());
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9), Out(200, 0.8)};
+  m.Step(f);
+  FrameOutputs g;
+  g.tracks = {Out(5, 0.7, 7.0f), Out(205, 0.6, 8.0f)};
+  g.boxes = {Out(6, 0.95), Out(500, 0.2)};  // duplicate of track 1 (IoU 19/21 >= 0.9): suppressed
+  const auto tracks = m.Step(g);
+  ASSERT_EQ(tracks.size(), 2u);
+  EXPECT_EQ(tracks[0].id, 1);
+  EXPECT_DOUBLE_EQ(tracks[0].box.left, 5.0);
+  EXPECT_DOUBLE_EQ(tracks[0].score, 0.7);
+  EXPECT_EQ(tracks[1].id, 2);
+  EXPECT_EQ(m.Queries()[0].embedding, std::vector<float>{7.0f});
+}
+
+TEST(TrackManager, NewBoxOverlappingBelowSigmaIouStartsATrack) {
+  TrackManager m(Config());
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9)};
+  m.Step(f);
+  FrameOutputs g = TracksAt(m, 0.9);
+  g.boxes = {Out(3, 0.95)};  // IoU = 17 / 23 = 0.74 < 0.9
+  EXPECT_EQ(m.Step(g).size(), 2u);
+}
+
+TEST(TrackManager, DeactivatesBelowSigmaClsAndReactivatesWithinNReid) {
+  TrackManager m(Config(2));
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9, 1.0f)};
+  m.Step(f);
+  // occluded: score 0.3 < sigma_cls -> inactive, kept as a query with its last box and embedding
+  FrameOutputs g;
+  g.tracks = {Out(50, 0.3, 9.0f)};
+  EXPECT_TRUE(m.Step(g).empty());
+  ASSERT_EQ(m.Queries().size(), 1u);
+  EXPECT_FALSE(m.Queries()[0].active);
+  EXPECT_DOUBLE_EQ(m.Queries()[0].box.left, 0.0);
+  EXPECT_EQ(m.Queries()[0].embedding, std::vector<float>{1.0f});
+  EXPECT_TRUE(m.Step(TracksAt(m, 0.1)).empty());  // second inactive frame
+  // reappears: score > sigma_cls reactivates the same id
+  FrameOutputs h;
+  h.tracks = {Out(8, 0.6)};
+  const auto tracks = m.Step(h);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_EQ(tracks[0].id, 1);
+  EXPECT_DOUBLE_EQ(tracks[0].box.left, 8.0);
+}
+
+TEST(TrackManager, RemovesTracksInactiveForMoreThanNReidFrames) {
+  TrackManager m(Config(2));
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9)};
+  m.Step(f);
+  m.Step(TracksAt(m, 0.1));  // inactive 1
+  m.Step(TracksAt(m, 0.1));  // inactive 2
+  EXPECT_EQ(m.Queries().size(), 1u);
+  m.Step(TracksAt(m, 0.1));  // inactive 3 > n_reid: removed
+  EXPECT_TRUE(m.Queries().empty());
+  // the person comes back as a new identity
+  FrameOutputs g;
+  g.boxes = {Out(0, 0.9)};
+  const auto tracks = m.Step(g);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_EQ(tracks[0].id, 2);
+}
+
+TEST(TrackManager, NReidZeroRemovesAtOnce) {
+  TrackManager m(Config(0));
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9)};
+  m.Step(f);
+  m.Step(TracksAt(m, 0.2));
+  EXPECT_TRUE(m.Queries().empty());
+}
+
+TEST(TrackManager, NmsAtSigmaIouDeactivatesTheWeakerTrack) {
+  TrackManager m(Config());
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9), Out(100, 0.8)};
+  m.Step(f);
+  FrameOutputs g;
+  g.tracks = {Out(101, 0.5), Out(100, 0.8)};  // track 1 moves onto track 2: IoU = 19/21 >= 0.9
+  const auto tracks = m.Step(g);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_EQ(tracks[0].id, 2);
+  EXPECT_FALSE(m.Queries()[0].active);
+  // below sigma_iou both stay
+  FrameOutputs h;
+  h.tracks = {Out(0, 0.7), Out(100, 0.8)};
+  EXPECT_EQ(m.Step(h).size(), 2u);
+}
+
+TEST(TrackManager, NewBoxesSuppressEachOther) {
+  TrackManager m(Config());
+  FrameOutputs f;
+  f.boxes = {Out(1, 0.7), Out(0, 0.9)};  // IoU 19/21 >= 0.9: the higher score wins
+  const auto tracks = m.Step(f);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_DOUBLE_EQ(tracks[0].box.left, 0.0);
+}
+
+TEST(TrackManager, InactiveTracksDoNotSuppressNewBoxes) {
+  TrackManager m(Config(5));
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9)};
+  m.Step(f);
+  FrameOutputs g = TracksAt(m, 0.1);
+  g.boxes = {Out(0, 0.9)};
+  const auto tracks = m.Step(g);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_EQ(tracks[0].id, 2);
+}
+
+TEST(TrackManager, WrongNumberOfTrackOutputsIsAnInternalError) {
+  TrackManager m(Config());
+  FrameOutputs f;
+  f.tracks = {Out(0, 0.9)};
+  EXPECT_THROW(m.Step(f), InternalError);
+  m.Reset();
+  FrameOutputs g;
+  g.boxes = {Out(0, 0.9)};
+  EXPECT_EQ(m.Step(g)[0].id, 1);
+}
+
+}  // namespace
+}  // namespace ldt::tracker::ldtrack

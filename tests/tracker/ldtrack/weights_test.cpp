@@ -1,0 +1,137 @@
+// Save / load give identical outputs; LdTracker is deterministic for a seed; file errors.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+
+#include <opencv2/imgproc.hpp>
+
+#include "common/error.h"
+#include "tracker/ldtrack/ld_tracker.h"
+#include "tracker/ldtrack/weights.h"
+
+namespace ldt::tracker::ldtrack {
+namespace {
+namespace fs = std::filesystem;
+
+cv::Mat TestImage(int shift) {
+  cv::Mat img(96, 128, CV_8UC3, cv::Scalar(30, 30, 30));
+  cv::rectangle(img, cv::Rect(20 + shift, 20, 20, 50), cv::Scalar(220, 200, 180), cv::FILLED);
+  cv::rectangle(img, cv::Rect(80 - shift, 30, 18, 45), cv::Scalar(180, 220, 200), cv::FILLED);
+  return img;
+}
+
+LdTrackConfig TinyConfig() {
+  LdTrackConfig c = LdTrackConfig::Profile("tiny");
+  c.tracking.sigma_cls = 0.005;  // an untrained network scores about 0.01 (focal prior)
+  return c;
+}
+
+TEST(LdTrackWeights, SaveAndLoadGiveIdenticalOutputs) {
+  const fs::path dir = fs::temp_directory_path() / ("ldtrack_w_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const LdTrackConfig c = TinyConfig();
+  torch::manual_seed(7);
+  LdTrackNet net(c.model);
+  net->eval();
+  SaveWeights(net, c, dir / "tiny.pt");
+  EXPECT_TRUE(fs::exists(dir / "tiny.json"));
+  LoadedModel loaded = LoadWeights(dir / "tiny.pt", torch::kCPU);
+  EXPECT_EQ(loaded.config.model.profile, "tiny");
+  EXPECT_DOUBLE_EQ(loaded.config.tracking.sigma_cls, 0.005);
+  const cv::Mat img = TestImage(0);
+  std::mt19937_64 r1(3), r2(3);
+  auto input = net->Preprocess(img, torch::kCPU);
+  FramePrediction a = net->Infer(input, net->NoTracks(torch::kCPU), r1);
+  FramePrediction b = loaded.net->Infer(input, loaded.net->NoTracks(torch::kCPU), r2);
+  EXPECT_TRUE(torch::equal(a.boxes, b.boxes));
+  EXPECT_TRUE(torch::equal(a.box_scores, b.box_scores));
+  EXPECT_TRUE(torch::equal(a.box_embeddings, b.box_embeddings));
+  // the tracker built from the file gives the same tracks as the one built from the network
+  LdTracker from_file(dir / "tiny.pt", torch::kCPU, 11);
+  LdTracker from_net(net, c, torch::kCPU, 11);
+  for (int f = 0; f < 3; ++f) {
+    const cv::Mat frame = TestImage(2 * f);
+    FrameInput in{&frame, {}, f};
+    const auto ta = from_file.Update(in), tb = from_net.Update(in);
+    ASSERT_EQ(ta.size(), tb.size());
+    for (size_t i = 0; i < ta.size(); ++i) {
+      EXPECT_EQ(ta[i].id, tb[i].id);
+      EXPECT_DOUBLE_EQ(ta[i].box.left, tb[i].box.left);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST(LdTrackWeights, MissingFilesNameThePath) {
+  try {
+    LoadWeights("/nonexistent/model.pt", torch::kCPU);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/model.pt: LDTrack weights file not found");
+  }
+}
+
+TEST(LdTracker, SameFramesAndSeedGiveTheSameTracks) {
+  const LdTrackConfig c = TinyConfig();
+  torch::manual_seed(1);
+  LdTrackNet net(c.model);
+  auto run = [&](uint64_t seed) {
+    LdTracker tracker(net, c, torch::kCPU, seed);
+    std::vector<std::vector<Track>> all;
+    for (int f = 0; f < 3; ++f) {
+      const cv::Mat frame = TestImage(3 * f);
+      all.push_back(tracker.Update(FrameInput{&frame, {}, f}));
+    }
+    return all;
+  };
+  const auto a = run(4), b = run(4), other = run(5);
+  ASSERT_EQ(a.size(), b.size());
+  bool any_difference = false;
+  for (size_t f = 0; f < a.size(); ++f) {
+    ASSERT_EQ(a[f].size(), b[f].size());
+    ASSERT_FALSE(a[f].empty());
+    for (size_t i = 0; i < a[f].size(); ++i) {
+      EXPECT_EQ(a[f][i].id, b[f][i].id);
+      EXPECT_DOUBLE_EQ(a[f][i].box.left, b[f][i].box.left);
+      EXPECT_DOUBLE_EQ(a[f][i].score, b[f][i].score);
+    }
+    if (other[f].size() != a[f].size() || other[f][0].box.left != a[f][0].box.left) any_difference = true;
+  }
+  EXPECT_TRUE(any_difference) << "another seed should draw other box queries";
+  // Reset restarts ids and the noise
+  LdTracker tracker(net, c, torch::kCPU, 4);
+  const cv::Mat frame = TestImage(0);
+  const auto first = tracker.Update(FrameInput{&frame, {}, 0});
+  tracker.Reset();
+  const auto again = tracker.Update(FrameInput{&frame, {}, 0});
+  ASSERT_EQ(first.size(), again.size());
+  EXPECT_EQ(again[0].id, 1);
+  EXPECT_DOUBLE_EQ(first[0].box.left, again[0].box.left);
+}
+
+TEST(LdTracker, DetectReturnsScoredBoxesAndNeedsNoTracks) {
+  const LdTrackConfig c = TinyConfig();
+  torch::manual_seed(2);
+  LdTracker tracker(LdTrackNet(c.model), c, torch::kCPU, 1);
+  const cv::Mat frame = TestImage(0);
+  const auto dets = tracker.Detect(frame);
+  ASSERT_FALSE(dets.empty());
+  for (size_t i = 1; i < dets.size(); ++i) EXPECT_GE(dets[i - 1].score, dets[i].score);
+  for (const Detection& d : dets) {
+    EXPECT_GT(d.score, c.tracking.sigma_cls);
+    EXPECT_GE(d.box.left, -1e-6);
+    EXPECT_LE(d.box.Right(), 128 + 1e-6);
+  }
+  EXPECT_TRUE(tracker.Manager().Queries().empty());
+  FrameInput no_image;
+  try {
+    tracker.Update(no_image);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "ldtrack tracker: frame 0 has no image (LDTrack tracks from RGB images)");
+  }
+}
+
+}  // namespace
+}  // namespace ldt::tracker::ldtrack

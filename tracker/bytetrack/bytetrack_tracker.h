@@ -1,0 +1,56 @@
+#pragma once
+// ByteTrack (Zhang et al. 2022), a port of the official BYTETracker.update: high-score detections
+// are associated first (IoU fused with score), then the remaining tracked tracks take low-score
+// detections, unconfirmed tracks take what is left, and new tracks start from confident leftovers.
+#include <string>
+#include <vector>
+
+#include "tracker/bytetrack/bytetrack_config.h"
+#include "tracker/core/tracker.h"
+#include "tracker/kalman/xyah_kalman.h"
+
+namespace ldt::tracker {
+
+class ByteTracker : public Tracker {
+ public:
+  /// Validates `config` (ldt::InputError on a bad value).
+  explicit ByteTracker(const ByteTrackConfig& config);
+  /// One frame of BYTE association; the image is unused. Reports activated tracked tracks.
+  std::vector<Track> Update(const FrameInput& frame) override;
+  std::string Name() const override { return "bytetrack"; }
+  void Reset() override;
+
+ private:
+  enum class TrackState { kNew, kTracked, kLost, kRemoved };
+  struct STrack {
+    Box box;  // detection box until the filter starts, then the filter's box
+    double score = 0.0;
+    XyahGaussian gaussian{XyahMean::Zero(), XyahCovariance::Zero()};
+    bool has_filter = false;
+    bool is_activated = false;
+    TrackState state = TrackState::kNew;
+    int id = 0;
+    int frame_id = 0;     // last frame it was updated
+    int start_frame = 0;
+    int tracklet_len = 0;
+  };
+  Box TrackBox(const STrack& t) const;
+  void Activate(STrack* t);
+  void UpdateTrack(STrack* t, const STrack& det);
+  void ReActivate(STrack* t, const STrack& det);
+  // lap.lapjv(extend_cost=True, cost_limit=thresh) via SolveAssignment on the extended matrix
+  static void LinearAssignment(const std::vector<double>& cost, int rows, int cols, double thresh,
+                               std::vector<std::pair<int, int>>* matches,
+                               std::vector<int>* unmatched_rows, std::vector<int>* unmatched_cols);
+  std::vector<double> IoUDistance(const std::vector<STrack*>& tracks,
+                                  const std::vector<STrack>& dets, bool fuse) const;
+
+  ByteTrackConfig config_;
+  XyahKalmanFilter filter_;
+  std::vector<STrack> tracked_;
+  std::vector<STrack> lost_;
+  int frame_id_ = 0;
+  int next_id_ = 1;
+};
+
+}  // namespace ldt::tracker

@@ -1,0 +1,28 @@
+#pragma once
+// Builds a tracker by name from one bundle of per-tracker configurations.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tracker/bytetrack/bytetrack_config.h"
+#include "tracker/core/tracker.h"
+#include "tracker/deepsort/deepsort_config.h"
+#include "tracker/sort/sort_config.h"
+
+namespace ldt::tracker {
+
+/// The configuration of every tracker kind; MakeTracker reads the one it builds.
+struct TrackerConfigs {
+  SortConfig sort;
+  DeepSortConfig deepsort;
+  ByteTrackConfig bytetrack;
+};
+
+/// Names MakeTracker accepts, in the order error messages list them.
+std::vector<std::string> TrackerNames();
+
+/// Builds the tracker called `name` ("sort", "deepsort", "bytetrack") after validating its config.
+/// Throws ldt::InputError listing the valid names for an unknown name.
+std::unique_ptr<Tracker> MakeTracker(const std::string& name, const TrackerConfigs& configs);
+
+}  // namespace ldt::tracker

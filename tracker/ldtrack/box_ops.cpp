@@ -1,0 +1,50 @@
+#include "tracker/ldtrack/box_ops.h"
+
+namespace ldt::tracker::ldtrack {
+
+torch::Tensor CxcywhToXyxy(const torch::Tensor& b) {
+  auto c = b.unbind(-1);
+  return torch::stack({c[0] - 0.5 * c[2], c[1] - 0.5 * c[3], c[0] + 0.5 * c[2], c[1] + 0.5 * c[3]},
+                      -1);
+}
+
+torch::Tensor XyxyToCxcywh(const torch::Tensor& b) {
+  auto c = b.unbind(-1);
+  return torch::stack({(c[0] + c[2]) * 0.5, (c[1] + c[3]) * 0.5, c[2] - c[0], c[3] - c[1]}, -1);
+}
+
+namespace {
+
+// giou of broadcastable xyxy tensors a [..., 4], b [..., 4]
+torch::Tensor Giou(const torch::Tensor& a, const torch::Tensor& b) {
+  auto area_a = (a.select(-1, 2) - a.select(-1, 0)).clamp_min(0) *
+                (a.select(-1, 3) - a.select(-1, 1)).clamp_min(0);
+  auto area_b = (b.select(-1, 2) - b.select(-1, 0)).clamp_min(0) *
+                (b.select(-1, 3) - b.select(-1, 1)).clamp_min(0);
+  auto lt = torch::max(a.narrow(-1, 0, 2), b.narrow(-1, 0, 2));
+  auto rb = torch::min(a.narrow(-1, 2, 2), b.narrow(-1, 2, 2));
+  auto wh = (rb - lt).clamp_min(0);
+  auto inter = wh.select(-1, 0) * wh.select(-1, 1);
+  auto uni = area_a + area_b - inter;
+  auto iou = inter / uni.clamp_min(1e-7);
+  auto lt2 = torch::min(a.narrow(-1, 0, 2), b.narrow(-1, 0, 2));
+  auto rb2 = torch::max(a.narrow(-1, 2, 2), b.narrow(-1, 2, 2));
+  auto wh2 = (rb2 - lt2).clamp_min(0);
+  auto hull = wh2.select(-1, 0) * wh2.select(-1, 1);
+  return iou - (hull - uni) / hull.clamp_min(1e-7);
+}
+
+}  // namespace
+
+torch::Tensor PairwiseGiou(const torch::Tensor& a, const torch::Tensor& b) {
+  return Giou(a.unsqueeze(1), b.unsqueeze(0));
+}
+
+torch::Tensor ElementwiseGiou(const torch::Tensor& a, const torch::Tensor& b) { return Giou(a, b); }
+
+torch::Tensor InverseSigmoid(const torch::Tensor& x, double eps) {
+  auto y = x.clamp(eps, 1.0 - eps);
+  return torch::log(y / (1.0 - y));
+}
+
+}  // namespace ldt::tracker::ldtrack

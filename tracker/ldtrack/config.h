@@ -1,0 +1,83 @@
+#pragma once
+// LDTrack configuration: network profile (SFEN, ITRN, LFEN, LBD sizes), sampling, track management
+// thresholds (eq. 4-5) and training settings, in one struct with defaults and Validate().
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace ldt::tracker::ldtrack {
+
+/// Track management thresholds (paper Sec. 3.1.2; TrackFormer's re-id configuration).
+struct TrackManagementConfig {
+  double sigma_cls = 0.4;        // score below which a track becomes inactive / above which it is born
+  double sigma_iou = 0.9;        // IoU at or above which the weaker of two boxes is suppressed
+  int n_reid = 5;                // frames an inactive track is kept for re-identification
+  double detect_nms_iou = 0.5;   // NMS among boxes when LDTrack is used as a plain detector
+};
+
+/// Network and diffusion sizes. Two named profiles: "small" (this 2-core machine) and "paper".
+struct ModelConfig {
+  std::string profile = "small";
+  int input_width = 320;                               // px, image resized to this
+  int input_height = 240;                              // px
+  std::vector<int> backbone_widths{32, 64, 128, 256};  // ResNet-18 stage widths
+  int feature_levels = 1;       // backbone stages fed to the encoder, counted from the last one
+  int hidden_dim = 128;         // D
+  int ffn_dim = 512;            // transformer feed-forward width
+  int num_heads = 8;            // attention heads
+  int num_points = 4;           // deformable sampling points per head and level
+  int encoder_layers = 3;
+  int decoder_layers = 3;
+  int num_boxes = 100;          // N_bx
+  int diffusion_steps = 1000;   // S of the training schedule
+  int sampling_steps = 1;       // DDIM steps at inference
+  double signal_scale = 2.0;    // DiffusionDet box signal scale
+};
+
+/// Training settings (paper Sec. 5; TrackFormer and DiffusionDet defaults where the paper is silent).
+struct TrainConfig {
+  int64_t steps = 1000;
+  int batch = 1;                     // frame pairs per optimiser step (accumulated)
+  double lr_backbone = 1e-5;
+  double lr = 1e-4;
+  double weight_decay = 1e-4;
+  double grad_clip = 0.1;            // max gradient L2 norm
+  double cost_class = 2.0;           // lambda_cls
+  double cost_l1 = 5.0;              // lambda_L1
+  double cost_giou = 2.0;            // lambda_GIoU
+  double focal_alpha = 0.25;
+  double focal_gamma = 2.0;
+  bool aux_loss = true;              // loss on every decoder layer's output
+  int min_frame_gap = 1;             // frames between T-1 and T
+  int max_frame_gap = 3;
+  double track_drop_prob = 0.4;      // drop a true track query
+  double track_false_prob = 0.1;     // add a false track query (per true one)
+  double track_min_iou = 0.2;        // matched T-1 output kept as track query if IoU with its GT >= this
+  double min_visibility = 0.1;       // ground-truth rows below this visibility are ignored
+  double brightness_jitter = 0.4;    // image scale factor drawn from [1 - j, 1 + j]
+  double contrast_jitter = 0.2;
+  bool horizontal_flip = true;
+  int log_every = 10;
+  int checkpoint_every = 200;
+  uint64_t seed = 1;
+};
+
+/// Everything LDTrack needs. Validate() throws ldt::InputError naming the bad field.
+struct LdTrackConfig {
+  ModelConfig model;
+  TrackManagementConfig tracking;
+  TrainConfig train;
+
+  void Validate() const;
+  /// The named profile: "small", "paper" or "tiny" (tests only); InputError otherwise.
+  static LdTrackConfig Profile(const std::string& name);
+};
+
+/// JSON round trip of the whole config (written beside the weights).
+nlohmann::json ToJson(const LdTrackConfig& config);
+/// Reads a config from JSON; missing fields keep the defaults of the named profile.
+LdTrackConfig ConfigFromJson(const nlohmann::json& json);
+
+}  // namespace ldt::tracker::ldtrack

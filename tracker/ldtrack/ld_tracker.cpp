@@ -1,0 +1,138 @@
+#include "tracker/ldtrack/ld_tracker.h"
+
+#include <algorithm>
+
+#include "common/error.h"
+#include "tracker/ldtrack/weights.h"
+
+namespace ldt::tracker::ldtrack {
+namespace {
+
+// normalised cxcywh row -> px box of a width x height image, clipped to the image
+Box ToPixels(const float* b, int width, int height) {
+  const double x1 = std::clamp(b[0] - 0.5 * b[2], 0.0, 1.0) * width;
+  const double y1 = std::clamp(b[1] - 0.5 * b[3], 0.0, 1.0) * height;
+  const double x2 = std::clamp(b[0] + 0.5 * b[2], 0.0, 1.0) * width;
+  const double y2 = std::clamp(b[1] + 0.5 * b[3], 0.0, 1.0) * height;
+  return Box::FromCorners(x1, y1, x2, y2);
+}
+
+std::vector<QueryOutput> ToOutputs(const torch::Tensor& scores, const torch::Tensor& boxes,
+                                   const torch::Tensor& embeddings, int width, int height) {
+  auto s = scores.to(torch::kCPU).contiguous();
+  auto b = boxes.to(torch::kCPU).contiguous();
+  auto e = embeddings.to(torch::kCPU).contiguous();
+  const int64_t n = s.size(0), d = e.size(1);
+  std::vector<QueryOutput> out(n);
+  for (int64_t i = 0; i < n; ++i) {
+    out[i].score = s.data_ptr<float>()[i];
+    out[i].box = ToPixels(b.data_ptr<float>() + 4 * i, width, height);
+    const float* row = e.data_ptr<float>() + d * i;
+    out[i].embedding.assign(row, row + d);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::filesystem::path DefaultWeightsPath() {
+#ifdef LDTRACK_SOURCE_ROOT_DIR
+  return std::filesystem::path(LDTRACK_SOURCE_ROOT_DIR) / "tracker/ldtrack/weights/small.pt";
+#else
+  return "tracker/ldtrack/weights/small.pt";
+#endif
+}
+
+LdTracker::LdTracker(const std::filesystem::path& weights, const torch::Device& device,
+                     uint64_t seed, const TrackManagementConfig* tracking)
+    : device_(device), seed_(seed), rng_(seed), manager_(TrackManagementConfig{}) {
+  LoadedModel model = LoadWeights(weights, device);
+  config_ = model.config;
+  if (tracking != nullptr) config_.tracking = *tracking;
+  config_.Validate();
+  net_ = model.net;
+  manager_ = TrackManager(config_.tracking);
+}
+
+LdTracker::LdTracker(LdTrackNet net, const LdTrackConfig& config, const torch::Device& device,
+                     uint64_t seed)
+    : config_(config), net_(net), device_(device), seed_(seed), rng_(seed),
+      manager_(config.tracking) {
+  config_.Validate();
+  net_->eval();
+}
+
+void LdTracker::Reset() {
+  manager_.Reset();
+  rng_.seed(seed_);
+}
+
+FrameOutputs LdTracker::Infer(const cv::Mat& image, const std::vector<TrackQuery>& queries) {
+  const int width = image.cols, height = image.rows;
+  // track queries: embedding and last box (normalised cxcywh) of every live track
+  TrackQueries tq = net_->NoTracks(device_);
+  if (!queries.empty()) {
+    const int64_t d = config_.model.hidden_dim, n = static_cast<int64_t>(queries.size());
+    auto emb = torch::empty({1, n, d});
+    auto boxes = torch::empty({1, n, 4});
+    for (int64_t i = 0; i < n; ++i) {
+      const TrackQuery& q = queries[i];
+      LDT_CHECK(static_cast<int64_t>(q.embedding.size()) == d,
+                "track " << q.id << " embedding has " << q.embedding.size() << " values");
+      std::copy(q.embedding.begin(), q.embedding.end(), emb.data_ptr<float>() + i * d);
+      float* b = boxes.data_ptr<float>() + 4 * i;
+      b[0] = static_cast<float>(q.box.CenterX() / width);
+      b[1] = static_cast<float>(q.box.CenterY() / height);
+      b[2] = static_cast<float>(q.box.width / width);
+      b[3] = static_cast<float>(q.box.height / height);
+    }
+    tq.embeddings = emb.to(device_);
+    tq.boxes = boxes.clamp(1e-4, 1.0).to(device_);
+  }
+  FramePrediction p = net_->Infer(net_->Preprocess(image, device_), tq, rng_);
+  FrameOutputs out;
+  out.boxes = ToOutputs(p.box_scores, p.boxes, p.box_embeddings, width, height);
+  out.tracks = ToOutputs(p.track_scores, p.track_boxes, p.track_embeddings, width, height);
+  return out;
+}
+
+std::vector<Track> LdTracker::Update(const FrameInput& frame) {
+  if (frame.image == nullptr || frame.image->empty()) {
+    throw InputError("ldtrack tracker: frame " + std::to_string(frame.frame_index) +
+                     " has no image (LDTrack tracks from RGB images)");
+  }
+  FrameOutputs outputs = Infer(*frame.image, manager_.Queries());
+  std::vector<Track> tracks;
+  for (const ManagedTrack& t : manager_.Step(outputs)) tracks.push_back({t.id, t.box, t.score});
+  return tracks;
+}
+
+std::vector<Detection> LdTracker::Detect(const cv::Mat& image) {
+  FrameOutputs outputs = Infer(image, {});
+  std::vector<QueryOutput> candidates;
+  for (const QueryOutput& q : outputs.boxes) {
+    if (q.score > config_.tracking.sigma_cls) candidates.push_back(q);
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const QueryOutput& a, const QueryOutput& b) { return a.score > b.score; });
+  std::vector<Detection> detections;
+  for (const QueryOutput& q : candidates) {
+    bool suppressed = false;
+    for (const Detection& d : detections) {
+      if (IoU(q.box, d.box) >= config_.tracking.detect_nms_iou) {
+        suppressed = true;
+        break;
+      }
+    }
+    if (suppressed) continue;
+    Detection d;
+    d.box = q.box;
+    d.score = q.score;
+    d.class_id = 1;
+    d.embedding = q.embedding;
+    detections.push_back(std::move(d));
+  }
+  return detections;
+}
+
+}  // namespace ldt::tracker::ldtrack

@@ -1,0 +1,55 @@
+#pragma once
+// LdTracker: the joint detector-tracker of the paper behind the project's Tracker interface.
+// Per frame: SFEN on the image, ITRN on [Z_T^S ; track queries], TrackManager on the outputs.
+// It ignores FrameInput::detections (LDTrack detects by itself) and needs FrameInput::image.
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tracker/core/tracker.h"
+#include "tracker/ldtrack/config.h"
+#include "tracker/ldtrack/network.h"
+#include "tracker/ldtrack/track_manager.h"
+
+namespace ldt::tracker::ldtrack {
+
+/// Default weights committed with the project (small profile).
+std::filesystem::path DefaultWeightsPath();
+
+class LdTracker : public Tracker {
+ public:
+  /// Loads `weights` (+ its JSON). `tracking` overrides the thresholds stored in the JSON when
+  /// given. `seed` seeds Z_T^S: the same frames and seed give the same tracks.
+  LdTracker(const std::filesystem::path& weights, const torch::Device& device, uint64_t seed = 0,
+            const TrackManagementConfig* tracking = nullptr);
+  /// Uses an existing network (tests, training previews).
+  LdTracker(LdTrackNet net, const LdTrackConfig& config, const torch::Device& device,
+            uint64_t seed = 0);
+
+  std::vector<Track> Update(const FrameInput& frame) override;
+  std::string Name() const override { return "ldtrack"; }
+  void Reset() override;
+
+  /// LDTrack as a detector: the network without track queries; boxes with p > sigma_cls after
+  /// NMS at detect_nms_iou, by descending score, in px of `image`. Does not touch the tracks.
+  std::vector<Detection> Detect(const cv::Mat& image);
+  /// The raw per-frame outputs for the given track queries (what TrackManager::Step consumes),
+  /// boxes in px of `image`. Advances the noise generator like Update.
+  FrameOutputs Infer(const cv::Mat& image, const std::vector<TrackQuery>& queries);
+
+  const LdTrackConfig& Config() const { return config_; }
+  const TrackManager& Manager() const { return manager_; }
+
+ private:
+  LdTrackConfig config_;
+  LdTrackNet net_{nullptr};
+  torch::Device device_;
+  uint64_t seed_;
+  std::mt19937_64 rng_;
+  TrackManager manager_;
+};
+
+}  // namespace ldt::tracker::ldtrack

@@ -1,0 +1,223 @@
+#include "tracker/ldtrack/mot_data.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "common/error.h"
+#include "common/text.h"
+
+namespace ldt::tracker::ldtrack {
+namespace fs = std::filesystem;
+
+fs::path MotSequence::ImagePath(int frame) const {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06d", frame);
+  return image_dir / (std::string(name) + image_ext);
+}
+
+MotSequence LoadMotSequence(const fs::path& folder) {
+  MotSequence seq;
+  seq.name = folder.filename().string();
+  seq.image_dir = folder / "img1";
+  const fs::path ini = folder / "seqinfo.ini";
+  if (fs::exists(ini)) {
+    std::ifstream in(ini);
+    std::string line;
+    while (std::getline(in, line)) {
+      const auto eq = line.find('=');
+      if (eq == std::string::npos) continue;
+      const std::string key = Trim(line.substr(0, eq)), value = Trim(line.substr(eq + 1));
+      if (key == "imDir") seq.image_dir = folder / value;
+      if (key == "imExt") seq.image_ext = value;
+      if (key == "imWidth") seq.width = static_cast<int>(ParseInt(value).value_or(0));
+      if (key == "imHeight") seq.height = static_cast<int>(ParseInt(value).value_or(0));
+      if (key == "seqLength") seq.length = static_cast<int>(ParseInt(value).value_or(0));
+      if (key == "name") seq.name = value;
+    }
+  }
+  const fs::path gt = folder / "gt" / "gt.txt";
+  std::ifstream in(gt);
+  if (!in) throw InputError(gt.string() + ": cannot read ground truth");
+  std::string line;
+  int line_number = 0;
+  int max_frame = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (Trim(line).empty()) continue;
+    const std::vector<std::string> f = Split(line, ',');
+    std::vector<double> v;
+    for (const std::string& s : f) {
+      auto d = ParseDouble(Trim(s));
+      if (!d) {
+        throw InputError(gt.string() + ":" + std::to_string(line_number) + ": field '" + s +
+                         "' is not a number");
+      }
+      v.push_back(*d);
+    }
+    if (v.size() < 6) {
+      throw InputError(gt.string() + ":" + std::to_string(line_number) +
+                       ": expected frame,id,left,top,width,height,conf,class,visibility");
+    }
+    const int frame = static_cast<int>(v[0]);
+    max_frame = std::max(max_frame, frame);
+    const double conf = v.size() > 6 ? v[6] : 1.0;
+    const int cls = v.size() > 7 ? static_cast<int>(v[7]) : 1;
+    if (conf == 0.0 || cls != 1) continue;
+    GtPerson p;
+    p.id = static_cast<int>(v[1]);
+    p.box = Box{v[2], v[3], v[4], v[5]};
+    p.visibility = v.size() > 8 ? v[8] : 1.0;
+    seq.frames[frame].push_back(p);
+  }
+  if (seq.length == 0) seq.length = max_frame;
+  if (seq.width == 0 || seq.height == 0) {
+    cv::Mat first = cv::imread(seq.ImagePath(1).string());
+    if (first.empty()) throw InputError(seq.ImagePath(1).string() + ": cannot read image");
+    seq.width = first.cols;
+    seq.height = first.rows;
+  }
+  if (seq.length < 2) throw InputError(folder.string() + ": sequence has fewer than 2 frames");
+  return seq;
+}
+
+std::vector<MotSequence> FindMotSequences(const std::vector<fs::path>& roots) {
+  std::vector<MotSequence> out;
+  for (const fs::path& root : roots) {
+    if (!fs::is_directory(root)) throw InputError(root.string() + ": no such data folder");
+    if (fs::exists(root / "gt" / "gt.txt")) {
+      out.push_back(LoadMotSequence(root));
+      continue;
+    }
+    std::vector<fs::path> children;
+    for (const auto& entry : fs::directory_iterator(root)) {
+      if (entry.is_directory() && fs::exists(entry.path() / "gt" / "gt.txt")) {
+        children.push_back(entry.path());
+      }
+    }
+    std::sort(children.begin(), children.end());
+    if (children.empty()) {
+      throw InputError(root.string() + ": no MOTChallenge sequence (SEQ/gt/gt.txt) found");
+    }
+    for (const fs::path& c : children) out.push_back(LoadMotSequence(c));
+  }
+  return out;
+}
+
+TrainingFrame MakeTrainingFrame(const cv::Mat& bgr, const std::vector<GtPerson>& people,
+                                const LdTrackConfig& config, bool flip, double brightness,
+                                double contrast) {
+  const ModelConfig& m = config.model;
+  cv::Mat resized;
+  cv::resize(bgr, resized, cv::Size(m.input_width, m.input_height), 0, 0, cv::INTER_AREA);
+  if (flip) cv::flip(resized, resized, 1);
+  cv::Mat rgb;
+  cv::cvtColor(resized, rgb, cv::COLOR_BGR2RGB);
+  auto t = torch::from_blob(rgb.data, {rgb.rows, rgb.cols, 3}, torch::kUInt8)
+               .permute({2, 0, 1})
+               .to(torch::kFloat)
+               .div(255.0);
+  // photometric jitter: contrast around the mean, then brightness scale
+  const double mean_value = t.mean().item<double>();
+  t = ((t - mean_value) * contrast + mean_value) * brightness;
+  t = t.clamp(0.0, 1.0);
+  auto mean = torch::tensor({0.485f, 0.456f, 0.406f}).view({3, 1, 1});
+  auto std = torch::tensor({0.229f, 0.224f, 0.225f}).view({3, 1, 1});
+  TrainingFrame frame;
+  frame.image = ((t - mean) / std).unsqueeze(0).contiguous();
+  std::vector<float> boxes;
+  const double w = bgr.cols, h = bgr.rows;
+  for (const GtPerson& p : people) {
+    if (p.visibility < config.train.min_visibility) continue;
+    double x1 = std::clamp(p.box.left / w, 0.0, 1.0), x2 = std::clamp(p.box.Right() / w, 0.0, 1.0);
+    const double y1 = std::clamp(p.box.top / h, 0.0, 1.0), y2 = std::clamp(p.box.Bottom() / h, 0.0, 1.0);
+    if (x2 - x1 < 1e-3 || y2 - y1 < 1e-3) continue;
+    if (flip) {
+      const double nx1 = 1.0 - x2, nx2 = 1.0 - x1;
+      x1 = nx1;
+      x2 = nx2;
+    }
+    boxes.insert(boxes.end(), {static_cast<float>((x1 + x2) / 2), static_cast<float>((y1 + y2) / 2),
+                               static_cast<float>(x2 - x1), static_cast<float>(y2 - y1)});
+    frame.targets.ids.push_back(p.id);
+  }
+  frame.targets.boxes = torch::tensor(boxes).view({-1, 4});
+  return frame;
+}
+
+MotPairSource::MotPairSource(std::vector<MotSequence> sequences, const LdTrackConfig& config)
+    : sequences_(std::move(sequences)), config_(config) {
+  LDT_CHECK(!sequences_.empty(), "no sequences");
+  for (const MotSequence& s : sequences_) total_frames_ += s.length;
+}
+
+TrainingPair MotPairSource::Sample(std::mt19937_64& rng) {
+  const TrainConfig& c = config_.train;
+  // a sequence chosen proportionally to its length
+  std::uniform_int_distribution<int64_t> pick(0, total_frames_ - 1);
+  int64_t k = pick(rng);
+  size_t si = 0;
+  while (k >= sequences_[si].length) k -= sequences_[si++].length;
+  const MotSequence& seq = sequences_[si];
+  const int max_gap = std::min(c.max_frame_gap, seq.length - 1);
+  const int min_gap = std::min(c.min_frame_gap, max_gap);
+  const int gap = std::uniform_int_distribution<int>(min_gap, max_gap)(rng);
+  const int frame = std::uniform_int_distribution<int>(1 + gap, seq.length)(rng);
+  const bool flip = c.horizontal_flip && std::uniform_int_distribution<int>(0, 1)(rng) == 1;
+  std::uniform_real_distribution<double> bright(1.0 - c.brightness_jitter, 1.0 + c.brightness_jitter);
+  std::uniform_real_distribution<double> contrast(1.0 - c.contrast_jitter, 1.0 + c.contrast_jitter);
+  auto load = [&](int f) {
+    cv::Mat img = cv::imread(seq.ImagePath(f).string(), cv::IMREAD_COLOR);
+    if (img.empty()) throw InputError(seq.ImagePath(f).string() + ": cannot read image");
+    auto it = seq.frames.find(f);
+    static const std::vector<GtPerson> kNone;
+    const double b = bright(rng), ct = contrast(rng);
+    return MakeTrainingFrame(img, it == seq.frames.end() ? kNone : it->second, config_, flip, b, ct);
+  };
+  TrainingPair pair;
+  pair.previous = load(frame - gap);
+  pair.current = load(frame);
+  return pair;
+}
+
+SyntheticPairSource::SyntheticPairSource(const LdTrackConfig& config) : config_(config) {}
+
+TrainingPair SyntheticPairSource::Sample(std::mt19937_64& rng) {
+  const int w = config_.model.input_width, h = config_.model.input_height;
+  std::uniform_int_distribution<int> count(1, 4);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = count(rng);
+  std::vector<GtPerson> prev, cur;
+  for (int i = 0; i < n; ++i) {
+    const double bw = (0.1 + 0.15 * u(rng)) * w, bh = (0.3 + 0.4 * u(rng)) * h;
+    const double x = u(rng) * (w - bw), y = u(rng) * (h - bh);
+    const double dx = (u(rng) - 0.5) * 0.08 * w, dy = (u(rng) - 0.5) * 0.04 * h;
+    prev.push_back({i + 1, Box{x, y, bw, bh}, 1.0});
+    cur.push_back({i + 1, Box{std::clamp(x + dx, 0.0, w - bw), std::clamp(y + dy, 0.0, h - bh), bw, bh},
+                   1.0});
+  }
+  auto render = [&](const std::vector<GtPerson>& people) {
+    cv::Mat img(h, w, CV_8UC3, cv::Scalar(30, 30, 30));
+    cv::Mat noise(h, w, CV_8UC3);
+    cv::randu(noise, cv::Scalar::all(0), cv::Scalar::all(40));
+    img += noise;
+    for (const GtPerson& p : people) {
+      const cv::Scalar colour(150 + 100 * u(rng), 150 + 100 * u(rng), 150 + 100 * u(rng));
+      cv::rectangle(img, cv::Rect(static_cast<int>(p.box.left), static_cast<int>(p.box.top),
+                                  static_cast<int>(p.box.width), static_cast<int>(p.box.height)),
+                    colour, cv::FILLED);
+    }
+    return img;
+  };
+  cv::theRNG().state = rng();
+  const double b = 1.0 + config_.train.brightness_jitter * (u(rng) - 0.5);
+  TrainingPair pair;
+  pair.previous = MakeTrainingFrame(render(prev), prev, config_, false, b, 1.0);
+  pair.current = MakeTrainingFrame(render(cur), cur, config_, false, b, 1.0);
+  return pair;
+}
+
+}  // namespace ldt::tracker::ldtrack

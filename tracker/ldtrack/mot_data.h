@@ -1,0 +1,98 @@
+#pragma once
+// Training data for LDTrack: MOTChallenge sequences as written by `ldtrack generate`
+// (SEQ/seqinfo.ini, SEQ/img1/000001.jpg..., SEQ/gt/gt.txt with rows
+// frame,id,left,top,width,height,conf,class,visibility; class-1 rows with conf != 0 are people),
+// frame pairs (T-1, T) with a random gap, photometric jitter, and a synthetic source (bright
+// rectangles on a dark background) for smoke tests.
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "tracker/core/box.h"
+#include "tracker/ldtrack/config.h"
+#include "tracker/ldtrack/set_loss.h"
+
+namespace ldt::tracker::ldtrack {
+
+/// One ground-truth person in one frame (px).
+struct GtPerson {
+  int id = 0;
+  Box box;
+  double visibility = 1.0;
+};
+
+/// A MOTChallenge sequence on disk.
+struct MotSequence {
+  std::string name;
+  std::filesystem::path image_dir;
+  std::string image_ext = ".jpg";
+  int width = 0, height = 0, length = 0;
+  std::map<int, std::vector<GtPerson>> frames;  // 1-based frame -> people
+  /// Path of 1-based frame `frame`.
+  std::filesystem::path ImagePath(int frame) const;
+};
+
+/// Reads SEQ/seqinfo.ini and SEQ/gt/gt.txt. InputError naming file and line on bad content.
+MotSequence LoadMotSequence(const std::filesystem::path& folder);
+
+/// Each entry of `roots` is a sequence folder (has gt/gt.txt) or a folder of sequence folders.
+/// InputError if a root does not exist or no sequence is found.
+std::vector<MotSequence> FindMotSequences(const std::vector<std::filesystem::path>& roots);
+
+/// One training frame at the network's input size.
+struct TrainingFrame {
+  torch::Tensor image;   // [1, 3, H, W] normalised like LdTrackNet::Preprocess
+  FrameTargets targets;  // normalised cxcywh boxes + ids
+};
+
+/// The frame pair (T-1, T) of one training sample.
+struct TrainingPair {
+  TrainingFrame previous;
+  TrainingFrame current;
+};
+
+/// A source of training pairs.
+class PairSource {
+ public:
+  virtual ~PairSource() = default;
+  /// Draws one pair using `rng` (the only source of randomness).
+  virtual TrainingPair Sample(std::mt19937_64& rng) = 0;
+};
+
+/// Pairs from MOTChallenge sequences: a sequence by length, a gap in [min_gap, max_gap], frame T;
+/// a shared horizontal flip and independent brightness/contrast jitter per frame.
+class MotPairSource : public PairSource {
+ public:
+  MotPairSource(std::vector<MotSequence> sequences, const LdTrackConfig& config);
+  TrainingPair Sample(std::mt19937_64& rng) override;
+  int64_t FrameCount() const { return total_frames_; }
+
+ private:
+  std::vector<MotSequence> sequences_;
+  LdTrackConfig config_;
+  int64_t total_frames_ = 0;
+};
+
+/// Synthetic pairs: 1-4 bright rectangles ("people") moving a few px between the frames on a
+/// dark textured background, with global brightness changes.
+class SyntheticPairSource : public PairSource {
+ public:
+  explicit SyntheticPairSource(const LdTrackConfig& config);
+  TrainingPair Sample(std::mt19937_64& rng) override;
+
+ private:
+  LdTrackConfig config_;
+};
+
+/// BGR image + px people -> TrainingFrame at the profile's input size (flip: mirror x).
+TrainingFrame MakeTrainingFrame(const cv::Mat& bgr, const std::vector<GtPerson>& people,
+                                const LdTrackConfig& config, bool flip, double brightness,
+                                double contrast);
+
+}  // namespace ldt::tracker::ldtrack

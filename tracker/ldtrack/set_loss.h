@@ -1,0 +1,42 @@
+#pragma once
+// The set prediction loss of paper Sec. 3.2.4 (eq. 11-13) with the matching of Fig. 3: a track
+// query is matched to the ground truth of its own identity (or to background if that person is
+// gone or the query is a false track); the remaining ground truth is matched to the box queries
+// by the Hungarian algorithm (ldt::tracker::SolveAssignment) with cost
+// lambda_cls * focal cost + lambda_L1 * L1 + lambda_GIoU * (-GIoU). Loss: focal classification over
+// all queries plus L1 and GIoU over matched pairs, normalised by the number of ground-truth boxes.
+#include <torch/torch.h>
+
+#include <vector>
+
+#include "tracker/ldtrack/config.h"
+
+namespace ldt::tracker::ldtrack {
+
+/// Ground truth of one frame: normalised cxcywh boxes and their identities.
+struct FrameTargets {
+  torch::Tensor boxes;   // [M, 4]
+  std::vector<int> ids;  // M identities
+};
+
+/// Loss value (differentiable) and its parts (for logging).
+struct LossParts {
+  torch::Tensor total;
+  double classification = 0.0;
+  double l1 = 0.0;
+  double giou = 0.0;
+};
+
+/// For one image: logits [N], boxes [N, 4] with N = n_box + track_ids.size() (box queries
+/// first); track_ids[j] is the identity carried by track query j (-1 for a false track).
+/// Returns, per query, the matched ground-truth index or -1 (background).
+std::vector<int> MatchQueries(const torch::Tensor& logits, const torch::Tensor& boxes,
+                              const FrameTargets& targets, const std::vector<int>& track_ids,
+                              int n_box, const TrainConfig& config);
+
+/// Loss of one decoder layer's outputs given the matching.
+LossParts SetPredictionLoss(const torch::Tensor& logits, const torch::Tensor& boxes,
+                            const FrameTargets& targets, const std::vector<int>& match,
+                            const TrainConfig& config);
+
+}  // namespace ldt::tracker::ldtrack

@@ -1,0 +1,56 @@
+#pragma once
+// SFEN (paper eq. 1): H_T = f_ENC(f_CNN(x_T)). ResNet-18 feature maps are flattened into H x W
+// tokens, projected to D by a 1x1 convolution, given a sine positional encoding (plus a learned
+// level embedding) and refined by a deformable-attention transformer encoder.
+#include <torch/torch.h>
+
+#include <vector>
+
+#include "tracker/ldtrack/backbone.h"
+#include "tracker/ldtrack/config.h"
+#include "tracker/ldtrack/deformable_attention.h"
+
+namespace ldt::tracker::ldtrack {
+
+/// DETR's normalised 2-D sine encoding of an H x W map: [H * W, dim] (dim / 2 for y, then x).
+torch::Tensor SinePositionalEncoding(int64_t height, int64_t width, int dim);
+
+/// Person feature embeddings of one image batch.
+struct Memory {
+  torch::Tensor tokens;             // [B, S, D] H_T
+  std::vector<LevelShape> shapes;   // per level token grid, finest first
+};
+
+/// One encoder layer: deformable self-attention over all tokens, then an FFN (post-norm).
+class EncoderLayerImpl : public torch::nn::Module {
+ public:
+  EncoderLayerImpl(const ModelConfig& config);
+  /// tokens, pos [B, S, D]; reference [B, S, 2]. Returns [B, S, D].
+  torch::Tensor forward(const torch::Tensor& tokens, const torch::Tensor& pos,
+                        const torch::Tensor& reference, const std::vector<LevelShape>& shapes);
+
+ private:
+  DeformableAttention attention_{nullptr};
+  torch::nn::LayerNorm norm1_{nullptr}, norm2_{nullptr};
+  torch::nn::Linear ffn1_{nullptr}, ffn2_{nullptr};
+};
+TORCH_MODULE(EncoderLayer);
+
+/// The self-attention feature extraction network.
+class SfenImpl : public torch::nn::Module {
+ public:
+  explicit SfenImpl(const ModelConfig& config);
+  /// image [B, 3, H, W] normalised -> H_T.
+  Memory forward(const torch::Tensor& image);
+
+  ResNet18 backbone{nullptr};
+
+ private:
+  std::vector<torch::nn::Sequential> input_proj_;
+  torch::Tensor level_embed_;  // [L, D]
+  torch::nn::ModuleList layers_{nullptr};
+  int dim_;
+};
+TORCH_MODULE(Sfen);
+
+}  // namespace ldt::tracker::ldtrack

@@ -1,0 +1,110 @@
+#include "tracker/ldtrack/track_manager.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "common/error.h"
+
+namespace ldt::tracker::ldtrack {
+
+TrackManager::TrackManager(const TrackManagementConfig& config) : config_(config) {}
+
+void TrackManager::Reset() {
+  tracks_.clear();
+  scores_.clear();
+  next_id_ = 1;
+}
+
+std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
+  LDT_CHECK(outputs.tracks.size() == tracks_.size(),
+            "got " << outputs.tracks.size() << " track outputs for " << tracks_.size() << " tracks");
+  const size_t n = tracks_.size();
+  std::vector<double> score(n, 0.0);
+  std::vector<bool> candidate(n, false);
+
+  // 1. classification threshold on the track queries (deactivation / reactivation)
+  for (size_t i = 0; i < n; ++i) {
+    const QueryOutput& out = outputs.tracks[i];
+    score[i] = out.score;
+    const bool keep = tracks_[i].active ? out.score >= config_.sigma_cls
+                                        : out.score > config_.sigma_cls;
+    candidate[i] = keep;
+  }
+
+  // 2. NMS among the surviving tracks at sigma_iou (higher score wins; ties: older track)
+  std::vector<size_t> order;
+  for (size_t i = 0; i < n; ++i) {
+    if (candidate[i]) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return score[a] > score[b]; });
+  std::vector<size_t> kept;
+  for (size_t i : order) {
+    bool suppressed = false;
+    for (size_t k : kept) {
+      if (IoU(outputs.tracks[i].box, outputs.tracks[k].box) >= config_.sigma_iou) {
+        suppressed = true;
+        break;
+      }
+    }
+    if (suppressed) {
+      candidate[i] = false;
+    } else {
+      kept.push_back(i);
+    }
+  }
+
+  // 3. update active tracks; age and remove inactive ones
+  std::vector<TrackQuery> next;
+  std::vector<double> next_scores;
+  for (size_t i = 0; i < n; ++i) {
+    TrackQuery t = tracks_[i];
+    if (candidate[i]) {
+      t.active = true;
+      t.inactive_frames = 0;
+      t.box = outputs.tracks[i].box;
+      t.embedding = outputs.tracks[i].embedding;
+    } else {
+      t.active = false;
+      t.inactive_frames += 1;
+      if (t.inactive_frames > config_.n_reid) continue;
+    }
+    next.push_back(std::move(t));
+    next_scores.push_back(score[i]);
+  }
+
+  // 4. new tracks from the box queries, suppressed by active tracks and by each other
+  std::vector<size_t> fresh;
+  for (size_t j = 0; j < outputs.boxes.size(); ++j) {
+    if (outputs.boxes[j].score > config_.sigma_cls) fresh.push_back(j);
+  }
+  std::stable_sort(fresh.begin(), fresh.end(), [&](size_t a, size_t b) {
+    return outputs.boxes[a].score > outputs.boxes[b].score;
+  });
+  const size_t existing = next.size();
+  for (size_t j : fresh) {
+    const QueryOutput& out = outputs.boxes[j];
+    bool suppressed = false;
+    for (size_t k = 0; k < next.size() && !suppressed; ++k) {
+      if (k < existing && !next[k].active) continue;
+      suppressed = IoU(out.box, next[k].box) >= config_.sigma_iou;
+    }
+    if (suppressed) continue;
+    TrackQuery t;
+    t.id = next_id_++;
+    t.box = out.box;
+    t.embedding = out.embedding;
+    next.push_back(std::move(t));
+    next_scores.push_back(out.score);
+  }
+  tracks_ = std::move(next);
+  scores_ = std::move(next_scores);
+
+  std::vector<ManagedTrack> active;
+  for (size_t i = 0; i < tracks_.size(); ++i) {
+    if (tracks_[i].active) active.push_back({tracks_[i].id, tracks_[i].box, scores_[i]});
+  }
+  return active;
+}
+
+}  // namespace ldt::tracker::ldtrack

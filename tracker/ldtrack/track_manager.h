@@ -1,0 +1,72 @@
+#pragma once
+// LDTrack's track management (paper eq. 4-5, TrackFormer's rules) on plain per-frame model
+// outputs, so that tests can script outputs and a tuning tool can re-run only this step.
+//
+// Per frame, in order:
+//  1. track queries: an active track stays active if its score >= sigma_cls, else it becomes
+//     inactive (keeping its last box and embedding); an inactive track is reactivated if its
+//     score > sigma_cls.
+//  2. NMS among the (re)activated tracks: a track whose box has IoU >= sigma_iou with a
+//     higher-scoring one becomes inactive.
+//  3. inactive tracks count their inactive frames; a track inactive for more than n_reid frames
+//     is removed.
+//  4. box queries with score > sigma_cls, by descending score, start new tracks unless their box
+//     has IoU >= sigma_iou with an active track or an already accepted new box.
+// Ids start at 1 and are never reused.
+#include <cstdint>
+#include <vector>
+
+#include "tracker/core/box.h"
+#include "tracker/ldtrack/config.h"
+
+namespace ldt::tracker::ldtrack {
+
+/// One decoder output: box in image px, person probability, the query's output embedding.
+struct QueryOutput {
+  Box box;
+  double score = 0.0;
+  std::vector<float> embedding;  // D floats (may be empty in scripted tests)
+};
+
+/// The network outputs of one frame: box queries (N_bx) and track queries in the order of
+/// TrackManager::Queries() at the time of the call.
+struct FrameOutputs {
+  std::vector<QueryOutput> boxes;
+  std::vector<QueryOutput> tracks;
+};
+
+/// A live track (active or inactive) as fed to the next frame's decoder.
+struct TrackQuery {
+  int id = 0;
+  Box box;                       // last box, px
+  std::vector<float> embedding;  // last output embedding
+  bool active = true;
+  int inactive_frames = 0;       // consecutive frames spent inactive
+};
+
+/// A track reported for the current frame.
+struct ManagedTrack {
+  int id = 0;
+  Box box;
+  double score = 0.0;
+};
+
+class TrackManager {
+ public:
+  explicit TrackManager(const TrackManagementConfig& config);
+  /// Live tracks, active and inactive, in creation order: the track queries of the next frame.
+  const std::vector<TrackQuery>& Queries() const { return tracks_; }
+  /// Applies one frame's outputs (outputs.tracks.size() must equal Queries().size()) and returns
+  /// the active tracks, by ascending id.
+  std::vector<ManagedTrack> Step(const FrameOutputs& outputs);
+  /// Forgets every track; ids start again at 1.
+  void Reset();
+
+ private:
+  TrackManagementConfig config_;
+  std::vector<TrackQuery> tracks_;
+  std::vector<double> scores_;  // score of each track in the last step
+  int next_id_ = 1;
+};
+
+}  // namespace ldt::tracker::ldtrack

@@ -1,0 +1,389 @@
+#include "tracker/ldtrack/trainer.h"
+
+#include <chrono>
+#include <cstring>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/progress_bar.h"
+#include "common/text.h"
+#include "tracker/core/box.h"
+#include "tracker/ldtrack/box_ops.h"
+#include "tracker/ldtrack/diffusion.h"
+#include "tracker/ldtrack/weights.h"
+
+namespace ldt::tracker::ldtrack {
+namespace fs = std::filesystem;
+namespace {
+
+Box ToBox(const torch::Tensor& cxcywh) {
+  auto b = cxcywh.to(torch::kCPU).to(torch::kFloat).contiguous();
+  const float* v = b.data_ptr<float>();
+  return Box{v[0] - 0.5 * v[2], v[1] - 0.5 * v[3], v[2], v[3]};
+}
+
+torch::Tensor StringToTensor(const std::string& s) {
+  auto t = torch::empty({static_cast<int64_t>(s.size())}, torch::kUInt8);
+  std::memcpy(t.data_ptr<uint8_t>(), s.data(), s.size());
+  return t;
+}
+
+std::string TensorToString(const torch::Tensor& t) {
+  auto c = t.contiguous();
+  return std::string(reinterpret_cast<const char*>(c.data_ptr<uint8_t>()), c.numel());
+}
+
+// throws TrainingDiverged when any decoder layer produced NaN or inf
+void CheckFinite(const DecoderOutput& out) {
+  for (size_t l = 0; l < out.logits.size(); ++l) {
+    if (!torch::isfinite(out.logits[l]).all().item<bool>() ||
+        !torch::isfinite(out.boxes[l]).all().item<bool>()) {
+      throw TrainingDiverged(
+          "network outputs are not finite (NaN or inf); stopping, the last good checkpoint is kept");
+    }
+  }
+}
+
+}  // namespace
+
+Trainer::Trainer(const LdTrackConfig& config, const torch::Device& device)
+    : config_(config), device_(device), rng_(config.train.seed) {
+  config_.Validate();
+  torch::manual_seed(config_.train.seed);
+  net_ = LdTrackNet(config_.model);
+  net_->to(device_);
+  net_->train();
+  std::vector<torch::Tensor> backbone = net_->sfen->backbone->parameters();
+  std::vector<torch::Tensor> rest;
+  for (const auto& item : net_->named_parameters()) {
+    if (item.key().rfind("sfen.backbone.", 0) != 0) rest.push_back(item.value());
+  }
+  std::vector<torch::optim::OptimizerParamGroup> groups;
+  groups.emplace_back(backbone, std::make_unique<torch::optim::AdamWOptions>(
+                                    torch::optim::AdamWOptions(config_.train.lr_backbone)
+                                        .weight_decay(config_.train.weight_decay)));
+  groups.emplace_back(rest, std::make_unique<torch::optim::AdamWOptions>(
+                                torch::optim::AdamWOptions(config_.train.lr)
+                                    .weight_decay(config_.train.weight_decay)));
+  optimizer_ = std::make_unique<torch::optim::AdamW>(
+      groups, torch::optim::AdamWOptions(config_.train.lr).weight_decay(config_.train.weight_decay));
+}
+
+LossParts Trainer::PairLoss(const TrainingPair& pair, int* track_queries) {
+  const ModelConfig& m = config_.model;
+  const TrainConfig& c = config_.train;
+  const CosineSchedule& schedule = net_->Schedule();
+  std::uniform_int_distribution<int> step_dist(0, schedule.Steps() - 1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // noised box queries of one frame: pad GT (eq. 7), diffuse in box-signal space (eq. 8)
+  auto noised = [&](const FrameTargets& targets, int s) {
+    auto x0 = BoxesToSignal(PadBoxes(targets.boxes, m.num_boxes, rng_), m.signal_scale);
+    auto xs = schedule.QSample(x0, s, SeededNormal(rng_, {m.num_boxes, 4}));
+    return SignalToBoxes(xs, m.signal_scale).unsqueeze(0).to(device_);
+  };
+  auto time = [&](int s) { return torch::full({1}, static_cast<float>(s), torch::TensorOptions().device(device_)); };
+
+  // T-1: one reverse step without gradients (eq. 9); matched outputs become track queries
+  std::vector<int64_t> track_rows;
+  std::vector<int> track_ids;
+  torch::Tensor prev_embeddings, prev_boxes;
+  {
+    torch::NoGradGuard no_grad;
+    const int s = step_dist(rng_);
+    Memory memory = net_->Encode(pair.previous.image.to(device_));
+    DecoderOutput out = net_->Decode(memory, noised(pair.previous.targets, s),
+                                     net_->NoTracks(device_), time(s));
+    CheckFinite(out);
+    auto logits = out.logits.back()[0], boxes = out.boxes.back()[0];
+    const std::vector<int> match = MatchQueries(logits, boxes, pair.previous.targets, {},
+                                                m.num_boxes, c);
+    std::vector<int64_t> unmatched;
+    for (int q = 0; q < m.num_boxes; ++q) {
+      if (match[q] < 0) {
+        unmatched.push_back(q);
+        continue;
+      }
+      const Box pred = ToBox(boxes[q]);
+      const Box gt = ToBox(pair.previous.targets.boxes[match[q]]);
+      if (IoU(pred, gt) < c.track_min_iou) continue;
+      if (u(rng_) < c.track_drop_prob) continue;  // augmentation: drop a true track
+      track_rows.push_back(q);
+      track_ids.push_back(pair.previous.targets.ids[match[q]]);
+      if (!unmatched.empty() && u(rng_) < c.track_false_prob) {  // add a false track
+        const size_t k = std::uniform_int_distribution<size_t>(0, unmatched.size() - 1)(rng_);
+        track_rows.push_back(unmatched[k]);
+        track_ids.push_back(-1);
+      }
+    }
+    if (!track_rows.empty()) {
+      auto rows = torch::tensor(track_rows).to(device_);
+      prev_embeddings = out.embeddings[0].index_select(0, rows).unsqueeze(0);
+      prev_boxes = boxes.index_select(0, rows).unsqueeze(0);
+    }
+  }
+  *track_queries += static_cast<int>(track_rows.size());
+
+  // T: decoder on [Z_T^S ; Z_{T-1}^{s0}] (eq. 10), set prediction loss
+  TrackQueries tracks = net_->NoTracks(device_);
+  if (!track_rows.empty()) {
+    tracks.embeddings = prev_embeddings;
+    tracks.boxes = prev_boxes;
+  }
+  const int s = step_dist(rng_);
+  Memory memory = net_->Encode(pair.current.image.to(device_));
+  DecoderOutput out = net_->Decode(memory, noised(pair.current.targets, s), tracks, time(s));
+  CheckFinite(out);
+  FrameTargets targets{pair.current.targets.boxes.to(device_), pair.current.targets.ids};
+  LossParts total;
+  const size_t first = c.aux_loss ? 0 : out.logits.size() - 1;
+  for (size_t l = first; l < out.logits.size(); ++l) {
+    auto logits = out.logits[l][0], boxes = out.boxes[l][0];
+    const std::vector<int> match = MatchQueries(logits, boxes, targets, track_ids, m.num_boxes, c);
+    LossParts part = SetPredictionLoss(logits, boxes, targets, match, c);
+    total.total = total.total.defined() ? total.total + part.total : part.total;
+    if (l + 1 == out.logits.size()) {
+      total.classification = part.classification;
+      total.l1 = part.l1;
+      total.giou = part.giou;
+    }
+  }
+  return total;
+}
+
+StepLoss Trainer::Step(const std::vector<TrainingPair>& pairs) {
+  LDT_CHECK(!pairs.empty(), "empty batch");
+  net_->train();
+  optimizer_->zero_grad();
+  StepLoss result;
+  for (const TrainingPair& pair : pairs) {
+    LossParts loss = PairLoss(pair, &result.track_queries);
+    const double value = loss.total.item<double>();
+    if (!std::isfinite(value)) {
+      throw TrainingDiverged("loss is " + std::to_string(value) +
+                             " (not finite); stopping, the last good checkpoint is kept");
+    }
+    (loss.total / static_cast<double>(pairs.size())).backward();
+    result.total += value / pairs.size();
+    result.classification += loss.classification / pairs.size();
+    result.l1 += loss.l1 / pairs.size();
+    result.giou += loss.giou / pairs.size();
+  }
+  const double norm = torch::nn::utils::clip_grad_norm_(net_->parameters(), config_.train.grad_clip);
+  if (!std::isfinite(norm)) {
+    throw TrainingDiverged("gradient norm is " + std::to_string(norm) +
+                           " (not finite); stopping, the last good checkpoint is kept");
+  }
+  optimizer_->step();
+  return result;
+}
+
+void Trainer::SaveCheckpoint(const fs::path& path, int64_t step) const {
+  torch::serialize::OutputArchive archive, model, optimizer;
+  net_->save(model);
+  optimizer_->save(optimizer);
+  archive.write("model", model);
+  archive.write("optimizer", optimizer);
+  archive.write("step", torch::tensor(step, torch::kInt64));
+  std::ostringstream rng_state;
+  rng_state << rng_;
+  archive.write("rng", StringToTensor(rng_state.str()));
+  archive.write("config", StringToTensor(ToJson(config_).dump()));
+  std::ostringstream os;
+  archive.save_to(os);
+  WriteFileAtomic(path, os.str());
+}
+
+int64_t Trainer::LoadCheckpoint(const fs::path& path) {
+  const std::string bytes = ReadFile(path);
+  torch::serialize::InputArchive archive, model, optimizer;
+  try {
+    std::istringstream is(bytes);
+    archive.load_from(is, device_);
+    torch::Tensor config_bytes;
+    archive.read("config", config_bytes);
+    const LdTrackConfig stored = ConfigFromJson(nlohmann::json::parse(TensorToString(config_bytes)));
+    if (stored.model.profile != config_.model.profile ||
+        ToJson(stored)["model"] != ToJson(config_)["model"]) {
+      throw InputError(path.string() + ": checkpoint was written for profile '" +
+                       stored.model.profile + "' with another model config, not '" +
+                       config_.model.profile + "'");
+    }
+    archive.read("model", model);
+    net_->load(model);
+    archive.read("optimizer", optimizer);
+    optimizer_->load(optimizer);
+    torch::Tensor step, rng_bytes;
+    archive.read("step", step);
+    archive.read("rng", rng_bytes);
+    std::istringstream rng_state(TensorToString(rng_bytes));
+    rng_state >> rng_;
+    return step.item<int64_t>();
+  } catch (const c10::Error& e) {
+    throw InputError(path.string() + ": not a readable LDTrack checkpoint: " +
+                     e.what_without_backtrace());
+  }
+}
+
+fs::path CheckpointPathFor(const fs::path& model) {
+  fs::path p = model;
+  return p.replace_extension(".ckpt");
+}
+fs::path LossCsvPathFor(const fs::path& model) {
+  fs::path p = model;
+  return p.replace_extension(".loss.csv");
+}
+fs::path LossPlotPathFor(const fs::path& model) {
+  fs::path p = model;
+  return p.replace_extension(".loss.png");
+}
+
+std::vector<unsigned char> PlotLoss(const std::vector<std::pair<int64_t, double>>& points) {
+  const int w = 800, h = 450, left = 70, right = 20, top = 30, bottom = 50;
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::rectangle(img, cv::Point(left, top), cv::Point(w - right, h - bottom), cv::Scalar(0, 0, 0), 1);
+  cv::putText(img, "LDTrack training loss", cv::Point(left, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(img, "step", cv::Point(w / 2, h - 12), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  if (!points.empty()) {
+    double lo = points[0].second, hi = points[0].second;
+    for (const auto& p : points) {
+      lo = std::min(lo, p.second);
+      hi = std::max(hi, p.second);
+    }
+    if (hi - lo < 1e-9) hi = lo + 1.0;
+    const double x0 = static_cast<double>(points.front().first);
+    const double x1 = std::max(x0 + 1.0, static_cast<double>(points.back().first));
+    std::vector<cv::Point> line;
+    for (const auto& p : points) {
+      const int x = left + static_cast<int>((p.first - x0) / (x1 - x0) * (w - left - right));
+      const int y = h - bottom - static_cast<int>((p.second - lo) / (hi - lo) * (h - top - bottom));
+      line.emplace_back(x, y);
+    }
+    cv::polylines(img, line, false, cv::Scalar(200, 60, 20), 2, cv::LINE_AA);
+    auto label = [&](double v, int y) {
+      cv::putText(img, FormatFixed(v, 3), cv::Point(4, y), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                  cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    };
+    label(hi, top + 10);
+    label(lo, h - bottom);
+    cv::putText(img, std::to_string(points.front().first), cv::Point(left, h - bottom + 18),
+                cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    cv::putText(img, std::to_string(points.back().first), cv::Point(w - right - 60, h - bottom + 18),
+                cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+  std::vector<unsigned char> png;
+  cv::imencode(".png", img, png);
+  return png;
+}
+
+double RunTraining(const TrainRunOptions& options) {
+  const LdTrackConfig& config = options.config;
+  config.Validate();
+  const int threads = options.threads > 0 ? options.threads
+                                          : static_cast<int>(std::thread::hardware_concurrency());
+  at::set_num_threads(std::max(1, threads));
+  const torch::Device device(torch::kCPU);
+
+  // data
+  std::unique_ptr<PairSource> source;
+  if (options.synthetic) {
+    source = std::make_unique<SyntheticPairSource>(config);
+  } else {
+    if (options.data.empty()) throw InputError("ldtrack train: --data needs at least one folder");
+    auto mot = std::make_unique<MotPairSource>(FindMotSequences(options.data), config);
+    if (!options.quiet) {
+      std::cerr << "training data: " << mot->FrameCount() << " frames\n";
+    }
+    source = std::move(mot);
+  }
+
+  Trainer trainer(config, device);
+  int64_t step = 0;
+  std::vector<std::string> csv_rows;
+  std::vector<std::pair<int64_t, double>> curve;
+  const fs::path checkpoint = CheckpointPathFor(options.output);
+  if (options.resume) {
+    step = trainer.LoadCheckpoint(*options.resume);
+    // keep the logged rows up to the checkpoint's step
+    const fs::path csv = LossCsvPathFor(options.output);
+    if (fs::exists(csv)) {
+      std::istringstream in(ReadFile(csv));
+      std::string line;
+      std::getline(in, line);
+      while (std::getline(in, line)) {
+        const auto f = Split(line, ',');
+        if (f.size() < 2) continue;
+        const auto s = ParseInt(f[0]);
+        const auto v = ParseDouble(f[1]);
+        if (!s || !v || *s > step) continue;
+        csv_rows.push_back(line);
+        curve.emplace_back(*s, *v);
+      }
+    }
+    if (!options.quiet) std::cerr << "resumed from " << options.resume->string() << " at step " << step << "\n";
+  }
+
+  ProgressBar bar("train", config.train.steps);
+  StepLoss window;
+  int window_count = 0;
+  double last_loss = curve.empty() ? std::nan("") : curve.back().second;
+  const auto start = std::chrono::steady_clock::now();
+  auto write_logs = [&]() {
+    std::string csv = "step,loss,classification,l1,giou,track_queries,seconds\n";
+    for (const std::string& r : csv_rows) csv += r + "\n";
+    WriteFileAtomic(LossCsvPathFor(options.output), csv);
+    WriteFileAtomic(LossPlotPathFor(options.output), PlotLoss(curve));
+  };
+  while (step < config.train.steps) {
+    std::vector<TrainingPair> batch;
+    for (int b = 0; b < config.train.batch; ++b) batch.push_back(source->Sample(trainer.Rng()));
+    StepLoss loss;
+    try {
+      loss = trainer.Step(batch);
+    } catch (const TrainingDiverged& e) {
+      bar.Finish("diverged");
+      throw TrainingDiverged("step " + std::to_string(step + 1) + ": " + e.what() + " (" +
+                             checkpoint.string() + ")");
+    }
+    ++step;
+    window.total += loss.total;
+    window.classification += loss.classification;
+    window.l1 += loss.l1;
+    window.giou += loss.giou;
+    window.track_queries += loss.track_queries;
+    ++window_count;
+    if (step % config.train.log_every == 0 || step == config.train.steps) {
+      const double n = window_count;
+      last_loss = window.total / n;
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::ostringstream row;
+      row << step << "," << std::setprecision(6) << last_loss << "," << window.classification / n
+          << "," << window.l1 / n << "," << window.giou / n << "," << window.track_queries / n
+          << "," << std::setprecision(1) << std::fixed << seconds;
+      csv_rows.push_back(row.str());
+      curve.emplace_back(step, last_loss);
+      write_logs();
+      window = StepLoss{};
+      window_count = 0;
+    }
+    bar.Update(step, "loss " + FormatFixed(loss.total, 3));
+    if (step % config.train.checkpoint_every == 0 || step == config.train.steps) {
+      trainer.SaveCheckpoint(checkpoint, step);
+      SaveWeights(trainer.Net(), config, options.output);
+    }
+  }
+  bar.Finish("loss " + FormatFixed(last_loss, 3));
+  return last_loss;
+}
+
+}  // namespace ldt::tracker::ldtrack

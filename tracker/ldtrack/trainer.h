@@ -1,0 +1,88 @@
+#pragma once
+// LDTrack's training subsystem (paper Sec. 3.2 and 5): frame pairs (T-1, T); at T-1 one reverse
+// step from noised LFEN(GT) (eq. 9) without gradients, matched outputs become track queries
+// (with TrackFormer's augmentation); at T the decoder takes [Z_T^S ; Z_{T-1}^{s0}] (eq. 10) and
+// the set prediction loss (eq. 11-13) is minimised with AdamW and gradient clipping.
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "tracker/ldtrack/config.h"
+#include "tracker/ldtrack/mot_data.h"
+#include "tracker/ldtrack/network.h"
+#include "tracker/ldtrack/set_loss.h"
+
+namespace ldt::tracker::ldtrack {
+
+/// A non-finite loss or gradient: training stops, the last good checkpoint stays on disk.
+class TrainingDiverged : public std::runtime_error {
+ public:
+  explicit TrainingDiverged(const std::string& m) : std::runtime_error(m) {}
+};
+
+/// Mean loss of one optimiser step.
+struct StepLoss {
+  double total = 0.0, classification = 0.0, l1 = 0.0, giou = 0.0;
+  int track_queries = 0;  // track queries used at T (summed over the batch)
+};
+
+class Trainer {
+ public:
+  /// Builds the network (parameters drawn after torch::manual_seed(config.train.seed)) and the
+  /// optimiser: AdamW, lr_backbone for the ResNet, lr for everything else.
+  Trainer(const LdTrackConfig& config, const torch::Device& device);
+
+  /// One optimiser step over `pairs` (losses averaged). Throws TrainingDiverged on NaN / inf.
+  StepLoss Step(const std::vector<TrainingPair>& pairs);
+
+  /// Writes model, optimiser, step count, generator state and config (atomically).
+  void SaveCheckpoint(const std::filesystem::path& path, int64_t step) const;
+  /// Restores a checkpoint written by SaveCheckpoint; returns its step. InputError if the file
+  /// cannot be read or was written for another profile.
+  int64_t LoadCheckpoint(const std::filesystem::path& path);
+
+  LdTrackNet& Net() { return net_; }
+  std::mt19937_64& Rng() { return rng_; }
+  const LdTrackConfig& Config() const { return config_; }
+
+ private:
+  LossParts PairLoss(const TrainingPair& pair, int* track_queries);
+
+  LdTrackConfig config_;
+  torch::Device device_;
+  LdTrackNet net_{nullptr};
+  std::unique_ptr<torch::optim::AdamW> optimizer_;
+  std::mt19937_64 rng_;
+};
+
+/// Everything `ldtrack train` needs.
+struct TrainRunOptions {
+  std::vector<std::filesystem::path> data;  // sequence folders or folders of sequences
+  bool synthetic = false;                   // train on SyntheticPairSource instead
+  std::filesystem::path output;             // MODEL (.pt); MODEL.json, .ckpt, .loss.csv, .loss.png beside
+  std::optional<std::filesystem::path> resume;
+  LdTrackConfig config;
+  int threads = 0;                          // 0 = all cores
+  bool quiet = false;
+};
+
+/// Paths written next to the model.
+std::filesystem::path CheckpointPathFor(const std::filesystem::path& model);
+std::filesystem::path LossCsvPathFor(const std::filesystem::path& model);
+std::filesystem::path LossPlotPathFor(const std::filesystem::path& model);
+
+/// Runs training to config.train.steps, logging every log_every steps (CSV + PNG, progress bar),
+/// checkpointing every checkpoint_every steps and at the end, and writing the weights.
+/// Returns the final logged loss.
+double RunTraining(const TrainRunOptions& options);
+
+/// PNG bytes of a loss curve (x: step, y: loss).
+std::vector<unsigned char> PlotLoss(const std::vector<std::pair<int64_t, double>>& points);
+
+}  // namespace ldt::tracker::ldtrack

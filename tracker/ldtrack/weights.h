@@ -1,0 +1,34 @@
+#pragma once
+// Weights files: MODEL (torch archive of the network's parameters and buffers) and MODEL with
+// its extension replaced by ".json" (the full LdTrackConfig, profile included). Both are written
+// atomically.
+#include <torch/torch.h>
+
+#include <filesystem>
+
+#include "tracker/ldtrack/config.h"
+#include "tracker/ldtrack/network.h"
+
+namespace ldt::tracker::ldtrack {
+
+/// The JSON file that sits beside a weights file.
+std::filesystem::path ConfigPathFor(const std::filesystem::path& weights);
+
+/// Writes the network's state to `weights` and the config to ConfigPathFor(weights).
+void SaveWeights(LdTrackNet& net, const LdTrackConfig& config, const std::filesystem::path& weights);
+
+/// A network and the config it was trained with.
+struct LoadedModel {
+  LdTrackConfig config;
+  LdTrackNet net{nullptr};
+};
+
+/// Reads the JSON beside `weights`, builds the network of its profile on `device` and loads the
+/// state. InputError naming the file if either file is missing or does not fit the config.
+LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Device& device);
+
+/// Serialises a module's parameters and buffers into bytes / restores them (exact round trip).
+std::string ModuleToBytes(torch::nn::Module& module);
+void ModuleFromBytes(torch::nn::Module& module, const std::string& bytes, const torch::Device& device);
+
+}  // namespace ldt::tracker::ldtrack

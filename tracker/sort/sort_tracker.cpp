@@ -1,0 +1,109 @@
+#include "tracker/sort/sort_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.h"
+#include "tracker/core/hungarian.h"
+
+namespace ldt::tracker {
+
+void SortConfig::Validate() const {
+  if (max_age < 0) throw InputError("sort.max_age must be >= 0, got " + std::to_string(max_age));
+  if (min_hits < 0) throw InputError("sort.min_hits must be >= 0, got " + std::to_string(min_hits));
+  if (!(iou_threshold >= 0.0 && iou_threshold <= 1.0))
+    throw InputError("sort.iou_threshold must be in [0, 1], got " + std::to_string(iou_threshold));
+  if (!(min_detection_score >= 0.0 && min_detection_score <= 1.0))
+    throw InputError("sort.min_detection_score must be in [0, 1], got " +
+                     std::to_string(min_detection_score));
+}
+
+SortTracker::SortTracker(const SortConfig& config) : config_(config) { config_.Validate(); }
+
+void SortTracker::Reset() {
+  tracks_.clear();
+  frame_count_ = 0;
+  next_id_ = 1;
+}
+
+std::vector<Track> SortTracker::Update(const FrameInput& frame) {
+  ++frame_count_;
+  std::vector<const Detection*> dets;
+  for (const Detection& d : frame.detections)
+    if (d.score >= config_.min_detection_score) dets.push_back(&d);
+
+  // predict every track; drop those whose prediction is not a number
+  std::vector<Box> predicted;
+  {
+    std::vector<BoxTrack> kept;
+    for (BoxTrack& t : tracks_) {
+      t.filter.Predict();
+      ++t.age;
+      if (t.time_since_update > 0) t.hit_streak = 0;
+      ++t.time_since_update;
+      const Box b = t.filter.box();
+      if (std::isnan(b.left) || std::isnan(b.top) || std::isnan(b.width) || std::isnan(b.height))
+        continue;
+      predicted.push_back(b);
+      kept.push_back(std::move(t));
+    }
+    tracks_ = std::move(kept);
+  }
+
+  // associate detections (rows) with predicted tracks (columns) on IoU
+  const int nd = static_cast<int>(dets.size()), nt = static_cast<int>(tracks_.size());
+  std::vector<char> det_matched(nd, 0);
+  if (nd > 0 && nt > 0) {
+    std::vector<double> iou(static_cast<size_t>(nd) * nt);
+    for (int i = 0; i < nd; ++i)
+      for (int j = 0; j < nt; ++j) iou[i * nt + j] = IoU(dets[i]->box, predicted[j]);
+    // sort.py's shortcut: a one-to-one above-threshold pattern is taken as is
+    std::vector<int> row_count(nd, 0), col_count(nt, 0);
+    for (int i = 0; i < nd; ++i)
+      for (int j = 0; j < nt; ++j)
+        if (iou[i * nt + j] > config_.iou_threshold) ++row_count[i], ++col_count[j];
+    Assignment pairs;
+    if (*std::max_element(row_count.begin(), row_count.end()) == 1 &&
+        *std::max_element(col_count.begin(), col_count.end()) == 1) {
+      for (int i = 0; i < nd; ++i)
+        for (int j = 0; j < nt; ++j)
+          if (iou[i * nt + j] > config_.iou_threshold) pairs.emplace_back(i, j);
+    } else {
+      std::vector<double> cost(iou.size());
+      for (size_t k = 0; k < iou.size(); ++k) cost[k] = -iou[k];
+      pairs = SolveAssignment(cost, nd, nt);
+    }
+    for (const auto& [i, j] : pairs) {
+      if (iou[i * nt + j] < config_.iou_threshold) continue;
+      BoxTrack& t = tracks_[j];
+      t.time_since_update = 0;
+      ++t.hits;
+      ++t.hit_streak;
+      t.score = dets[i]->score;
+      t.filter.Update(dets[i]->box);
+      det_matched[i] = 1;
+    }
+  }
+
+  // a new track per unmatched detection
+  for (int i = 0; i < nd; ++i) {
+    if (det_matched[i]) continue;
+    BoxTrack t{SortKalmanFilter(dets[i]->box)};
+    t.id = next_id_++;
+    t.score = dets[i]->score;
+    tracks_.push_back(std::move(t));
+  }
+
+  // report (in sort.py's reversed order) and prune
+  std::vector<Track> out;
+  for (int k = static_cast<int>(tracks_.size()) - 1; k >= 0; --k) {
+    const BoxTrack& t = tracks_[k];
+    if (t.time_since_update < 1 &&
+        (t.hit_streak >= config_.min_hits || frame_count_ <= config_.min_hits))
+      out.push_back(Track{t.id, t.filter.box(), t.score});
+    if (t.time_since_update > config_.max_age) tracks_.erase(tracks_.begin() + k);
+  }
+  return out;
+}
+
+}  // namespace ldt::tracker
