@@ -12,6 +12,7 @@ ldtrack_add_library(ldtrack_scenarios
   scenario/scenario_loader.cpp
   scenario/scenario_world.cpp
   generate/generate_dataset.cpp
+  preview/contact_sheet.cpp
   run/run_config.cpp
   run/frame_source.cpp
   run/frame_detector.cpp

@@ -6,6 +6,7 @@ add_executable(ldtrack
   train_reid_command.cpp
   run_command.cpp
   generate_command.cpp
+  preview_command.cpp
   scenario_args.cpp)
 target_compile_options(ldtrack PRIVATE ${LDTRACK_WARNINGS})
 # the binary lands at build/ldtrack, the path the README uses

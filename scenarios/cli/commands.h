@@ -14,6 +14,9 @@ void RegisterTrainCommand(CLI::App& app);
 /// Adds `ldtrack generate` (render a scenario to MOTChallenge sequences).
 void RegisterGenerateCommand(CLI::App& app);
 
+/// Adds `ldtrack preview` (a contact sheet of a scenario: cameras x times, ground-truth boxes).
+void RegisterPreviewCommand(CLI::App& app);
+
 /// Adds `ldtrack train-reid` (train DeepSORT's re-identification CNN on generated sequences).
 void RegisterTrainReidCommand(CLI::App& app);
 

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "ldtrack 0.1.0");
   // subcommands (one line each)
   ldt::cli::RegisterGenerateCommand(app);
+  ldt::cli::RegisterPreviewCommand(app);
   ldt::cli::RegisterEvalCommand(app);
   ldt::cli::RegisterTrainCommand(app);
   ldt::cli::RegisterTrainReidCommand(app);

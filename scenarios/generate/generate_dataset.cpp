@@ -107,6 +107,11 @@ GenerateSummary GenerateDataset(const ScenarioSpec& spec, const GenerateOptions&
     }
     ++summary.frames_rendered;
     if (options.progress) bar.Update(frame);
+    if (options.stop_after_frames > 0 && summary.frames_rendered >= options.stop_after_frames &&
+        frame < spec.frames) {
+      summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return summary;  // interrupted on purpose: no gt.txt, no seqinfo.ini, the log stays
+    }
   }
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (auto& w : writers) w->Finish();

@@ -15,6 +15,9 @@ struct GenerateOptions {
   std::filesystem::path out;
   ExistingOutput existing = ExistingOutput::kRefuse;
   bool progress = true;
+  /// Render at most this many new frames, then stop as an interrupted run would (0: no limit).
+  /// The run stays resumable; used to test --resume and to generate in slices.
+  int stop_after_frames = 0;
 };
 
 struct GenerateSummary {

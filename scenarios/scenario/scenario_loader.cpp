@@ -200,6 +200,12 @@ std::vector<uint64_t> SeedList(const YamlFields& f, const std::string& key) {
   return out;
 }
 
+// "file:line: " of a mapping, for messages whose text already names the key path
+std::string FileLine(const YamlFields& f) {
+  const std::string where = f.Where();
+  return where.substr(0, where.size() - f.path().size());
+}
+
 // lighting: preset and events (steps, ramps, flicker)
 sim::LightingScheduleSpec ParseLighting(const YamlFields& root) {
   sim::LightingScheduleSpec spec;
@@ -233,7 +239,7 @@ sim::LightingScheduleSpec ParseLighting(const YamlFields& root) {
   try {
     spec.Validate();
   } catch (const InputError& e) {
-    throw InputError(f.Where() + ": " + e.what());
+    throw InputError(FileLine(f) + e.what());
   }
   return spec;
 }
@@ -282,7 +288,7 @@ std::optional<sim::CameraModelConfig> ParseCameraModel(const YamlFields& root, u
   try {
     c.Validate();
   } catch (const InputError& e) {
-    throw InputError(f.Where() + ": " + e.what());
+    throw InputError(FileLine(f) + e.what());
   }
   return c;
 }

@@ -97,7 +97,9 @@ TEST_F(CliRun, OnlineRunWritesTrackEvalLayoutReportAndVideo) {
     EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
   // result rows are MOTChallenge's: frame,id,l,t,w,h,score,-1,-1,-1
   const std::string rows = ldt::ReadFile(out / "trackers" / "sort" / "data" / (kSeq + ".txt"));
-  if (!rows.empty()) EXPECT_NE(rows.substr(0, rows.find('\n')).find(",-1,-1,-1"), std::string::npos) << rows;
+  if (!rows.empty()) {
+    EXPECT_NE(rows.substr(0, rows.find('\n')).find(",-1,-1,-1"), std::string::npos) << rows;
+  }
 }
 
 TEST_F(CliRun, SeveralTrackersRunOnTheSameFrames) {

@@ -1,0 +1,39 @@
+# Focus: two people crossing with a full occlusion. The robot stands still; one person stands 4 m
+# in front of the front camera, another walks across 1.5 m in front of it at 1.0 m/s and hides
+# the far one completely for a short, fixed stretch of frames (its length is set by the walker's
+# speed: slower walking, longer occlusion). For tuning the re-identification window N_reid.
+name: focus_crossing_occlusion
+description: >
+  Corridor, robot still; a walker at 1.0 m/s crosses 1.5 m in front of the front camera and fully
+  hides a person standing 4 m away for a few frames, then a second walker repeats it.
+scene: corridor
+fps: 30
+frames: 240
+seed: 701
+train_seeds: [701, 702, 703]
+test_seeds: [751, 752]
+robot:
+  motion:
+    type: still
+    pose: [0.0, 0.0, 0.0]
+cameras: [front]
+people:
+  - count: 1
+    spawn: [4.0, 0.0]
+    behaviour: stand
+  - count: 1
+    spawn: [1.5, -1.2]
+    waypoints: [[1.5, 1.2]]
+    speed: 1.0
+    start_time: 1.0
+    leave_at_end: false
+  - count: 1
+    spawn: [1.7, 1.2]
+    waypoints: [[1.7, -1.2]]
+    speed: 1.0
+    start_time: 5.0
+    leave_at_end: false
+render:
+  offsamples: 0
+  shadowsize: 1024
+  shadows: false

@@ -1,0 +1,36 @@
+# Focus: furniture occlusion. People walk behind the tables, the board and the shelf of the
+# furniture room while the robot watches; the visible box shrinks to the upper body or vanishes
+# while the full box continues. Tests full-vs-visible boxes and tracks through furniture.
+name: focus_furniture_occlusion
+description: >
+  Furniture room, robot still at the west side; walkers cross the room behind the furniture and
+  one person passes behind the board.
+scene: furniture_room
+fps: 30
+frames: 240
+seed: 801
+train_seeds: [801, 802, 803]
+test_seeds: [851, 852]
+robot:
+  motion:
+    type: still
+    pose: [-3.0, 0.0, 0.0]
+cameras: [front, left, right]
+people:
+  - count: 2
+    spawn_region: spawn_west
+    goal_region: goal_east
+    spawn_interval: 2.0
+  - count: 2
+    spawn_region: spawn_east
+    waypoints: [[2.5, 1.3]]
+    goal_region: goal_west
+    spawn_interval: 2.5
+  - count: 1
+    spawn_region: near_shelf
+    behaviour: bend
+    action_duration: 3.0
+render:
+  offsamples: 0
+  shadowsize: 1024
+  shadows: false

@@ -1,0 +1,37 @@
+# Focus: a lighting step. The ceiling lights drop to 20% at 3 s and come back at 6 s while people
+# stand and walk in front of the robot; the camera's auto-exposure catches up with a lag, and the
+# gain noise grows in the dark. Tests trackers' robustness to sudden brightness changes.
+name: focus_lighting_step
+description: >
+  Corridor, robot still; three people standing, two walking; all lights step 1.0 -> 0.2 at 3 s
+  and back to 1.0 at 6 s; auto-exposure time constant 0.5 s.
+scene: corridor
+fps: 30
+frames: 270
+seed: 901
+train_seeds: [901, 902, 903]
+test_seeds: [951, 952]
+robot:
+  motion:
+    type: still
+    pose: [-2.0, 0.0, 0.0]
+cameras: [front, back]
+people:
+  - count: 3
+    spawn_region: middle
+    behaviour: stand
+  - count: 2
+    spawn_region: spawn_east
+    goal_region: goal_west
+    spawn_interval: 2.0
+lighting:
+  events:
+    - {type: step, role: all, time: 3.0, level: 0.2}
+    - {type: step, role: all, time: 6.0, level: 1.0}
+camera_model:
+  auto_exposure: {time_constant: 0.5}
+  jpeg: {quality: 85}
+render:
+  offsamples: 0
+  shadowsize: 1024
+  shadows: false

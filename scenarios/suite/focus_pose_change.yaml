@@ -1,0 +1,35 @@
+# Focus: pose change. People sit down on chairs and stand up again, others bend over a table and
+# straighten up, in full view of the robot: the box height changes by a third while the identity
+# must stay. Tests sit-to-stand and bend-to-stand transitions.
+name: focus_pose_change
+description: >
+  Furniture room, robot still; two people sit for 3 s then stand up and leave, two bend over the
+  tables for 3 s then straighten, one stands by.
+scene: furniture_room
+fps: 30
+frames: 300
+seed: 1101
+train_seeds: [1101, 1102, 1103]
+test_seeds: [1151, 1152]
+robot:
+  motion:
+    type: still
+    pose: [-3.0, 0.0, 0.0]
+cameras: [front, left, right]
+people:
+  - count: 2
+    spawn_region: spawn_door
+    behaviour: sit
+    spawn_interval: 1.0
+    action_duration: 3.0
+  - count: 2
+    spawn_region: center
+    behaviour: bend
+    action_duration: 3.0
+  - count: 1
+    spawn_region: near_board
+    behaviour: stand
+render:
+  offsamples: 0
+  shadowsize: 1024
+  shadows: false

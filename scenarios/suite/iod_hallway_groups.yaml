@@ -1,0 +1,53 @@
+# IOD-like (indoor dark hallway): groups of up to six people walk together down a hallway past the
+# robot while the ceiling lights dim to poor illumination, flicker and come back. Tests tracking
+# through group occlusions and lighting changes (auto-exposure lag, gain noise in the dark).
+name: iod_hallway_groups
+description: >
+  Hallway, robot translating slowly; walking groups of 6, 4, 3 and 2 in both directions; lights
+  ramp down to 15% (poor illumination), flicker, then step back to full.
+scene: corridor
+fps: 30
+frames: 300
+seed: 101
+train_seeds: [101, 102, 103, 104, 105, 106]
+test_seeds: [151, 152, 153]
+robot:
+  motion:
+    type: translation
+    start: [-2.0, 0.0, 0.0]
+    velocity: [0.25, 0.0]
+cameras: [front, left, back, right]
+people:
+  - count: 6
+    spawn_region: spawn_east
+    goal_region: goal_west
+    walk_together: true
+  - count: 4
+    spawn_region: spawn_west
+    goal_region: goal_east
+    walk_together: true
+    start_time: 1.0
+  - count: 3
+    spawn_region: spawn_east
+    goal_region: goal_west
+    walk_together: true
+    start_time: 4.0
+  - count: 2
+    spawn_region: spawn_west
+    goal_region: goal_east
+    walk_together: true
+    start_time: 5.5
+lighting:
+  preset: normal
+  events:
+    - {type: ramp, role: all, time: 2.0, end_time: 3.5, level: 0.15}
+    - {type: flicker, role: ceiling, time: 5.0, end_time: 6.5, frequency: 6, depth: 0.6}
+    - {type: step, role: all, time: 8.0, level: 1.0}
+camera_model:
+  auto_exposure: {time_constant: 0.6, max_gain: 6}
+  noise: {sigma_per_gain: 1.2}
+  jpeg: {quality: 85}
+render:
+  offsamples: 0
+  shadowsize: 1024
+  shadows: false

@@ -1,0 +1,46 @@
+# ISRT-like (campus room): people sitting at tables, leaning/bending over them and standing, with
+# chairs, tables, a board and a shelf in front of them. Tests tracking through pose changes and
+# occlusion by furniture and equipment.
+name: isrt_campus_poses
+description: >
+  Furniture room, robot still then slowly rotating; two people sit down, two bend over tables,
+  a conversation pair stands by the board, walkers pass behind furniture.
+scene: furniture_room
+fps: 30
+frames: 300
+seed: 301
+train_seeds: [301, 302, 303, 304]
+test_seeds: [351, 352]
+robot:
+  motion:
+    type: rotation
+    pose: [-2.5, 0.0, 0.0]
+    yaw_rate: 0.12
+cameras: [front, left, back, right]
+people:
+  - count: 2
+    spawn_region: spawn_door
+    behaviour: sit
+    spawn_interval: 1.5
+    action_duration: 5.0
+  - count: 2
+    spawn_region: center
+    behaviour: bend
+    action_duration: 4.0
+  - count: 2
+    spawn_region: near_board
+    behaviour: converse
+  - count: 2
+    spawn_region: spawn_west
+    goal_region: goal_east
+    spawn_interval: 2.5
+  - count: 1
+    spawn_region: spawn_east
+    goal_region: goal_door
+    start_time: 3.0
+camera_model:
+  jpeg: {quality: 85}
+render:
+  offsamples: 0
+  shadowsize: 1024
+  shadows: false

@@ -1,0 +1,40 @@
+# KTP-like (Kinect tracking precision set), robot motion "rotation": an office with desks and
+# partitions, up to five people walking, standing and sitting, seen by the front camera and a side
+# camera. Tests tracking under the robot's rotation motion pattern and occlusion by other people.
+name: ktp_office_rotation
+description: >
+  Office, robot motion rotation, five people (walkers crossing the aisles, one standing, one sitting
+  down at a desk); front and left (side) cameras.
+scene: office
+fps: 30
+frames: 300
+seed: 201
+train_seeds: [201, 202, 203, 204, 205]
+test_seeds: [251, 252, 253]
+robot:
+  motion:
+    type: rotation
+    pose: [0.0, -2.5, 0.0]
+    yaw_rate: 0.4
+cameras: [front, left]
+people:
+  - count: 2
+    spawn_region: spawn_door
+    waypoints: [[0.0, -0.8], [0.0, 3.5]]
+    goal_region: north_aisle
+    spawn_interval: 2.0
+  - count: 1
+    spawn_region: spawn_east
+    goal_region: spawn_door
+    start_time: 1.0
+  - count: 1
+    spawn: [1.5, 1.5]
+    behaviour: stand
+  - count: 1
+    spawn_region: north_aisle
+    behaviour: sit
+    action_duration: 6.0
+render:
+  offsamples: 0
+  shadowsize: 1024
+  shadows: false

@@ -1,0 +1,50 @@
+# R-CPC set 2: the robot moves within a conference crowd that walks, stands in groups and sits at
+# the tables. Tests tracking in a dense, mixed-pose crowd with tables, laptops and monitors in the
+# way.
+name: rcpc2_conference_crowd
+description: >
+  Conference floor, robot on a waypoint loop through the centre; walkers between the east and
+  west ends, conversation groups standing, people sitting down at tables.
+scene: conference_floor
+fps: 30
+frames: 300
+seed: 501
+train_seeds: [501, 502, 503, 504, 505]
+test_seeds: [551, 552, 553]
+robot:
+  motion:
+    type: waypoints
+    points: [[-4.0, 0.0], [3.0, 0.0], [3.0, -0.5], [-4.0, -0.5]]
+    speed: 0.4
+    loop: true
+cameras: [front, left, back, right]
+people:
+  - count: 5
+    spawn_region: spawn_west
+    goal_region: goal_east
+    spawn_interval: 1.0
+  - count: 5
+    spawn_region: spawn_east
+    goal_region: goal_west
+    spawn_interval: 1.2
+    start_time: 0.5
+  - count: 3
+    spawn_region: standing_west
+    behaviour: converse
+  - count: 3
+    spawn_region: standing_east
+    behaviour: converse
+  - count: 4
+    spawn_region: south_aisle
+    behaviour: sit
+    spawn_interval: 0.5
+    action_duration: 20.0
+  - count: 2
+    spawn_region: front
+    behaviour: stand
+camera_model:
+  jpeg: {quality: 85}
+render:
+  offsamples: 0
+  shadowsize: 1024
+  shadows: false

@@ -1,0 +1,46 @@
+# R-CPC set 3: from the entrance into a poster room with presenters at their boards and visitors
+# gathered in front of them; up to 18 people in one camera frame. Tests crowded frames with many
+# partial occlusions and presenters gesturing.
+name: rcpc3_poster_room
+description: >
+  Poster room, robot drives in from the foyer through the entrance along the aisle; six
+  presenters gesturing, audience groups at six posters, visitors walking the aisle.
+scene: poster_room
+fps: 30
+frames: 300
+seed: 601
+train_seeds: [601, 602, 603, 604]
+test_seeds: [651, 652, 653]
+robot:
+  motion:
+    type: waypoints
+    points: [[-10.5, 0.0], [-7.3, 0.0], [-4.5, 0.0]]
+    speed: 0.5
+cameras: [front, left, back, right]
+people:
+  - {count: 1, spawn_region: presenter_0, behaviour: present}
+  - {count: 1, spawn_region: presenter_1, behaviour: present}
+  - {count: 1, spawn_region: presenter_2, behaviour: present}
+  - {count: 1, spawn_region: presenter_3, behaviour: present}
+  - {count: 1, spawn_region: presenter_4, behaviour: present}
+  - {count: 1, spawn_region: presenter_5, behaviour: present}
+  - {count: 3, spawn_region: audience_0, behaviour: converse}
+  - {count: 3, spawn_region: audience_1, behaviour: converse}
+  - {count: 3, spawn_region: audience_2, behaviour: converse}
+  - {count: 3, spawn_region: audience_3, behaviour: converse}
+  - {count: 2, spawn_region: audience_4, behaviour: stand}
+  - {count: 2, spawn_region: audience_5, behaviour: stand}
+  - count: 3
+    spawn_region: aisle
+    goal_region: room_east
+    spawn_interval: 1.0
+  - count: 3
+    spawn_region: room_east
+    goal_region: entrance
+    spawn_interval: 1.5
+camera_model:
+  jpeg: {quality: 85}
+render:
+  offsamples: 0
+  shadowsize: 1024
+  shadows: false

@@ -1,0 +1,119 @@
+// Scenario YAML: defaults, overrides, and error messages that name file, line, key path and reason.
+#include "scenarios/scenario/scenario_loader.h"
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+
+namespace ldt::scenarios {
+namespace {
+
+const char* kMinimal = R"(name: tiny
+scene: corridor
+frames: 10
+robot:
+  motion:
+    type: translation
+    velocity: [0.5, 0.0]
+people:
+  - count: 2
+    spawn_region: spawn_west
+    goal_region: goal_east
+)";
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    ParseScenario(yaml, "bad.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ScenarioLoader, ParsesAMinimalScenarioWithDefaults) {
+  const ScenarioSpec s = ParseScenario(kMinimal, "tiny.yaml");
+  EXPECT_EQ(s.name, "tiny");
+  EXPECT_EQ(s.frames, 10);
+  EXPECT_DOUBLE_EQ(s.fps, 30.0);
+  EXPECT_EQ(s.cameras.size(), 4u);  // all of the robot's
+  ASSERT_EQ(s.crowd.groups.size(), 1u);
+  EXPECT_EQ(s.crowd.groups[0].count, 2);
+  EXPECT_EQ(s.motion.PatternName(), "translation");
+  EXPECT_EQ(s.quality.offscreen_samples, 0);  // fast defaults
+}
+
+TEST(ScenarioLoader, DefaultScenarioIsEmbeddedAndValid) {
+  const ScenarioSpec s = LoadDefaultScenario();
+  EXPECT_FALSE(s.name.empty());
+  EXPECT_FALSE(s.crowd.groups.empty());
+}
+
+TEST(ScenarioLoader, NonNumericValueNamesTheKeyPath) {
+  std::string y = kMinimal;
+  y.replace(y.find("[0.5, 0.0]"), 10, "fast");
+  EXPECT_EQ(ErrorOf(y), "bad.yaml:7: robot.motion.velocity: expected a list of 2 numbers, got \"fast\"");
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "fps: fast\n"), "bad.yaml:12: fps: expected a number, got \"fast\"");
+}
+
+TEST(ScenarioLoader, TheIssueExampleMessage) {
+  const std::string y =
+      "name: x\nscene: corridor\nrobot:\n  motion:\n    type: waypoints\n    points: [[0, 0], [1, 0]]\n"
+      "    speed: fast\n";
+  EXPECT_EQ(ErrorOf(y), "bad.yaml:7: robot.motion.speed: expected a number, got \"fast\"");
+}
+
+TEST(ScenarioLoader, UnknownKeyIsAnErrorListingKnownKeys) {
+  std::string y = kMinimal;
+  y.replace(y.find("spawn_region"), 12, "spwan_region");
+  const std::string e = ErrorOf(y);
+  EXPECT_NE(e.find("bad.yaml:10: people[0].spwan_region: unknown key (known keys: count, spawn_region"), std::string::npos) << e;
+}
+
+TEST(ScenarioLoader, BadValuesSayWhy) {
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "seed: -3\n").find("seed: must be >= 0"), std::string::npos);
+  std::string y = kMinimal;
+  y.replace(y.find("scene: corridor"), 15, "scene: moon");
+  EXPECT_NE(ErrorOf(y).find("bad.yaml:2: scene: unknown scene \"moon\" (known: "), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "cameras: [front, top]\n")
+                .find("cameras: robot has no camera \"top\" (cameras: front, left, back, right)"),
+            std::string::npos)
+      << ErrorOf(std::string(kMinimal) + "cameras: [front, top]\n");
+  EXPECT_NE(ErrorOf("name: Bad Name\nscene: corridor\n").find("name: use lower-case letters"), std::string::npos);
+  EXPECT_NE(ErrorOf("name: x\nscene: corridor\nframes: 0\n").find("frames: must be in [1, 1000000]"), std::string::npos);
+  EXPECT_NE(ErrorOf("name: x\n  scene: [\n").find("bad.yaml:"), std::string::npos);
+  EXPECT_NE(ErrorOf("name: x\nscene: corridor\ntrain_seeds: [1, 2]\ntest_seeds: [2]\n")
+                .find("test_seeds: seed 2 is also a train seed"),
+            std::string::npos);
+}
+
+TEST(ScenarioLoader, RobotMotionValidationNamesTheField) {
+  std::string y = kMinimal;
+  y.replace(y.find("type: translation\n    velocity: [0.5, 0.0]"), 41, "type: arc\n    radius: -1");
+  const std::string e = ErrorOf(y);
+  EXPECT_NE(e.find("robot.motion.radius"), std::string::npos) << e;
+}
+
+TEST(ScenarioLoader, RenderSizeOverrideRecomputesIntrinsics) {
+  const ScenarioSpec s = ParseScenario(std::string(kMinimal) + "render:\n  width: 320\n  height: 240\n", "t.yaml");
+  const auto& cam = s.robot.Camera("front");
+  EXPECT_EQ(cam.width, 320);
+  EXPECT_DOUBLE_EQ(cam.fx, 160.0);
+  EXPECT_DOUBLE_EQ(cam.cy, 120.0);
+}
+
+TEST(ScenarioLoader, CommandLineOverrides) {
+  ScenarioSpec s = ParseScenario(kMinimal, "t.yaml");
+  ApplyOverrides(&s, 5, 42, {"front", "back"});
+  EXPECT_EQ(s.frames, 5);
+  EXPECT_EQ(s.seed, 42u);
+  EXPECT_EQ(s.cameras, (std::vector<std::string>{"front", "back"}));
+  try {
+    ApplyOverrides(&s, std::nullopt, std::nullopt, {"up"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--cameras: robot has no camera \"up\" (cameras: front,left,back,right)");
+  }
+}
+
+}  // namespace
+}  // namespace ldt::scenarios

@@ -1,0 +1,9 @@
+# the scenario suite: every file loads, lighting follows its schedule, determinism, crowd density
+ldtrack_add_test(scenarios_suite_test SOURCES suite_test.cpp LIBS ldtrack_scenarios)
+if(LDTRACK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(generation_benchmark generation_benchmark.cpp)
+  target_compile_options(generation_benchmark PRIVATE ${LDTRACK_WARNINGS})
+  target_compile_definitions(generation_benchmark PRIVATE LDTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(generation_benchmark PRIVATE ldtrack_scenarios benchmark::benchmark)
+endif()
