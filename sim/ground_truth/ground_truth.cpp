@@ -79,25 +79,23 @@ GeomPose PoseOf(const mjData* d, int g) {
   return p;
 }
 
-// grows `box` by the projection of a sphere (centre c_W, radius r): exact for its centre depth
-void AddSphere(const CameraView& view, const Vec3& c_W, double r, PixelBox* box, bool* any) {
+// grows `box` by the projection of a sphere (centre c_W, radius r), using its depth at the
+// centre; a sphere reaching behind the near plane is left to its surface samples instead
+bool AddSphere(const CameraView& view, const Vec3& c_W, double r, PixelBox* box, bool* any) {
   double depth = 0;
   const Eigen::Vector2d uv = view.Project(c_W, &depth);
-  if (depth - r <= view.near) {
-    // partly behind the near plane: fall back to its front-most points
-    if (depth + r <= view.near) return;
-  }
-  const double z = std::max(depth, view.near);
-  const double rx = view.fx * r / z, ry = view.fy * r / z;
+  if (depth - r <= view.near) return false;
+  const double rx = view.fx * r / depth, ry = view.fy * r / depth;
   if (!*any) {
     *box = PixelBox{uv.x() - rx, uv.y() - ry, uv.x() + rx, uv.y() + ry};
     *any = true;
-    return;
+    return true;
   }
   box->x1 = std::min(box->x1, uv.x() - rx);
   box->y1 = std::min(box->y1, uv.y() - ry);
   box->x2 = std::max(box->x2, uv.x() + rx);
   box->y2 = std::max(box->y2, uv.y() + ry);
+  return true;
 }
 
 void AddPoint(const CameraView& view, const Vec3& p_W, PixelBox* box, bool* any) {
@@ -120,20 +118,30 @@ void AddGeomExtent(const mjModel* m, const mjData* d, int g, const CameraView& v
                    bool* any) {
   const GeomPose pose = PoseOf(d, g);
   const mjtNum* s = m->geom_size + 3 * g;
+  bool exact = false;
   switch (m->geom_type[g]) {
     case mjGEOM_SPHERE:
-      AddSphere(view, pose.pos, s[0], box, any);
+      exact = AddSphere(view, pose.pos, s[0], box, any);
       break;
     case mjGEOM_CAPSULE:
     case mjGEOM_CYLINDER: {
       const Vec3 axis = pose.rot.col(2);
-      AddSphere(view, pose.pos + s[1] * axis, s[0], box, any);
-      AddSphere(view, pose.pos - s[1] * axis, s[0], box, any);
+      PixelBox ends = *box;
+      bool ends_any = *any;
+      exact = AddSphere(view, pose.pos + s[1] * axis, s[0], &ends, &ends_any) &&
+              AddSphere(view, pose.pos - s[1] * axis, s[0], &ends, &ends_any);
+      if (exact) {
+        *box = ends;
+        *any = ends_any;
+      }
       break;
     }
     default:
-      for (const Vec3& p : LocalSamples(m, g)) AddPoint(view, pose.pos + pose.rot * p, box, any);
+      break;
   }
+  // boxes, ellipsoids and geoms cut by the near plane: the surface samples in front of it
+  if (!exact)
+    for (const Vec3& p : LocalSamples(m, g)) AddPoint(view, pose.pos + pose.rot * p, box, any);
 }
 
 PixelBox Clip(const PixelBox& b, int width, int height) {
@@ -193,6 +201,11 @@ std::vector<PersonTruth> ComputeGroundTruth(const mjModel* m, const mjData* d, c
   for (const PersonBinding& person : world.people) {
     auto it = agent_by_id.find(person.id);
     if (it == agent_by_id.end() || !it->second->present) continue;
+
+    // people beside or behind the camera are absent for it
+    double pelvis_depth = 0;
+    view.Project(Eigen::Map<const Vec3>(d->xpos + 3 * person.root_body), &pelvis_depth);
+    if (pelvis_depth < config.min_person_depth_m) continue;
 
     // amodal box from the projected geometry
     PixelBox full;

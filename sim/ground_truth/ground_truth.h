@@ -44,6 +44,8 @@ struct PersonTruth {
 
 struct GroundTruthConfig {
   double depth_tolerance_m = 0.04;  // a sample is hidden when the rendered depth is this much nearer
+  double min_person_depth_m = 0.25; // a person whose pelvis is nearer than this (along the viewing
+                                    // direction) is beside or behind the camera: absent for it
 };
 
 /// Number of surface sample points used for a person (all geoms together).

@@ -146,6 +146,14 @@ TEST(GroundTruth, ImageBorderTruncatesAndPeopleBehindAreAbsent) {
   EXPECT_EQ(t.occluder, Occluder::kBorder);
 }
 
+TEST(GroundTruth, PersonBesideTheCameraIsAbsentNotAWholeImageBox) {
+  // pelvis 0.12 m ahead of the front camera's plane, 0.6 m to the side: mostly beside the camera
+  auto sim = MakeSim(TestScene(false, 0), {StandingAt(1, 0.23, 0.6), StandingAt(2, 5.0, 0.0)});
+  const auto frames = sim->RenderCameras();
+  ASSERT_EQ(frames[0].people.size(), 1u);
+  EXPECT_EQ(frames[0].people[0].id, 2);
+}
+
 TEST(GroundTruth, RendersAreDeterministic) {
   auto a = MakeSim(TestScene(true, 0.5), {StandingAt(1, 4.0, 0.0)});
   auto b = MakeSim(TestScene(true, 0.5), {StandingAt(1, 4.0, 0.0)});
