@@ -14,7 +14,7 @@ $SUDO apt-get install -y --no-install-recommends \
   libtorch-dev libopenblas0-pthread \
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
-  ffmpeg
+  ffmpeg slurm-wlm
 if [ "${1:-}" != "--no-build" ]; then
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
   cmake --build build -j"$(nproc)"

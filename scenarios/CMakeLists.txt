@@ -19,6 +19,8 @@ ldtrack_add_library(ldtrack_scenarios
   run/overlay_video.cpp
   run/run_report.cpp
   run/run_tracking.cpp
+  regress/expectation_parse.cpp regress/regress.cpp regress/junit.cpp shard/shard.cpp
+  tune/grid.cpp tune/tune_cache.cpp tune/tune_run.cpp tune/tune_outputs.cpp tune/merge.cpp tune/occlusion_study.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp)
 target_link_libraries(ldtrack_scenarios PUBLIC ldtrack_sim ldtrack_robot ldtrack_scenes
   ldtrack_common yaml-cpp nlohmann_json::nlohmann_json)

@@ -23,4 +23,13 @@ void RegisterTrainReidCommand(CLI::App& app);
 /// Adds `ldtrack run` (track and score a scenario or a generated dataset).
 void RegisterRunCommand(CLI::App& app);
 
+/// Adds `ldtrack regress` (suite scenarios against their expectations; JUnit XML).
+void RegisterRegressCommand(CLI::App& app);
+
+/// Adds `ldtrack tune` (parameter grids with cached frames and detections).
+void RegisterTuneCommand(CLI::App& app);
+
+/// Adds `ldtrack merge` (join --shard K/N outputs of tune or regress).
+void RegisterMergeCommand(CLI::App& app);
+
 }  // namespace ldt::cli

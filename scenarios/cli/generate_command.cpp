@@ -7,6 +7,8 @@
 #include "scenarios/cli/commands.h"
 #include "scenarios/cli/scenario_args.h"
 #include "scenarios/generate/generate_dataset.h"
+#include "scenarios/scenario/scenario_loader.h"
+#include "scenarios/shard/shard.h"
 
 namespace ldt::cli {
 
@@ -28,10 +30,33 @@ void RegisterGenerateCommand(CLI::App& app) {
   auto* f = cmd->add_flag("--force", *force, "Remove this scenario's sequences in OUT and start over");
   r->excludes(f);
   cmd->add_flag("-q,--quiet", *quiet, "No progress bar");
+  auto seed_set = std::make_shared<std::string>();
+  auto shard = std::make_shared<std::string>("1/1");
+  cmd->add_option("--seed-set", *seed_set, "Generate every seed of the scenario's train, test or all seed lists, "
+                                           "each into OUT/seed-<seed>/ (the items --shard partitions)");
+  cmd->add_option("--shard", *shard, "Generate shard K of N (K/N) of the scenario x seed items");
   cmd->callback([=]() {
-    const scenarios::ScenarioSpec spec = LoadScenarioFromArgs(*args);
+    const scenarios::ShardSpec shard_spec = scenarios::ParseShard(*shard, "--shard");
+    const scenarios::ScenarioSpec base = LoadScenarioFromArgs(*args);
+    // items: the scenario's seeds (--seed-set) or its one seed, sorted by "<scenario>|s<seed>"
+    std::vector<uint64_t> seeds;
+    if (seed_set->empty()) seeds.push_back(base.seed);
+    else if (*seed_set == "train" || *seed_set == "all") seeds.insert(seeds.end(), base.train_seeds.begin(), base.train_seeds.end());
+    if (*seed_set == "test" || *seed_set == "all") seeds.insert(seeds.end(), base.test_seeds.begin(), base.test_seeds.end());
+    if (!seed_set->empty() && *seed_set != "train" && *seed_set != "test" && *seed_set != "all")
+      throw InputError("--seed-set " + *seed_set + ": expected train, test or all");
+    if (seeds.empty()) throw InputError("--seed-set " + *seed_set + ": scenario " + base.name + " lists no such seeds");
+    std::vector<std::string> keys;
+    for (uint64_t s : seeds) keys.push_back(base.name + "|s" + std::to_string(s));
+    const std::vector<size_t> mine = scenarios::ShardByKey(keys, shard_spec);
+    if (mine.empty()) std::cout << "shard " << shard_spec.Text() << ": no items\n";
+    for (size_t item : mine) {
+    scenarios::ScenarioSpec spec = base;
+    if (!seed_set->empty()) scenarios::ApplyOverrides(&spec, std::nullopt, seeds[item], {});
+    const std::filesystem::path item_out =
+        seed_set->empty() ? std::filesystem::path(*out) : std::filesystem::path(*out) / ("seed-" + std::to_string(seeds[item]));
     scenarios::GenerateOptions options;
-    options.out = *out;
+    options.out = item_out;
     options.existing = *resume  ? scenarios::ExistingOutput::kResume
                        : *force ? scenarios::ExistingOutput::kForce
                                 : scenarios::ExistingOutput::kRefuse;
@@ -43,7 +68,8 @@ void RegisterGenerateCommand(CLI::App& app) {
     if (summary.frames_rendered > 0)
       std::cout << ", " << FormatFixed(summary.CameraFramesPerSecond(), 1) << " camera-frames/s";
     std::cout << "\n";
-    for (const auto& s : summary.sequences) std::cout << "  " << (std::filesystem::path(*out) / s).string() << "\n";
+    for (const auto& s : summary.sequences) std::cout << "  " << (item_out / s).string() << "\n";
+    }
   });
 }
 

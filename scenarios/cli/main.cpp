@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   ldt::cli::RegisterTrainCommand(app);
   ldt::cli::RegisterTrainReidCommand(app);
   ldt::cli::RegisterRunCommand(app);
+  ldt::cli::RegisterRegressCommand(app);
+  ldt::cli::RegisterTuneCommand(app);
+  ldt::cli::RegisterMergeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

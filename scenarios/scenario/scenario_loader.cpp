@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "common/text.h"
 #include "robot/camera_spec.h"
+#include "scenarios/regress/expectation_parse.h"
 #include "scenarios/scenario/default_scenario.h"
 #include "scenarios/scenario/yaml_fields.h"
 
@@ -306,7 +307,7 @@ ScenarioSpec ParseScenario(const std::string& text, const std::string& source_na
   const YamlFields root(doc, source_name, "",
                         {"name", "description", "scene", "frames", "duration", "fps", "seed",
                          "train_seeds", "test_seeds", "robot", "cameras", "people", "render",
-                         "output", "lighting", "camera_model"});
+                         "output", "lighting", "camera_model", "expectations", "tiers"});
   ScenarioSpec s;
   s.source = source_name;
   s.name = root.RequiredString("name");
@@ -379,6 +380,7 @@ ScenarioSpec ParseScenario(const std::string& text, const std::string& source_na
   s.output = ParseOutput(root);
   s.lighting = ParseLighting(root);
   s.camera_model = ParseCameraModel(root, s.seed);
+  ParseRegressionKeys(root, &s);  // expectations: and tiers: (scenarios/regress/)
   return s;
 }
 

@@ -1,12 +1,14 @@
 #pragma once
 // A scenario: what a user writes in a scenario YAML file, validated and immutable.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "robot/base_motion.h"
 #include "robot/robot_model.h"
+#include "scenarios/regress/expectation_spec.h"
 #include "scenes/scene.h"
 #include "sim/camera_model/camera_model.h"
 #include "sim/crowd/crowd_spec.h"
@@ -43,6 +45,8 @@ struct ScenarioSpec {
   OutputOptions output;
   sim::LightingScheduleSpec lighting;               // `lighting:` (default: normal, no events)
   std::optional<sim::CameraModelConfig> camera_model;  // `camera_model:`; absent: clean renders
+  std::vector<TrackerExpectation> expectations;     // `expectations:` (full tier), see regress/
+  std::map<std::string, TierSpec> tiers;            // `tiers:` by name ("short")
 };
 
 }  // namespace ldt::scenarios

@@ -8,7 +8,8 @@ namespace ldt::sim {
 struct RenderQuality {
   int offscreen_samples = 0;  // MSAA samples (MuJoCo default 4)
   int shadow_size = 1024;     // shadow map size, px (MuJoCo default 4096)
-  bool shadows = false;       // shadow casting by lights flagged cast_shadow (MuJoCo default on)
+  bool shadows = false;       // every scene light casts shadows (MuJoCo default on); off: only
+                              // lights the scene flags cast_shadow
   int num_slices = 12;        // tessellation of curved geoms (MuJoCo default 28)
   int num_stacks = 6;         // (MuJoCo default 16)
   int num_quads = 2;          // (MuJoCo default 4)

@@ -52,7 +52,7 @@ std::string WorldMjcf(const WorldSpec& spec) {
        << Triple(light.dir) << "\" diffuse=\"" << Triple(light.diffuse) << "\" ambient=\""
        << Triple(light.ambient) << "\" specular=\"0.1 0.1 0.1\" directional=\""
        << (light.directional ? "true" : "false") << "\" castshadow=\""
-       << (light.cast_shadow ? "true" : "false") << "\" cutoff=\"" << light.cutoff_deg
+       << (light.cast_shadow || q.shadows ? "true" : "false") << "\" cutoff=\"" << light.cutoff_deg
        << "\" exponent=\"" << light.exponent << "\"/>\n";
   }
   os << spec.scene.worldbody_mjcf << "\n"

@@ -1,5 +1,8 @@
 add_subdirectory(metrics)
 add_subdirectory(run)
 add_subdirectory(suite)
+add_subdirectory(regress)
+add_subdirectory(tune)
+add_subdirectory(shard)
 ldtrack_add_test(scenarios_scenario_test SOURCES scenario/scenario_loader_test.cpp LIBS ldtrack_scenarios)
 ldtrack_add_test(scenarios_generate_test SOURCES generate/generate_test.cpp LIBS ldtrack_scenarios)

@@ -68,7 +68,23 @@ void LdTracker::Reset() {
 }
 
 FrameOutputs LdTracker::Infer(const cv::Mat& image, const std::vector<TrackQuery>& queries) {
-  const int width = image.cols, height = image.rows;
+  return InferFromMemory(Encode(image), image.cols, image.rows, queries);
+}
+
+Memory LdTracker::Encode(const cv::Mat& image) {
+  torch::NoGradGuard no_grad;
+  return net_->Encode(net_->Preprocess(image, device_));
+}
+
+std::vector<Track> LdTracker::UpdateFromMemory(const Memory& memory, int width, int height) {
+  FrameOutputs outputs = InferFromMemory(memory, width, height, manager_.Queries());
+  std::vector<Track> tracks;
+  for (const ManagedTrack& t : manager_.Step(outputs)) tracks.push_back({t.id, t.box, t.score});
+  return tracks;
+}
+
+FrameOutputs LdTracker::InferFromMemory(const Memory& memory, int width, int height,
+                                        const std::vector<TrackQuery>& queries) {
   // track queries: embedding and last box (normalised cxcywh) of every live track
   TrackQueries tq = net_->NoTracks(device_);
   if (!queries.empty()) {
@@ -89,7 +105,7 @@ FrameOutputs LdTracker::Infer(const cv::Mat& image, const std::vector<TrackQuery
     tq.embeddings = emb.to(device_);
     tq.boxes = boxes.clamp(1e-4, 1.0).to(device_);
   }
-  FramePrediction p = net_->Infer(net_->Preprocess(image, device_), tq, rng_);
+  FramePrediction p = net_->InferFromMemory(memory, tq, rng_);
   FrameOutputs out;
   out.boxes = ToOutputs(p.box_scores, p.boxes, p.box_embeddings, width, height);
   out.tracks = ToOutputs(p.track_scores, p.track_boxes, p.track_embeddings, width, height);

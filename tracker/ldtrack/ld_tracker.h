@@ -39,6 +39,13 @@ class LdTracker : public Tracker {
   /// The raw per-frame outputs for the given track queries (what TrackManager::Step consumes),
   /// boxes in px of `image`. Advances the noise generator like Update.
   FrameOutputs Infer(const cv::Mat& image, const std::vector<TrackQuery>& queries);
+  /// SFEN on one image (no gradients): the part of a frame's inference that does not depend on
+  /// the tracks, so a tuning run can compute it once per frame and reuse it for every threshold.
+  Memory Encode(const cv::Mat& image);
+  /// Infer from an encoded frame of a `width` x `height` px image (identical outputs to Infer).
+  FrameOutputs InferFromMemory(const Memory& memory, int width, int height, const std::vector<TrackQuery>& queries);
+  /// Update from an encoded frame (identical tracks to Update on the image it came from).
+  std::vector<Track> UpdateFromMemory(const Memory& memory, int width, int height);
 
   const LdTrackConfig& Config() const { return config_; }
   const TrackManager& Manager() const { return manager_; }

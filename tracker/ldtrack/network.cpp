@@ -53,9 +53,14 @@ TrackQueries LdTrackNetImpl::NoTracks(const torch::Device& device) const {
 FramePrediction LdTrackNetImpl::Infer(const torch::Tensor& image, const TrackQueries& tracks,
                                       std::mt19937_64& rng) {
   torch::NoGradGuard no_grad;
-  const torch::Device device = image.device();
+  return InferFromMemory(Encode(image), tracks, rng);
+}
+
+FramePrediction LdTrackNetImpl::InferFromMemory(const Memory& memory, const TrackQueries& tracks,
+                                                std::mt19937_64& rng) {
+  torch::NoGradGuard no_grad;
+  const torch::Device device = memory.tokens.device();
   const int64_t n_box = config_.num_boxes;
-  Memory memory = Encode(image);
   // x_S ~ N(0, I) in box-signal space
   auto x = SeededNormal(rng, {1, n_box, 4}).to(device);
   DecoderOutput out;

@@ -47,6 +47,9 @@ class LdTrackNetImpl : public torch::nn::Module {
   /// Inference for one frame (no gradients): x_S ~ N(0, I) from `rng`, DDIM steps S -> 0; the
   /// track queries take part in every step and their last outputs are returned.
   FramePrediction Infer(const torch::Tensor& image, const TrackQueries& tracks, std::mt19937_64& rng);
+  /// The same from an already encoded frame (Encode(image)): what a tuning run reuses when only
+  /// the track-management thresholds change. Draws from `rng` exactly as Infer does.
+  FramePrediction InferFromMemory(const Memory& memory, const TrackQueries& tracks, std::mt19937_64& rng);
   /// Empty track queries on `device`.
   TrackQueries NoTracks(const torch::Device& device) const;
 

@@ -199,21 +199,21 @@ TEST(ScenarioErrors, LightingBlock) {
   EXPECT_EQ(ErrorOf(std::string(kBase) + "lighting:\n  preset: gloomy\n"),
             "t.yaml:4: lighting.preset: expected one of normal, dark, got \"gloomy\"");
   EXPECT_EQ(ErrorOf(std::string(kBase) + "lighting:\n  events:\n    - {type: ramp, time: 2, level: 0.5}\n"),
-            "t.yaml:5: lighting.events[0].end_time: missing (required)");
+            "t.yaml:5: lighting.events[0].end_time: required number is missing");
   EXPECT_EQ(ErrorOf(std::string(kBase) + "lighting:\n  events:\n    - {type: step, time: 1, level: 1.5}\n"),
             "t.yaml:4: lighting.events[0].level: must be in [0, 1], got 1.5");
   EXPECT_EQ(ErrorOf(std::string(kBase) + "lighting:\n  events:\n    - {type: step, time: 1, level: 0.5, "
                                          "end_time: 2}\n"),
             "t.yaml:5: lighting.events[0].end_time: a step has no end_time");
   EXPECT_EQ(ErrorOf(std::string(kBase) + "lighting:\n  brightness: 2\n"),
-            "t.yaml:4: lighting.brightness: unknown key (known: preset, events)");
+            "t.yaml:4: lighting.brightness: unknown key (known keys: preset, events)");
 }
 
 TEST(ScenarioErrors, CameraModelBlock) {
   EXPECT_EQ(ErrorOf(std::string(kBase) + "camera_model:\n  jpeg: {quality: 0}\n"),
             "t.yaml:4: camera_model.jpeg.quality: must be in [1, 100], got 0");
   EXPECT_EQ(ErrorOf(std::string(kBase) + "camera_model:\n  noise: {sigma: 2}\n"),
-            "t.yaml:4: camera_model.noise.sigma: unknown key (known: enabled, sigma_per_gain)");
+            "t.yaml:4: camera_model.noise.sigma: unknown key (known keys: enabled, sigma_per_gain)");
   EXPECT_EQ(ErrorOf(std::string(kBase) + "camera_model:\n  auto_exposure: {time_constant: fast}\n"),
             "t.yaml:4: camera_model.auto_exposure.time_constant: expected a number, got \"fast\"");
   const ScenarioSpec off = ParseScenario(std::string(kBase) + "camera_model: {enabled: false}\n", "t.yaml");

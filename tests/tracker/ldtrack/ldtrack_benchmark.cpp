@@ -69,10 +69,10 @@ void BM_TrainStep(benchmark::State& state, const std::string& profile) {
   state.counters["peak_rss_MB"] = PeakRssMb();
 }
 
-BENCHMARK_CAPTURE(BM_Inference, Small, std::string("small"))->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK_CAPTURE(BM_Inference, Paper, std::string("paper"))->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK_CAPTURE(BM_TrainStep, Small, std::string("small"))->Unit(benchmark::kMillisecond)->Iterations(10);
-BENCHMARK_CAPTURE(BM_TrainStep, Paper, std::string("paper"))->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Inference, Small, std::string("small"))->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_Inference, Paper, std::string("paper"))->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK_CAPTURE(BM_TrainStep, Small, std::string("small"))->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
+BENCHMARK_CAPTURE(BM_TrainStep, Paper, std::string("paper"))->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace
 }  // namespace ldt::tracker::ldtrack
