@@ -119,8 +119,11 @@ RunSummary RunTracking(const RunOptions& o) {
   std::unique_ptr<FrameDetector> detector = MakeFrameDetector(o.detector, o.config, source->Seed());
   const size_t nt = o.trackers.size(), ns = sequences.size();
   std::vector<std::vector<std::unique_ptr<tracker::Tracker>>> trackers(nt);
+  tracker::TrackerConfigs configs = o.config.trackers;
+  if (o.config.ldtrack_given) configs.ldtrack = o.config.ldtrack;
+  configs.ldtrack_seed = source->Seed();
   for (size_t t = 0; t < nt; ++t)
-    for (size_t s = 0; s < ns; ++s) trackers[t].push_back(tracker::MakeTracker(o.trackers[t], o.config.trackers));
+    for (size_t s = 0; s < ns; ++s) trackers[t].push_back(tracker::MakeTracker(o.trackers[t], configs));
   const std::string video_tracker = o.video_tracker.empty() ? o.trackers.front() : o.video_tracker;
   const size_t video_t = std::find(o.trackers.begin(), o.trackers.end(), video_tracker) - o.trackers.begin();
   std::vector<std::unique_ptr<OverlayVideo>> videos;

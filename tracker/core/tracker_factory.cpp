@@ -1,5 +1,9 @@
 #include "tracker/core/tracker_factory.h"
 
+#include <filesystem>
+
+#include "tracker/ldtrack/ld_tracker.h"
+
 #include "common/error.h"
 #include "tracker/bytetrack/bytetrack_tracker.h"
 #include "tracker/deepsort/deepsort_tracker.h"
@@ -8,7 +12,7 @@
 
 namespace ldt::tracker {
 
-std::vector<std::string> TrackerNames() { return {"sort", "deepsort", "bytetrack"}; }
+std::vector<std::string> TrackerNames() { return {"sort", "deepsort", "bytetrack", "ldtrack"}; }
 
 std::unique_ptr<Tracker> MakeTracker(const std::string& name, const TrackerConfigs& configs) {
   if (name == "sort") return std::make_unique<SortTracker>(configs.sort);
@@ -17,6 +21,14 @@ std::unique_ptr<Tracker> MakeTracker(const std::string& name, const TrackerConfi
     configs.deepsort.Validate();
     return std::make_unique<DeepSortTracker>(configs.deepsort,
                                              MakeEmbedder(configs.deepsort.reid_weights));
+  }
+  if (name == "ldtrack") {
+    const std::filesystem::path weights =
+        configs.ldtrack_weights.empty() ? ldtrack::DefaultWeightsPath() : configs.ldtrack_weights;
+    if (!std::filesystem::exists(weights))
+      throw InputError(weights.string() + ": LDTrack weights not found (train them with `ldtrack train`)");
+    return std::make_unique<ldtrack::LdTracker>(weights, torch::kCPU, configs.ldtrack_seed,
+                                                configs.ldtrack ? &*configs.ldtrack : nullptr);
   }
   std::string valid;
   for (const std::string& n : TrackerNames()) valid += (valid.empty() ? "" : ", ") + n;

@@ -1,12 +1,14 @@
 #pragma once
 // Builds a tracker by name from one bundle of per-tracker configurations.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "tracker/bytetrack/bytetrack_config.h"
 #include "tracker/core/tracker.h"
 #include "tracker/deepsort/deepsort_config.h"
+#include "tracker/ldtrack/config.h"
 #include "tracker/sort/sort_config.h"
 
 namespace ldt::tracker {
@@ -16,6 +18,10 @@ struct TrackerConfigs {
   SortConfig sort;
   DeepSortConfig deepsort;
   ByteTrackConfig bytetrack;
+  /// LDTrack's track-management thresholds; unset: those stored with the weights.
+  std::optional<ldtrack::TrackManagementConfig> ldtrack;
+  std::string ldtrack_weights;  ///< LDTrack weights file; empty: the committed small weights
+  uint64_t ldtrack_seed = 0;    ///< seed of LDTrack's noise boxes Z_T^S
 };
 
 /// Names MakeTracker accepts, in the order error messages list them.

@@ -1,0 +1,197 @@
+#include "scenarios/tune/tune_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/progress_bar.h"
+#include "common/text.h"
+#include "scenarios/metrics/evaluation.h"
+#include "scenarios/regress/regress.h"
+#include "scenarios/tune/tune_cache.h"
+#include "tracker/core/tracker_factory.h"
+#include "tracker/ldtrack/ld_tracker.h"
+#include "tracker/ldtrack/weights.h"
+
+namespace ldt::scenarios {
+namespace fs = std::filesystem;
+namespace {
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+void AppendRow(std::string* out, int frame, const tracker::Track& t) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "%d,%d,%.2f,%.2f,%.2f,%.2f,%.4f,-1,-1,-1\n", frame, t.id, t.box.left, t.box.top,
+                t.box.width, t.box.height, t.score);
+  *out += buf;
+}
+
+// LDTrack's network, loaded once per tune run (empty for the baselines)
+struct LdModel {
+  tracker::ldtrack::LdTrackConfig config;
+  tracker::ldtrack::LdTrackNet net{nullptr};
+};
+
+std::unique_ptr<tracker::Tracker> BuildTracker(const std::string& name, const RunConfig& config, uint64_t seed,
+                                               const LdModel& model) {
+  if (name == "ldtrack") {
+    tracker::ldtrack::LdTrackConfig c = model.config;
+    c.tracking = config.ldtrack;
+    return std::make_unique<tracker::ldtrack::LdTracker>(model.net, c, torch::kCPU, seed);
+  }
+  return tracker::MakeTracker(name, config.trackers);
+}
+
+// the tracker on every cached sequence; result files into `work`, inputs for the evaluator back
+std::vector<metrics::SequenceInput> TrackScenario(const CachedScenario& c, const std::string& name,
+                                                  const RunConfig& config, const fs::path& work,
+                                                  const LdModel& model) {
+  std::vector<metrics::SequenceInput> inputs;
+  std::unique_ptr<tracker::Tracker> t = BuildTracker(name, config, c.seed, model);
+  auto* ld = dynamic_cast<tracker::ldtrack::LdTracker*>(t.get());
+  for (const CachedSequence& seq : c.sequences) {
+    t->Reset();
+    std::string rows;
+    for (size_t f = 0; f < seq.detections.size(); ++f) {
+      tracker::FrameInput input;
+      input.image = seq.images.empty() ? nullptr : &seq.images[f];
+      input.detections = seq.detections[f];
+      input.frame_index = static_cast<int>(f);
+      const std::vector<tracker::Track> tracks =
+          ld != nullptr && !seq.memories.empty()
+              ? ld->UpdateFromMemory(seq.memories[f], seq.desc.width, seq.desc.height)
+              : t->Update(input);
+      for (const tracker::Track& track : tracks) AppendRow(&rows, static_cast<int>(f) + 1, track);
+    }
+    const fs::path result = work / (seq.desc.name + ".txt");
+    WriteFileAtomic(result, rows);
+    metrics::SequenceInput in;
+    in.name = seq.desc.name;
+    in.gt_file = c.gt_root / seq.desc.name / "gt" / "gt.txt";
+    in.result_file = result;
+    in.seqinfo = c.gt_root / seq.desc.name / "seqinfo.ini";
+    inputs.push_back(in);
+  }
+  return inputs;
+}
+
+}  // namespace
+
+std::vector<std::string> TuneMetricNames() { return {"MOTA", "IDF1", "HOTA"}; }
+std::vector<std::string> TuneColumns() { return {"HOTA", "MOTA", "IDF1", "MOTP", "IDSW", "FP", "FN"}; }
+
+double RoundMetric(const std::string& column, double value) {
+  if (column == "IDSW" || column == "FP" || column == "FN") return static_cast<double>(std::llround(value));
+  return std::stod(FormatFixed(value, 6));
+}
+
+void CheckTuneOptions(const TuneOptions& o) {
+  if (o.scenarios.empty()) throw InputError("give at least one SCENARIO");
+  const auto metrics = TuneMetricNames();
+  if (std::find(metrics.begin(), metrics.end(), o.metric) == metrics.end())
+    throw InputError("--metric " + o.metric + ": expected MOTA, IDF1 or HOTA");
+  CheckGrid(o.tracker, o.axes, RunConfig{});
+  if (o.out.empty()) throw InputError("give -o OUT");
+  for (size_t i = 0; i < o.scenarios.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (o.scenarios[i].name == o.scenarios[j].name)
+        throw InputError("scenario " + o.scenarios[i].name + " is given twice (sequence names would collide)");
+}
+
+TuneResult RunTune(const TuneOptions& o) {
+  CheckTuneOptions(o);
+  TuneResult r;
+  r.tracker = o.tracker;
+  r.detector = o.tracker == "ldtrack" ? "ldtrack" : o.detector;
+  r.metric = o.metric;
+  r.axes = o.axes;
+  r.shard = o.shard.Text();
+  r.grid_size = GridSize(o.axes);
+  for (const ScenarioSpec& s : o.scenarios) r.scenarios.push_back(s.name + "@" + std::to_string(s.seed));
+  const std::vector<size_t> points = ShardItems(r.grid_size, o.shard);
+  if (points.empty()) return r;
+
+  // capture once: frames, ground truth, detections (+ embeddings), images for LDTrack
+  const RunConfig defaults;
+  CaptureOptions capture;
+  capture.detector = o.detector;
+  capture.keep_images = o.tracker == "ldtrack";
+  capture.embed = o.tracker == "deepsort";
+  capture.progress = o.progress;
+  const fs::path cache = o.out / "cache";
+  std::vector<CachedScenario> cached;
+  const auto capture_all = [&]() {
+    const auto start = Clock::now();
+    cached.clear();
+    for (const ScenarioSpec& s : o.scenarios)
+      cached.push_back(CaptureScenario(s, defaults, capture, cache / (s.name + "-s" + std::to_string(s.seed)) / "gt"));
+    r.capture_seconds += Since(start);
+  };
+  LdModel model;
+  if (o.tracker == "ldtrack") {
+    at::set_num_threads(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    tracker::ldtrack::LoadedModel loaded = tracker::ldtrack::LoadWeights(
+        o.ldtrack_weights.empty() ? tracker::ldtrack::DefaultWeightsPath() : o.ldtrack_weights, torch::kCPU);
+    model.config = loaded.config;
+    model.net = loaded.net;
+    model.net->eval();
+  }
+  if (o.cache) {
+    capture_all();
+    // LDTrack: SFEN once per frame; the decoder and track manager re-run per grid point
+    if (o.tracker == "ldtrack") {
+      const auto start = Clock::now();
+      for (CachedScenario& c : cached) {
+        tracker::ldtrack::LdTracker encoder(model.net, model.config, torch::kCPU, c.seed);
+        for (CachedSequence& seq : c.sequences) {
+          for (const cv::Mat& image : seq.images) seq.memories.push_back(encoder.Encode(image));
+          seq.images.clear();
+        }
+      }
+      r.encode_seconds = Since(start);
+    }
+  }
+
+  // every grid point: the tracker on the cached inputs, then the evaluator
+  const fs::path work = o.out / ".work";
+  ProgressBar bar("tune " + o.tracker + " (" + std::to_string(points.size()) + " points)",
+                  static_cast<int64_t>(points.size()), "points/s");
+  for (size_t n = 0; n < points.size(); ++n) {
+    if (!o.cache) capture_all();
+    const auto start = Clock::now();
+    TuneRow row;
+    row.point = points[n];
+    row.values = GridPointValues(o.axes, row.point);
+    const RunConfig config = ApplyGridPoint(defaults, o.tracker, o.axes, row.values);
+    std::vector<metrics::SequenceInput> inputs;
+    for (const CachedScenario& c : cached) {
+      auto in = TrackScenario(c, o.tracker, config, work, model);
+      inputs.insert(inputs.end(), in.begin(), in.end());
+    }
+    metrics::EvalOptions eval;
+    eval.benchmark = metrics::Benchmark::kMOT17;
+    const metrics::EvaluationReport report = metrics::Evaluate(inputs, eval, o.tracker);
+    for (const std::string& col : TuneColumns()) row.metrics[col] = RoundMetric(col, MetricValue(report.combined, col));
+    r.rows.push_back(std::move(row));
+    r.tracking_seconds += Since(start);
+    if (o.progress) bar.Update(static_cast<int64_t>(n + 1), o.metric + " " + FormatFixed(r.rows.back().metrics[o.metric], 3));
+  }
+  if (o.progress) bar.Finish();
+  fs::remove_all(work);
+  return r;
+}
+
+const TuneRow& BestRow(const TuneResult& r) {
+  LDT_CHECK(!r.rows.empty(), "no grid points evaluated");
+  const TuneRow* best = &r.rows.front();
+  for (const TuneRow& row : r.rows) {
+    const double v = row.metrics.at(r.metric), b = best->metrics.at(r.metric);
+    if (v > b || (v == b && row.point < best->point)) best = &row;
+  }
+  return *best;
+}
+
+}  // namespace ldt::scenarios

@@ -1,0 +1,1 @@
+ldtrack_add_test(scenarios_shard_test SOURCES shard_test.cpp LIBS ldtrack_scenarios)

@@ -1,0 +1,143 @@
+// `ldtrack tune` on a tiny grid over a tiny scenario (SORT, so it is fast), and `ldtrack merge`
+// of its shards: the same CSV rows in the same order, the same table, best.yaml and plots.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "scenarios/regress/regress.h"
+#include "scenarios/scenario/scenario_loader.h"
+#include "scenarios/tune/merge.h"
+#include "scenarios/tune/tune_outputs.h"
+#include "scenarios/tune/tune_run.h"
+#include "tracker/ldtrack/weights.h"
+
+namespace ldt::scenarios {
+namespace {
+namespace fs = std::filesystem;
+
+ScenarioSpec Tiny() {
+  return ParseScenario(
+      "name: tiny_tune\nscene: corridor\nframes: 12\nseed: 5\ncameras: [front]\n"
+      "robot:\n  motion: {type: still, pose: [0, 0, 0]}\n"
+      "people:\n  - {count: 1, spawn: [3.0, 0.3], behaviour: stand}\n"
+      "  - {count: 1, spawn: [2.0, -1.0], waypoints: [[2.0, 1.0]], speed: 1.0}\n"
+      "render: {width: 160, height: 120, offsamples: 0, shadows: false}\n",
+      "tiny.yaml");
+}
+
+TuneOptions Options(const fs::path& out, ShardSpec shard) {
+  TuneOptions o;
+  o.scenarios = {Tiny()};
+  o.tracker = "sort";
+  o.axes = {ParseGridArg("max_age=1,5"), ParseGridArg("min_hits=1:3:1")};
+  o.metric = "IDF1";
+  o.shard = shard;
+  o.out = out;
+  o.progress = false;
+  return o;
+}
+
+void RunShard(const fs::path& out, ShardSpec shard) { WriteTuneOutputs(RunTune(Options(out, shard)), out); }
+
+TEST(TuneMergeTest, MergedShardsEqualTheUnshardedRun) {
+  const fs::path dir = fs::temp_directory_path() / "ldtrack_tune_merge_test";
+  fs::remove_all(dir);
+  RunShard(dir / "whole", ShardSpec{1, 1});
+  for (int k = 1; k <= 4; ++k) RunShard(dir / ("s" + std::to_string(k)), ShardSpec{k, 4});
+  // 6 points over 4 shards: 2, 2, 1, 1 rows
+  EXPECT_EQ(ReadTuneOutputs(dir / "s1").rows.size(), 2u);
+  EXPECT_EQ(ReadTuneOutputs(dir / "s4").rows.size(), 1u);
+  EXPECT_FALSE(fs::exists(dir / "s1" / "best.yaml"));
+  const MergeSummary m = MergeOutputs({dir / "s3", dir / "s1", dir / "s4", dir / "s2"}, dir / "merged", "");
+  EXPECT_EQ(m.kind, "tune");
+  EXPECT_EQ(m.items, 6u);
+  for (const char* f : {"tune.csv", "tune.md", "best.yaml", "tune.json", "heatmap.png", "line_max_age.png",
+                        "line_min_hits.png"})
+    EXPECT_EQ(ReadFile(dir / "merged" / f), ReadFile(dir / "whole" / f)) << f;
+  // the CSV: header and one row per point in point order
+  const std::string csv = ReadFile(dir / "whole" / "tune.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "point,max_age,min_hits,HOTA,MOTA,IDF1,MOTP,IDSW,FP,FN");
+  EXPECT_EQ(ReadTuneOutputs(dir / "whole").rows.at(4).values, (std::vector<std::string>{"5", "2"}));
+  // best.yaml is a run config
+  const RunConfig best = LoadRunConfig(dir / "whole" / "best.yaml");
+  const TuneRow& b = BestRow(ReadTuneOutputs(dir / "whole"));
+  EXPECT_EQ(best.trackers.sort.max_age, std::stoi(b.values[0]));
+  EXPECT_EQ(best.trackers.sort.min_hits, std::stoi(b.values[1]));
+
+  // a missing shard or a shard given twice is refused with the points named
+  try {
+    MergeOutputs({dir / "s1", dir / "s2", dir / "s3"}, dir / "bad", "");
+    ADD_FAILURE() << "merged an incomplete set";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "shards hold 5 of 6 grid points; missing points: 3");
+  }
+  try {
+    MergeOutputs({dir / "s1", dir / "s1", dir / "s2", dir / "s3", dir / "s4"}, dir / "bad", "");
+    ADD_FAILURE() << "merged a duplicate shard";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "grid point 0 appears in two shards");
+  }
+  fs::remove_all(dir);
+}
+
+TEST(TuneMergeTest, CachedAndUncachedRunsAgree) {
+  const fs::path dir = fs::temp_directory_path() / "ldtrack_tune_cache_test";
+  fs::remove_all(dir);
+  TuneOptions o = Options(dir / "cached", ShardSpec{1, 3});
+  const TuneResult cached = RunTune(o);
+  o.cache = false;
+  o.out = dir / "uncached";
+  const TuneResult uncached = RunTune(o);
+  EXPECT_EQ(TuneCsv(cached), TuneCsv(uncached));
+  fs::remove_all(dir);
+}
+
+// LDTrack: SFEN cached once per frame, decoder + track manager per point == the full network
+// per point (a randomly initialised "tiny" network, so no committed weights are needed)
+TEST(TuneMergeTest, LdTrackEncoderCacheGivesTheSameResults) {
+  const fs::path dir = fs::temp_directory_path() / "ldtrack_tune_ld_cache_test";
+  fs::remove_all(dir);
+  torch::manual_seed(3);
+  tracker::ldtrack::LdTrackConfig config = tracker::ldtrack::LdTrackConfig::Profile("tiny");
+  config.tracking.sigma_cls = 0.05;  // an untrained network scores low; keep some tracks alive
+  tracker::ldtrack::LdTrackNet net(config.model);
+  tracker::ldtrack::SaveWeights(net, config, dir / "tiny.pt");
+  TuneOptions o = Options(dir / "cached", ShardSpec{1, 1});
+  o.tracker = "ldtrack";
+  o.axes = {ParseGridArg("n_reid=0,5"), ParseGridArg("sigma_cls=0.02,0.05")};
+  o.ldtrack_weights = dir / "tiny.pt";
+  const TuneResult cached = RunTune(o);
+  o.cache = false;
+  o.out = dir / "uncached";
+  const TuneResult uncached = RunTune(o);
+  ASSERT_EQ(cached.rows.size(), 4u);
+  EXPECT_EQ(TuneCsv(cached), TuneCsv(uncached));
+  EXPECT_GT(cached.encode_seconds, 0.0);
+  fs::remove_all(dir);
+}
+
+TEST(TuneMergeTest, RegressShardsMergeToTheUnshardedVerdicts) {
+  RegressResult a, b, whole;
+  a.tier = b.tier = whole.tier = "short";
+  RegressCase c1, c2, c3;
+  c1.scenario = "alpha"; c1.tracker = "sort"; c1.detector = "sim";
+  c2.scenario = "alpha"; c2.tracker = "bytetrack"; c2.detector = "sim";
+  c3.scenario = "beta"; c3.tracker = "sort"; c3.detector = "sim"; c3.error = "render failed";
+  a.cases = {c3};
+  b.cases = {c2, c1};
+  whole.cases = {c2, c1, c3};  // sorted by key: alpha|..|bytetrack, alpha|..|sort, beta
+  const RegressResult m = MergeRegress({a, b}, {"a", "b"});
+  EXPECT_EQ(RegressToJson(m).dump(), RegressToJson(whole).dump());
+  EXPECT_EQ(FailureLines(m), (std::vector<std::string>{"FAIL beta sort error: render failed"}));
+  try {
+    MergeRegress({a, a}, {"a", "a2"});
+    ADD_FAILURE() << "duplicate case merged";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "test case beta|s0|sim|sort appears in two shards");
+  }
+}
+
+}  // namespace
+}  // namespace ldt::scenarios
