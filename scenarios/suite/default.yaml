@@ -35,3 +35,16 @@ render:
 output:
   min_visibility: 0.1
   jpeg_quality: 95
+
+# Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
+# thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
+# (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+tiers:
+  short:
+    frames: 120
+    cameras: [front]
+    width: 320
+    height: 240
+    expectations:
+      sort: {MOTA: ">= 0.39", IDF1: ">= 0.51", HOTA: ">= 0.43", IDSW: "<= 6"}  # measured MOTA 0.492, IDF1 0.619, HOTA 0.537, IDSW 3
+      bytetrack: {MOTA: ">= 0.57", IDF1: ">= 0.66", HOTA: ">= 0.53", IDSW: "<= 4"}  # measured MOTA 0.675, IDF1 0.766, HOTA 0.639, IDSW 1

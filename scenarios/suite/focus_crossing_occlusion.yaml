@@ -37,3 +37,16 @@ render:
   offsamples: 0
   shadowsize: 1024
   shadows: false
+
+# Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
+# thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
+# (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+tiers:
+  short:
+    frames: 120
+    cameras: [front]
+    width: 320
+    height: 240
+    expectations:
+      sort: {MOTA: ">= 0.83", IDF1: ">= 0.59", HOTA: ">= 0.63", IDSW: "<= 4"}  # measured MOTA 0.932, IDF1 0.695, HOTA 0.731, IDSW 1
+      bytetrack: {MOTA: ">= 0.87", IDF1: ">= 0.88", HOTA: ">= 0.75", IDSW: "<= 3"}  # measured MOTA 0.976, IDF1 0.988, HOTA 0.856, IDSW 0

@@ -34,3 +34,16 @@ render:
   offsamples: 0
   shadowsize: 1024
   shadows: false
+
+# Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
+# thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
+# (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+tiers:
+  short:
+    frames: 120
+    cameras: [front]
+    width: 320
+    height: 240
+    expectations:
+      sort: {MOTA: ">= 0.56", IDF1: ">= 0.55", HOTA: ">= 0.47", IDSW: "<= 8"}  # measured MOTA 0.667, IDF1 0.653, HOTA 0.580, IDSW 5
+      bytetrack: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.59", IDSW: "<= 3"}  # measured MOTA 0.845, IDF1 0.916, HOTA 0.694, IDSW 0

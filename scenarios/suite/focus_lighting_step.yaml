@@ -35,3 +35,16 @@ render:
   offsamples: 0
   shadowsize: 1024
   shadows: false
+
+# Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
+# thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
+# (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+tiers:
+  short:
+    frames: 120
+    cameras: [front]
+    width: 320
+    height: 240
+    expectations:
+      sort: {MOTA: ">= 0.57", IDF1: ">= 0.69", HOTA: ">= 0.52", IDSW: "<= 5"}  # measured MOTA 0.675, IDF1 0.797, HOTA 0.625, IDSW 2
+      bytetrack: {MOTA: ">= 0.70", IDF1: ">= 0.79", HOTA: ">= 0.63", IDSW: "<= 3"}  # measured MOTA 0.806, IDF1 0.892, HOTA 0.734, IDSW 0

@@ -33,3 +33,16 @@ render:
   offsamples: 0
   shadowsize: 1024
   shadows: false
+
+# Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
+# thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
+# (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+tiers:
+  short:
+    frames: 120
+    cameras: [front]
+    width: 320
+    height: 240
+    expectations:
+      sort: {MOTA: ">= 0.53", IDF1: ">= 0.67", HOTA: ">= 0.60", IDSW: "<= 5"}  # measured MOTA 0.639, IDF1 0.778, HOTA 0.706, IDSW 2
+      bytetrack: {MOTA: ">= 0.57", IDF1: ">= 0.70", HOTA: ">= 0.59", IDSW: "<= 3"}  # measured MOTA 0.677, IDF1 0.808, HOTA 0.694, IDSW 0

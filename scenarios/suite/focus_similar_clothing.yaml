@@ -31,3 +31,16 @@ render:
   offsamples: 0
   shadowsize: 1024
   shadows: false
+
+# Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
+# thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
+# (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+tiers:
+  short:
+    frames: 120
+    cameras: [front]
+    width: 320
+    height: 240
+    expectations:
+      sort: {MOTA: ">= 0.02", IDF1: ">= 0.06", HOTA: ">= 0.00", IDSW: "<= 9"}  # measured MOTA 0.123, IDF1 0.160, HOTA 0.102, IDSW 6
+      bytetrack: {MOTA: ">= 0.42", IDF1: ">= 0.59", HOTA: ">= 0.39", IDSW: "<= 3"}  # measured MOTA 0.528, IDF1 0.691, HOTA 0.497, IDSW 0

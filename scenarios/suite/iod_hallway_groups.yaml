@@ -51,3 +51,16 @@ render:
   offsamples: 0
   shadowsize: 1024
   shadows: false
+
+# Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
+# thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
+# (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+tiers:
+  short:
+    frames: 120
+    cameras: [front]
+    width: 320
+    height: 240
+    expectations:
+      sort: {MOTA: ">= 0.25", IDF1: ">= 0.30", HOTA: ">= 0.18", IDSW: "<= 27"}  # measured MOTA 0.356, IDF1 0.402, HOTA 0.287, IDSW 18
+      bytetrack: {MOTA: ">= 0.49", IDF1: ">= 0.58", HOTA: ">= 0.38", IDSW: "<= 7"}  # measured MOTA 0.597, IDF1 0.689, HOTA 0.486, IDSW 4

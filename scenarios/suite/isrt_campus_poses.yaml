@@ -44,3 +44,16 @@ render:
   offsamples: 0
   shadowsize: 1024
   shadows: false
+
+# Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
+# thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
+# (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+tiers:
+  short:
+    frames: 120
+    cameras: [front]
+    width: 320
+    height: 240
+    expectations:
+      sort: {MOTA: ">= 0.43", IDF1: ">= 0.59", HOTA: ">= 0.50", IDSW: "<= 4"}  # measured MOTA 0.533, IDF1 0.698, HOTA 0.604, IDSW 1
+      bytetrack: {MOTA: ">= 0.53", IDF1: ">= 0.64", HOTA: ">= 0.54", IDSW: "<= 5"}  # measured MOTA 0.634, IDF1 0.741, HOTA 0.649, IDSW 2

@@ -38,3 +38,16 @@ render:
   offsamples: 0
   shadowsize: 1024
   shadows: false
+
+# Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
+# thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
+# (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+tiers:
+  short:
+    frames: 120
+    cameras: [front]
+    width: 320
+    height: 240
+    expectations:
+      sort: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.67", IDSW: "<= 3"}  # measured MOTA 0.842, IDF1 0.914, HOTA 0.772, IDSW 0
+      bytetrack: {MOTA: ">= 0.81", IDF1: ">= 0.85", HOTA: ">= 0.67", IDSW: "<= 3"}  # measured MOTA 0.912, IDF1 0.954, HOTA 0.771, IDSW 0

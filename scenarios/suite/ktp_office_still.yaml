@@ -37,3 +37,16 @@ render:
   offsamples: 0
   shadowsize: 1024
   shadows: false
+
+# Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
+# thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
+# (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+tiers:
+  short:
+    frames: 120
+    cameras: [front]
+    width: 320
+    height: 240
+    expectations:
+      sort: {MOTA: ">= 0.75", IDF1: ">= 0.82", HOTA: ">= 0.70", IDSW: "<= 3"}  # measured MOTA 0.853, IDF1 0.921, HOTA 0.807, IDSW 0
+      bytetrack: {MOTA: ">= 0.82", IDF1: ">= 0.85", HOTA: ">= 0.70", IDSW: "<= 3"}  # measured MOTA 0.920, IDF1 0.958, HOTA 0.809, IDSW 0

@@ -40,3 +40,16 @@ render:
   offsamples: 0
   shadowsize: 1024
   shadows: false
+
+# Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
+# thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
+# (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+tiers:
+  short:
+    frames: 120
+    cameras: [front]
+    width: 320
+    height: 240
+    expectations:
+      sort: {MOTA: ">= 0.80", IDF1: ">= 0.84", HOTA: ">= 0.72", IDSW: "<= 4"}  # measured MOTA 0.900, IDF1 0.945, HOTA 0.829, IDSW 1
+      bytetrack: {MOTA: ">= 0.84", IDF1: ">= 0.87", HOTA: ">= 0.73", IDSW: "<= 4"}  # measured MOTA 0.948, IDF1 0.971, HOTA 0.833, IDSW 1

@@ -43,3 +43,16 @@ render:
   offsamples: 0
   shadowsize: 1024
   shadows: false
+
+# Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
+# thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
+# (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+tiers:
+  short:
+    frames: 120
+    cameras: [front]
+    width: 320
+    height: 240
+    expectations:
+      sort: {MOTA: ">= 0.55", IDF1: ">= 0.60", HOTA: ">= 0.50", IDSW: "<= 7"}  # measured MOTA 0.653, IDF1 0.709, HOTA 0.602, IDSW 4
+      bytetrack: {MOTA: ">= 0.59", IDF1: ">= 0.70", HOTA: ">= 0.54", IDSW: "<= 4"}  # measured MOTA 0.690, IDF1 0.808, HOTA 0.643, IDSW 1

@@ -48,3 +48,16 @@ render:
   offsamples: 0
   shadowsize: 1024
   shadows: false
+
+# Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
+# thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
+# (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+tiers:
+  short:
+    frames: 120
+    cameras: [front]
+    width: 320
+    height: 240
+    expectations:
+      sort: {MOTA: ">= 0.22", IDF1: ">= 0.27", HOTA: ">= 0.28", IDSW: "<= 21"}  # measured MOTA 0.320, IDF1 0.379, HOTA 0.386, IDSW 14
+      bytetrack: {MOTA: ">= 0.52", IDF1: ">= 0.66", HOTA: ">= 0.49", IDSW: "<= 3"}  # measured MOTA 0.626, IDF1 0.770, HOTA 0.593, IDSW 0

@@ -44,3 +44,16 @@ render:
   offsamples: 0
   shadowsize: 1024
   shadows: false
+
+# Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
+# thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
+# (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+tiers:
+  short:
+    frames: 120
+    cameras: [front]
+    width: 320
+    height: 240
+    expectations:
+      sort: {MOTA: ">= 0.20", IDF1: ">= 0.28", HOTA: ">= 0.30", IDSW: "<= 50"}  # measured MOTA 0.308, IDF1 0.382, HOTA 0.403, IDSW 33
+      bytetrack: {MOTA: ">= 0.36", IDF1: ">= 0.50", HOTA: ">= 0.40", IDSW: "<= 7"}  # measured MOTA 0.467, IDF1 0.605, HOTA 0.501, IDSW 4

@@ -24,7 +24,8 @@ std::unique_ptr<Tracker> MakeTracker(const std::string& name, const TrackerConfi
   }
   if (name == "ldtrack") {
     const std::filesystem::path weights =
-        configs.ldtrack_weights.empty() ? ldtrack::DefaultWeightsPath() : configs.ldtrack_weights;
+        configs.ldtrack_weights.empty() ? ldtrack::DefaultWeightsPath()
+                                        : std::filesystem::path(configs.ldtrack_weights);
     if (!std::filesystem::exists(weights))
       throw InputError(weights.string() + ": LDTrack weights not found (train them with `ldtrack train`)");
     return std::make_unique<ldtrack::LdTracker>(weights, torch::kCPU, configs.ldtrack_seed,

@@ -62,7 +62,8 @@ TEST(TuneMergeTest, MergedShardsEqualTheUnshardedRun) {
   EXPECT_EQ(ReadTuneOutputs(dir / "whole").rows.at(4).values, (std::vector<std::string>{"5", "2"}));
   // best.yaml is a run config
   const RunConfig best = LoadRunConfig(dir / "whole" / "best.yaml");
-  const TuneRow& b = BestRow(ReadTuneOutputs(dir / "whole"));
+  const TuneResult whole = ReadTuneOutputs(dir / "whole");
+  const TuneRow& b = BestRow(whole);
   EXPECT_EQ(best.trackers.sort.max_age, std::stoi(b.values[0]));
   EXPECT_EQ(best.trackers.sort.min_hits, std::stoi(b.values[1]));
 
