@@ -8,7 +8,7 @@ function(ldtrack_add_test name)
   target_compile_options(${name} PRIVATE ${LDTRACK_WARNINGS})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
-    LDTRACK_SOURCE_DIR="${LDTRACK_SOURCE_ROOT}" LDTRACK_SHARED_DIR="${LDTRACK_SOURCE_ROOT}/../shared")
+    LDTRACK_SOURCE_DIR="${LDTRACK_SOURCE_ROOT}" LDTRACK_TEST_DATA_DIR="${LDTRACK_SOURCE_ROOT}/tests/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 

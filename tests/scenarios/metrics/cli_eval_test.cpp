@@ -93,7 +93,7 @@ TEST_F(CliEval, TrackEvalLayoutWithTwoSequences) {
 }
 
 TEST_F(CliEval, TudCampusFilesWithMot15) {
-  const std::string dir = std::string(LDTRACK_SHARED_DIR) + "/oracle/TUD-Campus/";
+  const std::string dir = std::string(LDTRACK_TEST_DATA_DIR) + "/oracle/TUD-Campus/";
   const fs::path json = root_ / "m.json";
   const RunResult r =
       RunLdtrack("eval --gt " + dir + "gt.txt --res " + dir + "test.txt --benchmark MOT15 --json " + json.string());

@@ -11,7 +11,7 @@
 namespace ldt::metrics {
 namespace {
 
-const std::string kDir = std::string(LDTRACK_SHARED_DIR) + "/oracle/TUD-Campus/";
+const std::string kDir = std::string(LDTRACK_TEST_DATA_DIR) + "/oracle/TUD-Campus/";
 
 SequenceMetrics EvaluateTudCampus(Benchmark benchmark) {
   const MotFile gt = ReadMotFile(kDir + "gt.txt", MotFileKind::kGroundTruth);
