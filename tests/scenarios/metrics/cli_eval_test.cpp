@@ -9,29 +9,15 @@
 #include <sys/wait.h>
 
 #include "common/atomic_file.h"
+#include "tests/common/run_ldtrack.h"
 #include "tests/scenarios/metrics/metrics_test_util.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-RunResult RunLdtrack(const std::string& args) {
-  const std::string cmd = std::string(LDTRACK_BINARY) + " " + args + " 2>&1";
-  RunResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using ldt::testing::RunLdtrack;
+using ldt::testing::RunResult;
 
 class CliEval : public ::testing::Test {
  protected:
