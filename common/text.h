@@ -19,6 +19,9 @@ std::optional<double> ParseDouble(const std::string& text);
 /// Parses the whole of `text` (after trimming) as a base-10 integer; nullopt otherwise.
 std::optional<long long> ParseInt(const std::string& text);
 
+/// Joins `parts` with `separator` between them ("a, b, c"); empty for no parts.
+std::string Join(const std::vector<std::string>& parts, const std::string& separator);
+
 /// Formats a double with `digits` digits after the point.
 std::string FormatFixed(double value, int digits);
 

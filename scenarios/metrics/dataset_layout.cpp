@@ -4,6 +4,7 @@
 #include <map>
 
 #include "common/error.h"
+#include "common/text.h"
 
 namespace fs = std::filesystem;
 
@@ -64,8 +65,7 @@ fs::path ResultDataFolder(const fs::path& res, const std::vector<std::string>& s
   if (names.empty())
     throw InputError("results: " + res.string() + " holds no <seq>.txt, data/ or <tracker>/data/ folder");
   if (names.size() > 1) {
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    const std::string list = Join(names, ", ");
     throw InputError("results: " + base.string() + " holds several trackers (" + list + "); pick one with --tracker");
   }
   if (tracker_name) *tracker_name = names[0];

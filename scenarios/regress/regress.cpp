@@ -44,12 +44,6 @@ std::string Negated(const std::string& op) {
   return "!=";
 }
 
-std::string Join(const std::vector<std::string>& names, const std::string& sep) {
-  std::string s;
-  for (const std::string& n : names) s += (s.empty() ? "" : sep) + n;
-  return s;
-}
-
 // suite scenarios: DIR/*.yaml sorted by file name, or one file
 std::vector<ScenarioSpec> LoadSuite(const fs::path& suite) {
   if (!fs::exists(suite)) throw InputError("--suite " + suite.string() + ": no such file or folder");

@@ -1,6 +1,7 @@
 #include "scenarios/run/frame_detector.h"
 
 #include "common/error.h"
+#include "common/text.h"
 #include "tracker/detection/hog_detector.h"
 #include "tracker/detection/sim_detector.h"
 #include "tracker/ldtrack/ld_tracker.h"
@@ -56,8 +57,7 @@ std::unique_ptr<FrameDetector> MakeFrameDetector(const std::string& name, const 
   }
   if (name == "hog") return std::make_unique<HogFrameDetector>(config.hog);
   if (name == "ldtrack") return std::make_unique<LdTrackFrameDetector>(config, seed);
-  std::string valid;
-  for (const std::string& n : DetectorNames()) valid += (valid.empty() ? "" : ", ") + n;
+  const std::string valid = Join(DetectorNames(), ", ");
   throw InputError("unknown detector '" + name + "' (valid detectors: " + valid + ")");
 }
 

@@ -317,8 +317,7 @@ ScenarioSpec ParseScenario(const std::string& text, const std::string& source_na
   s.scene = root.RequiredString("scene");
   const auto names = scenes::SceneNames();
   if (std::find(names.begin(), names.end(), s.scene) == names.end()) {
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    const std::string list = Join(names, ", ");
     root.Fail("scene", "unknown scene \"" + s.scene + "\" (known: " + list + ")");
   }
   s.fps = root.Number("fps", 30.0);
@@ -361,8 +360,7 @@ ScenarioSpec ParseScenario(const std::string& text, const std::string& source_na
   for (const auto& c : s.cameras) {
     const auto all = s.robot.CameraNames();
     if (std::find(all.begin(), all.end(), c) == all.end()) {
-      std::string list;
-      for (const auto& n : all) list += (list.empty() ? "" : ", ") + n;
+      const std::string list = Join(all, ", ");
       root.Fail("cameras", "robot has no camera \"" + c + "\" (cameras: " + list + ")");
     }
   }
@@ -406,8 +404,7 @@ void ApplyOverrides(ScenarioSpec* spec, std::optional<int> frames, std::optional
     const auto all = spec->robot.CameraNames();
     for (const auto& c : cameras) {
       if (std::find(all.begin(), all.end(), c) == all.end()) {
-        std::string list;
-        for (const auto& n : all) list += (list.empty() ? "" : ",") + n;
+        const std::string list = Join(all, ",");
         throw InputError("--cameras: robot has no camera \"" + c + "\" (cameras: " + list + ")");
       }
     }

@@ -26,8 +26,7 @@ YamlFields::YamlFields(const YAML::Node& node, std::string file, std::string pat
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
     if (std::find(known.begin(), known.end(), key) == known.end()) {
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      const std::string list = Join(known, ", ");
       const int line = kv.first.Mark().line + 1;
       throw InputError(file_ + ":" + std::to_string(line) + ": " + PathOf(key) +
                        ": unknown key (known keys: " + list + ")");
@@ -175,8 +174,7 @@ std::string YamlFields::Choice(const std::string& key, const std::vector<std::st
                                const std::string& fallback) const {
   const std::string v = String(key, fallback);
   if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    const std::string list = Join(allowed, ", ");
     Fail(key, "expected one of " + list + ", got \"" + v + "\"");
   }
   return v;

@@ -81,8 +81,7 @@ GridAxis ParseGridArg(const std::string& argument) {
 void CheckGrid(const std::string& tracker, const std::vector<GridAxis>& axes, const RunConfig& base) {
   const auto trackers = TunableTrackers();
   if (std::find(trackers.begin(), trackers.end(), tracker) == trackers.end()) {
-    std::string list;
-    for (const auto& t : trackers) list += (list.empty() ? "" : ", ") + t;
+    const std::string list = Join(trackers, ", ");
     throw InputError("--tracker " + tracker + ": not a tunable tracker (valid: " + list + ")");
   }
   if (axes.empty()) throw InputError("give at least one --grid NAME=VALUES");

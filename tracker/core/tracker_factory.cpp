@@ -5,6 +5,7 @@
 #include "tracker/ldtrack/ld_tracker.h"
 
 #include "common/error.h"
+#include "common/text.h"
 #include "tracker/bytetrack/bytetrack_tracker.h"
 #include "tracker/deepsort/deepsort_tracker.h"
 #include "tracker/reid/embedder_factory.h"
@@ -31,8 +32,7 @@ std::unique_ptr<Tracker> MakeTracker(const std::string& name, const TrackerConfi
     return std::make_unique<ldtrack::LdTracker>(weights, torch::kCPU, configs.ldtrack_seed,
                                                 configs.ldtrack ? &*configs.ldtrack : nullptr);
   }
-  std::string valid;
-  for (const std::string& n : TrackerNames()) valid += (valid.empty() ? "" : ", ") + n;
+  const std::string valid = Join(TrackerNames(), ", ");
   throw InputError("unknown tracker '" + name + "' (valid trackers: " + valid + ")");
 }
 
