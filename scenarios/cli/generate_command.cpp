@@ -11,6 +11,33 @@
 #include "scenarios/shard/shard.h"
 
 namespace ldt::cli {
+namespace {
+
+// the seeds one generate call renders: the scenario's own seed, or its train / test / all list
+std::vector<uint64_t> SeedItems(const scenarios::ScenarioSpec& base, const std::string& seed_set) {
+  if (seed_set.empty()) return {base.seed};
+  if (seed_set != "train" && seed_set != "test" && seed_set != "all")
+    throw InputError("--seed-set " + seed_set + ": expected train, test or all");
+  std::vector<uint64_t> seeds;
+  if (seed_set != "test") seeds = base.train_seeds;
+  if (seed_set != "train") seeds.insert(seeds.end(), base.test_seeds.begin(), base.test_seeds.end());
+  if (seeds.empty())
+    throw InputError("--seed-set " + seed_set + ": scenario " + base.name + " lists no such seeds");
+  return seeds;
+}
+
+void PrintSummary(const scenarios::ScenarioSpec& spec, const std::filesystem::path& out,
+                  const scenarios::GenerateSummary& summary) {
+  std::cout << "scenario " << spec.name << " (seed " << spec.seed << "): " << spec.frames
+            << " frames x " << summary.cameras << " cameras";
+  if (summary.frames_resumed > 0) std::cout << ", " << summary.frames_resumed << " resumed";
+  if (summary.frames_rendered > 0)
+    std::cout << ", " << FormatFixed(summary.CameraFramesPerSecond(), 1) << " camera-frames/s";
+  std::cout << "\n";
+  for (const auto& s : summary.sequences) std::cout << "  " << (out / s).string() << "\n";
+}
+
+}  // namespace
 
 void RegisterGenerateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -38,37 +65,28 @@ void RegisterGenerateCommand(CLI::App& app) {
   cmd->callback([=]() {
     const scenarios::ShardSpec shard_spec = scenarios::ParseShard(*shard, "--shard");
     const scenarios::ScenarioSpec base = LoadScenarioFromArgs(*args);
-    // items: the scenario's seeds (--seed-set) or its one seed, sorted by "<scenario>|s<seed>"
-    std::vector<uint64_t> seeds;
-    if (seed_set->empty()) seeds.push_back(base.seed);
-    else if (*seed_set == "train" || *seed_set == "all") seeds.insert(seeds.end(), base.train_seeds.begin(), base.train_seeds.end());
-    if (*seed_set == "test" || *seed_set == "all") seeds.insert(seeds.end(), base.test_seeds.begin(), base.test_seeds.end());
-    if (!seed_set->empty() && *seed_set != "train" && *seed_set != "test" && *seed_set != "all")
-      throw InputError("--seed-set " + *seed_set + ": expected train, test or all");
-    if (seeds.empty()) throw InputError("--seed-set " + *seed_set + ": scenario " + base.name + " lists no such seeds");
+    if (!seed_set->empty() && args->seed)
+      throw InputError("--seed and --seed-set exclude each other (--seed-set " + *seed_set +
+                       " takes the scenario's own seed list)");
+    const std::vector<uint64_t> seeds = SeedItems(base, *seed_set);
     std::vector<std::string> keys;
     for (uint64_t s : seeds) keys.push_back(base.name + "|s" + std::to_string(s));
     const std::vector<size_t> mine = scenarios::ShardByKey(keys, shard_spec);
     if (mine.empty()) std::cout << "shard " << shard_spec.Text() << ": no items\n";
     for (size_t item : mine) {
-    scenarios::ScenarioSpec spec = base;
-    if (!seed_set->empty()) scenarios::ApplyOverrides(&spec, std::nullopt, seeds[item], {});
-    const std::filesystem::path item_out =
-        seed_set->empty() ? std::filesystem::path(*out) : std::filesystem::path(*out) / ("seed-" + std::to_string(seeds[item]));
-    scenarios::GenerateOptions options;
-    options.out = item_out;
-    options.existing = *resume  ? scenarios::ExistingOutput::kResume
-                       : *force ? scenarios::ExistingOutput::kForce
-                                : scenarios::ExistingOutput::kRefuse;
-    options.progress = !*quiet;
-    const auto summary = scenarios::GenerateDataset(spec, options);
-    std::cout << "scenario " << spec.name << " (seed " << spec.seed << "): " << spec.frames
-              << " frames x " << summary.cameras << " cameras";
-    if (summary.frames_resumed > 0) std::cout << ", " << summary.frames_resumed << " resumed";
-    if (summary.frames_rendered > 0)
-      std::cout << ", " << FormatFixed(summary.CameraFramesPerSecond(), 1) << " camera-frames/s";
-    std::cout << "\n";
-    for (const auto& s : summary.sequences) std::cout << "  " << (item_out / s).string() << "\n";
+      scenarios::ScenarioSpec spec = base;
+      std::filesystem::path item_out = *out;
+      if (!seed_set->empty()) {
+        scenarios::ApplyOverrides(&spec, std::nullopt, seeds[item], {});
+        item_out /= "seed-" + std::to_string(seeds[item]);
+      }
+      scenarios::GenerateOptions options;
+      options.out = item_out;
+      options.existing = *resume  ? scenarios::ExistingOutput::kResume
+                         : *force ? scenarios::ExistingOutput::kForce
+                                  : scenarios::ExistingOutput::kRefuse;
+      options.progress = !*quiet;
+      PrintSummary(spec, item_out, scenarios::GenerateDataset(spec, options));
     }
   });
 }
