@@ -39,6 +39,12 @@ output:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.73", IDF1: ">= 0.80", HOTA: ">= 0.70", IDSW: "<= 3"}  # measured MOTA 0.830, IDF1 0.908, HOTA 0.802, IDSW 0
+  bytetrack: {MOTA: ">= 0.79", IDF1: ">= 0.81", HOTA: ">= 0.70", IDSW: "<= 6"}  # measured MOTA 0.894, IDF1 0.913, HOTA 0.805, IDSW 3
+  deepsort: {MOTA: ">= 0.80", IDF1: ">= 0.85", HOTA: ">= 0.74", IDSW: "<= 3"}  # measured MOTA 0.908, IDF1 0.952, HOTA 0.842, IDSW 0
 tiers:
   short:
     frames: 120

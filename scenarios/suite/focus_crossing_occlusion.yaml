@@ -41,6 +41,12 @@ render:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.78", IDF1: ">= 0.56", HOTA: ">= 0.53", IDSW: "<= 6"}  # measured MOTA 0.880, IDF1 0.668, HOTA 0.633, IDSW 3
+  bytetrack: {MOTA: ">= 0.85", IDF1: ">= 0.87", HOTA: ">= 0.74", IDSW: "<= 3"}  # measured MOTA 0.957, IDF1 0.978, HOTA 0.847, IDSW 0
+  deepsort: {MOTA: ">= 0.87", IDF1: ">= 0.88", HOTA: ">= 0.76", IDSW: "<= 3"}  # measured MOTA 0.978, IDF1 0.989, HOTA 0.865, IDSW 0
 tiers:
   short:
     frames: 120

@@ -38,6 +38,12 @@ render:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.76", IDF1: ">= 0.68", HOTA: ">= 0.59", IDSW: "<= 8"}  # measured MOTA 0.867, IDF1 0.784, HOTA 0.693, IDSW 5
+  bytetrack: {MOTA: ">= 0.82", IDF1: ">= 0.86", HOTA: ">= 0.65", IDSW: "<= 3"}  # measured MOTA 0.926, IDF1 0.962, HOTA 0.754, IDSW 0
+  deepsort: {MOTA: ">= 0.83", IDF1: ">= 0.72", HOTA: ">= 0.55", IDSW: "<= 6"}  # measured MOTA 0.930, IDF1 0.821, HOTA 0.657, IDSW 3
 tiers:
   short:
     frames: 120

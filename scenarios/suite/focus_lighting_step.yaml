@@ -39,6 +39,12 @@ render:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.48", IDF1: ">= 0.36", HOTA: ">= 0.31", IDSW: "<= 23"}  # measured MOTA 0.583, IDF1 0.468, HOTA 0.415, IDSW 15
+  bytetrack: {MOTA: ">= 0.63", IDF1: ">= 0.72", HOTA: ">= 0.55", IDSW: "<= 5"}  # measured MOTA 0.734, IDF1 0.822, HOTA 0.654, IDSW 2
+  deepsort: {MOTA: ">= 0.70", IDF1: ">= 0.59", HOTA: ">= 0.53", IDSW: "<= 7"}  # measured MOTA 0.810, IDF1 0.692, HOTA 0.639, IDSW 4
 tiers:
   short:
     frames: 120

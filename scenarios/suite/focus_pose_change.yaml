@@ -37,6 +37,12 @@ render:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.69", IDF1: ">= 0.73", HOTA: ">= 0.63", IDSW: "<= 6"}  # measured MOTA 0.798, IDF1 0.833, HOTA 0.733, IDSW 3
+  bytetrack: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.62", IDSW: "<= 3"}  # measured MOTA 0.842, IDF1 0.915, HOTA 0.724, IDSW 0
+  deepsort: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.62", IDSW: "<= 4"}  # measured MOTA 0.842, IDF1 0.914, HOTA 0.728, IDSW 1
 tiers:
   short:
     frames: 120

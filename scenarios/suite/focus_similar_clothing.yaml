@@ -35,6 +35,12 @@ render:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.79", IDF1: ">= 0.84", HOTA: ">= 0.70", IDSW: "<= 3"}  # measured MOTA 0.894, IDF1 0.944, HOTA 0.809, IDSW 0
+  bytetrack: {MOTA: ">= 0.84", IDF1: ">= 0.87", HOTA: ">= 0.74", IDSW: "<= 3"}  # measured MOTA 0.946, IDF1 0.973, HOTA 0.846, IDSW 0
+  deepsort: {MOTA: ">= 0.86", IDF1: ">= 0.88", HOTA: ">= 0.75", IDSW: "<= 3"}  # measured MOTA 0.963, IDF1 0.981, HOTA 0.855, IDSW 0
 tiers:
   short:
     frames: 120

@@ -55,6 +55,12 @@ render:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.27", IDF1: ">= 0.35", HOTA: ">= 0.22", IDSW: "<= 20"}  # measured MOTA 0.372, IDF1 0.454, HOTA 0.327, IDSW 13
+  bytetrack: {MOTA: ">= 0.34", IDF1: ">= 0.44", HOTA: ">= 0.26", IDSW: "<= 18"}  # measured MOTA 0.448, IDF1 0.546, HOTA 0.369, IDSW 12
+  deepsort: {MOTA: ">= 0.40", IDF1: ">= 0.43", HOTA: ">= 0.28", IDSW: "<= 59"}  # measured MOTA 0.503, IDF1 0.535, HOTA 0.387, IDSW 39
 tiers:
   short:
     frames: 120

@@ -48,6 +48,12 @@ render:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.66", IDF1: ">= 0.66", HOTA: ">= 0.53", IDSW: "<= 15"}  # measured MOTA 0.766, IDF1 0.761, HOTA 0.639, IDSW 10
+  bytetrack: {MOTA: ">= 0.72", IDF1: ">= 0.78", HOTA: ">= 0.59", IDSW: "<= 9"}  # measured MOTA 0.828, IDF1 0.882, HOTA 0.698, IDSW 6
+  deepsort: {MOTA: ">= 0.74", IDF1: ">= 0.68", HOTA: ">= 0.53", IDSW: "<= 18"}  # measured MOTA 0.846, IDF1 0.787, HOTA 0.633, IDSW 12
 tiers:
   short:
     frames: 120

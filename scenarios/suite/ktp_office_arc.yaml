@@ -44,6 +44,12 @@ render:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.70", IDF1: ">= 0.45", HOTA: ">= 0.50", IDSW: "<= 9"}  # measured MOTA 0.805, IDF1 0.560, HOTA 0.600, IDSW 6
+  bytetrack: {MOTA: ">= 0.76", IDF1: ">= 0.82", HOTA: ">= 0.68", IDSW: "<= 3"}  # measured MOTA 0.868, IDF1 0.930, HOTA 0.780, IDSW 0
+  deepsort: {MOTA: ">= 0.79", IDF1: ">= 0.72", HOTA: ">= 0.63", IDSW: "<= 5"}  # measured MOTA 0.892, IDF1 0.820, HOTA 0.739, IDSW 2
 tiers:
   short:
     frames: 120

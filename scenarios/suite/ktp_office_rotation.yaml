@@ -42,6 +42,12 @@ render:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.73", IDF1: ">= 0.81", HOTA: ">= 0.64", IDSW: "<= 3"}  # measured MOTA 0.838, IDF1 0.912, HOTA 0.742, IDSW 0
+  bytetrack: {MOTA: ">= 0.78", IDF1: ">= 0.83", HOTA: ">= 0.64", IDSW: "<= 3"}  # measured MOTA 0.884, IDF1 0.939, HOTA 0.741, IDSW 0
+  deepsort: {MOTA: ">= 0.77", IDF1: ">= 0.83", HOTA: ">= 0.64", IDSW: "<= 3"}  # measured MOTA 0.876, IDF1 0.937, HOTA 0.747, IDSW 0
 tiers:
   short:
     frames: 120

@@ -41,6 +41,12 @@ render:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.74", IDF1: ">= 0.57", HOTA: ">= 0.52", IDSW: "<= 7"}  # measured MOTA 0.843, IDF1 0.672, HOTA 0.621, IDSW 4
+  bytetrack: {MOTA: ">= 0.79", IDF1: ">= 0.84", HOTA: ">= 0.66", IDSW: "<= 3"}  # measured MOTA 0.892, IDF1 0.944, HOTA 0.768, IDSW 0
+  deepsort: {MOTA: ">= 0.81", IDF1: ">= 0.85", HOTA: ">= 0.68", IDSW: "<= 3"}  # measured MOTA 0.914, IDF1 0.956, HOTA 0.789, IDSW 0
 tiers:
   short:
     frames: 120

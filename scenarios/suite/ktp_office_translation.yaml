@@ -44,6 +44,12 @@ render:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.65", IDF1: ">= 0.52", HOTA: ">= 0.44", IDSW: "<= 20"}  # measured MOTA 0.755, IDF1 0.626, HOTA 0.547, IDSW 13
+  bytetrack: {MOTA: ">= 0.72", IDF1: ">= 0.58", HOTA: ">= 0.46", IDSW: "<= 11"}  # measured MOTA 0.823, IDF1 0.687, HOTA 0.570, IDSW 7
+  deepsort: {MOTA: ">= 0.74", IDF1: ">= 0.76", HOTA: ">= 0.58", IDSW: "<= 6"}  # measured MOTA 0.849, IDF1 0.867, HOTA 0.686, IDSW 3
 tiers:
   short:
     frames: 120

@@ -47,6 +47,12 @@ render:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.61", IDF1: ">= 0.46", HOTA: ">= 0.42", IDSW: "<= 107"}  # measured MOTA 0.714, IDF1 0.563, HOTA 0.523, IDSW 71
+  bytetrack: {MOTA: ">= 0.68", IDF1: ">= 0.61", HOTA: ">= 0.49", IDSW: "<= 90"}  # measured MOTA 0.785, IDF1 0.711, HOTA 0.596, IDSW 60
+  deepsort: {MOTA: ">= 0.69", IDF1: ">= 0.57", HOTA: ">= 0.47", IDSW: "<= 95"}  # measured MOTA 0.798, IDF1 0.673, HOTA 0.574, IDSW 63
 tiers:
   short:
     frames: 120

@@ -52,6 +52,12 @@ render:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.72", IDF1: ">= 0.71", HOTA: ">= 0.61", IDSW: "<= 36"}  # measured MOTA 0.826, IDF1 0.811, HOTA 0.713, IDSW 24
+  bytetrack: {MOTA: ">= 0.78", IDF1: ">= 0.80", HOTA: ">= 0.67", IDSW: "<= 12"}  # measured MOTA 0.886, IDF1 0.908, HOTA 0.774, IDSW 8
+  deepsort: {MOTA: ">= 0.81", IDF1: ">= 0.75", HOTA: ">= 0.64", IDSW: "<= 24"}  # measured MOTA 0.912, IDF1 0.859, HOTA 0.749, IDSW 16
 tiers:
   short:
     frames: 120

@@ -48,6 +48,12 @@ render:
 # Regression (`ldtrack regress`, see scenarios/slurm/README.md). The short tier fits CI. Its
 # thresholds come from one measured run with a margin: MOTA, IDF1, HOTA at measured - 0.10
 # (rounded down to 0.01), IDSW at measured + max(3, measured / 2) (rounded up).
+# Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
+# measured run of the whole scenario.
+expectations:
+  sort: {MOTA: ">= 0.56", IDF1: ">= 0.58", HOTA: ">= 0.47", IDSW: "<= 51"}  # measured MOTA 0.664, IDF1 0.680, HOTA 0.572, IDSW 34
+  bytetrack: {MOTA: ">= 0.63", IDF1: ">= 0.70", HOTA: ">= 0.52", IDSW: "<= 26"}  # measured MOTA 0.732, IDF1 0.802, HOTA 0.626, IDSW 17
+  deepsort: {MOTA: ">= 0.67", IDF1: ">= 0.68", HOTA: ">= 0.53", IDSW: "<= 29"}  # measured MOTA 0.771, IDF1 0.782, HOTA 0.634, IDSW 19
 tiers:
   short:
     frames: 120
