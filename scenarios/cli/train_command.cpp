@@ -20,6 +20,7 @@ struct TrainArgs {
   std::string output;
   int64_t steps = 0;
   std::string resume;
+  std::string init_from;
   int threads = 0;
   int batch = 1;
   uint64_t seed = 1;
@@ -28,6 +29,7 @@ struct TrainArgs {
   double lr = 0.0;
   double lr_backbone = -1.0;
   int max_gap = 0;
+  double high_noise = -1.0;
   bool quiet = false;
 };
 
@@ -43,6 +45,7 @@ void RunTrain(const TrainArgs& a) {
   if (a.lr > 0.0) o.config.train.lr = a.lr;
   if (a.lr_backbone >= 0.0) o.config.train.lr_backbone = a.lr_backbone;
   if (a.max_gap > 0) o.config.train.max_frame_gap = a.max_gap;
+  if (a.high_noise >= 0.0) o.config.train.high_noise_fraction = a.high_noise;
   o.config.Validate();
   for (const std::string& d : a.data) o.data.emplace_back(d);
   o.synthetic = a.synthetic;
@@ -51,6 +54,7 @@ void RunTrain(const TrainArgs& a) {
   }
   o.output = a.output;
   if (!a.resume.empty()) o.resume = a.resume;
+  if (!a.init_from.empty()) o.init_from = a.init_from;
   o.threads = a.threads;
   o.quiet = a.quiet;
   try {
@@ -74,7 +78,10 @@ void RegisterTrainCommand(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "weights file to write (MODEL.pt; MODEL.json beside)")
       ->required();
   cmd->add_option("--steps", args->steps, "optimiser steps (default: the profile's)");
-  cmd->add_option("--resume", args->resume, "checkpoint to resume (MODEL.ckpt)");
+  auto* resume = cmd->add_option("--resume", args->resume, "checkpoint to resume (MODEL.ckpt)");
+  cmd->add_option("--init-from", args->init_from,
+                  "warm start from weights of another config (tensors with matching name and shape)")
+      ->excludes(resume);
   cmd->add_option("--threads", args->threads, "CPU threads (default: all cores)");
   cmd->add_option("--batch", args->batch, "frame pairs per step (gradient accumulation)");
   cmd->add_option("--seed", args->seed, "seed of weights, sampling and noise");
@@ -83,6 +90,9 @@ void RegisterTrainCommand(CLI::App& app) {
   cmd->add_option("--lr", args->lr, "transformer learning rate (default 1e-4)");
   cmd->add_option("--lr-backbone", args->lr_backbone, "ResNet learning rate (default 1e-5)");
   cmd->add_option("--max-gap", args->max_gap, "largest frame gap between T-1 and T (default 3)");
+  cmd->add_option("--high-noise", args->high_noise,
+                  "share of pairs with diffusion step from the noisiest 20% (default 0: uniform)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--quiet", args->quiet, "no progress output");
   cmd->callback([args]() { RunTrain(*args); });
 }

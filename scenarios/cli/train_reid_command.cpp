@@ -11,7 +11,6 @@
 #include <random>
 #include <set>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "common/error.h"
@@ -20,6 +19,7 @@
 #include "tracker/reid/color_histogram_embedder.h"
 #include "tracker/reid/reid_dataset.h"
 #include "tracker/reid/reid_net.h"
+#include "tracker/runtime/compute_threads.h"
 
 namespace ldt::cli {
 namespace {
@@ -149,8 +149,7 @@ void CheckEmbeddings(tracker::ReidNet& net, const std::vector<fs::path>& sequenc
 }
 
 void RunTrainReid(const TrainReidArgs& a) {
-  at::set_num_threads(a.threads > 0 ? a.threads
-                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  tracker::SetComputeThreads(a.threads > 0 ? a.threads : tracker::ComputeThreadsFromEnv());
   tracker::ReidDatasetConfig dataset;
   dataset.frame_stride = a.frame_stride;
   dataset.min_visibility = a.min_visibility;

@@ -74,6 +74,7 @@ std::map<std::string, SectionReader> Sections(RunConfig* c) {
   ld.Double("sigma_iou", &c->ldtrack.sigma_iou);
   ld.Int("n_reid", &c->ldtrack.n_reid);
   ld.Double("detect_nms_iou", &c->ldtrack.detect_nms_iou);
+  ld.String("weights", &c->trackers.ldtrack_weights);  // tracker and detector; empty: committed
   auto& sd = s["sim_detector"];
   tracker::SimDetectorConfig& d = c->sim_detector;
   sd.Double("p_max", &d.p_max);
@@ -155,7 +156,10 @@ RunConfig ParseRunConfig(const std::string& text, const std::string& file) {
     if (!top.Has(name)) continue;
     const SectionReader& reader = sections.at(name);
     reader.Read(top.Child(name, reader.Keys()));
-    if (name == "ldtrack") config.ldtrack_given = true;
+    // thresholds given here replace the weights' JSON; `weights` alone keeps the JSON's
+    if (name == "ldtrack")
+      for (const auto& entry : root["ldtrack"])
+        if (entry.first.as<std::string>() != "weights") config.ldtrack_given = true;
   }
   ValidateIn(config, file);
   return config;

@@ -9,7 +9,8 @@
 //   bytetrack:    track_thresh, low_thresh, match_thresh, second_match_thresh,
 //                 unconfirmed_match_thresh, new_track_margin, track_buffer, frame_rate, fuse_score,
 //                 duplicate_iou_distance, min_box_area, max_aspect_ratio
-//   ldtrack:      sigma_cls, sigma_iou, n_reid, detect_nms_iou (LDTrack's thresholds)
+//   ldtrack:      sigma_cls, sigma_iou, n_reid, detect_nms_iou (LDTrack's thresholds; given, they
+//                 replace the weights' JSON), weights (LDTrack tracker and detector weights file)
 //   sim_detector: every SimDetectorConfig field except seed (the scenario seed is used)
 //   hog:          every HogDetectorConfig field
 #include <filesystem>

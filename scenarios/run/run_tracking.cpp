@@ -20,6 +20,7 @@
 #include "scenarios/run/overlay_video.h"
 #include "scenarios/run/run_report.h"
 #include "tracker/core/tracker_factory.h"
+#include "tracker/runtime/compute_threads.h"
 
 namespace ldt::scenarios {
 namespace fs = std::filesystem;
@@ -107,6 +108,7 @@ void CheckRunOptions(const RunOptions& o) {
 
 RunSummary RunTracking(const RunOptions& o) {
   CheckRunOptions(o);
+  tracker::SetComputeThreads(tracker::ComputeThreadsFromEnv());  // LDTrack and the re-ID CNN
   const auto run_start = Clock::now();
   PartialOutput partial(o.out);
   const fs::path work = partial.dir();

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <thread>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -15,6 +14,7 @@
 #include "tracker/core/tracker_factory.h"
 #include "tracker/ldtrack/ld_tracker.h"
 #include "tracker/ldtrack/weights.h"
+#include "tracker/runtime/compute_threads.h"
 
 namespace ldt::scenarios {
 namespace fs = std::filesystem;
@@ -132,7 +132,7 @@ TuneResult RunTune(const TuneOptions& o) {
   };
   LdModel model;
   if (o.tracker == "ldtrack") {
-    at::set_num_threads(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    tracker::SetComputeThreads(tracker::ComputeThreadsFromEnv());
     tracker::ldtrack::LoadedModel loaded = tracker::ldtrack::LoadWeights(
         o.ldtrack_weights.empty() ? tracker::ldtrack::DefaultWeightsPath() : o.ldtrack_weights, torch::kCPU);
     model.config = loaded.config;

@@ -9,6 +9,7 @@
 #include "tests/tracker/synthetic_sequence.h"
 #include "tracker/core/tracker_factory.h"
 #include "tracker/reid/reid_net.h"
+#include "tracker/runtime/compute_threads.h"
 
 namespace {
 
@@ -67,7 +68,7 @@ void BM_DeepSortUpdate20PrecomputedEmbeddings(benchmark::State& state) {
 }
 
 void BM_ReidNetBatch20(benchmark::State& state) {
-  at::set_num_threads(2);
+  SetComputeThreads(2);
   torch::manual_seed(1);
   ReidNetEmbedder embedder{ReidNet()};
   cv::Mat image(480, 640, CV_8UC3);

@@ -49,6 +49,8 @@ void LdTrackConfig::Validate() const {
           "must be in [0, 1]");
   Require(r.track_false_prob >= 0.0 && r.track_false_prob <= 1.0, "train.track_false_prob",
           "must be in [0, 1]");
+  Require(r.high_noise_fraction >= 0.0 && r.high_noise_fraction <= 1.0, "train.high_noise_fraction",
+          "must be in [0, 1]");
   Require(r.log_every >= 1 && r.checkpoint_every >= 1, "train.log_every/checkpoint_every",
           "must be positive");
 }
@@ -121,6 +123,7 @@ nlohmann::json ToJson(const LdTrackConfig& c) {
                 {"track_false_prob", r.track_false_prob},
                 {"track_min_iou", r.track_min_iou},
                 {"min_visibility", r.min_visibility},
+                {"high_noise_fraction", r.high_noise_fraction},
                 {"brightness_jitter", r.brightness_jitter},
                 {"seed", r.seed}};
   return j;

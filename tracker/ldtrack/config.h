@@ -23,7 +23,9 @@ struct ModelConfig {
   int input_width = 320;                               // px, image resized to this
   int input_height = 240;                              // px
   std::vector<int> backbone_widths{32, 64, 128, 256};  // ResNet-18 stage widths
-  int feature_levels = 1;       // backbone stages fed to the encoder, counted from the last one
+  int feature_levels = 2;       // backbone stages fed to the encoder, counted from the last one
+                                // (small: strides 16 and 32; one level of 10 x 8 tokens at 320 x 240
+                                // was too coarse for 10 px wide people)
   int hidden_dim = 128;         // D
   int ffn_dim = 512;            // transformer feed-forward width
   int num_heads = 8;            // attention heads
@@ -56,6 +58,10 @@ struct TrainConfig {
   double track_false_prob = 0.1;     // add a false track query (per true one)
   double track_min_iou = 0.2;        // matched T-1 output kept as track query if IoU with its GT >= this
   double min_visibility = 0.1;       // ground-truth rows below this visibility are ignored
+  // share of pairs whose diffusion step s is drawn from the noisiest 20% of the schedule instead
+  // of uniformly (DiffusionDet: 0, uniform). One-step inference starts from pure noise, so a short
+  // CPU training run gains from seeing that end more often.
+  double high_noise_fraction = 0.0;
   double brightness_jitter = 0.4;    // image scale factor drawn from [1 - j, 1 + j]
   double contrast_jitter = 0.2;
   bool horizontal_flip = true;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
-#include <thread>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -19,6 +19,7 @@
 #include "tracker/ldtrack/box_ops.h"
 #include "tracker/ldtrack/diffusion.h"
 #include "tracker/ldtrack/weights.h"
+#include "tracker/runtime/compute_threads.h"
 
 namespace ldt::tracker::ldtrack {
 namespace fs = std::filesystem;
@@ -81,8 +82,12 @@ LossParts Trainer::PairLoss(const TrainingPair& pair, int* track_queries) {
   const ModelConfig& m = config_.model;
   const TrainConfig& c = config_.train;
   const CosineSchedule& schedule = net_->Schedule();
-  std::uniform_int_distribution<int> step_dist(0, schedule.Steps() - 1);
+  std::uniform_int_distribution<int> uniform_step(0, schedule.Steps() - 1);
+  std::uniform_int_distribution<int> noisy_step(schedule.Steps() * 4 / 5, schedule.Steps() - 1);
   std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto draw_step = [&]() {
+    return u(rng_) < c.high_noise_fraction ? noisy_step(rng_) : uniform_step(rng_);
+  };
   // noised box queries of one frame: pad GT (eq. 7), diffuse in box-signal space (eq. 8)
   auto noised = [&](const FrameTargets& targets, int s) {
     auto x0 = BoxesToSignal(PadBoxes(targets.boxes, m.num_boxes, rng_), m.signal_scale);
@@ -97,7 +102,7 @@ LossParts Trainer::PairLoss(const TrainingPair& pair, int* track_queries) {
   torch::Tensor prev_embeddings, prev_boxes;
   {
     torch::NoGradGuard no_grad;
-    const int s = step_dist(rng_);
+    const int s = draw_step();
     Memory memory = net_->Encode(pair.previous.image.to(device_));
     DecoderOutput out = net_->Decode(memory, noised(pair.previous.targets, s),
                                      net_->NoTracks(device_), time(s));
@@ -137,7 +142,7 @@ LossParts Trainer::PairLoss(const TrainingPair& pair, int* track_queries) {
     tracks.embeddings = prev_embeddings;
     tracks.boxes = prev_boxes;
   }
-  const int s = step_dist(rng_);
+  const int s = draw_step();
   Memory memory = net_->Encode(pair.current.image.to(device_));
   DecoderOutput out = net_->Decode(memory, noised(pair.current.targets, s), tracks, time(s));
   CheckFinite(out);
@@ -232,6 +237,25 @@ int64_t Trainer::LoadCheckpoint(const fs::path& path) {
   }
 }
 
+std::pair<int, int> Trainer::InitFrom(const fs::path& weights) {
+  LoadedModel source = LoadWeights(weights, device_);
+  std::map<std::string, torch::Tensor> from;
+  for (const auto& item : source.net->named_parameters()) from[item.key()] = item.value();
+  for (const auto& item : source.net->named_buffers()) from[item.key()] = item.value();
+  int copied = 0, total = 0;
+  torch::NoGradGuard no_grad;
+  auto take = [&](const std::string& name, torch::Tensor& target) {
+    ++total;
+    const auto it = from.find(name);
+    if (it == from.end() || !it->second.sizes().equals(target.sizes())) return;
+    target.copy_(it->second);
+    ++copied;
+  };
+  for (auto& item : net_->named_parameters()) take(item.key(), item.value());
+  for (auto& item : net_->named_buffers()) take(item.key(), item.value());
+  return {copied, total};
+}
+
 fs::path CheckpointPathFor(const fs::path& model) {
   fs::path p = model;
   return p.replace_extension(".ckpt");
@@ -288,9 +312,7 @@ std::vector<unsigned char> PlotLoss(const std::vector<std::pair<int64_t, double>
 double RunTraining(const TrainRunOptions& options) {
   const LdTrackConfig& config = options.config;
   config.Validate();
-  const int threads = options.threads > 0 ? options.threads
-                                          : static_cast<int>(std::thread::hardware_concurrency());
-  at::set_num_threads(std::max(1, threads));
+  SetComputeThreads(options.threads > 0 ? options.threads : ComputeThreadsFromEnv());
   const torch::Device device(torch::kCPU);
 
   // data
@@ -330,6 +352,11 @@ double RunTraining(const TrainRunOptions& options) {
       }
     }
     if (!options.quiet) std::cerr << "resumed from " << options.resume->string() << " at step " << step << "\n";
+  } else if (options.init_from) {
+    const auto [copied, total] = trainer.InitFrom(*options.init_from);
+    if (!options.quiet)
+      std::cerr << "warm start from " << options.init_from->string() << ": " << copied << " of " << total
+                << " tensors copied (the rest differ in name or shape and start fresh)\n";
   }
 
   ProgressBar bar("train", config.train.steps);

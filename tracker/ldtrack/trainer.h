@@ -46,6 +46,9 @@ class Trainer {
   /// Restores a checkpoint written by SaveCheckpoint; returns its step. InputError if the file
   /// cannot be read or was written for another profile.
   int64_t LoadCheckpoint(const std::filesystem::path& path);
+  /// Warm start from a weights file of any config: copies every parameter and buffer whose name
+  /// and shape match, leaves the rest as initialised. Returns {copied, total} tensor counts.
+  std::pair<int, int> InitFrom(const std::filesystem::path& weights);
 
   LdTrackNet& Net() { return net_; }
   std::mt19937_64& Rng() { return rng_; }
@@ -67,6 +70,7 @@ struct TrainRunOptions {
   bool synthetic = false;                   // train on SyntheticPairSource instead
   std::filesystem::path output;             // MODEL (.pt); MODEL.json, .ckpt, .loss.csv, .loss.png beside
   std::optional<std::filesystem::path> resume;
+  std::optional<std::filesystem::path> init_from;  // warm start (ignored when resuming)
   LdTrackConfig config;
   int threads = 0;                          // 0 = all cores
   bool quiet = false;

@@ -47,6 +47,15 @@ TEST(RunConfig, EmptyFileKeepsDefaults) {
   EXPECT_FALSE(c.ldtrack_given);
 }
 
+TEST(RunConfig, LdtrackWeightsAloneKeepTheWeightsThresholds) {
+  const RunConfig c = ParseRunConfig("ldtrack: {weights: runs/x/small.pt}\n", "run.yaml");
+  EXPECT_EQ(c.trackers.ldtrack_weights, "runs/x/small.pt");
+  EXPECT_FALSE(c.ldtrack_given);
+  const RunConfig both = ParseRunConfig("ldtrack: {weights: a.pt, n_reid: 3}\n", "run.yaml");
+  EXPECT_TRUE(both.ldtrack_given);
+  EXPECT_EQ(both.ldtrack.n_reid, 3);
+}
+
 TEST(RunConfig, UnknownKeysAndBadValuesNameTheKey) {
   EXPECT_EQ(ErrorOf("sort:\n  max_agee: 3\n"),
             "tune.yaml:2: sort.max_agee: unknown key (known keys: iou_threshold, max_age, min_detection_score, "

@@ -6,7 +6,7 @@
 using namespace ldt::tracker;
 
 TEST(TrackerFactory, BuildsEveryNamedTracker) {
-  for (const std::string& name : {"sort", "deepsort", "bytetrack"}) {
+  for (const std::string name : {"sort", "deepsort", "bytetrack"}) {
     const auto tracker = MakeTracker(name, TrackerConfigs{});
     ASSERT_NE(tracker, nullptr);
     EXPECT_EQ(tracker->Name(), name);

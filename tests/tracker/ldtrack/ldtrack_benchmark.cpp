@@ -12,14 +12,12 @@
 #include "tracker/ldtrack/ld_tracker.h"
 #include "tracker/ldtrack/mot_data.h"
 #include "tracker/ldtrack/trainer.h"
+#include "tracker/runtime/compute_threads.h"
 
 namespace ldt::tracker::ldtrack {
 namespace {
 
-int Threads() {
-  const char* env = std::getenv("LDTRACK_THREADS");
-  return env != nullptr ? std::atoi(env) : 2;
-}
+int Threads() { return ComputeThreadsFromEnv(2); }
 
 double PeakRssMb() {
   rusage usage{};
@@ -37,7 +35,7 @@ cv::Mat Frame(int width, int height, int shift) {
 }
 
 void BM_Inference(benchmark::State& state, const std::string& profile) {
-  at::set_num_threads(Threads());
+  SetComputeThreads(Threads());
   LdTrackConfig c = LdTrackConfig::Profile(profile);
   c.tracking.sigma_cls = 0.005;  // untrained: keep about ten live tracks so track queries run
   torch::manual_seed(0);
@@ -56,7 +54,7 @@ void BM_Inference(benchmark::State& state, const std::string& profile) {
 }
 
 void BM_TrainStep(benchmark::State& state, const std::string& profile) {
-  at::set_num_threads(Threads());
+  SetComputeThreads(Threads());
   LdTrackConfig c = LdTrackConfig::Profile(profile);
   Trainer trainer(c, torch::kCPU);
   SyntheticPairSource source(c);

@@ -1,4 +1,5 @@
-// Save / load give identical outputs; LdTracker is deterministic for a seed; file errors.
+// Save / load give identical outputs; LdTracker is deterministic for a seed; file errors; warm
+// start from weights of another config.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -8,6 +9,7 @@
 
 #include "common/error.h"
 #include "tracker/ldtrack/ld_tracker.h"
+#include "tracker/ldtrack/trainer.h"
 #include "tracker/ldtrack/weights.h"
 
 namespace ldt::tracker::ldtrack {
@@ -130,6 +132,58 @@ TEST(LdTracker, DetectReturnsScoredBoxesAndNeedsNoTracks) {
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "ldtrack tracker: frame 0 has no image (LDTrack tracks from RGB images)");
+  }
+}
+
+}  // namespace
+}  // namespace ldt::tracker::ldtrack
+
+namespace ldt::tracker::ldtrack {
+namespace {
+
+TEST(LdTrackWarmStart, CopiesTensorsOfMatchingNameAndShapeOnly) {
+  const fs::path dir = fs::temp_directory_path() / ("ldtrack_warm_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  LdTrackConfig one_level = TinyConfig();
+  one_level.model.feature_levels = 1;
+  torch::manual_seed(5);
+  LdTrackNet source(one_level.model);
+  SaveWeights(source, one_level, dir / "one.pt");
+
+  // the same config: every tensor is copied and the networks agree
+  Trainer same(one_level, torch::kCPU);
+  const auto [copied_all, total_all] = same.InitFrom(dir / "one.pt");
+  EXPECT_EQ(copied_all, total_all);
+  for (const auto& p : source->named_parameters())
+    EXPECT_TRUE(torch::equal(p.value(), same.Net()->named_parameters()[p.key()])) << p.key();
+
+  // two feature levels: the backbone and decoder carry over, the level-shaped tensors start fresh
+  LdTrackConfig two_levels = TinyConfig();
+  Trainer other(two_levels, torch::kCPU);
+  const auto [copied, total] = other.InitFrom(dir / "one.pt");
+  EXPECT_GT(copied, total / 2);
+  EXPECT_LT(copied, total);
+  auto params = other.Net()->named_parameters();
+  int backbone = 0;
+  for (const auto& p : source->named_parameters()) {
+    if (p.key().rfind("sfen.backbone.", 0) != 0) continue;
+    ++backbone;
+    EXPECT_TRUE(torch::equal(params[p.key()], p.value())) << p.key();
+  }
+  EXPECT_GT(backbone, 10);
+  EXPECT_FALSE(params["sfen.level_embed"].sizes().equals(source->named_parameters()["sfen.level_embed"].sizes()));
+  EXPECT_THROW(other.InitFrom(dir / "missing.pt"), InputError);
+  fs::remove_all(dir);
+}
+
+TEST(LdTrackConfigTest, HighNoiseFractionMustBeAShare) {
+  LdTrackConfig c = TinyConfig();
+  c.train.high_noise_fraction = 1.5;
+  try {
+    c.Validate();
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("train.high_noise_fraction"), std::string::npos) << e.what();
   }
 }
 
