@@ -85,8 +85,10 @@ void RegisterTuneCommand(CLI::App& app) {
     scenarios::WriteTuneOutputs(r, o.out);
     const size_t n = r.rows.size();
     std::cout << n << " of " << r.grid_size << " grid points (shard " << r.shard << ") in "
-              << FormatFixed(r.capture_seconds + r.tracking_seconds, 2) << " s: capture "
-              << FormatFixed(r.capture_seconds, 2) << " s, tracking+evaluation "
+              << FormatFixed(r.capture_seconds + r.encode_seconds + r.tracking_seconds, 2) << " s: capture "
+              << FormatFixed(r.capture_seconds, 2) << " s, "
+              << (r.encode_seconds > 0 ? "LDTrack encoder (cached) " + FormatFixed(r.encode_seconds, 2) + " s, " : "")
+              << "tracking+evaluation "
               << FormatFixed(r.tracking_seconds, 2) << " s ("
               << FormatFixed(n ? r.tracking_seconds / static_cast<double>(n) : 0.0, 3) << " s per point)\n";
     if (n == r.grid_size && n > 0) {
