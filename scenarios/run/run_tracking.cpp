@@ -108,7 +108,9 @@ void CheckRunOptions(const RunOptions& o) {
 
 RunSummary RunTracking(const RunOptions& o) {
   CheckRunOptions(o);
-  tracker::SetComputeThreads(tracker::ComputeThreadsFromEnv());  // LDTrack and the re-ID CNN
+  // LDTrack and the re-ID CNN run one frame at a time: one thread unless LDTRACK_THREADS says more
+  // (two threads on 2 cores were 5x slower than one whenever another process held a core)
+  tracker::SetComputeThreads(tracker::ComputeThreadsFromEnv(1));
   const auto run_start = Clock::now();
   PartialOutput partial(o.out);
   const fs::path work = partial.dir();

@@ -132,7 +132,7 @@ TuneResult RunTune(const TuneOptions& o) {
   };
   LdModel model;
   if (o.tracker == "ldtrack") {
-    tracker::SetComputeThreads(tracker::ComputeThreadsFromEnv());
+    tracker::SetComputeThreads(tracker::ComputeThreadsFromEnv(1));  // as ldtrack run
     tracker::ldtrack::LoadedModel loaded = tracker::ldtrack::LoadWeights(
         o.ldtrack_weights.empty() ? tracker::ldtrack::DefaultWeightsPath() : o.ldtrack_weights, torch::kCPU);
     model.config = loaded.config;
