@@ -85,8 +85,9 @@ LossParts Trainer::PairLoss(const TrainingPair& pair, int* track_queries) {
   std::uniform_int_distribution<int> uniform_step(0, schedule.Steps() - 1);
   std::uniform_int_distribution<int> noisy_step(schedule.Steps() * 4 / 5, schedule.Steps() - 1);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  auto draw_step = [&]() {
-    return u(rng_) < c.high_noise_fraction ? noisy_step(rng_) : uniform_step(rng_);
+  auto draw_step = [&]() {  // no extra draw at fraction 0: uniform runs keep their RNG stream
+    const bool noisy = c.high_noise_fraction > 0.0 && u(rng_) < c.high_noise_fraction;
+    return noisy ? noisy_step(rng_) : uniform_step(rng_);
   };
   // noised box queries of one frame: pad GT (eq. 7), diffuse in box-signal space (eq. 8)
   auto noised = [&](const FrameTargets& targets, int s) {
