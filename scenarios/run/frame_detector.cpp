@@ -34,10 +34,7 @@ class HogFrameDetector : public FrameDetector {
 class LdTrackFrameDetector : public FrameDetector {
  public:
   LdTrackFrameDetector(const RunConfig& config, uint64_t seed)
-      : detector_(config.trackers.ldtrack_weights.empty()
-                      ? tracker::ldtrack::DefaultWeightsPath()
-                      : std::filesystem::path(config.trackers.ldtrack_weights),
-                  torch::kCPU, seed,
+      : detector_(tracker::ldtrack::WeightsOrDefault(config.trackers.ldtrack_weights), torch::kCPU, seed,
                   config.ldtrack_given ? &config.ldtrack : nullptr) {}
   std::vector<tracker::Detection> Detect(const SequenceFrame& frame) override {
     return detector_.Detect(frame.image);

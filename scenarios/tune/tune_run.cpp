@@ -134,7 +134,7 @@ TuneResult RunTune(const TuneOptions& o) {
   if (o.tracker == "ldtrack") {
     tracker::SetComputeThreads(tracker::ComputeThreadsFromEnv(1));  // as ldtrack run
     tracker::ldtrack::LoadedModel loaded = tracker::ldtrack::LoadWeights(
-        o.ldtrack_weights.empty() ? tracker::ldtrack::DefaultWeightsPath() : o.ldtrack_weights, torch::kCPU);
+        tracker::ldtrack::WeightsOrDefault(o.ldtrack_weights), torch::kCPU);
     model.config = loaded.config;
     model.net = loaded.net;
     model.net->eval();

@@ -24,9 +24,7 @@ std::unique_ptr<Tracker> MakeTracker(const std::string& name, const TrackerConfi
                                              MakeEmbedder(configs.deepsort.reid_weights));
   }
   if (name == "ldtrack") {
-    const std::filesystem::path weights =
-        configs.ldtrack_weights.empty() ? ldtrack::DefaultWeightsPath()
-                                        : std::filesystem::path(configs.ldtrack_weights);
+    const std::filesystem::path weights = ldtrack::WeightsOrDefault(configs.ldtrack_weights);
     if (!std::filesystem::exists(weights))
       throw InputError(weights.string() + ": LDTrack weights not found (train them with `ldtrack train`)");
     return std::make_unique<ldtrack::LdTracker>(weights, torch::kCPU, configs.ldtrack_seed,

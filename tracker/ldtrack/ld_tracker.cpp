@@ -43,6 +43,10 @@ std::filesystem::path DefaultWeightsPath() {
 #endif
 }
 
+std::filesystem::path WeightsOrDefault(const std::filesystem::path& given) {
+  return given.empty() ? DefaultWeightsPath() : given;
+}
+
 LdTracker::LdTracker(const std::filesystem::path& weights, const torch::Device& device,
                      uint64_t seed, const TrackManagementConfig* tracking)
     : device_(device), seed_(seed), rng_(seed), manager_(TrackManagementConfig{}) {

@@ -19,6 +19,9 @@ namespace ldt::tracker::ldtrack {
 /// Default weights committed with the project (small profile).
 std::filesystem::path DefaultWeightsPath();
 
+/// `given` when it is not empty, else DefaultWeightsPath().
+std::filesystem::path WeightsOrDefault(const std::filesystem::path& given);
+
 class LdTracker : public Tracker {
  public:
   /// Loads `weights` (+ its JSON). `tracking` overrides the thresholds stored in the JSON when

@@ -5,19 +5,17 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <string>
+#include <optional>
 #include <thread>
+
+#include "common/text.h"
 
 namespace ldt::tracker {
 
 int ComputeThreadsFromEnv(int fallback) {
   const char* env = std::getenv("LDTRACK_THREADS");
-  if (env != nullptr) {
-    char* end = nullptr;
-    const long v = std::strtol(env, &end, 10);
-    if (end != env && *end == '\0' && v > 0 && v <= 1024) return static_cast<int>(v);
-  }
-  return fallback;
+  const std::optional<long long> v = env != nullptr ? ParseInt(env) : std::nullopt;
+  return v && *v > 0 && *v <= 1024 ? static_cast<int>(*v) : fallback;
 }
 
 int SetComputeThreads(int threads) {
