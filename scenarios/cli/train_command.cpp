@@ -28,6 +28,7 @@ struct TrainArgs {
   int checkpoint_every = 200;
   double lr = 0.0;
   double lr_backbone = -1.0;
+  int64_t lr_drop = 0;
   int max_gap = 0;
   double high_noise = -1.0;
   bool quiet = false;
@@ -44,6 +45,7 @@ void RunTrain(const TrainArgs& a) {
   o.config.train.checkpoint_every = a.checkpoint_every;
   if (a.lr > 0.0) o.config.train.lr = a.lr;
   if (a.lr_backbone >= 0.0) o.config.train.lr_backbone = a.lr_backbone;
+  o.config.train.lr_drop_step = a.lr_drop;
   if (a.max_gap > 0) o.config.train.max_frame_gap = a.max_gap;
   if (a.high_noise >= 0.0) o.config.train.high_noise_fraction = a.high_noise;
   o.config.Validate();
@@ -89,6 +91,10 @@ void RegisterTrainCommand(CLI::App& app) {
   cmd->add_option("--checkpoint-every", args->checkpoint_every, "steps between checkpoints");
   cmd->add_option("--lr", args->lr, "transformer learning rate (default 1e-4)");
   cmd->add_option("--lr-backbone", args->lr_backbone, "ResNet learning rate (default 1e-5)");
+  cmd->add_option("--lr-drop", args->lr_drop,
+                  "step after which both learning rates are x0.1 (default 0: never); applies on "
+                  "--resume too")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-gap", args->max_gap, "largest frame gap between T-1 and T (default 3)");
   cmd->add_option("--high-noise", args->high_noise,
                   "share of pairs with diffusion step from the noisiest 20% (default 0: uniform)")

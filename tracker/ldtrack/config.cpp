@@ -42,6 +42,9 @@ void LdTrackConfig::Validate() const {
   Require(r.steps >= 1, "train.steps", "must be positive");
   Require(r.batch >= 1, "train.batch", "must be positive");
   Require(r.lr > 0.0 && r.lr_backbone >= 0.0, "train.lr/lr_backbone", "must be positive");
+  Require(r.lr_drop_step >= 0, "train.lr_drop_step", "must be >= 0 (0: never)");
+  Require(r.lr_drop_factor > 0.0 && r.lr_drop_factor <= 1.0, "train.lr_drop_factor",
+          "must be in (0, 1]");
   Require(r.grad_clip > 0.0, "train.grad_clip", "must be positive");
   Require(r.min_frame_gap >= 1 && r.max_frame_gap >= r.min_frame_gap,
           "train.min_frame_gap/max_frame_gap", "need 1 <= min <= max");
@@ -115,6 +118,8 @@ nlohmann::json ToJson(const LdTrackConfig& c) {
                 {"batch", r.batch},
                 {"lr_backbone", r.lr_backbone},
                 {"lr", r.lr},
+                {"lr_drop_step", r.lr_drop_step},
+                {"lr_drop_factor", r.lr_drop_factor},
                 {"weight_decay", r.weight_decay},
                 {"grad_clip", r.grad_clip},
                 {"min_frame_gap", r.min_frame_gap},

@@ -44,6 +44,10 @@ struct TrainConfig {
   int batch = 1;                     // frame pairs per optimiser step (accumulated)
   double lr_backbone = 1e-5;
   double lr = 1e-4;
+  // from this step on both learning rates are multiplied by lr_drop_factor (DETR / TrackFormer's
+  // single drop); 0 = never
+  int64_t lr_drop_step = 0;
+  double lr_drop_factor = 0.1;
   double weight_decay = 1e-4;
   double grad_clip = 0.1;            // max gradient L2 norm
   double cost_class = 2.0;           // lambda_cls

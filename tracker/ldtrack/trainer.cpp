@@ -191,6 +191,21 @@ StepLoss Trainer::Step(const std::vector<TrainingPair>& pairs) {
   return result;
 }
 
+void Trainer::SetLearningRatesForStep(int64_t step) {
+  const TrainConfig& c = config_.train;
+  const double scale = (c.lr_drop_step > 0 && step > c.lr_drop_step) ? c.lr_drop_factor : 1.0;
+  auto& groups = optimizer_->param_groups();
+  LDT_CHECK(groups.size() == 2, "optimiser has " + std::to_string(groups.size()) + " groups, expected 2");
+  static_cast<torch::optim::AdamWOptions&>(groups[0].options()).lr(c.lr_backbone * scale);
+  static_cast<torch::optim::AdamWOptions&>(groups[1].options()).lr(c.lr * scale);
+}
+
+std::pair<double, double> Trainer::LearningRates() const {
+  const auto& groups = optimizer_->param_groups();
+  return {static_cast<const torch::optim::AdamWOptions&>(groups[0].options()).lr(),
+          static_cast<const torch::optim::AdamWOptions&>(groups[1].options()).lr()};
+}
+
 void Trainer::SaveCheckpoint(const fs::path& path, int64_t step) const {
   torch::serialize::OutputArchive archive, model, optimizer;
   net_->save(model);
@@ -375,6 +390,7 @@ double RunTraining(const TrainRunOptions& options) {
     std::vector<TrainingPair> batch;
     for (int b = 0; b < config.train.batch; ++b) batch.push_back(source->Sample(trainer.Rng()));
     StepLoss loss;
+    trainer.SetLearningRatesForStep(step + 1);
     try {
       loss = trainer.Step(batch);
     } catch (const TrainingDiverged& e) {

@@ -41,6 +41,13 @@ class Trainer {
   /// One optimiser step over `pairs` (losses averaged). Throws TrainingDiverged on NaN / inf.
   StepLoss Step(const std::vector<TrainingPair>& pairs);
 
+  /// Sets the learning rates for optimiser step `step` (1-based): lr_backbone and lr, times
+  /// lr_drop_factor once step > lr_drop_step (when lr_drop_step > 0). Called before every step, so
+  /// the configured rates also override those stored in a resumed checkpoint.
+  void SetLearningRatesForStep(int64_t step);
+  /// The current learning rates {backbone, transformer}.
+  std::pair<double, double> LearningRates() const;
+
   /// Writes model, optimiser, step count, generator state and config (atomically).
   void SaveCheckpoint(const std::filesystem::path& path, int64_t step) const;
   /// Restores a checkpoint written by SaveCheckpoint; returns its step. InputError if the file

@@ -115,6 +115,32 @@ TEST(Training, CheckpointRestoresModelOptimiserStepAndGenerator) {
   fs::remove_all(dir);
 }
 
+TEST(Training, LearningRatesDropOnceAndOverrideAResumedCheckpoint) {
+  const fs::path dir = TempDir("lrdrop");
+  LdTrackConfig c = LdTrackConfig::Profile("tiny");
+  c.train.lr = 2e-4;
+  c.train.lr_backbone = 3e-5;
+  c.train.lr_drop_step = 10;
+  Trainer a(c, torch::kCPU);
+  a.SetLearningRatesForStep(10);
+  EXPECT_DOUBLE_EQ(a.LearningRates().first, 3e-5);
+  EXPECT_DOUBLE_EQ(a.LearningRates().second, 2e-4);
+  a.SetLearningRatesForStep(11);
+  EXPECT_DOUBLE_EQ(a.LearningRates().first, 3e-6);
+  EXPECT_DOUBLE_EQ(a.LearningRates().second, 2e-5);
+  a.SaveCheckpoint(dir / "a.ckpt", 11);
+  // a resumed run with other rates and no drop uses its own rates, not the checkpoint's
+  LdTrackConfig resumed = c;
+  resumed.train.lr = 5e-5;
+  resumed.train.lr_drop_step = 0;
+  Trainer b(resumed, torch::kCPU);
+  b.LoadCheckpoint(dir / "a.ckpt");
+  b.SetLearningRatesForStep(12);
+  EXPECT_DOUBLE_EQ(b.LearningRates().first, 3e-5);
+  EXPECT_DOUBLE_EQ(b.LearningRates().second, 5e-5);
+  fs::remove_all(dir);
+}
+
 TEST(MotData, ReadsGeneratedSequencesAndSamplesPairs) {
   const fs::path dir = TempDir("mot");
   const fs::path seq = dir / "seq-a";
