@@ -28,6 +28,7 @@ void LdTrackConfig::Validate() const {
   Require(m.encoder_layers >= 1 && m.decoder_layers >= 1, "model.encoder_layers/decoder_layers",
           "need at least one layer each");
   Require(m.num_boxes >= 1, "model.num_boxes", "must be positive");
+  Require(m.inference_boxes >= 0, "model.inference_boxes", "must be >= 0 (0: num_boxes)");
   Require(m.diffusion_steps >= 2, "model.diffusion_steps", "must be at least 2");
   Require(m.sampling_steps >= 1 && m.sampling_steps <= m.diffusion_steps, "model.sampling_steps",
           "must be in 1..diffusion_steps");
@@ -105,6 +106,7 @@ nlohmann::json ToJson(const LdTrackConfig& c) {
                 {"encoder_layers", m.encoder_layers},
                 {"decoder_layers", m.decoder_layers},
                 {"num_boxes", m.num_boxes},
+                {"inference_boxes", m.inference_boxes},
                 {"diffusion_steps", m.diffusion_steps},
                 {"sampling_steps", m.sampling_steps},
                 {"signal_scale", m.signal_scale}};
@@ -149,6 +151,7 @@ LdTrackConfig ConfigFromJson(const nlohmann::json& j) {
   c.model.encoder_layers = m.value("encoder_layers", c.model.encoder_layers);
   c.model.decoder_layers = m.value("decoder_layers", c.model.decoder_layers);
   c.model.num_boxes = m.value("num_boxes", c.model.num_boxes);
+  c.model.inference_boxes = m.value("inference_boxes", c.model.inference_boxes);
   c.model.diffusion_steps = m.value("diffusion_steps", c.model.diffusion_steps);
   c.model.sampling_steps = m.value("sampling_steps", c.model.sampling_steps);
   c.model.signal_scale = m.value("signal_scale", c.model.signal_scale);

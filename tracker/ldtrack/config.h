@@ -33,6 +33,9 @@ struct ModelConfig {
   int encoder_layers = 3;
   int decoder_layers = 3;
   int num_boxes = 100;          // N_bx
+  // N_bx at inference (0: num_boxes). As in DiffusionDet, the decoder may sample more noise boxes
+  // than it was trained with; more boxes raise recall, NMS at sigma_iou removes the duplicates.
+  int inference_boxes = 0;
   int diffusion_steps = 1000;   // S of the training schedule
   int sampling_steps = 1;       // DDIM steps at inference
   double signal_scale = 2.0;    // DiffusionDet box signal scale

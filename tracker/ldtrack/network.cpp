@@ -60,7 +60,7 @@ FramePrediction LdTrackNetImpl::InferFromMemory(const Memory& memory, const Trac
                                                 std::mt19937_64& rng) {
   torch::NoGradGuard no_grad;
   const torch::Device device = memory.tokens.device();
-  const int64_t n_box = config_.num_boxes;
+  const int64_t n_box = config_.inference_boxes > 0 ? config_.inference_boxes : config_.num_boxes;
   // x_S ~ N(0, I) in box-signal space
   auto x = SeededNormal(rng, {1, n_box, 4}).to(device);
   DecoderOutput out;

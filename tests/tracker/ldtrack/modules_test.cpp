@@ -114,5 +114,20 @@ TEST(LdTrackModules, NetworkInferSplitsBoxAndTrackQueries) {
   EXPECT_EQ(empty.track_scores.size(0), 0);
 }
 
+TEST(LdTrackModules, InferenceMaySampleMoreBoxesThanTraining) {
+  torch::manual_seed(0);
+  ModelConfig c = LdTrackConfig::Profile("tiny").model;
+  c.inference_boxes = 3 * c.num_boxes;
+  LdTrackNet net(c);
+  net->eval();
+  TrackQueries tracks;
+  tracks.embeddings = torch::randn({1, 2, c.hidden_dim});
+  tracks.boxes = torch::full({1, 2, 4}, 0.3f);
+  std::mt19937_64 rng(5);
+  FramePrediction p = net->Infer(torch::randn({1, 3, 48, 64}), tracks, rng);
+  EXPECT_EQ(p.boxes.sizes(), (std::vector<int64_t>{3 * c.num_boxes, 4}));
+  EXPECT_EQ(p.track_boxes.sizes(), (std::vector<int64_t>{2, 4}));
+}
+
 }  // namespace
 }  // namespace ldt::tracker::ldtrack
