@@ -32,4 +32,7 @@ void RegisterTuneCommand(CLI::App& app);
 /// Adds `ldtrack merge` (join --shard K/N outputs of tune or regress).
 void RegisterMergeCommand(CLI::App& app);
 
+/// `ldtrack average-weights WEIGHTS... -o OUT`: checkpoint averaging of LDTrack weights.
+void RegisterAverageWeightsCommand(CLI::App& app);
+
 }  // namespace ldt::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   ldt::cli::RegisterRegressCommand(app);
   ldt::cli::RegisterTuneCommand(app);
   ldt::cli::RegisterMergeCommand(app);
+  ldt::cli::RegisterAverageWeightsCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

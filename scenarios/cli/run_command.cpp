@@ -26,6 +26,7 @@ void RegisterRunCommand(CLI::App& app) {
   auto detector = std::make_shared<std::string>("sim");
   auto data = std::make_shared<std::string>();
   auto config = std::make_shared<std::string>();
+  auto weights = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto video_tracker = std::make_shared<std::string>();
   auto force = std::make_shared<bool>(false);
@@ -41,6 +42,9 @@ void RegisterRunCommand(CLI::App& app) {
   cmd->add_option("--data", *data, "Dataset folder written by `ldtrack generate` instead of rendering");
   cmd->add_option("--config", *config, "Tracker and detector parameters (YAML: sort, deepsort, bytetrack, ldtrack, "
                                        "sim_detector, hog sections)");
+  cmd->add_option("--ldtrack-weights", *weights,
+                  "LDTrack tracker and detector weights (.pt with its .json; default: the config's "
+                  "ldtrack.weights, else the committed ones)");
   cmd->add_option("-o,--out", *out, "Output folder (refused when not empty, see --force)")->required();
   cmd->add_option("--video-tracker", *video_tracker, "Tracker drawn in the overlay videos (default: the first)");
   cmd->add_flag("--force", *force, "Replace the contents of a non-empty OUT");
@@ -60,6 +64,7 @@ void RegisterRunCommand(CLI::App& app) {
     o.breakdown = *breakdown;
     o.progress = !*quiet;
     if (!config->empty()) o.config = scenarios::LoadRunConfig(*config);
+    if (!weights->empty()) o.config.trackers.ldtrack_weights = *weights;
     if (data->empty()) {
       o.scenario = LoadScenarioFromArgs(*args);
     } else {

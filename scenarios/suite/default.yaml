@@ -54,3 +54,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.39", IDF1: ">= 0.51", HOTA: ">= 0.43", IDSW: "<= 6"}  # measured MOTA 0.492, IDF1 0.619, HOTA 0.537, IDSW 3
       bytetrack: {MOTA: ">= 0.57", IDF1: ">= 0.66", HOTA: ">= 0.53", IDSW: "<= 4"}  # measured MOTA 0.675, IDF1 0.766, HOTA 0.639, IDSW 1
+      ldtrack: {MOTA: ">= 0.30", IDF1: ">= 0.54", HOTA: ">= 0.39", IDSW: "<= 4"}  # measured MOTA 0.406, IDF1 0.645, HOTA 0.491, IDSW 1

@@ -56,3 +56,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.83", IDF1: ">= 0.59", HOTA: ">= 0.63", IDSW: "<= 4"}  # measured MOTA 0.932, IDF1 0.695, HOTA 0.731, IDSW 1
       bytetrack: {MOTA: ">= 0.87", IDF1: ">= 0.88", HOTA: ">= 0.75", IDSW: "<= 3"}  # measured MOTA 0.976, IDF1 0.988, HOTA 0.856, IDSW 0
+      ldtrack: {MOTA: ">= 0.85", IDF1: ">= 0.61", HOTA: ">= 0.60", IDSW: "<= 4"}  # measured MOTA 0.957, IDF1 0.712, HOTA 0.709, IDSW 1

@@ -53,3 +53,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.56", IDF1: ">= 0.55", HOTA: ">= 0.47", IDSW: "<= 8"}  # measured MOTA 0.667, IDF1 0.653, HOTA 0.580, IDSW 5
       bytetrack: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.59", IDSW: "<= 3"}  # measured MOTA 0.845, IDF1 0.916, HOTA 0.694, IDSW 0
+      ldtrack: {MOTA: ">= 0.70", IDF1: ">= 0.79", HOTA: ">= 0.51", IDSW: "<= 3"}  # measured MOTA 0.804, IDF1 0.894, HOTA 0.614, IDSW 0

@@ -54,3 +54,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.57", IDF1: ">= 0.69", HOTA: ">= 0.52", IDSW: "<= 5"}  # measured MOTA 0.675, IDF1 0.797, HOTA 0.625, IDSW 2
       bytetrack: {MOTA: ">= 0.70", IDF1: ">= 0.79", HOTA: ">= 0.63", IDSW: "<= 3"}  # measured MOTA 0.806, IDF1 0.892, HOTA 0.734, IDSW 0
+      ldtrack: {MOTA: ">= 0.78", IDF1: ">= 0.84", HOTA: ">= 0.74", IDSW: "<= 3"}  # measured MOTA 0.883, IDF1 0.942, HOTA 0.846, IDSW 0

@@ -52,3 +52,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.53", IDF1: ">= 0.67", HOTA: ">= 0.60", IDSW: "<= 5"}  # measured MOTA 0.639, IDF1 0.778, HOTA 0.706, IDSW 2
       bytetrack: {MOTA: ">= 0.57", IDF1: ">= 0.70", HOTA: ">= 0.59", IDSW: "<= 3"}  # measured MOTA 0.677, IDF1 0.808, HOTA 0.694, IDSW 0
+      ldtrack: {MOTA: ">= 0.37", IDF1: ">= 0.42", HOTA: ">= 0.28", IDSW: "<= 12"}  # measured MOTA 0.479, IDF1 0.528, HOTA 0.384, IDSW 8

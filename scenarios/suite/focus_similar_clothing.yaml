@@ -50,3 +50,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.02", IDF1: ">= 0.06", HOTA: ">= 0.00", IDSW: "<= 9"}  # measured MOTA 0.123, IDF1 0.160, HOTA 0.102, IDSW 6
       bytetrack: {MOTA: ">= 0.42", IDF1: ">= 0.59", HOTA: ">= 0.39", IDSW: "<= 3"}  # measured MOTA 0.528, IDF1 0.691, HOTA 0.497, IDSW 0
+      ldtrack: {MOTA: ">= 0.20", IDF1: ">= 0.22", HOTA: ">= 0.16", IDSW: "<= 20"}  # measured MOTA 0.303, IDF1 0.320, HOTA 0.262, IDSW 13

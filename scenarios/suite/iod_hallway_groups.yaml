@@ -70,3 +70,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.25", IDF1: ">= 0.30", HOTA: ">= 0.18", IDSW: "<= 27"}  # measured MOTA 0.356, IDF1 0.402, HOTA 0.287, IDSW 18
       bytetrack: {MOTA: ">= 0.49", IDF1: ">= 0.58", HOTA: ">= 0.38", IDSW: "<= 7"}  # measured MOTA 0.597, IDF1 0.689, HOTA 0.486, IDSW 4
+      ldtrack: {MOTA: ">= 0.23", IDF1: ">= 0.37", HOTA: ">= 0.28", IDSW: "<= 5"}  # measured MOTA 0.339, IDF1 0.474, HOTA 0.385, IDSW 2

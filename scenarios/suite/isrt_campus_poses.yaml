@@ -63,3 +63,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.43", IDF1: ">= 0.59", HOTA: ">= 0.50", IDSW: "<= 4"}  # measured MOTA 0.533, IDF1 0.698, HOTA 0.604, IDSW 1
       bytetrack: {MOTA: ">= 0.53", IDF1: ">= 0.64", HOTA: ">= 0.54", IDSW: "<= 5"}  # measured MOTA 0.634, IDF1 0.741, HOTA 0.649, IDSW 2
+      ldtrack: {MOTA: ">= 0.73", IDF1: ">= 0.78", HOTA: ">= 0.64", IDSW: "<= 3"}  # measured MOTA 0.837, IDF1 0.889, HOTA 0.744, IDSW 0

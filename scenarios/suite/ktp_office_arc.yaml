@@ -59,3 +59,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.83", IDF1: ">= 0.86", HOTA: ">= 0.73", IDSW: "<= 3"}  # measured MOTA 0.933, IDF1 0.966, HOTA 0.837, IDSW 0
       bytetrack: {MOTA: ">= 0.87", IDF1: ">= 0.88", HOTA: ">= 0.76", IDSW: "<= 3"}  # measured MOTA 0.978, IDF1 0.989, HOTA 0.863, IDSW 0
+      ldtrack: {MOTA: ">= 0.90", IDF1: ">= 0.90", HOTA: ">= 0.79", IDSW: "<= 3"}  # measured MOTA 1.000, IDF1 1.000, HOTA 0.893, IDSW 0

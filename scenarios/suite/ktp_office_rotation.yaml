@@ -57,3 +57,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.67", IDSW: "<= 3"}  # measured MOTA 0.842, IDF1 0.914, HOTA 0.772, IDSW 0
       bytetrack: {MOTA: ">= 0.81", IDF1: ">= 0.85", HOTA: ">= 0.67", IDSW: "<= 3"}  # measured MOTA 0.912, IDF1 0.954, HOTA 0.771, IDSW 0
+      ldtrack: {MOTA: ">= 0.82", IDF1: ">= 0.86", HOTA: ">= 0.73", IDSW: "<= 3"}  # measured MOTA 0.930, IDF1 0.966, HOTA 0.838, IDSW 0

@@ -56,3 +56,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.75", IDF1: ">= 0.82", HOTA: ">= 0.70", IDSW: "<= 3"}  # measured MOTA 0.853, IDF1 0.921, HOTA 0.807, IDSW 0
       bytetrack: {MOTA: ">= 0.82", IDF1: ">= 0.85", HOTA: ">= 0.70", IDSW: "<= 3"}  # measured MOTA 0.920, IDF1 0.958, HOTA 0.809, IDSW 0
+      ldtrack: {MOTA: ">= 0.86", IDF1: ">= 0.88", HOTA: ">= 0.78", IDSW: "<= 3"}  # measured MOTA 0.967, IDF1 0.983, HOTA 0.888, IDSW 0

@@ -59,3 +59,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.80", IDF1: ">= 0.84", HOTA: ">= 0.72", IDSW: "<= 4"}  # measured MOTA 0.900, IDF1 0.945, HOTA 0.829, IDSW 1
       bytetrack: {MOTA: ">= 0.84", IDF1: ">= 0.87", HOTA: ">= 0.73", IDSW: "<= 4"}  # measured MOTA 0.948, IDF1 0.971, HOTA 0.833, IDSW 1
+      ldtrack: {MOTA: ">= 0.88", IDF1: ">= 0.89", HOTA: ">= 0.75", IDSW: "<= 3"}  # measured MOTA 0.986, IDF1 0.993, HOTA 0.852, IDSW 0

@@ -62,3 +62,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.55", IDF1: ">= 0.60", HOTA: ">= 0.50", IDSW: "<= 7"}  # measured MOTA 0.653, IDF1 0.709, HOTA 0.602, IDSW 4
       bytetrack: {MOTA: ">= 0.59", IDF1: ">= 0.70", HOTA: ">= 0.54", IDSW: "<= 4"}  # measured MOTA 0.690, IDF1 0.808, HOTA 0.643, IDSW 1
+      ldtrack: {MOTA: ">= -0.08", IDF1: ">= 0.42", HOTA: ">= 0.34", IDSW: "<= 4"}  # measured MOTA 0.023, IDF1 0.521, HOTA 0.442, IDSW 1

@@ -67,3 +67,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.22", IDF1: ">= 0.27", HOTA: ">= 0.28", IDSW: "<= 21"}  # measured MOTA 0.320, IDF1 0.379, HOTA 0.386, IDSW 14
       bytetrack: {MOTA: ">= 0.52", IDF1: ">= 0.66", HOTA: ">= 0.49", IDSW: "<= 3"}  # measured MOTA 0.626, IDF1 0.770, HOTA 0.593, IDSW 0
+      ldtrack: {MOTA: ">= -0.10", IDF1: ">= 0.29", HOTA: ">= 0.29", IDSW: "<= 3"}  # measured MOTA 0.004, IDF1 0.397, HOTA 0.394, IDSW 0

@@ -63,3 +63,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.20", IDF1: ">= 0.28", HOTA: ">= 0.30", IDSW: "<= 50"}  # measured MOTA 0.308, IDF1 0.382, HOTA 0.403, IDSW 33
       bytetrack: {MOTA: ">= 0.36", IDF1: ">= 0.50", HOTA: ">= 0.40", IDSW: "<= 7"}  # measured MOTA 0.467, IDF1 0.605, HOTA 0.501, IDSW 4
+      ldtrack: {MOTA: ">= -0.44", IDF1: ">= 0.03", HOTA: ">= 0.09", IDSW: "<= 35"}  # measured MOTA -0.337, IDF1 0.138, HOTA 0.193, IDSW 23

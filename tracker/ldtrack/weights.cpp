@@ -59,4 +59,37 @@ LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Devic
   return model;
 }
 
+void AverageWeights(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& output) {
+  if (inputs.size() < 2) throw InputError("averaging weights needs at least two files");
+  const torch::Device cpu(torch::kCPU);
+  LoadedModel first = LoadWeights(inputs.front(), cpu);
+  const nlohmann::json model_json = ToJson(first.config)["model"];
+  torch::NoGradGuard no_grad;
+  auto sum_tensors = [](LdTrackNet& net) {
+    std::vector<torch::Tensor> t;
+    for (auto& p : net->named_parameters()) t.push_back(p.value());
+    for (auto& b : net->named_buffers()) t.push_back(b.value());
+    return t;
+  };
+  std::vector<torch::Tensor> acc = sum_tensors(first.net);  // integer buffers keep the first file's
+  std::vector<torch::Tensor> total;
+  for (const auto& t : acc) total.push_back(t.is_floating_point() ? t.to(torch::kDouble) : t.clone());
+  for (size_t i = 1; i < inputs.size(); ++i) {
+    LoadedModel next = LoadWeights(inputs[i], cpu);
+    if (ToJson(next.config)["model"] != model_json) {
+      throw InputError(inputs[i].string() + ": trained with another model config than " +
+                       inputs.front().string() + "; only weights of one config can be averaged");
+    }
+    std::vector<torch::Tensor> t = sum_tensors(next.net);
+    for (size_t k = 0; k < t.size(); ++k) {
+      if (total[k].is_floating_point()) total[k].add_(t[k].to(torch::kDouble));
+    }
+  }
+  const double n = static_cast<double>(inputs.size());
+  for (size_t k = 0; k < acc.size(); ++k) {
+    if (acc[k].is_floating_point()) acc[k].copy_((total[k] / n).to(acc[k].scalar_type()));
+  }
+  SaveWeights(first.net, first.config, output);
+}
+
 }  // namespace ldt::tracker::ldtrack

@@ -5,6 +5,7 @@
 #include <torch/torch.h>
 
 #include <filesystem>
+#include <vector>
 
 #include "tracker/ldtrack/config.h"
 #include "tracker/ldtrack/network.h"
@@ -26,6 +27,12 @@ struct LoadedModel {
 /// Reads the JSON beside `weights`, builds the network of its profile on `device` and loads the
 /// state. InputError naming the file if either file is missing or does not fit the config.
 LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Device& device);
+
+/// Checkpoint averaging (as in Polyak averaging / SWA): loads every file of `inputs` (all of the
+/// same model config), averages each parameter and buffer element-wise with equal weights and
+/// writes the result to `output` with the first input's config. InputError naming the file when
+/// one is missing or was trained with another model config; fewer than two inputs is an error.
+void AverageWeights(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& output);
 
 /// Serialises a module's parameters and buffers into bytes / restores them (exact round trip).
 std::string ModuleToBytes(torch::nn::Module& module);

@@ -74,6 +74,42 @@ TEST(LdTrackWeights, MissingFilesNameThePath) {
   }
 }
 
+TEST(LdTrackWeights, AverageIsTheElementwiseMeanOfSameConfigFiles) {
+  const fs::path dir = fs::temp_directory_path() / ("ldtrack_avg_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const LdTrackConfig c = TinyConfig();
+  torch::manual_seed(1);
+  LdTrackNet a(c.model);
+  torch::manual_seed(2);
+  LdTrackNet b(c.model);
+  SaveWeights(a, c, dir / "a.pt");
+  SaveWeights(b, c, dir / "b.pt");
+  AverageWeights({dir / "a.pt", dir / "b.pt"}, dir / "mean.pt");
+  LoadedModel mean = LoadWeights(dir / "mean.pt", torch::kCPU);
+  EXPECT_DOUBLE_EQ(mean.config.tracking.sigma_cls, c.tracking.sigma_cls);
+  auto pa = a->named_parameters(), pb = b->named_parameters(), pm = mean.net->named_parameters();
+  ASSERT_EQ(pa.size(), pm.size());
+  for (const auto& item : pm) {
+    const torch::Tensor expected = (pa[item.key()] + pb[item.key()]) / 2;
+    EXPECT_TRUE(torch::allclose(item.value(), expected, 1e-6, 1e-7)) << item.key();
+  }
+  // another model config is refused, naming the file; one input is refused
+  LdTrackConfig wider = c;
+  wider.model.hidden_dim *= 2;
+  LdTrackNet w(wider.model);
+  SaveWeights(w, wider, dir / "wider.pt");
+  try {
+    AverageWeights({dir / "a.pt", dir / "wider.pt"}, dir / "bad.pt");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("wider.pt: trained with another model config"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "bad.pt"));
+  EXPECT_THROW(AverageWeights({dir / "a.pt"}, dir / "one.pt"), InputError);
+  fs::remove_all(dir);
+}
+
 TEST(LdTracker, SameFramesAndSeedGiveTheSameTracks) {
   const LdTrackConfig c = TinyConfig();
   torch::manual_seed(1);
