@@ -45,6 +45,7 @@ expectations:
   sort: {MOTA: ">= 0.48", IDF1: ">= 0.36", HOTA: ">= 0.31", IDSW: "<= 23"}  # measured MOTA 0.583, IDF1 0.468, HOTA 0.415, IDSW 15
   bytetrack: {MOTA: ">= 0.63", IDF1: ">= 0.72", HOTA: ">= 0.55", IDSW: "<= 5"}  # measured MOTA 0.734, IDF1 0.822, HOTA 0.654, IDSW 2
   deepsort: {MOTA: ">= 0.70", IDF1: ">= 0.59", HOTA: ">= 0.53", IDSW: "<= 7"}  # measured MOTA 0.810, IDF1 0.692, HOTA 0.639, IDSW 4
+  ldtrack: {MOTA: ">= 0.62", IDF1: ">= 0.64", HOTA: ">= 0.51", IDSW: "<= 7"}  # measured MOTA 0.725, IDF1 0.744, HOTA 0.619, IDSW 4
 tiers:
   short:
     frames: 120

@@ -43,6 +43,7 @@ expectations:
   sort: {MOTA: ">= 0.69", IDF1: ">= 0.73", HOTA: ">= 0.63", IDSW: "<= 6"}  # measured MOTA 0.798, IDF1 0.833, HOTA 0.733, IDSW 3
   bytetrack: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.62", IDSW: "<= 3"}  # measured MOTA 0.842, IDF1 0.915, HOTA 0.724, IDSW 0
   deepsort: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.62", IDSW: "<= 4"}  # measured MOTA 0.842, IDF1 0.914, HOTA 0.728, IDSW 1
+  ldtrack: {MOTA: ">= 0.41", IDF1: ">= 0.56", HOTA: ">= 0.38", IDSW: "<= 21"}  # measured MOTA 0.518, IDF1 0.662, HOTA 0.482, IDSW 14
 tiers:
   short:
     frames: 120

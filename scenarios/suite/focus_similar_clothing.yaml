@@ -41,6 +41,7 @@ expectations:
   sort: {MOTA: ">= 0.79", IDF1: ">= 0.84", HOTA: ">= 0.70", IDSW: "<= 3"}  # measured MOTA 0.894, IDF1 0.944, HOTA 0.809, IDSW 0
   bytetrack: {MOTA: ">= 0.84", IDF1: ">= 0.87", HOTA: ">= 0.74", IDSW: "<= 3"}  # measured MOTA 0.946, IDF1 0.973, HOTA 0.846, IDSW 0
   deepsort: {MOTA: ">= 0.86", IDF1: ">= 0.88", HOTA: ">= 0.75", IDSW: "<= 3"}  # measured MOTA 0.963, IDF1 0.981, HOTA 0.855, IDSW 0
+  ldtrack: {MOTA: ">= 0.40", IDF1: ">= 0.53", HOTA: ">= 0.47", IDSW: "<= 12"}  # measured MOTA 0.509, IDF1 0.638, HOTA 0.572, IDSW 8
 tiers:
   short:
     frames: 120

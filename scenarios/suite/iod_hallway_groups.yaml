@@ -61,6 +61,7 @@ expectations:
   sort: {MOTA: ">= 0.27", IDF1: ">= 0.35", HOTA: ">= 0.22", IDSW: "<= 20"}  # measured MOTA 0.372, IDF1 0.454, HOTA 0.327, IDSW 13
   bytetrack: {MOTA: ">= 0.34", IDF1: ">= 0.44", HOTA: ">= 0.26", IDSW: "<= 18"}  # measured MOTA 0.448, IDF1 0.546, HOTA 0.369, IDSW 12
   deepsort: {MOTA: ">= 0.40", IDF1: ">= 0.43", HOTA: ">= 0.28", IDSW: "<= 59"}  # measured MOTA 0.503, IDF1 0.535, HOTA 0.387, IDSW 39
+  ldtrack: {MOTA: ">= 0.20", IDF1: ">= 0.34", HOTA: ">= 0.24", IDSW: "<= 24"}  # measured MOTA 0.307, IDF1 0.449, HOTA 0.347, IDSW 16
 tiers:
   short:
     frames: 120

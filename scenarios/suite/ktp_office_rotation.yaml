@@ -48,6 +48,7 @@ expectations:
   sort: {MOTA: ">= 0.73", IDF1: ">= 0.81", HOTA: ">= 0.64", IDSW: "<= 3"}  # measured MOTA 0.838, IDF1 0.912, HOTA 0.742, IDSW 0
   bytetrack: {MOTA: ">= 0.78", IDF1: ">= 0.83", HOTA: ">= 0.64", IDSW: "<= 3"}  # measured MOTA 0.884, IDF1 0.939, HOTA 0.741, IDSW 0
   deepsort: {MOTA: ">= 0.77", IDF1: ">= 0.83", HOTA: ">= 0.64", IDSW: "<= 3"}  # measured MOTA 0.876, IDF1 0.937, HOTA 0.747, IDSW 0
+  ldtrack: {MOTA: ">= 0.53", IDF1: ">= 0.70", HOTA: ">= 0.52", IDSW: "<= 5"}  # measured MOTA 0.634, IDF1 0.804, HOTA 0.629, IDSW 2
 tiers:
   short:
     frames: 120

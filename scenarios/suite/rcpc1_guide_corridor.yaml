@@ -53,6 +53,7 @@ expectations:
   sort: {MOTA: ">= 0.61", IDF1: ">= 0.46", HOTA: ">= 0.42", IDSW: "<= 107"}  # measured MOTA 0.714, IDF1 0.563, HOTA 0.523, IDSW 71
   bytetrack: {MOTA: ">= 0.68", IDF1: ">= 0.61", HOTA: ">= 0.49", IDSW: "<= 90"}  # measured MOTA 0.785, IDF1 0.711, HOTA 0.596, IDSW 60
   deepsort: {MOTA: ">= 0.69", IDF1: ">= 0.57", HOTA: ">= 0.47", IDSW: "<= 95"}  # measured MOTA 0.798, IDF1 0.673, HOTA 0.574, IDSW 63
+  ldtrack: {MOTA: ">= 0.09", IDF1: ">= 0.27", HOTA: ">= 0.22", IDSW: "<= 99"}  # measured MOTA 0.191, IDF1 0.375, HOTA 0.327, IDSW 66
 tiers:
   short:
     frames: 120

@@ -58,6 +58,7 @@ expectations:
   sort: {MOTA: ">= 0.72", IDF1: ">= 0.71", HOTA: ">= 0.61", IDSW: "<= 36"}  # measured MOTA 0.826, IDF1 0.811, HOTA 0.713, IDSW 24
   bytetrack: {MOTA: ">= 0.78", IDF1: ">= 0.80", HOTA: ">= 0.67", IDSW: "<= 12"}  # measured MOTA 0.886, IDF1 0.908, HOTA 0.774, IDSW 8
   deepsort: {MOTA: ">= 0.81", IDF1: ">= 0.75", HOTA: ">= 0.64", IDSW: "<= 24"}  # measured MOTA 0.912, IDF1 0.859, HOTA 0.749, IDSW 16
+  ldtrack: {MOTA: ">= 0.03", IDF1: ">= 0.30", HOTA: ">= 0.23", IDSW: "<= 42"}  # measured MOTA 0.134, IDF1 0.405, HOTA 0.336, IDSW 28
 tiers:
   short:
     frames: 120

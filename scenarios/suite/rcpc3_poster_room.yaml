@@ -54,6 +54,7 @@ expectations:
   sort: {MOTA: ">= 0.56", IDF1: ">= 0.58", HOTA: ">= 0.47", IDSW: "<= 51"}  # measured MOTA 0.664, IDF1 0.680, HOTA 0.572, IDSW 34
   bytetrack: {MOTA: ">= 0.63", IDF1: ">= 0.70", HOTA: ">= 0.52", IDSW: "<= 26"}  # measured MOTA 0.732, IDF1 0.802, HOTA 0.626, IDSW 17
   deepsort: {MOTA: ">= 0.67", IDF1: ">= 0.68", HOTA: ">= 0.53", IDSW: "<= 29"}  # measured MOTA 0.771, IDF1 0.782, HOTA 0.634, IDSW 19
+  ldtrack: {MOTA: ">= -0.04", IDF1: ">= 0.15", HOTA: ">= 0.10", IDSW: "<= 36"}  # measured MOTA 0.069, IDF1 0.257, HOTA 0.208, IDSW 24
 tiers:
   short:
     frames: 120
