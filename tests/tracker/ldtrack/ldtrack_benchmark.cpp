@@ -1,5 +1,6 @@
 // LDTrack speed: inference frames/s per profile at its resolution (SFEN + ITRN + track manager,
-// N_bx box queries and 10 track queries), peak resident memory, and training iterations/s.
+// N_bx box queries and 10 track queries; and the committed small weights on 640x480 frames), peak
+// resident memory, and training iterations/s.
 // Run: ldtrack_benchmark [--benchmark_filter=Small] ; threads from LDTRACK_THREADS (default 2).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -53,6 +54,23 @@ void BM_Inference(benchmark::State& state, const std::string& profile) {
   state.counters["threads"] = Threads();
 }
 
+// the committed small weights with their config (200 inference boxes, sigma_cls 0.35): the cost
+// of `ldtrack run --tracker ldtrack` per camera frame, without rendering
+void BM_InferenceCommitted(benchmark::State& state) {
+  SetComputeThreads(Threads());
+  LdTracker tracker(WeightsOrDefault(""), torch::kCPU, 1);
+  int frame = 0;
+  for (auto _ : state) {
+    const cv::Mat img = Frame(640, 480, frame % 7);
+    FrameInput in{&img, {}, frame++};
+    benchmark::DoNotOptimize(tracker.Update(in));
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                      benchmark::Counter::kIsRate);
+  state.counters["peak_rss_MB"] = PeakRssMb();
+  state.counters["threads"] = Threads();
+}
+
 void BM_TrainStep(benchmark::State& state, const std::string& profile) {
   SetComputeThreads(Threads());
   LdTrackConfig c = LdTrackConfig::Profile(profile);
@@ -68,6 +86,7 @@ void BM_TrainStep(benchmark::State& state, const std::string& profile) {
 }
 
 BENCHMARK_CAPTURE(BM_Inference, Small, std::string("small"))->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_InferenceCommitted)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK_CAPTURE(BM_Inference, Paper, std::string("paper"))->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK_CAPTURE(BM_TrainStep, Small, std::string("small"))->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
 BENCHMARK_CAPTURE(BM_TrainStep, Paper, std::string("paper"))->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
