@@ -35,7 +35,7 @@ class LdTrackFrameDetector : public FrameDetector {
  public:
   LdTrackFrameDetector(const RunConfig& config, uint64_t seed)
       : detector_(tracker::ldtrack::WeightsOrDefault(config.trackers.ldtrack_weights), torch::kCPU, seed,
-                  config.ldtrack_given ? &config.ldtrack : nullptr) {}
+                  &config.ldtrack) {}
   std::vector<tracker::Detection> Detect(const SequenceFrame& frame) override {
     return detector_.Detect(frame.image);
   }

@@ -19,6 +19,12 @@ class SectionReader {
   void Int(const std::string& key, int* target) {
     readers_[key] = [key, target](const YamlFields& f) { *target = f.Integer(key, *target); };
   }
+  void OptionalDouble(const std::string& key, std::optional<double>* target) {
+    readers_[key] = [key, target](const YamlFields& f) { *target = f.Number(key, 0.0); };
+  }
+  void OptionalInt(const std::string& key, std::optional<int>* target) {
+    readers_[key] = [key, target](const YamlFields& f) { *target = f.Integer(key, 0); };
+  }
   void Bool(const std::string& key, bool* target) {
     readers_[key] = [key, target](const YamlFields& f) { *target = f.Bool(key, *target); };
   }
@@ -70,10 +76,10 @@ std::map<std::string, SectionReader> Sections(RunConfig* c) {
   bt.Double("min_box_area", &c->trackers.bytetrack.min_box_area);
   bt.Double("max_aspect_ratio", &c->trackers.bytetrack.max_aspect_ratio);
   auto& ld = s["ldtrack"];
-  ld.Double("sigma_cls", &c->ldtrack.sigma_cls);
-  ld.Double("sigma_iou", &c->ldtrack.sigma_iou);
-  ld.Int("n_reid", &c->ldtrack.n_reid);
-  ld.Double("detect_nms_iou", &c->ldtrack.detect_nms_iou);
+  ld.OptionalDouble("sigma_cls", &c->ldtrack.sigma_cls);
+  ld.OptionalDouble("sigma_iou", &c->ldtrack.sigma_iou);
+  ld.OptionalInt("n_reid", &c->ldtrack.n_reid);
+  ld.OptionalDouble("detect_nms_iou", &c->ldtrack.detect_nms_iou);
   ld.String("weights", &c->trackers.ldtrack_weights);  // tracker and detector; empty: committed
   auto& sd = s["sim_detector"];
   tracker::SimDetectorConfig& d = c->sim_detector;
@@ -128,12 +134,13 @@ void RunConfig::Validate() const {
   trackers.bytetrack.Validate();
   sim_detector.Validate();
   hog.Validate();
-  if (!(ldtrack.sigma_cls > 0.0 && ldtrack.sigma_cls < 1.0))
+  const auto& ld = ldtrack;
+  if (ld.sigma_cls && !(*ld.sigma_cls > 0.0 && *ld.sigma_cls < 1.0))
     throw InputError("ldtrack.sigma_cls must be in (0, 1)");
-  if (!(ldtrack.sigma_iou > 0.0 && ldtrack.sigma_iou <= 1.0))
+  if (ld.sigma_iou && !(*ld.sigma_iou > 0.0 && *ld.sigma_iou <= 1.0))
     throw InputError("ldtrack.sigma_iou must be in (0, 1]");
-  if (ldtrack.n_reid < 0) throw InputError("ldtrack.n_reid must be >= 0");
-  if (!(ldtrack.detect_nms_iou > 0.0 && ldtrack.detect_nms_iou <= 1.0))
+  if (ld.n_reid && *ld.n_reid < 0) throw InputError("ldtrack.n_reid must be >= 0");
+  if (ld.detect_nms_iou && !(*ld.detect_nms_iou > 0.0 && *ld.detect_nms_iou <= 1.0))
     throw InputError("ldtrack.detect_nms_iou must be in (0, 1]");
 }
 
@@ -156,10 +163,6 @@ RunConfig ParseRunConfig(const std::string& text, const std::string& file) {
     if (!top.Has(name)) continue;
     const SectionReader& reader = sections.at(name);
     reader.Read(top.Child(name, reader.Keys()));
-    // thresholds given here replace the weights' JSON; `weights` alone keeps the JSON's
-    if (name == "ldtrack")
-      for (const auto& entry : root["ldtrack"])
-        if (entry.first.as<std::string>() != "weights") config.ldtrack_given = true;
   }
   ValidateIn(config, file);
   return config;

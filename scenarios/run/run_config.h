@@ -9,8 +9,9 @@
 //   bytetrack:    track_thresh, low_thresh, match_thresh, second_match_thresh,
 //                 unconfirmed_match_thresh, new_track_margin, track_buffer, frame_rate, fuse_score,
 //                 duplicate_iou_distance, min_box_area, max_aspect_ratio
-//   ldtrack:      sigma_cls, sigma_iou, n_reid, detect_nms_iou (LDTrack's thresholds; given, they
-//                 replace the weights' JSON), weights (LDTrack tracker and detector weights file)
+//   ldtrack:      sigma_cls, sigma_iou, n_reid, detect_nms_iou (LDTrack's thresholds; each one
+//                 given replaces the weights' JSON value, the others keep it), weights (LDTrack
+//                 tracker and detector weights file)
 //   sim_detector: every SimDetectorConfig field except seed (the scenario seed is used)
 //   hog:          every HogDetectorConfig field
 #include <filesystem>
@@ -28,8 +29,8 @@ struct RunConfig {
   tracker::TrackerConfigs trackers;
   tracker::SimDetectorConfig sim_detector;
   tracker::HogDetectorConfig hog;
-  tracker::ldtrack::TrackManagementConfig ldtrack;
-  bool ldtrack_given = false;  // the file had an ldtrack section (overrides the weights' JSON)
+  // the ldtrack section's thresholds: each key given replaces the weights' JSON value
+  tracker::ldtrack::TrackManagementOverrides ldtrack;
   /// Validates every section; throws ldt::InputError naming the field.
   void Validate() const;
 };

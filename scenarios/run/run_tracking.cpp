@@ -124,7 +124,7 @@ RunSummary RunTracking(const RunOptions& o) {
   const size_t nt = o.trackers.size(), ns = sequences.size();
   std::vector<std::vector<std::unique_ptr<tracker::Tracker>>> trackers(nt);
   tracker::TrackerConfigs configs = o.config.trackers;
-  if (o.config.ldtrack_given) configs.ldtrack = o.config.ldtrack;
+  configs.ldtrack = o.config.ldtrack;
   configs.ldtrack_seed = source->Seed();
   for (size_t t = 0; t < nt; ++t)
     for (size_t s = 0; s < ns; ++s) trackers[t].push_back(tracker::MakeTracker(o.trackers[t], configs));

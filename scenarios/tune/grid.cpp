@@ -27,8 +27,7 @@ RunConfig ParsePoint(const RunConfig& base, const std::string& yaml) {
   // ParseRunConfig starts from the defaults: carry over the sections the grid does not touch
   RunConfig merged = base;
   merged.trackers = parsed.trackers;
-  merged.ldtrack = parsed.ldtrack;
-  merged.ldtrack_given = parsed.ldtrack_given || base.ldtrack_given;
+  merged.ldtrack.Merge(parsed.ldtrack);
   return merged;
 }
 

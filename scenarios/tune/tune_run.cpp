@@ -39,7 +39,7 @@ std::unique_ptr<tracker::Tracker> BuildTracker(const std::string& name, const Ru
                                                const LdModel& model) {
   if (name == "ldtrack") {
     tracker::ldtrack::LdTrackConfig c = model.config;
-    c.tracking = config.ldtrack;
+    c.tracking = config.ldtrack.ApplyTo(model.config.tracking);
     return std::make_unique<tracker::ldtrack::LdTracker>(model.net, c, torch::kCPU, seed);
   }
   return tracker::MakeTracker(name, config.trackers);

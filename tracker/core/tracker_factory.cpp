@@ -28,7 +28,7 @@ std::unique_ptr<Tracker> MakeTracker(const std::string& name, const TrackerConfi
     if (!std::filesystem::exists(weights))
       throw InputError(weights.string() + ": LDTrack weights not found (train them with `ldtrack train`)");
     return std::make_unique<ldtrack::LdTracker>(weights, torch::kCPU, configs.ldtrack_seed,
-                                                configs.ldtrack ? &*configs.ldtrack : nullptr);
+                                                &configs.ldtrack);
   }
   const std::string valid = Join(TrackerNames(), ", ");
   throw InputError("unknown tracker '" + name + "' (valid trackers: " + valid + ")");

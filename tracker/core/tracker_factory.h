@@ -19,7 +19,7 @@ struct TrackerConfigs {
   DeepSortConfig deepsort;
   ByteTrackConfig bytetrack;
   /// LDTrack's track-management thresholds; unset: those stored with the weights.
-  std::optional<ldtrack::TrackManagementConfig> ldtrack;
+  ldtrack::TrackManagementOverrides ldtrack;  ///< thresholds replacing the weights' JSON values
   std::string ldtrack_weights;  ///< LDTrack weights file; empty: the committed small weights
   uint64_t ldtrack_seed = 0;    ///< seed of LDTrack's noise boxes Z_T^S
 };

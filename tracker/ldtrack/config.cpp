@@ -59,6 +59,25 @@ void LdTrackConfig::Validate() const {
           "must be positive");
 }
 
+bool TrackManagementOverrides::Any() const {
+  return sigma_cls || sigma_iou || detect_nms_iou || n_reid;
+}
+
+TrackManagementConfig TrackManagementOverrides::ApplyTo(TrackManagementConfig base) const {
+  if (sigma_cls) base.sigma_cls = *sigma_cls;
+  if (sigma_iou) base.sigma_iou = *sigma_iou;
+  if (detect_nms_iou) base.detect_nms_iou = *detect_nms_iou;
+  if (n_reid) base.n_reid = *n_reid;
+  return base;
+}
+
+void TrackManagementOverrides::Merge(const TrackManagementOverrides& later) {
+  if (later.sigma_cls) sigma_cls = later.sigma_cls;
+  if (later.sigma_iou) sigma_iou = later.sigma_iou;
+  if (later.detect_nms_iou) detect_nms_iou = later.detect_nms_iou;
+  if (later.n_reid) n_reid = later.n_reid;
+}
+
 LdTrackConfig LdTrackConfig::Profile(const std::string& name) {
   LdTrackConfig c;
   c.model.profile = name;

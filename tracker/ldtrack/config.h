@@ -2,6 +2,7 @@
 // LDTrack configuration: network profile (SFEN, ITRN, LFEN, LBD sizes), sampling, track management
 // thresholds (eq. 4-5) and training settings, in one struct with defaults and Validate().
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,19 @@ struct TrackManagementConfig {
   double sigma_iou = 0.9;        // IoU at or above which the weaker of two boxes is suppressed
   int n_reid = 5;                // frames an inactive track is kept for re-identification
   double detect_nms_iou = 0.5;   // NMS among boxes when LDTrack is used as a plain detector
+};
+
+/// Track-management values a user gave (a run config's ldtrack section, a tuning grid point):
+/// each set field replaces the weights' value, the unset ones keep it.
+struct TrackManagementOverrides {
+  std::optional<double> sigma_cls, sigma_iou, detect_nms_iou;
+  std::optional<int> n_reid;
+  /// True when any field is set.
+  bool Any() const;
+  /// `base` with the set fields replaced.
+  TrackManagementConfig ApplyTo(TrackManagementConfig base) const;
+  /// Sets every field that `later` sets (later wins).
+  void Merge(const TrackManagementOverrides& later);
 };
 
 /// Network and diffusion sizes. Two named profiles: "small" (this 2-core machine) and "paper".

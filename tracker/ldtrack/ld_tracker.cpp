@@ -48,11 +48,11 @@ std::filesystem::path WeightsOrDefault(const std::filesystem::path& given) {
 }
 
 LdTracker::LdTracker(const std::filesystem::path& weights, const torch::Device& device,
-                     uint64_t seed, const TrackManagementConfig* tracking)
+                     uint64_t seed, const TrackManagementOverrides* overrides)
     : device_(device), seed_(seed), rng_(seed), manager_(TrackManagementConfig{}) {
   LoadedModel model = LoadWeights(weights, device);
   config_ = model.config;
-  if (tracking != nullptr) config_.tracking = *tracking;
+  if (overrides != nullptr) config_.tracking = overrides->ApplyTo(config_.tracking);
   config_.Validate();
   net_ = model.net;
   manager_ = TrackManager(config_.tracking);

@@ -24,10 +24,11 @@ std::filesystem::path WeightsOrDefault(const std::filesystem::path& given);
 
 class LdTracker : public Tracker {
  public:
-  /// Loads `weights` (+ its JSON). `tracking` overrides the thresholds stored in the JSON when
-  /// given. `seed` seeds Z_T^S: the same frames and seed give the same tracks.
+  /// Loads `weights` (+ its JSON). The fields `overrides` sets replace those thresholds of the
+  /// JSON; the rest keep the JSON's. `seed` seeds Z_T^S: the same frames and seed give the same
+  /// tracks.
   LdTracker(const std::filesystem::path& weights, const torch::Device& device, uint64_t seed = 0,
-            const TrackManagementConfig* tracking = nullptr);
+            const TrackManagementOverrides* overrides = nullptr);
   /// Uses an existing network (tests, training previews).
   LdTracker(LdTrackNet net, const LdTrackConfig& config, const torch::Device& device,
             uint64_t seed = 0);

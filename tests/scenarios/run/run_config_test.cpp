@@ -33,9 +33,9 @@ TEST(RunConfig, ReadsEverySection) {
   EXPECT_EQ(c.trackers.deepsort.reid_weights, "");
   EXPECT_DOUBLE_EQ(c.trackers.bytetrack.track_thresh, 0.6);
   EXPECT_FALSE(c.trackers.bytetrack.fuse_score);
-  EXPECT_TRUE(c.ldtrack_given);
-  EXPECT_DOUBLE_EQ(c.ldtrack.sigma_cls, 0.35);
-  EXPECT_EQ(c.ldtrack.n_reid, 8);
+  EXPECT_TRUE(c.ldtrack.Any());
+  EXPECT_DOUBLE_EQ(c.ldtrack.sigma_cls.value(), 0.35);
+  EXPECT_EQ(c.ldtrack.n_reid.value(), 8);
   EXPECT_DOUBLE_EQ(c.sim_detector.p_max, 0.9);
   EXPECT_DOUBLE_EQ(c.hog.upscale, 2.0);
 }
@@ -44,16 +44,23 @@ TEST(RunConfig, EmptyFileKeepsDefaults) {
   const RunConfig c = ParseRunConfig("", "tune.yaml");
   EXPECT_EQ(c.trackers.sort.max_age, 1);
   EXPECT_EQ(c.trackers.deepsort.reid_weights, "default");
-  EXPECT_FALSE(c.ldtrack_given);
+  EXPECT_FALSE(c.ldtrack.Any());
 }
 
 TEST(RunConfig, LdtrackWeightsAloneKeepTheWeightsThresholds) {
   const RunConfig c = ParseRunConfig("ldtrack: {weights: runs/x/small.pt}\n", "run.yaml");
   EXPECT_EQ(c.trackers.ldtrack_weights, "runs/x/small.pt");
-  EXPECT_FALSE(c.ldtrack_given);
+  EXPECT_FALSE(c.ldtrack.Any());
   const RunConfig both = ParseRunConfig("ldtrack: {weights: a.pt, n_reid: 3}\n", "run.yaml");
-  EXPECT_TRUE(both.ldtrack_given);
-  EXPECT_EQ(both.ldtrack.n_reid, 3);
+  EXPECT_EQ(both.ldtrack.n_reid.value(), 3);
+  // a key given replaces the weights' value, the others keep it
+  tracker::ldtrack::TrackManagementConfig weights_json;
+  weights_json.sigma_cls = 0.35;
+  weights_json.sigma_iou = 0.4;
+  const tracker::ldtrack::TrackManagementConfig applied = both.ldtrack.ApplyTo(weights_json);
+  EXPECT_EQ(applied.n_reid, 3);
+  EXPECT_DOUBLE_EQ(applied.sigma_cls, 0.35);
+  EXPECT_DOUBLE_EQ(applied.sigma_iou, 0.4);
 }
 
 TEST(RunConfig, UnknownKeysAndBadValuesNameTheKey) {
