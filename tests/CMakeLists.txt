@@ -1,4 +1,5 @@
-# Unit tests mirror the source folders; whole-scenario tests live in tests/regression.
+# Unit tests mirror the source folders; the whole-scenario regression tier (ldtrack regress
+# --tier short) is registered in tests/scenarios/regress.
 include(GoogleTest)
 
 # ldtrack_add_test(NAME SOURCES... LIBS lib...) : one gtest executable registered with ctest
