@@ -65,13 +65,13 @@ void AverageWeights(const std::vector<std::filesystem::path>& inputs, const std:
   LoadedModel first = LoadWeights(inputs.front(), cpu);
   const nlohmann::json model_json = ToJson(first.config)["model"];
   torch::NoGradGuard no_grad;
-  auto sum_tensors = [](LdTrackNet& net) {
+  auto state_tensors = [](LdTrackNet& net) {
     std::vector<torch::Tensor> t;
     for (auto& p : net->named_parameters()) t.push_back(p.value());
     for (auto& b : net->named_buffers()) t.push_back(b.value());
     return t;
   };
-  std::vector<torch::Tensor> acc = sum_tensors(first.net);  // integer buffers keep the first file's
+  std::vector<torch::Tensor> acc = state_tensors(first.net);  // integer buffers keep the first file's
   std::vector<torch::Tensor> total;
   for (const auto& t : acc) total.push_back(t.is_floating_point() ? t.to(torch::kDouble) : t.clone());
   for (size_t i = 1; i < inputs.size(); ++i) {
@@ -80,7 +80,7 @@ void AverageWeights(const std::vector<std::filesystem::path>& inputs, const std:
       throw InputError(inputs[i].string() + ": trained with another model config than " +
                        inputs.front().string() + "; only weights of one config can be averaged");
     }
-    std::vector<torch::Tensor> t = sum_tensors(next.net);
+    std::vector<torch::Tensor> t = state_tensors(next.net);
     for (size_t k = 0; k < t.size(); ++k) {
       if (total[k].is_floating_point()) total[k].add_(t[k].to(torch::kDouble));
     }
