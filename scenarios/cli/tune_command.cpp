@@ -48,7 +48,7 @@ void RegisterTuneCommand(CLI::App& app) {
   cmd->add_flag("--no-cache", *no_cache, "Render and detect again for every grid point (for timing the cache)");
   cmd->add_flag("-q,--quiet", *quiet, "No progress bar");
   auto weights = std::make_shared<std::string>();
-  cmd->add_option("--ldtrack-weights", *weights, "LDTrack weights (.pt with its .json; default: the committed ones)");
+  cmd->add_option("--ldtrack-weights", *weights, "LDTrack tracker and detector weights (.pt with its .json; default: the committed ones)");
   auto study = std::make_shared<std::string>();
   auto occlusion = std::make_shared<std::vector<int>>();
   cmd->add_option("--study", *study, "occlusion: the N_reid study on a crossing scenario (see --occlusion)");

@@ -115,7 +115,9 @@ TuneResult RunTune(const TuneOptions& o) {
   if (points.empty()) return r;
 
   // capture once: frames, ground truth, detections (+ embeddings), images for LDTrack
-  const RunConfig defaults;
+  // the detector's settings: defaults, with the LDTrack weights asked for (as `ldtrack run`)
+  RunConfig defaults;
+  defaults.trackers.ldtrack_weights = o.ldtrack_weights.string();
   CaptureOptions capture;
   capture.detector = o.detector;
   capture.keep_images = o.tracker == "ldtrack";

@@ -27,7 +27,7 @@ struct TuneOptions {
   bool cache = true;
   std::filesystem::path out;            // OUT/cache/ (ground truth), OUT/.work/ (scratch)
   bool progress = true;
-  std::filesystem::path ldtrack_weights;  // empty: the committed default weights
+  std::filesystem::path ldtrack_weights;  // LDTrack tracker and detector weights; empty: the committed ones
 };
 
 /// One evaluated grid point.

@@ -119,6 +119,19 @@ TEST(TuneMergeTest, LdTrackEncoderCacheGivesTheSameResults) {
   fs::remove_all(dir);
 }
 
+TEST(TuneMergeTest, LdTrackDetectorUsesTheWeightsGiven) {
+  TuneOptions o = Options(fs::temp_directory_path() / "ldtrack_tune_ld_detector_test", ShardSpec{1, 1});
+  o.detector = "ldtrack";
+  o.ldtrack_weights = "/nonexistent/weights.pt";
+  try {
+    RunTune(o);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/weights.pt"), std::string::npos) << e.what();
+  }
+  fs::remove_all(o.out);
+}
+
 TEST(TuneMergeTest, RegressShardsMergeToTheUnshardedVerdicts) {
   RegressResult a, b, whole;
   a.tier = b.tier = whole.tier = "short";
