@@ -17,6 +17,7 @@ ldtrack_add_library(ldtrack_sim
   humanoid/humanoid_rig.cpp
   ground_truth/camera_view.cpp
   ground_truth/ground_truth.cpp
+  ground_truth/image_appearance.cpp
   dataset/frame_record.cpp
   dataset/mot_sequence_writer.cpp
   simulation.cpp)

@@ -152,6 +152,8 @@ std::vector<CameraFrame> Simulation::RenderCameras(bool want_ids) {
       CameraModel sensor(config, static_cast<int>(c));
       f.images.bgr = sensor.Apply(f.images.bgr, frame_, 1.0 / fps_, CameraImageMotion(f.view));
     }
+    // what the delivered image shows of each person (exposure, noise, blur, JPEG included)
+    MeasurePeopleInImage(world_, f.images.bgr, f.images.geom_id, &f.people);
     frames.push_back(std::move(f));
   }
   return frames;

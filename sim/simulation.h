@@ -8,7 +8,9 @@
 //             4. the lighting schedule gives each light's scale at t
 //             5. mj_kinematics + mj_camlight place bodies, geoms, cameras and lights
 //   then, on request, each camera renders (RGB, depth, ids), ground truth is read off the clean
-//   render, and the camera model (when set) turns the clean image into what the sensor delivers.
+//   render, and the camera model (when set) turns the clean image into what the sensor delivers;
+//   each person's image appearance (luminance, background, contrast, noise) is then measured on
+//   that delivered image over the person's pixels of the id render.
 //
 //   Auto-exposure in a run is driven by the known lighting level, not by the rendered pixels, so
 //   its state is a function of the frame number alone: AdvanceTo steps it without rendering, and a

@@ -34,12 +34,24 @@ void RegisterRunCommand(CLI::App& app) {
   auto keep_images = std::make_shared<bool>(false);
   auto breakdown = std::make_shared<bool>(false);
   auto quiet = std::make_shared<bool>(false);
+  auto min_score = std::make_shared<double>(0.0);
+  auto save_detections = std::make_shared<bool>(false);
+  auto benchmark = std::make_shared<std::string>("MOT17");
   AddScenarioArgs(cmd, args.get());
   cmd->add_option("--tracker", *trackers, "Trackers (repeatable or comma-separated): sort, deepsort, bytetrack, ldtrack")
       ->delimiter(',')
       ->required();
-  cmd->add_option("--detector", *detector, "Detections: sim (simulator ground truth + error model), hog, ldtrack");
-  cmd->add_option("--data", *data, "Dataset folder written by `ldtrack generate` instead of rendering");
+  cmd->add_option("--detector", *detector,
+                  "Detections: sim (simulator ground truth + error model), hog, ldtrack, public (each\n"
+                  "sequence's det/det.txt; needs --data)");
+  cmd->add_option("--data", *data,
+                  "Instead of rendering: a dataset written by `ldtrack generate`, or any MOTChallenge\n"
+                  "folder (sequences with seqinfo.ini; img1/, gt/gt.txt, det/det.txt optional: SORT\n"
+                  "and ByteTrack need no images; a sequence without gt/gt.txt is tracked, not scored)");
+  cmd->add_option("--min-score", *min_score, "Drop detections scoring below S (default 0: keep all)");
+  cmd->add_option("--benchmark", *benchmark,
+                  "Evaluation preprocessing: MOT17 (default; class-8 distractors removed) or MOT15 "
+                  "(none; for gt without classes)");
   cmd->add_option("--config", *config, "Tracker and detector parameters (YAML: sort, deepsort, bytetrack, ldtrack, "
                                        "sim_detector, hog sections)");
   cmd->add_option("--ldtrack-weights", *weights,
@@ -51,11 +63,17 @@ void RegisterRunCommand(CLI::App& app) {
   cmd->add_flag("--no-video", *no_video, "No overlay videos");
   cmd->add_flag("--keep-images", *keep_images, "Online: keep the rendered frames in OUT/gt/<seq>/img1");
   cmd->add_flag("--breakdown", *breakdown, "Also metrics by visibility, occluder, lighting and pose");
+  cmd->add_flag("--save-detections", *save_detections,
+                "Write the detector's boxes to OUT/detections/<seq>.txt (frame,k,l,t,w,h,score,-1,-1,-1;\n"
+                "`ldtrack eval --res` on them scores detection alone: DetRe, DetPr, DetA)");
   cmd->add_flag("-q,--quiet", *quiet, "No progress bar");
   cmd->callback([=]() {
     scenarios::RunOptions o;
     o.trackers = *trackers;
     o.detector = *detector;
+    o.min_score = *min_score;
+    o.save_detections = *save_detections;
+    o.benchmark = *benchmark;
     o.out = *out;
     o.force = *force;
     o.video = !*no_video;
@@ -78,6 +96,7 @@ void RegisterRunCommand(CLI::App& app) {
     }
     const scenarios::RunSummary s = scenarios::RunTracking(o);
     std::cout << "\n" << s.table << "\n";
+    for (const std::string& note : s.notes) std::cout << "note: " << note << "\n";
     std::cout << s.sequences.size() << " sequences x " << s.frames << " frames in " << FormatFixed(s.total_seconds, 1)
               << " s (frames " << FormatFixed(s.source_seconds, 1) << " s, detector "
               << FormatFixed(s.detector_seconds, 1) << " s";

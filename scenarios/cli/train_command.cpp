@@ -31,6 +31,10 @@ struct TrainArgs {
   int64_t lr_drop = 0;
   int max_gap = 0;
   double high_noise = -1.0;
+  bool reset_inference = false;
+  std::optional<int> inference_boxes;
+  std::optional<double> sigma_cls, sigma_iou, detect_nms_iou;
+  std::optional<int> n_reid;
   bool quiet = false;
 };
 
@@ -57,12 +61,19 @@ void RunTrain(const TrainArgs& a) {
   o.output = a.output;
   if (!a.resume.empty()) o.resume = a.resume;
   if (!a.init_from.empty()) o.init_from = a.init_from;
+  o.keep_inference_settings = !a.reset_inference;
+  o.inference_boxes = a.inference_boxes;
+  o.inference_overrides.sigma_cls = a.sigma_cls;
+  o.inference_overrides.sigma_iou = a.sigma_iou;
+  o.inference_overrides.detect_nms_iou = a.detect_nms_iou;
+  o.inference_overrides.n_reid = a.n_reid;
   o.threads = a.threads;
   o.quiet = a.quiet;
   try {
-    const double loss = RunTraining(o);
-    std::cout << "trained " << o.config.train.steps << " steps, final loss " << loss << ", weights "
-              << o.output.string() << "\n";
+    const TrainRunResult result = RunTraining(o);
+    std::cout << "trained " << o.config.train.steps << " steps, final loss " << result.final_loss
+              << ", weights " << o.output.string() << "\n"
+              << result.written << "\n";
   } catch (const TrainingDiverged& e) {
     throw InputError(std::string("ldtrack train: training diverged at ") + e.what());
   }
@@ -73,32 +84,68 @@ void RunTrain(const TrainArgs& a) {
 void RegisterTrainCommand(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
   CLI::App* cmd = app.add_subcommand("train", "train LDTrack on MOTChallenge sequences");
+  cmd->footer(
+      "Profiles: small = 320x240, ResNet-18 widths 32-64-128-256, D 128, N_bx 100, 3+3 layers and\n"
+      "two feature levels (strides 16 and 32; a departure from the paper for small people at\n"
+      "320x240); paper = the paper's Sec. 5 sizes (640x480, widths 64-128-256-512, D 288, N_bx 500,\n"
+      "6+6 layers) and one feature level (the last ResNet-18 block, Sec. 3.1.1).\n"
+      "\n"
+      "MODEL.json holds the whole config, every training option included. Its inference and\n"
+      "tracking settings (model.inference_boxes, tracking.sigma_cls, sigma_iou, n_reid,\n"
+      "detect_nms_iou), which are tuned after training, are kept from the first of: an existing\n"
+      "MODEL.json, the JSON beside --init-from's weights, the JSON beside --resume's checkpoint\n"
+      "(same profile only); --reset-inference writes the profile's defaults instead, and\n"
+      "--inference-boxes, --sigma-cls, --sigma-iou, --n-reid, --detect-nms-iou set single values.\n"
+      "The line 'wrote MODEL.json: ...' says what was written.\n"
+      "\n"
+      "--resume continues a checkpoint with the same model and training options. Only these may\n"
+      "change on resume: --steps, --lr, --lr-backbone, --lr-drop (e.g. a learning-rate drop:\n"
+      "--resume CKPT --lr-drop 17600 --steps 23000), --high-noise (a noise curriculum switch),\n"
+      "--log-every and --checkpoint-every. Any other difference (--batch, --seed, --max-gap, ...)\n"
+      "is refused, naming each option\n"
+      "with its old and new value; to change those, start a new run with --init-from.");
   cmd->add_option("--data", args->data, "sequence folder or folder of sequences (repeatable)");
   cmd->add_flag("--synthetic", args->synthetic, "train on synthetic rectangles (smoke test)");
-  cmd->add_option("--profile", args->profile, "network profile: small or paper")
+  cmd->add_option("--profile", args->profile,
+                  "network profile: small (two feature levels) or paper (one feature level, as in "
+                  "the paper); see below")
       ->check(CLI::IsMember({"small", "paper", "tiny"}));
   cmd->add_option("-o,--output", args->output, "weights file to write (MODEL.pt; MODEL.json beside)")
       ->required();
-  cmd->add_option("--steps", args->steps, "optimiser steps (default: the profile's)");
-  auto* resume = cmd->add_option("--resume", args->resume, "checkpoint to resume (MODEL.ckpt)");
+  cmd->add_option("--steps", args->steps, "optimiser steps (default: the profile's; may change on --resume)");
+  auto* resume = cmd->add_option("--resume", args->resume,
+                                 "checkpoint to resume (MODEL.ckpt); the training options must match "
+                                 "it except those listed below");
   cmd->add_option("--init-from", args->init_from,
                   "warm start from weights of another config (tensors with matching name and shape)")
       ->excludes(resume);
   cmd->add_option("--threads", args->threads, "CPU threads (default: all cores)");
   cmd->add_option("--batch", args->batch, "frame pairs per step (gradient accumulation)");
   cmd->add_option("--seed", args->seed, "seed of weights, sampling and noise");
-  cmd->add_option("--log-every", args->log_every, "steps between loss CSV / plot rows");
-  cmd->add_option("--checkpoint-every", args->checkpoint_every, "steps between checkpoints");
-  cmd->add_option("--lr", args->lr, "transformer learning rate (default 1e-4)");
-  cmd->add_option("--lr-backbone", args->lr_backbone, "ResNet learning rate (default 1e-5)");
+  cmd->add_option("--log-every", args->log_every, "steps between loss CSV / plot rows (may change on --resume)");
+  cmd->add_option("--checkpoint-every", args->checkpoint_every,
+                  "steps between checkpoints (may change on --resume)");
+  cmd->add_option("--lr", args->lr, "transformer learning rate (default 1e-4; may change on --resume)");
+  cmd->add_option("--lr-backbone", args->lr_backbone,
+                  "ResNet learning rate (default 1e-5; may change on --resume)");
   cmd->add_option("--lr-drop", args->lr_drop,
                   "step after which both learning rates are x0.1 (default 0: never); applies on "
-                  "--resume too")
+                  "--resume too and may differ from the checkpoint's")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-gap", args->max_gap, "largest frame gap between T-1 and T (default 3)");
   cmd->add_option("--high-noise", args->high_noise,
                   "share of pairs with diffusion step from the noisiest 20% (default 0: uniform)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_flag("--reset-inference", args->reset_inference,
+                              "write the profile's inference/tracking defaults into MODEL.json instead "
+                              "of keeping the existing ones");
+  cmd->add_option("--inference-boxes", args->inference_boxes,
+                  "model.inference_boxes to write (N_bx at inference, 0: num_boxes)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--sigma-cls", args->sigma_cls, "tracking.sigma_cls to write");
+  cmd->add_option("--sigma-iou", args->sigma_iou, "tracking.sigma_iou to write");
+  cmd->add_option("--n-reid", args->n_reid, "tracking.n_reid to write")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--detect-nms-iou", args->detect_nms_iou, "tracking.detect_nms_iou to write");
   cmd->add_flag("--quiet", args->quiet, "no progress output");
   cmd->callback([args]() { RunTrain(*args); });
 }

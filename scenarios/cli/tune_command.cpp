@@ -38,7 +38,16 @@ void RegisterTuneCommand(CLI::App& app) {
   cmd->add_option("--tracker", *tracker, "ldtrack, sort, bytetrack or deepsort")->required();
   cmd->add_option("--grid", *grids, "NAME=V1,V2,... or NAME=START:STOP:STEP (repeatable)")->required();
   cmd->add_option("--metric", *metric, "MOTA (default), IDF1 or HOTA: what best.yaml maximises");
-  cmd->add_option("--detector", *detector, "Detections for the baselines: sim (default), hog, ldtrack");
+  cmd->add_option("--detector", *detector,
+                  "Detections for the baselines: sim (default), hog, ldtrack, public (det/det.txt; needs --data)");
+  auto data = std::make_shared<std::string>();
+  auto min_score = std::make_shared<double>(0.0);
+  auto benchmark = std::make_shared<std::string>("MOT17");
+  cmd->add_option("--data", *data,
+                  "Instead of SCENARIO files: a dataset folder (`ldtrack generate` output or a MOTChallenge\n"
+                  "folder; every sequence needs gt/gt.txt), e.g. with --detector public");
+  cmd->add_option("--min-score", *min_score, "Drop detections scoring below S (default 0: keep all)");
+  cmd->add_option("--benchmark", *benchmark, "Evaluation preprocessing: MOT17 (default) or MOT15 (none)");
   cmd->add_option("--shard", *shard, "Evaluate shard K of N (K/N) of the grid points");
   cmd->add_option("--tier", *tier, "Run the scenarios at a tier (short: their tiers.short), default full");
   cmd->add_option("--frames", *frames, "Frames per scenario (after the tier)");
@@ -57,7 +66,16 @@ void RegisterTuneCommand(CLI::App& app) {
   cmd->callback([=]() {
     scenarios::TuneOptions o;
     std::vector<scenarios::ScenarioSpec> specs;
-    if (files->empty()) specs.push_back(scenarios::LoadDefaultScenario());
+    if (!data->empty()) {
+      if (!files->empty()) throw InputError("give either SCENARIO files or --data DIR, not both");
+      if (*seed) throw InputError("--seed applies to SCENARIO files, not to --data");
+      if (*frames && **frames < 1) throw InputError("--frames must be >= 1");
+      o.data = *data;
+      o.max_frames = frames->value_or(0);
+      o.cameras = *cameras;
+    } else if (files->empty()) {
+      specs.push_back(scenarios::LoadDefaultScenario());
+    }
     for (const std::string& f : *files) specs.push_back(scenarios::LoadScenarioFile(f));
     for (auto& s : specs) {
       s = scenarios::ApplyTier(s, *tier);
@@ -66,6 +84,8 @@ void RegisterTuneCommand(CLI::App& app) {
     o.scenarios = specs;
     o.tracker = *tracker;
     o.detector = *detector;
+    o.min_score = *min_score;
+    o.benchmark = *benchmark;
     for (const std::string& g : *grids) o.axes.push_back(scenarios::ParseGridArg(g));
     o.metric = *metric;
     o.shard = scenarios::ParseShard(*shard, "--shard");

@@ -11,8 +11,9 @@
 namespace ldt::metrics {
 namespace {
 
-const std::vector<std::string> kOccluders = {"none", "person", "scene", "border"};
-const std::vector<std::string> kPoses = {"walk", "stand", "sit", "bend"};
+// every value the dataset writer produces (sim/dataset/frame_record.cpp)
+const std::vector<std::string> kOccluders = {"none", "person", "scene", "robot", "border"};
+const std::vector<std::string> kPoses = {"walk", "stand", "sit", "bend", "gesture"};
 const std::vector<std::string> kVisibilityBins = {"[0,0.1)", "[0.1,0.4)", "[0.4,0.7)", "[0.7,1.0]"};
 const std::vector<std::string> kLightingBins = {"dark", "dim", "bright"};  // < 0.35, < 0.65, rest
 
@@ -85,11 +86,11 @@ AttributeTable ParseAttributeCsv(const std::string& text, const std::string& nam
     if (c_occ >= 0) {
       a.occluder = f[c_occ];
       if (IndexOf(kOccluders, a.occluder) < 0)
-        Fail(name, line_no, "occluder '" + a.occluder + "' is not one of none, person, scene, border");
+        Fail(name, line_no, "occluder '" + a.occluder + "' is not one of " + Join(kOccluders, ", "));
     }
     if (c_pose >= 0) {
       a.pose = f[c_pose];
-      if (IndexOf(kPoses, a.pose) < 0) Fail(name, line_no, "pose '" + a.pose + "' is not one of walk, stand, sit, bend");
+      if (IndexOf(kPoses, a.pose) < 0) Fail(name, line_no, "pose '" + a.pose + "' is not one of " + Join(kPoses, ", "));
     }
     if (!table.emplace(std::make_pair(static_cast<int>(*frame), *id), a).second)
       Fail(name, line_no, "duplicate row for frame " + f[c_frame] + " id " + f[c_id]);
@@ -104,7 +105,7 @@ AttributeTable ReadAttributeCsv(const std::filesystem::path& path) {
 
 std::vector<BinStats> ComputeBreakdown(const SequenceData& data, const ClearDetail& detail,
                                        const MotFile& gt, const AttributeTable* attributes) {
-  // fixed layout: visibility (4), occluder (4), lighting (3), pose (4)
+  // fixed layout: visibility (4), occluder (5), lighting (3), pose (5)
   std::vector<BinStats> bins;
   for (const auto& b : kVisibilityBins) bins.push_back({"visibility", b});
   const size_t occ0 = bins.size();

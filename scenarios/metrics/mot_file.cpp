@@ -47,7 +47,8 @@ MotFile ParseMotText(const std::string& text, const std::string& name, MotFileKi
   static const char* kColumnNames[] = {"frame", "id",    "left",       "top", "width",
                                        "height", "conf", "class",      "visibility", "z"};
   const bool is_gt = kind == MotFileKind::kGroundTruth;
-  const size_t min_cols = is_gt ? 8 : 6;
+  const bool is_det = kind == MotFileKind::kDetections;
+  const size_t min_cols = is_gt ? 8 : is_det ? 7 : 6;
   const size_t max_cols = 10;
   MotFile file;
   file.path = name;
@@ -65,8 +66,9 @@ MotFile ParseMotText(const std::string& text, const std::string& name, MotFileKi
       Fail(name, line_no,
            "malformed row: " + std::to_string(f.size()) + " columns, expected " +
                std::to_string(min_cols) + " to " + std::to_string(max_cols) +
-               (is_gt ? " (frame,id,left,top,width,height,conf,class[,visibility[,z]])"
-                      : " (frame,id,left,top,width,height[,conf[,x,y,z]])"));
+               (is_gt    ? " (frame,id,left,top,width,height,conf,class[,visibility[,z]])"
+            : is_det ? " (frame,id,left,top,width,height,score[,x,y,z])"
+                     : " (frame,id,left,top,width,height[,conf[,x,y,z]])"));
     }
     // every column must be a finite number (TrackEval converts the whole row to float)
     std::vector<double> v(f.size());
@@ -89,6 +91,11 @@ MotFile ParseMotText(const std::string& text, const std::string& name, MotFileKi
     if (f.size() >= 7) row.conf = v[6];
     if (f.size() >= 8) row.object_class = static_cast<int>(std::trunc(v[7]));
     if (f.size() >= 9) row.visibility = v[8];
+    file.max_frame = std::max(file.max_frame, row.frame);
+    if (is_det) {  // detections carry no identity (-1)
+      file.rows.push_back(row);
+      continue;
+    }
     // ids are unique within one frame
     auto& ids = seen[row.frame];
     const auto [it, inserted] = ids.emplace(row.id, line_no);

@@ -9,8 +9,10 @@
 
 namespace ldt::metrics {
 
-/// Which kind of file is read: ground truth needs 8..10 columns, results 6..10.
-enum class MotFileKind { kGroundTruth, kResult };
+/// Which kind of file is read: ground truth needs 8..10 columns, results 6..10, detections
+/// (MOTChallenge det/det.txt: frame,id,left,top,width,height,score[,x,y,z], ids usually -1, so
+/// repeated ids are allowed) 7..10.
+enum class MotFileKind { kGroundTruth, kResult, kDetections };
 
 /// One row of a MOTChallenge file, as TrackEval reads it.
 struct MotRow {
@@ -33,7 +35,8 @@ struct MotFile {
 /// Parses MOTChallenge text. `name` is used in messages ("<name>:<line>: ..."). Comma-separated
 /// (whitespace-separated rows are accepted too); blank lines are skipped; a trailing empty field is
 /// dropped like TrackEval's reader. Throws ldt::InputError for a malformed row, a frame < 1, a
-/// negative width/height, a NaN/inf value, a non-integer frame or id, or an id repeated in one frame.
+/// negative width/height, a NaN/inf value, a non-integer frame or id, or (not for detections) an id
+/// repeated in one frame.
 MotFile ParseMotText(const std::string& text, const std::string& name, MotFileKind kind);
 
 /// Reads and parses a file (see ParseMotText). An empty file is valid (no rows).

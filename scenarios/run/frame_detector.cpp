@@ -44,9 +44,34 @@ class LdTrackFrameDetector : public FrameDetector {
   tracker::ldtrack::LdTracker detector_;
 };
 
+// MOTChallenge public detections: each dataset sequence's det/det.txt rows of this frame
+class PublicFrameDetector : public FrameDetector {
+ public:
+  std::vector<tracker::Detection> Detect(const SequenceFrame& frame) override {
+    return frame.public_detections;
+  }
+};
+
 }  // namespace
 
-std::vector<std::string> DetectorNames() { return {"sim", "hog", "ldtrack"}; }
+std::vector<std::string> DetectorNames() { return {"sim", "hog", "ldtrack", "public"}; }
+
+bool DetectorNeedsImages(const std::string& name) { return name == "hog" || name == "ldtrack"; }
+
+void CheckDetectorInputs(const std::string& name, const std::vector<SequenceDesc>& sequences, bool online) {
+  if (name == "public" && online)
+    throw InputError("--detector public reads each sequence's det/det.txt: give --data DIR (a MOTChallenge folder)");
+  for (const SequenceDesc& d : sequences) {
+    if (name == "public" && !d.has_detections)
+      throw InputError((d.dir / "det" / "det.txt").string() + ": missing (--detector public reads it)");
+    if (name == "sim" && !d.has_ground_truth)
+      throw InputError((d.dir / "gt" / "gt.txt").string() +
+                       ": missing (--detector sim makes its detections from the ground truth; use "
+                       "--detector public for det/det.txt)");
+    if (DetectorNeedsImages(name) && !d.has_images)
+      throw InputError(d.dir.string() + ": no image folder (img1/): --detector " + name + " runs on the images");
+  }
+}
 
 std::unique_ptr<FrameDetector> MakeFrameDetector(const std::string& name, const RunConfig& config, uint64_t seed) {
   if (name == "sim") {
@@ -57,6 +82,7 @@ std::unique_ptr<FrameDetector> MakeFrameDetector(const std::string& name, const 
   }
   if (name == "hog") return std::make_unique<HogFrameDetector>(config.hog);
   if (name == "ldtrack") return std::make_unique<LdTrackFrameDetector>(config, seed);
+  if (name == "public") return std::make_unique<PublicFrameDetector>();
   const std::string valid = Join(DetectorNames(), ", ");
   throw InputError("unknown detector '" + name + "' (valid detectors: " + valid + ")");
 }

@@ -1,7 +1,8 @@
 #pragma once
 // The detection sources of `ldtrack run`: "sim" (SimDetector on the simulator's ground truth),
 // "hog" (OpenCV's HOG people detector on the image), "ldtrack" (the LDTrack network without
-// track queries, with the committed weights).
+// track queries, with the committed weights), "public" (a dataset's det/det.txt, as MOTChallenge
+// ships its public detections, or any detector's output in that format).
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +22,13 @@ class FrameDetector {
 
 /// Names MakeFrameDetector accepts, in message order.
 std::vector<std::string> DetectorNames();
+
+/// Whether detector `name` runs on the images (hog, ldtrack).
+bool DetectorNeedsImages(const std::string& name);
+
+/// Checks that every sequence has what detector `name` reads (public: det/det.txt and a dataset
+/// source; sim: gt/gt.txt; hog, ldtrack: images). Throws ldt::InputError naming the file or folder.
+void CheckDetectorInputs(const std::string& name, const std::vector<SequenceDesc>& sequences, bool online);
 
 /// Builds detector `name`; `seed` is the scenario seed (SimDetector, LDTrack's noise). Throws
 /// ldt::InputError listing the valid names for an unknown name.

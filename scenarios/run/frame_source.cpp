@@ -12,6 +12,7 @@
 #include "common/error.h"
 #include "common/text.h"
 #include "scenarios/generate/generate_dataset.h"
+#include "scenarios/metrics/mot_file.h"
 #include "scenarios/scenario/scenario_world.h"
 #include "sim/dataset/mot_sequence_writer.h"
 
@@ -37,7 +38,13 @@ class OnlineSource : public FrameSource {
     simulation_ = MakeSimulation(spec_);
     for (const std::string& camera : spec_.cameras) {
       const robot::CameraSpec& cam = spec_.robot.Camera(camera);
-      SequenceDesc d{SequenceName(spec_, camera), camera, spec_.frames, spec_.fps, cam.width, cam.height};
+      SequenceDesc d;
+      d.name = SequenceName(spec_, camera);
+      d.camera = camera;
+      d.length = spec_.frames;
+      d.fps = spec_.fps;
+      d.width = cam.width;
+      d.height = cam.height;
       sequences_.push_back(d);
       writers_.push_back(std::make_unique<sim::MotSequenceWriter>(
           gt_root_ / d.name, sim::SequenceInfo{d.name, d.fps, d.length, d.width, d.height},
@@ -76,6 +83,11 @@ class OnlineSource : public FrameSource {
                          RoundAsWritten(p.visible_box.Width(), 0), RoundAsWritten(p.visible_box.Height(), 0)};
         o.visibility = RoundAsWritten(p.visibility, 4);
         o.distance_m = RoundAsWritten(p.distance_m, 3);
+        // what the final image shows of the person, as extra.csv holds it (%.2f, noise %.3f)
+        o.luminance = RoundAsWritten(p.appearance.luminance, 2);
+        o.background_luminance = RoundAsWritten(p.appearance.background_luminance, 2);
+        o.contrast = RoundAsWritten(p.appearance.contrast, 2);
+        o.noise = RoundAsWritten(p.appearance.noise, 3);
         f.truth.objects.push_back(o);
         f.gt_class.push_back(p.visibility < spec_.output.min_visibility ? 8 : 1);
       }
@@ -117,6 +129,8 @@ struct GtRow {
 struct ExtraRow {
   tracker::Box visible_box;
   double distance = 0;
+  // image appearance (grey levels); -1: the file has no such columns
+  double luminance = -1, background_luminance = -1, contrast = -1, noise = -1;
 };
 
 struct DatasetSequence {
@@ -131,6 +145,7 @@ struct DatasetSequence {
   std::map<int, std::vector<GtRow>> gt;   // frame -> rows
   std::map<std::pair<int, int>, ExtraRow> extra;  // (frame, id) -> attributes
   std::map<int, double> lighting;         // frame -> lighting
+  std::map<int, std::vector<tracker::Detection>> detections;  // frame -> det/det.txt rows
 };
 
 // key=value lines of seqinfo.ini
@@ -176,8 +191,7 @@ void ReadSequence(DatasetSequence* s, int max_frames) {
   }
   if (ini.count("imDir")) s->image_dir = ini.at("imDir");
   if (ini.count("imExt")) s->image_ext = ini.at("imExt");
-  if (!fs::is_directory(s->dir / s->image_dir))
-    throw InputError((s->dir / s->image_dir).string() + ": image folder missing");
+  s->desc.has_images = fs::is_directory(s->dir / s->image_dir);
   if (max_frames > 0 && max_frames < s->desc.length) {
     s->desc.length = max_frames;
     // the truncated sequence's seqinfo.ini says its new length
@@ -189,9 +203,21 @@ void ReadSequence(DatasetSequence* s, int max_frames) {
     s->seqinfo_text = text;
   }
 
+  // det/det.txt (optional, MOTChallenge public detections): frame,id,left,top,width,height,score
+  const fs::path det_path = s->dir / "det" / "det.txt";
+  s->desc.has_detections = fs::is_regular_file(det_path);
+  if (s->desc.has_detections) {
+    const metrics::MotFile det = metrics::ReadMotFile(det_path, metrics::MotFileKind::kDetections);
+    for (const metrics::MotRow& row : det.rows) {
+      if (row.frame > s->desc.length) continue;
+      s->detections[row.frame].push_back(tracker::Detection{row.box, row.conf, 1, {}});
+    }
+  }
+
   // gt.txt: frame,id,left,top,width,height,conf,class,visibility
   const fs::path gt_path = s->dir / "gt" / "gt.txt";
-  if (!fs::is_regular_file(gt_path)) throw InputError(gt_path.string() + ": ground truth file missing");
+  s->desc.has_ground_truth = fs::is_regular_file(gt_path);
+  if (!s->desc.has_ground_truth) return;
   const std::vector<std::string> lines = Split(ReadFile(gt_path), '\n');
   static const char* kGt[9] = {"frame", "id", "left", "top", "width", "height", "conf", "class", "visibility"};
   for (size_t n = 0; n < lines.size(); ++n) {
@@ -225,6 +251,20 @@ void ReadSequence(DatasetSequence* s, int max_frames) {
   for (const char* name : {"frame", "id", "lighting", "distance", "visible_left", "visible_top",
                            "visible_width", "visible_height"})
     if (!col.count(name)) throw InputError(extra_path.string() + ":1: column '" + name + "' missing");
+  // the image appearance columns (ldtrack generate writes them since the sim detector's image
+  // model); an older dataset lacks them: its people fall back to the frame-lighting model
+  bool has_appearance = true;
+  for (const char* name : {"luminance", "background_luminance", "contrast", "noise"}) {
+    if (col.count(name)) continue;
+    has_appearance = false;
+    static bool noted = false;
+    if (!noted)
+      std::cerr << "note: " << extra_path.string() << " has no column '" << name
+                << "' (written before the image appearance was recorded); the sim detector uses the frame "
+                   "lighting level for its people (generate the dataset again for the image model)\n";
+    noted = true;
+    break;
+  }
   for (size_t n = 1; n < extra.size(); ++n) {
     const std::string line = Trim(extra[n]);
     if (line.empty()) continue;
@@ -239,6 +279,13 @@ void ReadSequence(DatasetSequence* s, int max_frames) {
                                       Field(f, col["visible_width"], "visible_width", where),
                                       Field(f, col["visible_height"], "visible_height", where)},
                                      Field(f, col["distance"], "distance", where)};
+    if (has_appearance) {
+      ExtraRow& row = s->extra[{frame, id}];
+      row.luminance = Field(f, col["luminance"], "luminance", where);
+      row.background_luminance = Field(f, col["background_luminance"], "background_luminance", where);
+      row.contrast = Field(f, col["contrast"], "contrast", where);
+      row.noise = Field(f, col["noise"], "noise", where);
+    }
     s->lighting[frame] = Field(f, col["lighting"], "lighting", where);
   }
 }
@@ -276,14 +323,16 @@ class DatasetSource : public FrameSource {
     }
     if (dirs.empty())
       throw InputError("--data " + dir.string() +
-                       ": malformed dataset folder: no sequence (<seq>/gt/gt.txt + seqinfo.ini) in it");
+                       ": malformed dataset folder: no sequence (<seq>/seqinfo.ini, with gt/gt.txt, "
+                       "det/det.txt or img1/) in it");
     scenario_ = scenario.empty() ? dir.filename().string() : scenario;
     seed_ = seed ? *seed : recorded_seed ? *recorded_seed : 1;
     if (!seed && !recorded_seed)
-      std::cerr << "note: " << dir.string() << " has no generate.json; the detector seed is 1 (set --seed)\n";
+      std::cerr << "note: " << dir.string() << " has no generate.json; the detector seed is 1 (used by --detector sim and ldtrack; set --seed)\n";
     for (const fs::path& d : dirs) {
       DatasetSequence s;
       s.dir = d;
+      s.desc.dir = d;
       s.desc.name = d.filename().string();
       const std::string prefix = scenario + "-";
       const size_t dash = s.desc.name.rfind('-');
@@ -320,12 +369,16 @@ class DatasetSource : public FrameSource {
       std::snprintf(name, sizeof(name), "%06d", frame);
       const fs::path image_path = s.dir / s.image_dir / (name + s.image_ext);
       SequenceFrame& f = out[k];
-      f.image = cv::imread(image_path.string(), cv::IMREAD_COLOR);
-      if (f.image.empty()) throw InputError(image_path.string() + ": image missing or unreadable");
+      if (s.desc.has_images) {
+        f.image = cv::imread(image_path.string(), cv::IMREAD_COLOR);
+        if (f.image.empty()) throw InputError(image_path.string() + ": image missing or unreadable");
+      }
+      const auto dets = s.detections.find(frame);
+      if (dets != s.detections.end()) f.public_detections = dets->second;
       f.truth.frame_index = frame - 1;
       f.truth.camera = s.desc.camera;
-      f.truth.image_width = f.image.cols;
-      f.truth.image_height = f.image.rows;
+      f.truth.image_width = s.desc.has_images ? f.image.cols : s.desc.width;
+      f.truth.image_height = s.desc.has_images ? f.image.rows : s.desc.height;
       const auto light = s.lighting.find(frame);
       f.truth.lighting = light == s.lighting.end() ? 1.0 : std::clamp(light->second, 0.0, 1.0);
       const auto rows = s.gt.find(frame);
@@ -338,6 +391,12 @@ class DatasetSource : public FrameSource {
         const auto extra = s.extra.find({frame, r.id});
         o.visible_box = extra == s.extra.end() ? r.box : extra->second.visible_box;
         o.distance_m = extra == s.extra.end() ? 0.0 : extra->second.distance;
+        if (extra != s.extra.end()) {
+          o.luminance = extra->second.luminance;
+          o.background_luminance = extra->second.background_luminance;
+          o.contrast = extra->second.contrast;
+          o.noise = extra->second.noise;
+        }
         f.truth.objects.push_back(o);
         f.gt_class.push_back(r.cls);
       }
@@ -348,6 +407,8 @@ class DatasetSource : public FrameSource {
   void FinishGroundTruth() override {
     for (const DatasetSequence& s : sequences_) {
       const fs::path out = gt_root_ / s.desc.name;
+      WriteFileAtomic(out / "seqinfo.ini", s.seqinfo_text);
+      if (!s.desc.has_ground_truth) continue;
       std::string gt;
       for (const std::string& line : s.gt_lines) gt += line + "\n";
       WriteFileAtomic(out / "gt" / "gt.txt", gt);
@@ -356,7 +417,6 @@ class DatasetSource : public FrameSource {
         for (const std::string& line : s.extra_lines) extra += line + "\n";
         WriteFileAtomic(out / "gt" / "extra.csv", extra);
       }
-      WriteFileAtomic(out / "seqinfo.ini", s.seqinfo_text);
     }
   }
 

@@ -23,6 +23,10 @@ struct SequenceDesc {
   int length = 0;        // frames
   double fps = 30;
   int width = 640, height = 480;  // px
+  std::filesystem::path dir;      // dataset: the sequence folder (empty online), for messages
+  bool has_images = true;         // frames come with images (dataset: img1/ exists)
+  bool has_ground_truth = true;   // dataset: gt/gt.txt exists (else the sequence is not scored)
+  bool has_detections = false;    // dataset: det/det.txt exists (the `public` detector)
 };
 
 /// One sequence at one frame.
@@ -30,6 +34,7 @@ struct SequenceFrame {
   cv::Mat image;                 // BGR 8-bit
   tracker::SimFrame truth;       // every person in view (distractors included), rounded as in gt files
   std::vector<int> gt_class;     // per truth object: 1 = pedestrian, 8 = distractor
+  std::vector<tracker::Detection> public_detections;  // dataset: this frame's det/det.txt rows (px)
 };
 
 class FrameSource {
@@ -54,10 +59,12 @@ class FrameSource {
 std::unique_ptr<FrameSource> MakeOnlineSource(const ScenarioSpec& spec, const std::filesystem::path& gt_root,
                                               bool keep_images);
 
-/// Reads a dataset folder (one sequence folder with gt/gt.txt, or a folder holding such folders):
-/// first `max_frames` frames (0 = all), the sequences of `cameras` only (empty = all). `seed`
-/// overrides the seed recorded in <dir>/generate.json. Throws ldt::InputError naming the folder or
-/// file (with line) when it is missing or malformed.
+/// Reads a dataset folder: one MOTChallenge sequence folder (seqinfo.ini; optional img1/,
+/// gt/gt.txt, gt/extra.csv, det/det.txt) or a split folder holding such folders, as written by
+/// `ldtrack generate` or as MOTChallenge ships them: first `max_frames` frames (0 = all), the
+/// sequences of `cameras` only (empty = all). `seed` overrides the seed recorded in
+/// <dir>/generate.json. Throws ldt::InputError naming the folder or file (with line) when it is
+/// missing or malformed.
 std::unique_ptr<FrameSource> MakeDatasetSource(const std::filesystem::path& dir, int max_frames,
                                                const std::vector<std::string>& cameras,
                                                std::optional<uint64_t> seed,

@@ -62,6 +62,8 @@ std::map<std::string, SectionReader> Sections(RunConfig* c) {
   ds.Double("min_detection_score", &c->trackers.deepsort.min_detection_score);
   ds.Int("max_output_time_since_update", &c->trackers.deepsort.max_output_time_since_update);
   ds.String("reid_weights", &c->trackers.deepsort.reid_weights);
+  ds.Double("min_detection_height", &c->trackers.deepsort.min_detection_height);
+  ds.Double("nms_max_overlap", &c->trackers.deepsort.nms_max_overlap);
   auto& bt = s["bytetrack"];
   bt.Double("track_thresh", &c->trackers.bytetrack.track_thresh);
   bt.Double("low_thresh", &c->trackers.bytetrack.low_thresh);
@@ -75,11 +77,14 @@ std::map<std::string, SectionReader> Sections(RunConfig* c) {
   bt.Double("duplicate_iou_distance", &c->trackers.bytetrack.duplicate_iou_distance);
   bt.Double("min_box_area", &c->trackers.bytetrack.min_box_area);
   bt.Double("max_aspect_ratio", &c->trackers.bytetrack.max_aspect_ratio);
+  bt.Bool("pixel_inclusive_iou", &c->trackers.bytetrack.pixel_inclusive_iou);
   auto& ld = s["ldtrack"];
   ld.OptionalDouble("sigma_cls", &c->ldtrack.sigma_cls);
   ld.OptionalDouble("sigma_iou", &c->ldtrack.sigma_iou);
   ld.OptionalInt("n_reid", &c->ldtrack.n_reid);
   ld.OptionalDouble("detect_nms_iou", &c->ldtrack.detect_nms_iou);
+  ld.OptionalDouble("sigma_birth", &c->ldtrack.sigma_birth);
+  ld.OptionalInt("birth_frames", &c->ldtrack.birth_frames);
   ld.String("weights", &c->trackers.ldtrack_weights);  // tracker and detector; empty: committed
   auto& sd = s["sim_detector"];
   tracker::SimDetectorConfig& d = c->sim_detector;
@@ -90,6 +95,11 @@ std::map<std::string, SectionReader> Sections(RunConfig* c) {
   sd.Double("height_scale_px", &d.height_scale_px);
   sd.Double("lighting_mid", &d.lighting_mid);
   sd.Double("lighting_scale", &d.lighting_scale);
+  sd.Double("contrast_mid", &d.contrast_mid);
+  sd.Double("contrast_scale", &d.contrast_scale);
+  sd.Double("snr_mid", &d.snr_mid);
+  sd.Double("snr_scale", &d.snr_scale);
+  sd.Double("noise_floor", &d.noise_floor);
   sd.Double("position_sigma", &d.position_sigma);
   sd.Double("size_sigma", &d.size_sigma);
   sd.Double("visible_pull_start", &d.visible_pull_start);
@@ -113,6 +123,11 @@ std::map<std::string, SectionReader> Sections(RunConfig* c) {
   hog.Double("upscale", &c->hog.upscale);
   hog.Double("score_slope", &c->hog.score_slope);
   hog.Double("score_offset", &c->hog.score_offset);
+  hog.Bool("correct_window_margin", &c->hog.correct_window_margin);
+  hog.Double("margin_left_fraction", &c->hog.margin_left_fraction);
+  hog.Double("margin_top_fraction", &c->hog.margin_top_fraction);
+  hog.Double("kept_width_fraction", &c->hog.kept_width_fraction);
+  hog.Double("kept_height_fraction", &c->hog.kept_height_fraction);
   return s;
 }
 

@@ -5,11 +5,13 @@
 //   sort:         max_age, min_hits, iou_threshold, min_detection_score
 //   deepsort:     max_cosine_distance, gallery_budget, max_iou_distance, max_age, n_init,
 //                 gate_only_position, min_detection_score, max_output_time_since_update,
-//                 reid_weights ("default" = the committed CNN weights, "" = colour histogram)
+//                 reid_weights ("default" = the committed CNN weights, "" = colour histogram),
+//                 min_detection_height, nms_max_overlap (deep_sort_app's preprocessing)
 //   bytetrack:    track_thresh, low_thresh, match_thresh, second_match_thresh,
 //                 unconfirmed_match_thresh, new_track_margin, track_buffer, frame_rate, fuse_score,
-//                 duplicate_iou_distance, min_box_area, max_aspect_ratio
-//   ldtrack:      sigma_cls, sigma_iou, n_reid, detect_nms_iou (LDTrack's thresholds; each one
+//                 duplicate_iou_distance, min_box_area, max_aspect_ratio, pixel_inclusive_iou
+//   ldtrack:      sigma_cls, sigma_iou, n_reid, detect_nms_iou, sigma_birth, birth_frames
+//                 (LDTrack's thresholds and birth rule, tracker/ldtrack/config.h; each one
 //                 given replaces the weights' JSON value, the others keep it), weights (LDTrack
 //                 tracker and detector weights file)
 //   sim_detector: every SimDetectorConfig field except seed (the scenario seed is used)

@@ -62,6 +62,11 @@ std::string ReportMarkdown(const std::string& title, const std::vector<std::stri
   std::ostringstream os;
   os << "# " << title << "\n\n";
   for (const std::string& line : header_lines) os << line << "\n";
+  if (results.empty()) {
+    os << "\nNo sequence has ground truth (gt/gt.txt): the tracks are written under trackers/, "
+          "nothing is scored.\n";
+    return os.str();
+  }
   os << "\nRatios in percent (TrackEval's console convention; report.json holds fractions). "
         "MOTP is TrackEval's mean IoU of matches; MOTP* is the paper's sum of matched IoU over the "
         "number of ground-truth boxes. frames/s: camera-frames per second of the tracker's update "

@@ -96,6 +96,9 @@ void CheckRunOptions(const RunOptions& o) {
   const std::vector<std::string> detectors = DetectorNames();
   if (std::find(detectors.begin(), detectors.end(), o.detector) == detectors.end())
     throw InputError("unknown detector '" + o.detector + "' (valid detectors: " + JoinNames(detectors) + ")");
+  if (!(o.min_score >= 0.0 && o.min_score <= 1.0))
+    throw InputError("--min-score must be in [0, 1], got " + FormatFixed(o.min_score, 3));
+  metrics::ParseBenchmark(o.benchmark);
   if (!o.video_tracker.empty() && std::find(o.trackers.begin(), o.trackers.end(), o.video_tracker) == o.trackers.end())
     throw InputError("--video-tracker '" + o.video_tracker + "' is not one of the run's trackers (" + JoinNames(o.trackers) + ")");
   if (!o.scenario && o.data.empty()) throw InputError("give a SCENARIO (or none for the default) or --data DIR");
@@ -120,6 +123,19 @@ RunSummary RunTracking(const RunOptions& o) {
       o.scenario ? MakeOnlineSource(*o.scenario, work / "gt", o.keep_images)
                  : MakeDatasetSource(o.data, o.max_frames, o.cameras, o.seed, work / "gt");
   const std::vector<SequenceDesc>& sequences = source->Sequences();
+  CheckDetectorInputs(o.detector, sequences, o.scenario.has_value());
+  RunSummary summary;
+  bool video = o.video;
+  for (const SequenceDesc& d : sequences) {
+    if (d.has_images) continue;
+    for (const std::string& t : o.trackers)
+      if (tracker::TrackerNeedsImages(t))
+        throw InputError(d.dir.string() + ": no image folder (img1/): tracker " + t + " reads the images");
+    if (video) {
+      video = false;
+      summary.notes.push_back("no overlay videos: " + d.dir.string() + " has no image folder (img1/)");
+    }
+  }
   std::unique_ptr<FrameDetector> detector = MakeFrameDetector(o.detector, o.config, source->Seed());
   const size_t nt = o.trackers.size(), ns = sequences.size();
   std::vector<std::vector<std::unique_ptr<tracker::Tracker>>> trackers(nt);
@@ -131,14 +147,13 @@ RunSummary RunTracking(const RunOptions& o) {
   const std::string video_tracker = o.video_tracker.empty() ? o.trackers.front() : o.video_tracker;
   const size_t video_t = std::find(o.trackers.begin(), o.trackers.end(), video_tracker) - o.trackers.begin();
   std::vector<std::unique_ptr<OverlayVideo>> videos;
-  if (o.video) {
+  if (video) {
     fs::create_directories(work / "videos");
     for (const SequenceDesc& d : sequences)
       videos.push_back(std::make_unique<OverlayVideo>(work / "videos" / d.name, d.fps, d.width, d.height));
   }
 
   // every frame: all sequences, the detector once, each tracker on the same detections
-  RunSummary summary;
   for (const SequenceDesc& d : sequences) {
     summary.sequences.push_back(d.name);
     summary.frames = std::max(summary.frames, d.length);
@@ -146,6 +161,7 @@ RunSummary RunTracking(const RunOptions& o) {
   summary.trackers.resize(nt);
   for (size_t t = 0; t < nt; ++t) summary.trackers[t].name = o.trackers[t];
   std::vector<std::vector<std::string>> rows(nt, std::vector<std::string>(ns));
+  std::vector<std::string> detection_rows(ns);  // --save-detections
   ProgressBar bar("run " + source->ScenarioName() + " (" + std::to_string(ns) + " cameras)", summary.frames,
                   "frames/s");
   for (int frame = 1; frame <= summary.frames; ++frame) {
@@ -155,11 +171,18 @@ RunSummary RunTracking(const RunOptions& o) {
     for (size_t s = 0; s < ns; ++s) {
       if (frame > sequences[s].length) continue;
       start = Clock::now();
-      const std::vector<tracker::Detection> detections = detector->Detect(frames[s]);
+      std::vector<tracker::Detection> detections = detector->Detect(frames[s]);
+      if (o.min_score > 0.0)
+        detections.erase(std::remove_if(detections.begin(), detections.end(),
+                                        [&](const tracker::Detection& d) { return d.score < o.min_score; }),
+                         detections.end());
       summary.detector_seconds += Since(start);
+      if (o.save_detections)
+        for (size_t k = 0; k < detections.size(); ++k)
+          AppendRow(&detection_rows[s], frame, tracker::Track{static_cast<int>(k) + 1, detections[k].box, detections[k].score});
       tracker::FrameInput input;
-      input.image = &frames[s].image;
-      input.detections = detections;
+      input.image = frames[s].image.empty() ? nullptr : &frames[s].image;
+      input.detections = std::move(detections);
       input.frame_index = frame - 1;
       for (size_t t = 0; t < nt; ++t) {
         start = Clock::now();
@@ -167,7 +190,7 @@ RunSummary RunTracking(const RunOptions& o) {
         summary.trackers[t].seconds += Since(start);
         ++summary.trackers[t].frames;
         for (const tracker::Track& track : tracks) AppendRow(&rows[t][s], frame, track);
-        if (o.video && t == video_t)
+        if (video && t == video_t)
           videos[s]->Write(frames[s], tracks, o.trackers[t] + " / " + o.detector + "  frame " + std::to_string(frame));
       }
     }
@@ -188,16 +211,25 @@ RunSummary RunTracking(const RunOptions& o) {
   for (size_t t = 0; t < nt; ++t)
     for (size_t s = 0; s < ns; ++s)
       WriteFileAtomic(work / "trackers" / o.trackers[t] / "data" / (sequences[s].name + ".txt"), rows[t][s]);
+  if (o.save_detections)
+    for (size_t s = 0; s < ns; ++s)
+      WriteFileAtomic(work / "detections" / (sequences[s].name + ".txt"), detection_rows[s]);
 
-  // scores: the project's evaluator with MOT17 preprocessing
+  // scores: the project's evaluator (MOT17 preprocessing unless --benchmark says otherwise), on
+  // the sequences that have ground truth
+  for (const SequenceDesc& d : sequences)
+    if (!d.has_ground_truth) summary.unscored.push_back(d.name);
+  if (!summary.unscored.empty())
+    summary.notes.push_back("not scored (no gt/gt.txt): " + JoinNames(summary.unscored));
   std::vector<TrackerResult> results;
   metrics::EvalOptions eval;
-  eval.benchmark = metrics::Benchmark::kMOT17;
+  eval.benchmark = metrics::ParseBenchmark(o.benchmark);
   eval.breakdown = o.breakdown;
   nlohmann::json tracker_json = nlohmann::json::object();
   for (size_t t = 0; t < nt; ++t) {
     std::vector<metrics::SequenceInput> inputs;
     for (const SequenceDesc& d : sequences) {
+      if (!d.has_ground_truth) continue;
       metrics::SequenceInput in;
       in.name = d.name;
       in.gt_file = work / "gt" / d.name / "gt" / "gt.txt";
@@ -206,6 +238,7 @@ RunSummary RunTracking(const RunOptions& o) {
       if (fs::exists(work / "gt" / d.name / "gt" / "extra.csv")) in.extra_csv = work / "gt" / d.name / "gt" / "extra.csv";
       inputs.push_back(in);
     }
+    if (inputs.empty()) continue;
     TrackerResult r;
     r.name = o.trackers[t];
     r.report = metrics::Evaluate(inputs, eval, r.name);
@@ -228,24 +261,32 @@ RunSummary RunTracking(const RunOptions& o) {
                                  {"source", source->Description()},
                                  {"seed", source->Seed()},
                                  {"detector", o.detector},
-                                 {"benchmark", "MOT17"},
+                                 {"benchmark", o.benchmark},
+                                 {"min_score", o.min_score},
+                                 {"unscored_sequences", summary.unscored},
+                                 {"notes", summary.notes},
                                  {"frames", summary.frames},
                                  {"sequence_names", summary.sequences},
                                  {"tracker_names", o.trackers},
-                                 {"video_tracker", o.video ? video_tracker : ""},
+                                 {"video_tracker", video ? video_tracker : ""},
                                  {"video_codec", summary.video_codec},
                                  {"trackers", tracker_json},
                                  {"timing", timing}};
   WriteFileAtomic(work / "report.json", report.dump(2) + "\n");
-  const std::vector<std::string> header = {
+  std::vector<std::string> header = {
       "- scenario: `" + source->ScenarioName() + "` (" + source->Description() + "), seed " +
           std::to_string(source->Seed()) + ", " + std::to_string(summary.frames) + " frames",
       "- sequences: " + JoinNames(summary.sequences),
-      "- detector: `" + o.detector + "`; trackers: " + JoinNames(o.trackers),
-      "- evaluation: the project's TrackEval-exact evaluator, MOT17 preprocessing (distractors removed)",
+      "- detector: `" + o.detector + "`" +
+          (o.min_score > 0.0 ? " (detections below score " + FormatFixed(o.min_score, 2) + " dropped)" : "") +
+          "; trackers: " + JoinNames(o.trackers),
+      "- evaluation: the project's TrackEval-exact evaluator, " +
+          (o.benchmark == "MOT15" ? std::string("MOT15 (no preprocessing)")
+                                  : std::string("MOT17 preprocessing (distractors removed)")),
       "- wall time " + FormatFixed(summary.total_seconds, 1) + " s (frames " + FormatFixed(summary.source_seconds, 1) +
           " s, detector " + FormatFixed(summary.detector_seconds, 1) + " s)"};
-  summary.table = CombinedTable(results);
+  for (const std::string& note : summary.notes) header.push_back("- note: " + note);
+  summary.table = results.empty() ? "(no sequence has ground truth: nothing scored)\n" : CombinedTable(results);
   WriteFileAtomic(work / "report.md", ReportMarkdown("ldtrack run: " + source->ScenarioName(), header, results));
 
   partial.Commit();

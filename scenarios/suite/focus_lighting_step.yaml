@@ -42,9 +42,9 @@ render:
 # Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
 # measured run of the whole scenario.
 expectations:
-  sort: {MOTA: ">= 0.48", IDF1: ">= 0.36", HOTA: ">= 0.31", IDSW: "<= 23"}  # measured MOTA 0.583, IDF1 0.468, HOTA 0.415, IDSW 15
-  bytetrack: {MOTA: ">= 0.63", IDF1: ">= 0.72", HOTA: ">= 0.55", IDSW: "<= 5"}  # measured MOTA 0.734, IDF1 0.822, HOTA 0.654, IDSW 2
-  deepsort: {MOTA: ">= 0.70", IDF1: ">= 0.59", HOTA: ">= 0.53", IDSW: "<= 7"}  # measured MOTA 0.810, IDF1 0.692, HOTA 0.639, IDSW 4
+  sort: {MOTA: ">= 0.74", IDF1: ">= 0.73", HOTA: ">= 0.63", IDSW: "<= 5"}  # measured MOTA 0.843, IDF1 0.837, HOTA 0.732, IDSW 2
+  bytetrack: {MOTA: ">= 0.77", IDF1: ">= 0.81", HOTA: ">= 0.68", IDSW: "<= 4"}  # measured MOTA 0.877, IDF1 0.911, HOTA 0.783, IDSW 1
+  deepsort: {MOTA: ">= 0.78", IDF1: ">= 0.81", HOTA: ">= 0.69", IDSW: "<= 4"}  # measured MOTA 0.881, IDF1 0.914, HOTA 0.792, IDSW 1
   ldtrack: {MOTA: ">= 0.62", IDF1: ">= 0.64", HOTA: ">= 0.51", IDSW: "<= 7"}  # measured MOTA 0.725, IDF1 0.744, HOTA 0.619, IDSW 4
 tiers:
   short:
@@ -53,6 +53,6 @@ tiers:
     width: 320
     height: 240
     expectations:
-      sort: {MOTA: ">= 0.57", IDF1: ">= 0.69", HOTA: ">= 0.52", IDSW: "<= 5"}  # measured MOTA 0.675, IDF1 0.797, HOTA 0.625, IDSW 2
-      bytetrack: {MOTA: ">= 0.70", IDF1: ">= 0.79", HOTA: ">= 0.63", IDSW: "<= 3"}  # measured MOTA 0.806, IDF1 0.892, HOTA 0.734, IDSW 0
+      sort: {MOTA: ">= 0.80", IDF1: ">= 0.84", HOTA: ">= 0.73", IDSW: "<= 3"}  # measured MOTA 0.903, IDF1 0.949, HOTA 0.838, IDSW 0
+      bytetrack: {MOTA: ">= 0.83", IDF1: ">= 0.86", HOTA: ">= 0.75", IDSW: "<= 3"}  # measured MOTA 0.939, IDF1 0.968, HOTA 0.855, IDSW 0
       ldtrack: {MOTA: ">= 0.78", IDF1: ">= 0.84", HOTA: ">= 0.74", IDSW: "<= 3"}  # measured MOTA 0.883, IDF1 0.942, HOTA 0.846, IDSW 0

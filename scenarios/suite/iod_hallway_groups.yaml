@@ -58,9 +58,9 @@ render:
 # Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
 # measured run of the whole scenario.
 expectations:
-  sort: {MOTA: ">= 0.27", IDF1: ">= 0.35", HOTA: ">= 0.22", IDSW: "<= 20"}  # measured MOTA 0.372, IDF1 0.454, HOTA 0.327, IDSW 13
-  bytetrack: {MOTA: ">= 0.34", IDF1: ">= 0.44", HOTA: ">= 0.26", IDSW: "<= 18"}  # measured MOTA 0.448, IDF1 0.546, HOTA 0.369, IDSW 12
-  deepsort: {MOTA: ">= 0.40", IDF1: ">= 0.43", HOTA: ">= 0.28", IDSW: "<= 59"}  # measured MOTA 0.503, IDF1 0.535, HOTA 0.387, IDSW 39
+  sort: {MOTA: ">= 0.67", IDF1: ">= 0.70", HOTA: ">= 0.58", IDSW: "<= 24"}  # measured MOTA 0.779, IDF1 0.810, HOTA 0.689, IDSW 16
+  bytetrack: {MOTA: ">= 0.74", IDF1: ">= 0.79", HOTA: ">= 0.62", IDSW: "<= 8"}  # measured MOTA 0.844, IDF1 0.891, HOTA 0.724, IDSW 5
+  deepsort: {MOTA: ">= 0.77", IDF1: ">= 0.78", HOTA: ">= 0.63", IDSW: "<= 24"}  # measured MOTA 0.875, IDF1 0.887, HOTA 0.738, IDSW 16
   ldtrack: {MOTA: ">= 0.20", IDF1: ">= 0.34", HOTA: ">= 0.24", IDSW: "<= 24"}  # measured MOTA 0.307, IDF1 0.449, HOTA 0.347, IDSW 16
 tiers:
   short:
@@ -69,6 +69,6 @@ tiers:
     width: 320
     height: 240
     expectations:
-      sort: {MOTA: ">= 0.25", IDF1: ">= 0.30", HOTA: ">= 0.18", IDSW: "<= 27"}  # measured MOTA 0.356, IDF1 0.402, HOTA 0.287, IDSW 18
-      bytetrack: {MOTA: ">= 0.49", IDF1: ">= 0.58", HOTA: ">= 0.38", IDSW: "<= 7"}  # measured MOTA 0.597, IDF1 0.689, HOTA 0.486, IDSW 4
+      sort: {MOTA: ">= 0.38", IDF1: ">= 0.40", HOTA: ">= 0.29", IDSW: "<= 29"}  # measured MOTA 0.482, IDF1 0.509, HOTA 0.400, IDSW 19
+      bytetrack: {MOTA: ">= 0.60", IDF1: ">= 0.66", HOTA: ">= 0.48", IDSW: "<= 7"}  # measured MOTA 0.700, IDF1 0.767, HOTA 0.581, IDSW 4
       ldtrack: {MOTA: ">= 0.23", IDF1: ">= 0.37", HOTA: ">= 0.28", IDSW: "<= 5"}  # measured MOTA 0.339, IDF1 0.474, HOTA 0.385, IDSW 2

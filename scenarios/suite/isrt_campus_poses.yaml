@@ -51,8 +51,8 @@ render:
 # Full tier (the scenario as written: `ldtrack regress --tier full`), set the same way from one
 # measured run of the whole scenario.
 expectations:
-  sort: {MOTA: ">= 0.66", IDF1: ">= 0.66", HOTA: ">= 0.53", IDSW: "<= 15"}  # measured MOTA 0.766, IDF1 0.761, HOTA 0.639, IDSW 10
-  bytetrack: {MOTA: ">= 0.72", IDF1: ">= 0.78", HOTA: ">= 0.59", IDSW: "<= 9"}  # measured MOTA 0.828, IDF1 0.882, HOTA 0.698, IDSW 6
+  sort: {MOTA: ">= 0.66", IDF1: ">= 0.66", HOTA: ">= 0.53", IDSW: "<= 15"}  # measured MOTA 0.764, IDF1 0.760, HOTA 0.637, IDSW 10
+  bytetrack: {MOTA: ">= 0.73", IDF1: ">= 0.78", HOTA: ">= 0.60", IDSW: "<= 7"}  # measured MOTA 0.836, IDF1 0.886, HOTA 0.706, IDSW 4
   deepsort: {MOTA: ">= 0.74", IDF1: ">= 0.68", HOTA: ">= 0.53", IDSW: "<= 18"}  # measured MOTA 0.846, IDF1 0.787, HOTA 0.633, IDSW 12
   ldtrack: {MOTA: ">= 0.39", IDF1: ">= 0.56", HOTA: ">= 0.38", IDSW: "<= 7"}  # measured MOTA 0.493, IDF1 0.669, HOTA 0.487, IDSW 4
 tiers:

@@ -51,7 +51,7 @@ render:
 # measured run of the whole scenario.
 expectations:
   sort: {MOTA: ">= 0.61", IDF1: ">= 0.46", HOTA: ">= 0.42", IDSW: "<= 107"}  # measured MOTA 0.714, IDF1 0.563, HOTA 0.523, IDSW 71
-  bytetrack: {MOTA: ">= 0.68", IDF1: ">= 0.61", HOTA: ">= 0.49", IDSW: "<= 90"}  # measured MOTA 0.785, IDF1 0.711, HOTA 0.596, IDSW 60
+  bytetrack: {MOTA: ">= 0.68", IDF1: ">= 0.61", HOTA: ">= 0.49", IDSW: "<= 90"}  # measured MOTA 0.784, IDF1 0.711, HOTA 0.595, IDSW 60
   deepsort: {MOTA: ">= 0.69", IDF1: ">= 0.57", HOTA: ">= 0.47", IDSW: "<= 95"}  # measured MOTA 0.798, IDF1 0.673, HOTA 0.574, IDSW 63
   ldtrack: {MOTA: ">= 0.09", IDF1: ">= 0.27", HOTA: ">= 0.22", IDSW: "<= 99"}  # measured MOTA 0.191, IDF1 0.375, HOTA 0.327, IDSW 66
 tiers:
@@ -62,5 +62,5 @@ tiers:
     height: 240
     expectations:
       sort: {MOTA: ">= 0.55", IDF1: ">= 0.60", HOTA: ">= 0.50", IDSW: "<= 7"}  # measured MOTA 0.653, IDF1 0.709, HOTA 0.602, IDSW 4
-      bytetrack: {MOTA: ">= 0.59", IDF1: ">= 0.70", HOTA: ">= 0.54", IDSW: "<= 4"}  # measured MOTA 0.690, IDF1 0.808, HOTA 0.643, IDSW 1
+      bytetrack: {MOTA: ">= 0.58", IDF1: ">= 0.70", HOTA: ">= 0.54", IDSW: "<= 4"}  # measured MOTA 0.683, IDF1 0.805, HOTA 0.644, IDSW 1
       ldtrack: {MOTA: ">= -0.08", IDF1: ">= 0.42", HOTA: ">= 0.34", IDSW: "<= 4"}  # measured MOTA 0.023, IDF1 0.521, HOTA 0.442, IDSW 1

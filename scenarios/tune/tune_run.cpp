@@ -89,7 +89,13 @@ double RoundMetric(const std::string& column, double value) {
 }
 
 void CheckTuneOptions(const TuneOptions& o) {
-  if (o.scenarios.empty()) throw InputError("give at least one SCENARIO");
+  if (o.scenarios.empty() && o.data.empty()) throw InputError("give at least one SCENARIO or --data DIR");
+  if (!o.scenarios.empty() && !o.data.empty()) throw InputError("give either SCENARIO files or --data DIR, not both");
+  if (o.detector == "public" && o.data.empty())
+    throw InputError("--detector public reads each sequence's det/det.txt: give --data DIR (a MOTChallenge folder)");
+  if (!(o.min_score >= 0.0 && o.min_score <= 1.0))
+    throw InputError("--min-score must be in [0, 1], got " + FormatFixed(o.min_score, 3));
+  metrics::ParseBenchmark(o.benchmark);
   const auto metrics = TuneMetricNames();
   if (std::find(metrics.begin(), metrics.end(), o.metric) == metrics.end())
     throw InputError("--metric " + o.metric + ": expected MOTA, IDF1 or HOTA");
@@ -111,6 +117,7 @@ TuneResult RunTune(const TuneOptions& o) {
   r.shard = o.shard.Text();
   r.grid_size = GridSize(o.axes);
   for (const ScenarioSpec& s : o.scenarios) r.scenarios.push_back(s.name + "@" + std::to_string(s.seed));
+  if (!o.data.empty()) r.scenarios.push_back("data:" + o.data.string());
   const std::vector<size_t> points = ShardItems(r.grid_size, o.shard);
   if (points.empty()) return r;
 
@@ -123,6 +130,7 @@ TuneResult RunTune(const TuneOptions& o) {
   capture.keep_images = o.tracker == "ldtrack";
   capture.embed = o.tracker == "deepsort";
   capture.progress = o.progress;
+  capture.min_score = o.min_score;
   const fs::path cache = o.out / "cache";
   std::vector<CachedScenario> cached;
   const auto capture_all = [&]() {
@@ -130,6 +138,8 @@ TuneResult RunTune(const TuneOptions& o) {
     cached.clear();
     for (const ScenarioSpec& s : o.scenarios)
       cached.push_back(CaptureScenario(s, defaults, capture, cache / (s.name + "-s" + std::to_string(s.seed)) / "gt"));
+    if (!o.data.empty())
+      cached.push_back(CaptureDataset(o.data, o.max_frames, o.cameras, defaults, capture, cache / "data" / "gt"));
     r.capture_seconds += Since(start);
   };
   LdModel model;
@@ -174,7 +184,7 @@ TuneResult RunTune(const TuneOptions& o) {
       inputs.insert(inputs.end(), in.begin(), in.end());
     }
     metrics::EvalOptions eval;
-    eval.benchmark = metrics::Benchmark::kMOT17;
+    eval.benchmark = metrics::ParseBenchmark(o.benchmark);
     const metrics::EvaluationReport report = metrics::Evaluate(inputs, eval, o.tracker);
     for (const std::string& col : TuneColumns()) row.metrics[col] = RoundMetric(col, MetricValue(report.combined, col));
     r.rows.push_back(std::move(row));

@@ -18,7 +18,12 @@
 namespace ldt::scenarios {
 
 struct TuneOptions {
-  std::vector<ScenarioSpec> scenarios;  // validated, at least one
+  std::vector<ScenarioSpec> scenarios;  // validated; at least one unless `data` is given
+  std::filesystem::path data;           // or a dataset folder (`ldtrack generate` or MOTChallenge)
+  int max_frames = 0;                   // data: first frames only (0 = all)
+  std::vector<std::string> cameras;     // data: sequences of these cameras only (empty = all)
+  double min_score = 0.0;               // detections scoring below this are dropped
+  std::string benchmark = "MOT17";      // evaluation preprocessing: MOT17 or MOT15
   std::string tracker = "bytetrack";    // TunableTrackers()
   std::string detector = "sim";         // detections of the baselines
   std::vector<GridAxis> axes;

@@ -62,7 +62,13 @@ nlohmann::json ToJson(const FrameRecord& r) {
                       {"occ_scene", p.occluded_by_scene},
                       {"truncated", p.truncated},
                       {"distance", p.distance_m},
-                      {"pose", PoseStateName(p.pose)}});
+                      {"pose", PoseStateName(p.pose)},
+                      {"appearance",
+                       {{"measured", p.appearance.measured},
+                        {"luminance", p.appearance.luminance},
+                        {"background_luminance", p.appearance.background_luminance},
+                        {"contrast", p.appearance.contrast},
+                        {"noise", p.appearance.noise}}}});
   }
   return {{"frame", r.frame},
           {"time", r.time_s},
@@ -101,6 +107,13 @@ FrameRecord FrameRecordFromJson(const nlohmann::json& j) {
     t.truncated = p.at("truncated");
     t.distance_m = p.at("distance");
     t.pose = PoseFromName(p.at("pose").get<std::string>());
+    // a log written before the image appearance existed throws here: Resume renders again
+    const auto& a = p.at("appearance");
+    t.appearance.measured = a.at("measured");
+    t.appearance.luminance = a.at("luminance");
+    t.appearance.background_luminance = a.at("background_luminance");
+    t.appearance.contrast = a.at("contrast");
+    t.appearance.noise = a.at("noise");
     r.people.push_back(t);
   }
   return r;

@@ -25,6 +25,16 @@ std::string Fmt(const char* format, double v) {
   return buf;
 }
 
+}  // namespace
+
+std::string AppearanceColumns(const ImageAppearance& a) {
+  // grey levels; zeros when the person has no visible pixels
+  return Fmt("%.2f", a.luminance) + "," + Fmt("%.2f", a.background_luminance) + "," + Fmt("%.2f", a.contrast) +
+         "," + Fmt("%.3f", a.noise);
+}
+
+namespace {
+
 bool IsDistractor(const PersonTruth& p, const GtRules& rules) {
   return p.visibility < rules.min_visibility;
 }
@@ -98,7 +108,7 @@ void MotSequenceWriter::Finish() {
   std::ostringstream extra;
   extra << "frame,id,visibility,occluder,lighting,pose,distance,visible_left,visible_top,"
            "visible_width,visible_height,visible_pixels,occluder_id,occluded_by_person,"
-           "occluded_by_scene,truncated,class\n";
+           "occluded_by_scene,truncated,class,luminance,background_luminance,contrast,noise\n";
   std::ostringstream camera;
   camera << "frame,time,fx,fy,cx,cy,x,y,z,qw,qx,qy,qz\n";
   nlohmann::json images = nlohmann::json::array(), annotations = nlohmann::json::array();
@@ -120,7 +130,8 @@ void MotSequenceWriter::Finish() {
             << Fmt("%.0f", p.visible_box.Width()) << "," << Fmt("%.0f", p.visible_box.Height()) << ","
             << p.visible_pixels << "," << p.occluder_person << ","
             << Fmt("%.4f", p.occluded_by_person) << "," << Fmt("%.4f", p.occluded_by_scene) << ","
-            << Fmt("%.4f", p.truncated) << "," << (distractor ? 8 : 1) << "\n";
+            << Fmt("%.4f", p.truncated) << "," << (distractor ? 8 : 1) << "," << AppearanceColumns(p.appearance)
+            << "\n";
       annotations.push_back(
           {{"id", annotation_id++}, {"image_id", r.frame}, {"category_id", 1}, {"track_id", p.id},
            {"bbox", {p.full_box.x1, p.full_box.y1, p.full_box.Width(), p.full_box.Height()}},

@@ -3,7 +3,10 @@
 //   <dir>/img1/000001.jpg ...            one JPEG per frame, each written atomically
 //   <dir>/gt/gt.txt                      frame,id,left,top,width,height,conf,class,visibility
 //   <dir>/gt/extra.csv                   per person per frame: visible box, occluder, lighting,
-//                                        pose, distance (the breakdown attributes)
+//                                        pose, distance (the breakdown attributes), and what the
+//                                        final image shows of the person: luminance,
+//                                        background_luminance, contrast, noise (grey levels,
+//                                        sim/ground_truth/image_appearance.h; 0 without pixels)
 //   <dir>/gt/camera.csv                  per frame intrinsics and the optical frame's pose
 //   <dir>/annotations.coco.json          COCO-style images + annotations with track ids
 //   <dir>/seqinfo.ini                    written last: its presence marks a finished sequence
@@ -30,6 +33,10 @@ struct GtRules {
   double min_visibility = 0.1;  // below: distractor row (class 8, conf 0)
   int jpeg_quality = 95;
 };
+
+/// The extra.csv columns luminance,background_luminance,contrast,noise of one person ("%.2f" x 3,
+/// "%.3f"; zeros for a person without visible pixels).
+std::string AppearanceColumns(const ImageAppearance& appearance);
 
 class MotSequenceWriter {
  public:

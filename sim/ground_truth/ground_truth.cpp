@@ -285,4 +285,27 @@ std::vector<PersonTruth> ComputeGroundTruth(const mjModel* m, const mjData* d, c
   return out;
 }
 
+void MeasurePeopleInImage(const World& world, const cv::Mat& bgr, const cv::Mat& geom_id,
+                          std::vector<PersonTruth>* people, const ImageAppearanceConfig& config) {
+  if (geom_id.empty() || people->empty()) return;
+  // person id per pixel (0: not a person)
+  cv::Mat person_id(geom_id.size(), CV_32S);
+  for (int r = 0; r < geom_id.rows; ++r) {
+    const int* g = geom_id.ptr<int>(r);
+    int* out = person_id.ptr<int>(r);
+    for (int c = 0; c < geom_id.cols; ++c)
+      out[c] = g[c] >= 0 && g[c] < static_cast<int>(world.geom_person.size()) ? world.geom_person[g[c]] : 0;
+  }
+  const double noise = EstimateImageNoise(bgr, config);
+  for (PersonTruth& p : *people) {
+    if (p.visible_pixels <= 0 || p.visible_box.Empty()) {
+      p.appearance = ImageAppearance{};
+      continue;
+    }
+    const cv::Rect box(static_cast<int>(p.visible_box.x1), static_cast<int>(p.visible_box.y1),
+                       static_cast<int>(p.visible_box.Width()), static_cast<int>(p.visible_box.Height()));
+    p.appearance = MeasureImageAppearance(bgr, person_id, p.id, box, noise, config);
+  }
+}
+
 }  // namespace ldt::sim

@@ -9,6 +9,7 @@
 
 #include "sim/crowd/agent_state.h"
 #include "sim/ground_truth/camera_view.h"
+#include "sim/ground_truth/image_appearance.h"
 #include "sim/render/renderer.h"
 #include "sim/world/world_builder.h"
 
@@ -40,6 +41,8 @@ struct PersonTruth {
   double occluded_by_person = 0, occluded_by_scene = 0, truncated = 0;  // fractions of samples
   double distance_m = 0;   // camera centre to the person's pelvis
   PoseState pose = PoseState::kStand;
+  ImageAppearance appearance;  // what the final (sensor) image shows of the person; filled by
+                               // Simulation::RenderCameras after the camera model
 };
 
 struct GroundTruthConfig {
@@ -50,6 +53,11 @@ struct GroundTruthConfig {
 
 /// Number of surface sample points used for a person (all geoms together).
 int SurfaceSampleCount(const mjModel* model, const PersonBinding& person);
+
+/// Fills each person's `appearance` from the final image `bgr` and the id render `geom_id` of the
+/// same state (geom ids mapped to people through `world.geom_person`). No-op without ids.
+void MeasurePeopleInImage(const World& world, const cv::Mat& bgr, const cv::Mat& geom_id,
+                          std::vector<PersonTruth>* people, const ImageAppearanceConfig& config = {});
 
 /// Ground truth for every present person that projects into the camera (people behind it or
 /// outside its view are left out). `images.geom_id` and `depth_m` must come from the same state.

@@ -15,6 +15,10 @@ struct ByteTrackConfig {
   double duplicate_iou_distance = 0.15;  // tracked/lost pairs closer than this are duplicates
   double min_box_area = 10.0;        // px^2; smaller tracks are not reported (official MOT17 eval)
   double max_aspect_ratio = 1.6;     // w / h; wider tracks are not reported (official MOT17 eval)
+  // The official tracker's IoU is cython_bbox's bbox_overlaps, which counts pixels inclusively:
+  // it adds 1 px to widths, heights and the intersection (the paper's IoU does not). true follows
+  // the reference; false uses the plain IoU of tracker/core/box.h.
+  bool pixel_inclusive_iou = true;
   /// Throws ldt::InputError naming the field if a value is out of range.
   void Validate() const;
 };

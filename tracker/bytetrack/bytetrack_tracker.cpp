@@ -39,6 +39,7 @@ ByteTracker::ByteTracker(const ByteTrackConfig& config) : config_(config) { conf
 void ByteTracker::Reset() {
   tracked_.clear();
   lost_.clear();
+  removed_ids_.clear();
   frame_id_ = 0;
   next_id_ = 1;
 }
@@ -106,14 +107,32 @@ void ByteTracker::LinearAssignment(const std::vector<double>& cost, int rows, in
     if (!col_used[c]) unmatched_cols->push_back(c);
 }
 
+double PixelInclusiveIoU(const Box& a, const Box& b) {
+  // cython_bbox.bbox_overlaps on (x1, y1, x2, y2), in its order of operations
+  const double ax2 = a.left + a.width, ay2 = a.top + a.height;
+  const double bx2 = b.left + b.width, by2 = b.top + b.height;
+  const double iw = std::min(ax2, bx2) - std::max(a.left, b.left) + 1.0;
+  if (!(iw > 0.0)) return 0.0;
+  const double ih = std::min(ay2, by2) - std::max(a.top, b.top) + 1.0;
+  if (!(ih > 0.0)) return 0.0;
+  const double b_area = (bx2 - b.left + 1.0) * (by2 - b.top + 1.0);
+  const double union_area = (ax2 - a.left + 1.0) * (ay2 - a.top + 1.0) + b_area - iw * ih;
+  return iw * ih / union_area;
+}
+
+double ByteTracker::PairIoU(const Box& a, const Box& b) const {
+  return config_.pixel_inclusive_iou ? PixelInclusiveIoU(a, b) : IoU(a, b);
+}
+
 std::vector<double> ByteTracker::IoUDistance(const std::vector<STrack*>& tracks,
                                              const std::vector<STrack>& dets, bool fuse) const {
   std::vector<double> cost(tracks.size() * dets.size());
   for (size_t i = 0; i < tracks.size(); ++i) {
     const Box a = TrackBox(*tracks[i]);
     for (size_t j = 0; j < dets.size(); ++j) {
-      const double iou = IoU(a, dets[j].box);
-      cost[i * dets.size() + j] = fuse ? 1.0 - iou * dets[j].score : 1.0 - iou;
+      // matching.iou_distance, then fuse_score: 1 - (1 - cost) * score, in numpy's order
+      const double distance = 1.0 - PairIoU(a, dets[j].box);
+      cost[i * dets.size() + j] = fuse ? 1.0 - (1.0 - distance) * dets[j].score : distance;
     }
   }
   return cost;
@@ -131,7 +150,7 @@ std::vector<Track> ByteTracker::Update(const FrameInput& frame) {
     s.box = d.box;
     s.score = d.score;
     if (d.score > config_.track_thresh) high.push_back(s);
-    else if (d.score > config_.low_thresh) low.push_back(s);
+    else if (d.score > config_.low_thresh && d.score < config_.track_thresh) low.push_back(s);
   }
 
   // Step 1: tracks to match: activated tracked + lost ones; unconfirmed are kept apart
@@ -224,15 +243,13 @@ std::vector<Track> ByteTracker::Update(const FrameInput& frame) {
 
   // Step 5: state bookkeeping (lost tracks past the buffer are removed)
   const int max_time_lost = static_cast<int>(config_.frame_rate / 30.0 * config_.track_buffer);
-  std::set<int> removed_ids;
   for (size_t k = n_tracked; k < all.size(); ++k) {
     STrack& t = all[k];
-    if (t.state == TrackState::kLost && frame_id_ - t.frame_id > max_time_lost) {
+    if (frame_id_ - t.frame_id > max_time_lost) {
       t.state = TrackState::kRemoved;
       removed.push_back(&t);
     }
   }
-  for (STrack* t : removed) removed_ids.insert(t->id);
 
   // tracked = old tracked still tracked, then activated, then refound (joined by id)
   std::vector<STrack> new_tracked;
@@ -244,23 +261,26 @@ std::vector<Track> ByteTracker::Update(const FrameInput& frame) {
     if (all[k].state == TrackState::kTracked) join(all[k]);
   for (STrack* t : activated) join(*t);
   for (STrack* t : refound) join(*t);
-  // lost = old lost not tracked again, plus newly lost, minus removed
+  // lost = old lost not tracked again, plus newly lost, minus the tracks removed in earlier
+  // frames; this frame's removed join that list only afterwards (the official order), so a track
+  // removed now stays in the lost list, as removed, for one more frame
   std::vector<STrack> new_lost;
   std::set<int> lost_ids;
   for (size_t k = n_tracked; k < all.size(); ++k)
-    if (!tracked_ids.count(all[k].id) && !removed_ids.count(all[k].id) &&
+    if (!tracked_ids.count(all[k].id) && !removed_ids_.count(all[k].id) &&
         lost_ids.insert(all[k].id).second)
       new_lost.push_back(all[k]);
   for (STrack* t : newly_lost)
-    if (!tracked_ids.count(t->id) && !removed_ids.count(t->id) && lost_ids.insert(t->id).second)
+    if (!tracked_ids.count(t->id) && !removed_ids_.count(t->id) && lost_ids.insert(t->id).second)
       new_lost.push_back(*t);
+  for (STrack* t : removed) removed_ids_.insert(t->id);
 
   // remove duplicates between tracked and lost: the younger of a close pair goes
   {
     std::set<size_t> dup_tracked, dup_lost;
     for (size_t p = 0; p < new_tracked.size(); ++p)
       for (size_t q = 0; q < new_lost.size(); ++q) {
-        if (1.0 - IoU(TrackBox(new_tracked[p]), TrackBox(new_lost[q])) >=
+        if (1.0 - PairIoU(TrackBox(new_tracked[p]), TrackBox(new_lost[q])) >=
             config_.duplicate_iou_distance)
           continue;
         const int time_p = new_tracked[p].frame_id - new_tracked[p].start_frame;

@@ -2,6 +2,15 @@
 // ByteTrack (Zhang et al. 2022), a port of the official BYTETracker.update: high-score detections
 // are associated first (IoU fused with score), then the remaining tracked tracks take low-score
 // detections, unconfirmed tracks take what is left, and new tracks start from confident leftovers.
+// Row-for-row equal to ifzhang/ByteTrack yolox/tracker/byte_tracker.py (commit d1bf0191) on the
+// goldens in tests/data/peer. Where the reference departs from the paper, the port follows it:
+//  - IoU is cython_bbox's (+1 px on widths, heights and intersections; ByteTrackConfig::
+//    pixel_inclusive_iou switches it off);
+//  - a lost track removed in frame t leaves the lost list only in frame t + 1 (the official update
+//    subtracts the removed list before extending it), so it can still be re-found in frame t + 1,
+//    and a track once removed and re-found leaves the lost list at once when it is lost again;
+//  - a score equal to track_thresh is neither a high nor a low detection.
+#include <set>
 #include <string>
 #include <vector>
 
@@ -10,6 +19,10 @@
 #include "tracker/kalman/xyah_kalman.h"
 
 namespace ldt::tracker {
+
+/// cython_bbox's bbox_overlaps for one pair (the official ByteTrack's IoU): widths, heights and
+/// the intersection count pixels inclusively (+1 px each). Boxes in px; result in [0, 1].
+double PixelInclusiveIoU(const Box& a, const Box& b);
 
 class ByteTracker : public Tracker {
  public:
@@ -42,6 +55,8 @@ class ByteTracker : public Tracker {
   static void LinearAssignment(const std::vector<double>& cost, int rows, int cols, double thresh,
                                std::vector<std::pair<int, int>>* matches,
                                std::vector<int>* unmatched_rows, std::vector<int>* unmatched_cols);
+  /// IoU of two boxes under the configured convention (pixel-inclusive or plain).
+  double PairIoU(const Box& a, const Box& b) const;
   std::vector<double> IoUDistance(const std::vector<STrack*>& tracks,
                                   const std::vector<STrack>& dets, bool fuse) const;
 
@@ -49,6 +64,7 @@ class ByteTracker : public Tracker {
   XyahKalmanFilter filter_;
   std::vector<STrack> tracked_;
   std::vector<STrack> lost_;
+  std::set<int> removed_ids_;  // ids of every track removed in an earlier frame (removed_stracks)
   int frame_id_ = 0;
   int next_id_ = 1;
 };

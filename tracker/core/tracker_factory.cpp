@@ -13,6 +13,8 @@
 
 namespace ldt::tracker {
 
+bool TrackerNeedsImages(const std::string& name) { return name == "deepsort" || name == "ldtrack"; }
+
 std::vector<std::string> TrackerNames() { return {"sort", "deepsort", "bytetrack", "ldtrack"}; }
 
 std::unique_ptr<Tracker> MakeTracker(const std::string& name, const TrackerConfigs& configs) {

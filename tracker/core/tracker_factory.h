@@ -27,6 +27,9 @@ struct TrackerConfigs {
 /// Names MakeTracker accepts, in the order error messages list them.
 std::vector<std::string> TrackerNames();
 
+/// Whether tracker `name` reads the frame's image (deepsort's appearance, ldtrack's network).
+bool TrackerNeedsImages(const std::string& name);
+
 /// Builds the tracker called `name` ("sort", "deepsort", "bytetrack") after validating its config.
 /// Throws ldt::InputError listing the valid names for an unknown name.
 std::unique_ptr<Tracker> MakeTracker(const std::string& name, const TrackerConfigs& configs);

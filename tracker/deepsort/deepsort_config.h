@@ -12,6 +12,8 @@ struct DeepSortConfig {
   int n_init = 3;                    // consecutive hits before a tentative track is confirmed
   bool gate_only_position = false;   // Mahalanobis gate on (x, y) only (chi2 2 dof) vs (x, y, a, h)
   double min_detection_score = 0.3;  // detections below are dropped (deep_sort README: 0.3)
+  double min_detection_height = 0.0;  // px; shorter boxes are dropped (deep_sort_app default 0)
+  double nms_max_overlap = 1.0;  // deep_sort_app's NMS threshold (default 1.0: suppresses nothing)
   int max_output_time_since_update = 1;  // deep_sort_app reports confirmed tracks missed <= 1 frame
   // appearance source for detections without an embedding: "default" = the committed ReidNet
   // weights (tracker/reid/weights/reid_small.pt) when present, else the colour histogram;

@@ -23,6 +23,44 @@ std::vector<float> Normalised(const std::vector<float>& v) {
   return out;
 }
 
+// application_util/preprocessing.py non_max_suppression(boxes, max_bbox_overlap, scores): indices
+// of the surviving detections in pick order (descending score). Same arithmetic: corners
+// x2 = x + w, areas (x2 - x1 + 1)(y2 - y1 + 1), overlap = intersection / area of the *other* box
+// (not IoU), suppressed when overlap > max_overlap. np.argsort's ascending order is taken stable,
+// so among equal scores the later detection is picked first.
+std::vector<size_t> NonMaxSuppression(const std::vector<const Detection*>& dets,
+                                      double max_overlap) {
+  const size_t n = dets.size();
+  std::vector<double> x1(n), y1(n), x2(n), y2(n), area(n);
+  for (size_t k = 0; k < n; ++k) {
+    const Box& b = dets[k]->box;
+    x1[k] = b.left;
+    y1[k] = b.top;
+    x2[k] = b.width + b.left;
+    y2[k] = b.height + b.top;
+    area[k] = (x2[k] - x1[k] + 1) * (y2[k] - y1[k] + 1);
+  }
+  std::vector<size_t> idxs(n);
+  for (size_t k = 0; k < n; ++k) idxs[k] = k;
+  std::stable_sort(idxs.begin(), idxs.end(),
+                   [&](size_t a, size_t b) { return dets[a]->score < dets[b]->score; });
+  std::vector<size_t> pick;
+  while (!idxs.empty()) {
+    const size_t last = idxs.size() - 1;
+    const size_t i = idxs[last];
+    pick.push_back(i);
+    std::vector<size_t> rest;
+    for (size_t m = 0; m < last; ++m) {
+      const size_t j = idxs[m];
+      const double w = std::max(0.0, std::min(x2[i], x2[j]) - std::max(x1[i], x1[j]) + 1);
+      const double h = std::max(0.0, std::min(y2[i], y2[j]) - std::max(y1[i], y1[j]) + 1);
+      if (!((w * h) / area[j] > max_overlap)) rest.push_back(j);
+    }
+    idxs = std::move(rest);
+  }
+  return pick;
+}
+
 }  // namespace
 
 void DeepSortConfig::Validate() const {
@@ -38,6 +76,10 @@ void DeepSortConfig::Validate() const {
   if (n_init < 1) fail("n_init", "must be >= 1, got " + std::to_string(n_init));
   if (!(min_detection_score >= 0.0 && min_detection_score <= 1.0))
     fail("min_detection_score", "must be in [0, 1], got " + std::to_string(min_detection_score));
+  if (!(min_detection_height >= 0.0))
+    fail("min_detection_height", "must be >= 0, got " + std::to_string(min_detection_height));
+  if (!(nms_max_overlap >= 0.0))
+    fail("nms_max_overlap", "must be >= 0, got " + std::to_string(nms_max_overlap));
   if (max_output_time_since_update < 0)
     fail("max_output_time_since_update",
          "must be >= 0, got " + std::to_string(max_output_time_since_update));
@@ -55,9 +97,16 @@ void DeepSortTracker::Reset() {
 }
 
 std::vector<DeepSortTracker::Candidate> DeepSortTracker::MakeCandidates(const FrameInput& frame) {
-  std::vector<const Detection*> kept;
+  // deep_sort_app.frame_callback: create_detections drops height < min_detection_height, then
+  // confidence < min_confidence, then non_max_suppression keeps (and orders) the rest. Height <= 0
+  // is dropped too (the reference would divide by it in to_xyah).
+  std::vector<const Detection*> filtered;
   for (const Detection& d : frame.detections)
-    if (d.score >= config_.min_detection_score && d.box.height > 0.0) kept.push_back(&d);
+    if (!(d.box.height < config_.min_detection_height) && d.box.height > 0.0 &&
+        d.score >= config_.min_detection_score)
+      filtered.push_back(&d);
+  std::vector<const Detection*> kept;
+  for (size_t k : NonMaxSuppression(filtered, config_.nms_max_overlap)) kept.push_back(filtered[k]);
   // embeddings for detections that bring none, in one batch
   std::vector<Box> to_embed;
   for (const Detection* d : kept)
@@ -143,18 +192,25 @@ void DeepSortTracker::MinCostMatching(const std::vector<double>& cost_in, double
   std::vector<double> cost = cost_in;
   for (double& c : cost)
     if (c > max_distance) c = max_distance + 1e-5;
-  const Assignment pairs = SolveAssignment(cost, rows, cols);
-  std::vector<char> row_used(rows, 0), col_used(cols, 0);
-  for (const auto& [r, c] : pairs) {
-    if (cost[static_cast<size_t>(r) * cols + c] > max_distance) continue;
-    row_used[r] = col_used[c] = 1;
-    matches->emplace_back(track_indices[r], (*detection_indices)[c]);
-  }
-  for (int r = 0; r < rows; ++r)
-    if (!row_used[r]) unmatched_tracks->push_back(track_indices[r]);
+  const Assignment pairs = SolveAssignment(cost, rows, cols);  // scipy order: sorted by row
+  // the reference's list order, which decides the order new tracks are born (their ids) and the
+  // column order of the next stage: first the columns / rows the assignment left out (in index
+  // order), then the assigned pairs over max_distance (in row order)
+  std::vector<char> row_assigned(rows, 0), col_assigned(cols, 0);
+  for (const auto& [r, c] : pairs) row_assigned[r] = col_assigned[c] = 1;
   std::vector<int> still_free;
   for (int c = 0; c < cols; ++c)
-    if (!col_used[c]) still_free.push_back((*detection_indices)[c]);
+    if (!col_assigned[c]) still_free.push_back((*detection_indices)[c]);
+  for (int r = 0; r < rows; ++r)
+    if (!row_assigned[r]) unmatched_tracks->push_back(track_indices[r]);
+  for (const auto& [r, c] : pairs) {
+    if (cost[static_cast<size_t>(r) * cols + c] > max_distance) {
+      unmatched_tracks->push_back(track_indices[r]);
+      still_free.push_back((*detection_indices)[c]);
+    } else {
+      matches->emplace_back(track_indices[r], (*detection_indices)[c]);
+    }
+  }
   *detection_indices = std::move(still_free);
 }
 
@@ -168,7 +224,9 @@ std::vector<Track> DeepSortTracker::Update(const FrameInput& frame) {
     ++t.time_since_update;
   }
 
-  // matching cascade: confirmed tracks by time since update, on gated appearance distance
+  // matching cascade (linear_assignment.matching_cascade): confirmed tracks by time since update
+  // 1..max_age, on the cosine distance gated by the Mahalanobis distance (gate_cost_matrix). As the
+  // reference, not the paper: the cost is the appearance distance alone (lambda = 0).
   std::vector<int> confirmed, unconfirmed;
   for (int k = 0; k < static_cast<int>(tracks_.size()); ++k)
     (tracks_[k].state == TrackState::kConfirmed ? confirmed : unconfirmed).push_back(k);

@@ -2,6 +2,47 @@
 // DeepSORT (Wojke et al. 2017), a port of nwojke/deep_sort's Tracker: 8-D Kalman filter per track,
 // a matching cascade by time since update on gated cosine appearance distance, then IoU matching
 // of unconfirmed and just-missed tracks; tracks are confirmed after n_init hits.
+//
+// Follows nwojke/deep_sort (master, f08cf1d): deep_sort/tracker.py (Tracker.predict, update,
+// _match, _initiate_track), track.py (Track.predict, update, mark_missed), linear_assignment.py
+// (min_cost_matching, matching_cascade, gate_cost_matrix), nn_matching.py
+// (NearestNeighborDistanceMetric "cosine": partial_fit, distance, _nn_cosine_distance),
+// iou_matching.py (iou_cost), kalman_filter.py (tracker/kalman/xyah_kalman.*, chi_square.h),
+// and deep_sort_app.py's per-frame steps (create_detections' min_detection_height, min_confidence,
+// application_util/preprocessing.py non_max_suppression, the output rule).
+// Where the reference differs from the paper, the reference is followed: the association cost is
+// the cosine distance alone with the Mahalanobis distance only as a gate (the paper's lambda = 0);
+// a confirmed track can be re-found by the cascade up to max_age - 1 missed frames (it is deleted
+// when time_since_update > max_age, and the cascade covers 1..max_age after predict); tentative
+// tracks' features reach the gallery only once they are confirmed.
+//
+// Departures from nwojke/deep_sort (each: what, why):
+//  - Detections without an embedding get one from a pluggable Embedder (ReidNet or colour
+//    histogram) instead of the reference's precomputed MARS CNN features: this project's
+//    detectors have no such file. Detections that bring an embedding use it unchanged.
+//  - Features are L2-normalised once per detection and the gallery stores them normalised; the
+//    reference stores raw features and normalises both sides in _cosine_distance. Same distance
+//    up to float rounding. An all-zero feature gets distance 1 to everything (the reference gives
+//    NaN and scipy then raises).
+//  - gallery_budget (nn_budget) must be >= 1: deep_sort_app's default nn_budget=None (unbounded)
+//    has no equivalent; the default 100 is the reference README's MOT16 command line. Likewise
+//    min_detection_score defaults to that command line's --min_confidence=0.3 (the app's own
+//    default is 0.8; evaluate_motchallenge.py uses 0.3).
+//  - Boxes with height <= 0 are dropped whatever min_detection_height is (the reference divides
+//    by the height in to_xyah).
+//  - IoU uses tracker/core's TrackEval conventions: zero-area boxes give IoU 0 where the
+//    reference's iou() would give NaN. Identical for boxes with positive area.
+//  - Track::score (the last associated detection's confidence) is reported; the reference
+//    writes no score. max_output_time_since_update (default 1 = the app's rule
+//    `is_confirmed() and time_since_update <= 1`) and gate_only_position (default false =
+//    gate_cost_matrix's only_position) are options whose defaults are the reference.
+//  - Order of equal-cost ties only: the IoU stage's rows are unconfirmed tracks then the
+//    just-missed confirmed ones in track order, where the reference takes the latter from a Python
+//    set (CPython's hash order: ascending only while the indices fit the set's table); NMS sorts
+//    by score stably (equal scores: the later detection first) where np.argsort's default kind
+//    promises no order among equal scores. Either can only change which of equal-cost pairs is
+//    chosen or which of the tracks born in one frame gets which id.
+//  - SolveAssignment is a port of scipy's linear_sum_assignment (same tie-breaking), not scipy.
 #include <Eigen/Core>
 #include <map>
 #include <memory>

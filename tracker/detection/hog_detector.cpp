@@ -19,6 +19,16 @@ void HogDetectorConfig::Validate() const {
   if (!(group_threshold >= 0.0)) throw InputError("hog.group_threshold must be >= 0");
   if (!(upscale > 0.0)) throw InputError("hog.upscale must be > 0");
   if (!(score_slope > 0.0)) throw InputError("hog.score_slope must be > 0");
+  auto fraction = [](const char* field, double v) {
+    if (!(v >= 0.0 && v <= 1.0))
+      throw InputError(std::string("hog.") + field + " must be in [0, 1], got " + std::to_string(v));
+  };
+  fraction("margin_left_fraction", margin_left_fraction);
+  fraction("margin_top_fraction", margin_top_fraction);
+  fraction("kept_width_fraction", kept_width_fraction);
+  fraction("kept_height_fraction", kept_height_fraction);
+  if (!(kept_width_fraction > 0.0) || !(kept_height_fraction > 0.0))
+    throw InputError("hog.kept_width_fraction and hog.kept_height_fraction must be > 0");
 }
 
 HogDetector::HogDetector(const HogDetectorConfig& config)
@@ -44,7 +54,15 @@ std::vector<Detection> HogDetector::Detect(const cv::Mat& image) const {
   std::vector<Detection> out;
   for (size_t k = 0; k < found.size(); ++k) {
     const double s = 1.0 / config_.upscale;
-    const cv::Rect r = found[k] & cv::Rect(0, 0, input.cols, input.rows);
+    cv::Rect window = found[k];
+    if (config_.correct_window_margin) {
+      // peopledetect.cpp's order: shift by the margin, then keep the person's part
+      window.x += cvRound(window.width * config_.margin_left_fraction);
+      window.width = cvRound(window.width * config_.kept_width_fraction);
+      window.y += cvRound(window.height * config_.margin_top_fraction);
+      window.height = cvRound(window.height * config_.kept_height_fraction);
+    }
+    const cv::Rect r = window & cv::Rect(0, 0, input.cols, input.rows);
     if (r.width <= 0 || r.height <= 0) continue;
     const double w = k < weights.size() ? weights[k] : 0.0;
     const double score = 1.0 / (1.0 + std::exp(-config_.score_slope * (w - config_.score_offset)));

@@ -59,6 +59,11 @@ void SimDetectorConfig::Validate() const {
   if (!(visibility_scale > 0.0)) fail("visibility_scale", "must be > 0");
   if (!(height_scale_px > 0.0)) fail("height_scale_px", "must be > 0");
   if (!(lighting_scale > 0.0)) fail("lighting_scale", "must be > 0");
+  if (!(contrast_mid >= 0.0)) fail("contrast_mid", "must be >= 0");
+  if (!(contrast_scale > 0.0)) fail("contrast_scale", "must be > 0");
+  if (!(snr_mid >= 0.0)) fail("snr_mid", "must be >= 0");
+  if (!(snr_scale > 0.0)) fail("snr_scale", "must be > 0");
+  if (!(noise_floor > 0.0)) fail("noise_floor", "must be > 0");
   if (!(position_sigma >= 0.0)) fail("position_sigma", "must be >= 0");
   if (!(size_sigma >= 0.0 && size_sigma < 0.5)) fail("size_sigma", "must be in [0, 0.5)");
   if (!(visible_pull_start > 0.0 && visible_pull_start <= 1.0))
@@ -80,11 +85,20 @@ void SimDetectorConfig::Validate() const {
 
 SimDetector::SimDetector(const SimDetectorConfig& config) : config_(config) { config_.Validate(); }
 
+double SimDetector::ImageQuality(const GroundTruthObject& object, double lighting) const {
+  const SimDetectorConfig& c = config_;
+  if (!object.HasImageMeasurement())
+    return Logistic((std::clamp(lighting, 0.0, 1.0) - c.lighting_mid) / c.lighting_scale);
+  const double snr = object.contrast / std::max(object.noise, c.noise_floor);
+  return Logistic((object.contrast - c.contrast_mid) / c.contrast_scale) *
+         Logistic((snr - c.snr_mid) / c.snr_scale);
+}
+
 double SimDetector::DetectionProbability(const GroundTruthObject& object, double lighting) const {
   const SimDetectorConfig& c = config_;
   return c.p_max * Logistic((object.visibility - c.visibility_mid) / c.visibility_scale) *
          Logistic((object.full_box.height - c.height_mid_px) / c.height_scale_px) *
-         Logistic((lighting - c.lighting_mid) / c.lighting_scale);
+         ImageQuality(object, lighting);
 }
 
 std::vector<Detection> SimDetector::Detect(const SimFrame& frame) const {
@@ -116,8 +130,7 @@ std::vector<Detection> SimDetector::Detect(const SimFrame& frame) const {
     const double h = base.height * std::max(0.5, 1.0 + c.size_sigma * normal(rng));
     const Box box = ClipToImage(Box{cx - w / 2, cy - h / 2, w, h}, frame.image_width,
                                 frame.image_height);
-    const double quality = std::clamp(object.visibility, 0.0, 1.0) *
-                           Logistic((lighting - c.lighting_mid) / c.lighting_scale);
+    const double quality = std::clamp(object.visibility, 0.0, 1.0) * ImageQuality(object, lighting);
     const double q = Beta(rng, 1.0 + c.true_score_concentration * quality, c.true_score_beta);
     if (box.width < 1.0 || box.height < 1.0) continue;
     out.push_back(Detection{box, c.true_score_min + (1.0 - c.true_score_min) * q, 1, {}});

@@ -3,16 +3,29 @@
 // imitates a class-level person detector (a YOLOX / Faster R-CNN trained on MOT17, as the public
 // detections of MOT17 and ByteTrack's inputs) rather than a perfect oracle:
 //  - misses: p(detect) = p_max * S((vis - vis_mid) / vis_scale) * S((h - height_mid) / height_scale)
-//            * S((light - lighting_mid) / lighting_scale), S the logistic function. Defaults give
-//            0.98 for fully visible, tall (>= 80 px), well lit people (MOT17 detectors reach a recall
-//            near 0.95-0.98 on unoccluded pedestrians), fall steeply below visibility 0.3, height
-//            40 px and lighting 0.3 (small, mostly hidden and dark people are the usual misses);
+//            * I, S the logistic function and I the image term: what the final camera image shows
+//            of the person (after exposure, gain noise, motion blur and JPEG; measured by the
+//            simulator over the person's segmented pixels, see sim/ground_truth/image_appearance.h):
+//              I = S((C - contrast_mid) / contrast_scale) * S((C / max(N, noise_floor) - snr_mid) / snr_scale)
+//            with C the person's RMS contrast against the surrounding background and N the image
+//            noise sigma (grey levels). The scene's nominal light level plays no part: a dark scene
+//            that the auto-exposure brightens is detected like a lit one, a scene left dark (low
+//            contrast in grey levels) or a person drowned in noise is missed. Without a measurement
+//            (contrast < 0: a dataset written before these columns) I falls back to the old frame
+//            lighting term S((light - lighting_mid) / lighting_scale). Defaults give 0.98 for fully
+//            visible, tall (>= 80 px), well lit people (MOT17 detectors reach a recall near
+//            0.95-0.98 on unoccluded pedestrians), fall steeply below visibility 0.3, height 40 px,
+//            contrast 7 grey levels and contrast-to-noise 1.5 (small, mostly hidden, dark and
+//            noise-drowned people are the usual misses). Measured in an office: lit people show
+//            a contrast of 29-53 (5th-75th percentile) at noise 0.7; under the `dark` preset with
+//            auto-exposure (gain 8) 18-58 at noise 6.7, so they stay found; with auto-exposure off
+//            2-4 where they stand against dark walls, so they are lost;
 //  - localisation: the regressed box is drawn toward the visible box as occlusion grows (real
 //            detectors box the visible part), then jittered with sigma 0.03 w, 0.03 h on the
 //            centre and 5 % on width and height;
 //  - false positives: Poisson(0.3) per frame, person-shaped boxes anywhere in the image (the
 //            background clutter of a detector thresholded near 0.1);
-//  - scores: true detections 0.3 + 0.7 Beta(1 + 7 q, 3), q = visibility x lighting quality (mean
+//  - scores: true detections 0.3 + 0.7 Beta(1 + 7 q, 3), q = visibility x image term I (mean
 //            about 0.81 when fully visible and lit, often below 0.5 when occluded, so ByteTrack's
 //            low-score stage has work to do); false positives 0.1 + 0.5 Beta(2, 3) in [0.1, 0.6].
 // Deterministic: each object's draws come from a generator seeded by (seed, frame, camera, id),
@@ -32,12 +45,21 @@ struct GroundTruthObject {
   Box visible_box;          // box of the visible pixels (px); may be empty when hidden
   double visibility = 1.0;  // visible fraction of the full box in [0, 1]
   double distance_m = 0.0;  // camera-to-person distance (m); informational
+  // What the final image shows of the person, 8-bit grey levels (gt/extra.csv columns luminance,
+  // background_luminance, contrast, noise). contrast < 0: not measured (the detector then uses
+  // the frame's lighting level); all 0 for a person without visible pixels.
+  double luminance = -1.0;             // mean luma of the person's visible pixels
+  double background_luminance = -1.0;  // mean luma of the ring around the visible box
+  double contrast = -1.0;              // noise-corrected RMS contrast against the background
+  double noise = -1.0;                 // image noise sigma around the person
+  bool HasImageMeasurement() const { return contrast >= 0.0; }
 };
 
 /// One camera frame of ground truth.
 struct SimFrame {
   std::vector<GroundTruthObject> objects;
-  double lighting = 1.0;    // scene brightness in [0, 1] (1 = well lit, 0 = dark)
+  double lighting = 1.0;    // nominal scene brightness in [0, 1] (1 = well lit, 0 = dark); used
+                            // only for objects without an image measurement
   int frame_index = 0;      // 0-based
   std::string camera;       // camera name; part of the seed
   int image_width = 640;    // px
@@ -51,8 +73,14 @@ struct SimDetectorConfig {
   double visibility_scale = 0.04;
   double height_mid_px = 25.0;    // logistic midpoint and scale in box height (px)
   double height_scale_px = 5.0;
-  double lighting_mid = 0.2;      // logistic midpoint and scale in lighting
-  double lighting_scale = 0.04;
+  double lighting_mid = 0.2;      // logistic midpoint and scale in frame lighting: the fallback
+  double lighting_scale = 0.04;   // for objects without an image measurement
+  double contrast_mid = 7.0;      // logistic midpoint and scale in the person's image contrast
+  double contrast_scale = 1.0;    // (grey levels, 0-255)
+  double snr_mid = 1.5;           // logistic midpoint and scale in contrast / noise sigma
+  double snr_scale = 0.3;
+  double noise_floor = 0.5;       // grey levels: noise below this counts as this much (8-bit
+                                  // quantisation), so a clean render does not divide by zero
   double position_sigma = 0.03;   // centre jitter, fraction of w (x) and h (y)
   double size_sigma = 0.05;       // relative jitter of w and h
   double visible_pull_start = 0.6;  // below this visibility the box moves toward the visible box
@@ -76,8 +104,11 @@ class SimDetector {
   explicit SimDetector(const SimDetectorConfig& config);
   /// The detections of one frame (boxes in px, clipped to the image; class 1; no embedding).
   std::vector<Detection> Detect(const SimFrame& frame) const;
-  /// The model's detection probability for one object under `lighting` in [0, 1].
+  /// The model's detection probability for one object; `lighting` in [0, 1] (the frame's level)
+  /// matters only when the object has no image measurement.
   double DetectionProbability(const GroundTruthObject& object, double lighting) const;
+  /// The image term I in [0, 1] of the model (see above).
+  double ImageQuality(const GroundTruthObject& object, double lighting) const;
   const SimDetectorConfig& config() const { return config_; }
 
  private:

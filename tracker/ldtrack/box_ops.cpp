@@ -1,5 +1,7 @@
 #include "tracker/ldtrack/box_ops.h"
 
+#include <algorithm>
+
 namespace ldt::tracker::ldtrack {
 
 torch::Tensor CxcywhToXyxy(const torch::Tensor& b) {
@@ -45,6 +47,37 @@ torch::Tensor ElementwiseGiou(const torch::Tensor& a, const torch::Tensor& b) { 
 torch::Tensor InverseSigmoid(const torch::Tensor& x, double eps) {
   auto y = x.clamp(eps, 1.0 - eps);
   return torch::log(y / (1.0 - y));
+}
+
+Box NormalisedBoxToPixels(const float* b, int width, int height) {
+  const double x1 = std::clamp(b[0] - 0.5 * b[2], 0.0, 1.0) * width;
+  const double y1 = std::clamp(b[1] - 0.5 * b[3], 0.0, 1.0) * height;
+  const double x2 = std::clamp(b[0] + 0.5 * b[2], 0.0, 1.0) * width;
+  const double y2 = std::clamp(b[1] + 0.5 * b[3], 0.0, 1.0) * height;
+  return Box::FromCorners(x1, y1, x2, y2);
+}
+
+torch::Tensor TrackReferenceBoxes(const std::vector<Box>& boxes, int width, int height) {
+  const int64_t n = static_cast<int64_t>(boxes.size());
+  auto out = torch::empty({n, 4});
+  for (int64_t i = 0; i < n; ++i) {
+    float* b = out.data_ptr<float>() + 4 * i;
+    b[0] = static_cast<float>(boxes[i].CenterX() / width);
+    b[1] = static_cast<float>(boxes[i].CenterY() / height);
+    b[2] = static_cast<float>(boxes[i].width / width);
+    b[3] = static_cast<float>(boxes[i].height / height);
+  }
+  return out.clamp(1e-4, 1.0);
+}
+
+torch::Tensor ClipTrackReferenceBoxes(const torch::Tensor& cxcywh, int width, int height) {
+  auto b = cxcywh.detach().to(torch::kCPU).to(torch::kFloat).contiguous().view({-1, 4});
+  std::vector<Box> px;
+  px.reserve(b.size(0));
+  for (int64_t i = 0; i < b.size(0); ++i) {
+    px.push_back(NormalisedBoxToPixels(b.data_ptr<float>() + 4 * i, width, height));
+  }
+  return TrackReferenceBoxes(px, width, height).to(cxcywh.device());
 }
 
 }  // namespace ldt::tracker::ldtrack

@@ -1,5 +1,7 @@
 #include "tracker/ldtrack/config.h"
 
+#include <algorithm>
+
 #include "common/error.h"
 
 namespace ldt::tracker::ldtrack {
@@ -39,6 +41,8 @@ void LdTrackConfig::Validate() const {
   Require(t.n_reid >= 0, "tracking.n_reid", "must be >= 0");
   Require(t.detect_nms_iou > 0.0 && t.detect_nms_iou <= 1.0, "tracking.detect_nms_iou",
           "must be in (0, 1]");
+  Require(t.sigma_birth >= 0.0 && t.sigma_birth < 1.0, "tracking.sigma_birth", "must be in [0, 1)");
+  Require(t.birth_frames >= 1, "tracking.birth_frames", "must be >= 1");
   const TrainConfig& r = train;
   Require(r.steps >= 1, "train.steps", "must be positive");
   Require(r.batch >= 1, "train.batch", "must be positive");
@@ -60,7 +64,7 @@ void LdTrackConfig::Validate() const {
 }
 
 bool TrackManagementOverrides::Any() const {
-  return sigma_cls || sigma_iou || detect_nms_iou || n_reid;
+  return sigma_cls || sigma_iou || detect_nms_iou || n_reid || sigma_birth || birth_frames;
 }
 
 TrackManagementConfig TrackManagementOverrides::ApplyTo(TrackManagementConfig base) const {
@@ -68,6 +72,8 @@ TrackManagementConfig TrackManagementOverrides::ApplyTo(TrackManagementConfig ba
   if (sigma_iou) base.sigma_iou = *sigma_iou;
   if (detect_nms_iou) base.detect_nms_iou = *detect_nms_iou;
   if (n_reid) base.n_reid = *n_reid;
+  if (sigma_birth) base.sigma_birth = *sigma_birth;
+  if (birth_frames) base.birth_frames = *birth_frames;
   return base;
 }
 
@@ -76,6 +82,8 @@ void TrackManagementOverrides::Merge(const TrackManagementOverrides& later) {
   if (later.sigma_iou) sigma_iou = later.sigma_iou;
   if (later.detect_nms_iou) detect_nms_iou = later.detect_nms_iou;
   if (later.n_reid) n_reid = later.n_reid;
+  if (later.sigma_birth) sigma_birth = later.sigma_birth;
+  if (later.birth_frames) birth_frames = later.birth_frames;
 }
 
 LdTrackConfig LdTrackConfig::Profile(const std::string& name) {
@@ -91,6 +99,8 @@ LdTrackConfig LdTrackConfig::Profile(const std::string& name) {
     c.model.num_boxes = 500;
     c.model.encoder_layers = 6;
     c.model.decoder_layers = 6;
+    // Sec. 3.1.1: the feature map of the last ResNet-18 block is flattened into the tokens
+    c.model.feature_levels = 1;
     return c;
   }
   if (name == "tiny") {
@@ -133,7 +143,9 @@ nlohmann::json ToJson(const LdTrackConfig& c) {
   j["tracking"] = {{"sigma_cls", t.sigma_cls},
                    {"sigma_iou", t.sigma_iou},
                    {"n_reid", t.n_reid},
-                   {"detect_nms_iou", t.detect_nms_iou}};
+                   {"detect_nms_iou", t.detect_nms_iou},
+                   {"sigma_birth", t.sigma_birth},
+                   {"birth_frames", t.birth_frames}};
   const TrainConfig& r = c.train;
   j["train"] = {{"steps", r.steps},
                 {"batch", r.batch},
@@ -151,8 +163,56 @@ nlohmann::json ToJson(const LdTrackConfig& c) {
                 {"min_visibility", r.min_visibility},
                 {"high_noise_fraction", r.high_noise_fraction},
                 {"brightness_jitter", r.brightness_jitter},
+                {"contrast_jitter", r.contrast_jitter},
+                {"horizontal_flip", r.horizontal_flip},
+                {"cost_class", r.cost_class},
+                {"cost_l1", r.cost_l1},
+                {"cost_giou", r.cost_giou},
+                {"focal_alpha", r.focal_alpha},
+                {"focal_gamma", r.focal_gamma},
+                {"aux_loss", r.aux_loss},
+                {"log_every", r.log_every},
+                {"checkpoint_every", r.checkpoint_every},
                 {"seed", r.seed}};
   return j;
+}
+
+const std::vector<std::string>& ResumableTrainOptions() {
+  static const std::vector<std::string> names{"steps",        "lr",        "lr_backbone",
+                                              "lr_drop_step", "lr_drop_factor", "log_every",
+                                              "checkpoint_every", "high_noise_fraction"};
+  return names;
+}
+
+std::vector<std::string> TrainOptionConflicts(const TrainConfig& stored, const TrainConfig& now) {
+  LdTrackConfig a, b;
+  a.train = stored;
+  b.train = now;
+  const nlohmann::json old_train = ToJson(a)["train"], new_train = ToJson(b)["train"];
+  const auto& resumable = ResumableTrainOptions();
+  std::vector<std::string> conflicts;
+  for (const auto& item : new_train.items()) {
+    if (std::find(resumable.begin(), resumable.end(), item.key()) != resumable.end()) continue;
+    const nlohmann::json& old_value = old_train.at(item.key());
+    if (old_value != item.value()) {
+      conflicts.push_back("train." + item.key() + ": " + old_value.dump() + " -> " +
+                          item.value().dump());
+    }
+  }
+  return conflicts;
+}
+
+LdTrackConfig WithInferenceSettingsOf(LdTrackConfig to, const LdTrackConfig& from) {
+  to.model.inference_boxes = from.model.inference_boxes;
+  to.tracking = from.tracking;
+  return to;
+}
+
+std::string InferenceSettingsSummary(const LdTrackConfig& c) {
+  const nlohmann::json t = ToJson(c)["tracking"];
+  return "inference_boxes " + std::to_string(c.model.inference_boxes) + ", sigma_cls " +
+         t.at("sigma_cls").dump() + ", sigma_iou " + t.at("sigma_iou").dump() + ", n_reid " +
+         t.at("n_reid").dump() + ", detect_nms_iou " + t.at("detect_nms_iou").dump();
 }
 
 LdTrackConfig ConfigFromJson(const nlohmann::json& j) {
@@ -180,6 +240,39 @@ LdTrackConfig ConfigFromJson(const nlohmann::json& j) {
     c.tracking.sigma_iou = t.value("sigma_iou", c.tracking.sigma_iou);
     c.tracking.n_reid = t.value("n_reid", c.tracking.n_reid);
     c.tracking.detect_nms_iou = t.value("detect_nms_iou", c.tracking.detect_nms_iou);
+    c.tracking.sigma_birth = t.value("sigma_birth", c.tracking.sigma_birth);
+    c.tracking.birth_frames = t.value("birth_frames", c.tracking.birth_frames);
+  }
+  if (j.contains("train")) {
+    const nlohmann::json& r = j.at("train");
+    TrainConfig& t = c.train;
+    t.steps = r.value("steps", t.steps);
+    t.batch = r.value("batch", t.batch);
+    t.lr_backbone = r.value("lr_backbone", t.lr_backbone);
+    t.lr = r.value("lr", t.lr);
+    t.lr_drop_step = r.value("lr_drop_step", t.lr_drop_step);
+    t.lr_drop_factor = r.value("lr_drop_factor", t.lr_drop_factor);
+    t.weight_decay = r.value("weight_decay", t.weight_decay);
+    t.grad_clip = r.value("grad_clip", t.grad_clip);
+    t.cost_class = r.value("cost_class", t.cost_class);
+    t.cost_l1 = r.value("cost_l1", t.cost_l1);
+    t.cost_giou = r.value("cost_giou", t.cost_giou);
+    t.focal_alpha = r.value("focal_alpha", t.focal_alpha);
+    t.focal_gamma = r.value("focal_gamma", t.focal_gamma);
+    t.aux_loss = r.value("aux_loss", t.aux_loss);
+    t.min_frame_gap = r.value("min_frame_gap", t.min_frame_gap);
+    t.max_frame_gap = r.value("max_frame_gap", t.max_frame_gap);
+    t.track_drop_prob = r.value("track_drop_prob", t.track_drop_prob);
+    t.track_false_prob = r.value("track_false_prob", t.track_false_prob);
+    t.track_min_iou = r.value("track_min_iou", t.track_min_iou);
+    t.min_visibility = r.value("min_visibility", t.min_visibility);
+    t.high_noise_fraction = r.value("high_noise_fraction", t.high_noise_fraction);
+    t.brightness_jitter = r.value("brightness_jitter", t.brightness_jitter);
+    t.contrast_jitter = r.value("contrast_jitter", t.contrast_jitter);
+    t.horizontal_flip = r.value("horizontal_flip", t.horizontal_flip);
+    t.log_every = r.value("log_every", t.log_every);
+    t.checkpoint_every = r.value("checkpoint_every", t.checkpoint_every);
+    t.seed = r.value("seed", t.seed);
   }
   c.Validate();
   return c;

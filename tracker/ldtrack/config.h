@@ -16,13 +16,19 @@ struct TrackManagementConfig {
   double sigma_iou = 0.9;        // IoU at or above which the weaker of two boxes is suppressed
   int n_reid = 5;                // frames an inactive track is kept for re-identification
   double detect_nms_iou = 0.5;   // NMS among boxes when LDTrack is used as a plain detector
+  // Birth rule for crowds (not in the paper; the defaults are the paper's rule): a box query
+  // starts a track only with score > max(sigma_cls, sigma_birth), and the track is reported only
+  // once it has been active in birth_frames consecutive frames (a tentative track that turns
+  // inactive before that is dropped at once), which suppresses one-frame false tracks.
+  double sigma_birth = 0.0;      // 0: sigma_cls
+  int birth_frames = 1;          // 1: reported from its first frame
 };
 
 /// Track-management values a user gave (a run config's ldtrack section, a tuning grid point):
 /// each set field replaces the weights' value, the unset ones keep it.
 struct TrackManagementOverrides {
-  std::optional<double> sigma_cls, sigma_iou, detect_nms_iou;
-  std::optional<int> n_reid;
+  std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth;
+  std::optional<int> n_reid, birth_frames;
   /// True when any field is set.
   bool Any() const;
   /// `base` with the set fields replaced.
@@ -31,7 +37,13 @@ struct TrackManagementOverrides {
   void Merge(const TrackManagementOverrides& later);
 };
 
-/// Network and diffusion sizes. Two named profiles: "small" (this 2-core machine) and "paper".
+/// Network and diffusion sizes. Two named profiles (LdTrackConfig::Profile):
+/// - "small" (this 2-core machine): 320 x 240, ResNet-18 widths 32-64-128-256, D 128, N_bx 100,
+///   3 + 3 layers, and **two feature levels** (strides 16 and 32), a departure from the paper made
+///   for 10-20 px wide people at this input size (weights/MODEL_CARD.md, "Why two levels");
+/// - "paper" (Sec. 3.1.1 and 5): 640 x 480, ResNet-18 widths 64-128-256-512, D 288, N_bx 500,
+///   6 + 6 layers, and **one feature level**: the paper flattens the feature map of the last
+///   ResNet-18 block (stride 32) into the encoder's tokens.
 struct ModelConfig {
   std::string profile = "small";
   int input_width = 320;                               // px, image resized to this
@@ -39,7 +51,7 @@ struct ModelConfig {
   std::vector<int> backbone_widths{32, 64, 128, 256};  // ResNet-18 stage widths
   int feature_levels = 2;       // backbone stages fed to the encoder, counted from the last one
                                 // (small: strides 16 and 32; one level of 10 x 8 tokens at 320 x 240
-                                // was too coarse for 10 px wide people)
+                                // was too coarse for 10 px wide people; paper: 1, the last block)
   int hidden_dim = 128;         // D
   int ffn_dim = 512;            // transformer feed-forward width
   int num_heads = 8;            // attention heads
@@ -91,6 +103,15 @@ struct TrainConfig {
   uint64_t seed = 1;
 };
 
+/// The training options (keys of ToJson's "train" section) that may differ between a checkpoint
+/// and the run that resumes it: steps, the learning rates and their drop (lr, lr_backbone,
+/// lr_drop_step, lr_drop_factor) and the logging / checkpoint cadence (log_every,
+/// checkpoint_every). Every other training option must match.
+const std::vector<std::string>& ResumableTrainOptions();
+/// The training options that differ between `stored` (a checkpoint's) and `now` and may not change
+/// on resume, one "train.NAME: OLD -> NEW" entry each (values as JSON); empty when they agree.
+std::vector<std::string> TrainOptionConflicts(const TrainConfig& stored, const TrainConfig& now);
+
 /// Everything LDTrack needs. Validate() throws ldt::InputError naming the bad field.
 struct LdTrackConfig {
   ModelConfig model;
@@ -102,9 +123,19 @@ struct LdTrackConfig {
   static LdTrackConfig Profile(const std::string& name);
 };
 
-/// JSON round trip of the whole config (written beside the weights).
+/// The settings that only inference and tracking read and that are tuned after training
+/// (model.inference_boxes and the tracking section): `to` with those of `from`.
+LdTrackConfig WithInferenceSettingsOf(LdTrackConfig to, const LdTrackConfig& from);
+/// Those settings in one line: "inference_boxes 200, sigma_cls 0.35, sigma_iou 0.4, n_reid 5,
+/// detect_nms_iou 0.5".
+std::string InferenceSettingsSummary(const LdTrackConfig& config);
+
+/// JSON round trip of the whole config (written beside the weights and into checkpoints): the
+/// model, tracking and train sections hold every field of ModelConfig, TrackManagementConfig and
+/// TrainConfig.
 nlohmann::json ToJson(const LdTrackConfig& config);
-/// Reads a config from JSON; missing fields keep the defaults of the named profile.
+/// Reads a config from JSON; missing fields (and a missing tracking or train section, as in files
+/// written before those fields existed) keep the defaults of the named profile.
 LdTrackConfig ConfigFromJson(const nlohmann::json& json);
 
 }  // namespace ldt::tracker::ldtrack

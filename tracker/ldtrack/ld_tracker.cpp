@@ -3,19 +3,11 @@
 #include <algorithm>
 
 #include "common/error.h"
+#include "tracker/ldtrack/box_ops.h"
 #include "tracker/ldtrack/weights.h"
 
 namespace ldt::tracker::ldtrack {
 namespace {
-
-// normalised cxcywh row -> px box of a width x height image, clipped to the image
-Box ToPixels(const float* b, int width, int height) {
-  const double x1 = std::clamp(b[0] - 0.5 * b[2], 0.0, 1.0) * width;
-  const double y1 = std::clamp(b[1] - 0.5 * b[3], 0.0, 1.0) * height;
-  const double x2 = std::clamp(b[0] + 0.5 * b[2], 0.0, 1.0) * width;
-  const double y2 = std::clamp(b[1] + 0.5 * b[3], 0.0, 1.0) * height;
-  return Box::FromCorners(x1, y1, x2, y2);
-}
 
 std::vector<QueryOutput> ToOutputs(const torch::Tensor& scores, const torch::Tensor& boxes,
                                    const torch::Tensor& embeddings, int width, int height) {
@@ -26,7 +18,7 @@ std::vector<QueryOutput> ToOutputs(const torch::Tensor& scores, const torch::Ten
   std::vector<QueryOutput> out(n);
   for (int64_t i = 0; i < n; ++i) {
     out[i].score = s.data_ptr<float>()[i];
-    out[i].box = ToPixels(b.data_ptr<float>() + 4 * i, width, height);
+    out[i].box = NormalisedBoxToPixels(b.data_ptr<float>() + 4 * i, width, height);  // clipped
     const float* row = e.data_ptr<float>() + d * i;
     out[i].embedding.assign(row, row + d);
   }
@@ -92,22 +84,21 @@ FrameOutputs LdTracker::InferFromMemory(const Memory& memory, int width, int hei
   // track queries: embedding and last box (normalised cxcywh) of every live track
   TrackQueries tq = net_->NoTracks(device_);
   if (!queries.empty()) {
+    // (the boxes are NormalisedBoxToPixels outputs, clipped to the image; training feeds its track
+    // queries the same way: ClipTrackReferenceBoxes)
     const int64_t d = config_.model.hidden_dim, n = static_cast<int64_t>(queries.size());
     auto emb = torch::empty({1, n, d});
-    auto boxes = torch::empty({1, n, 4});
+    std::vector<Box> boxes;
+    boxes.reserve(queries.size());
     for (int64_t i = 0; i < n; ++i) {
       const TrackQuery& q = queries[i];
       LDT_CHECK(static_cast<int64_t>(q.embedding.size()) == d,
                 "track " << q.id << " embedding has " << q.embedding.size() << " values");
       std::copy(q.embedding.begin(), q.embedding.end(), emb.data_ptr<float>() + i * d);
-      float* b = boxes.data_ptr<float>() + 4 * i;
-      b[0] = static_cast<float>(q.box.CenterX() / width);
-      b[1] = static_cast<float>(q.box.CenterY() / height);
-      b[2] = static_cast<float>(q.box.width / width);
-      b[3] = static_cast<float>(q.box.height / height);
+      boxes.push_back(q.box);
     }
     tq.embeddings = emb.to(device_);
-    tq.boxes = boxes.clamp(1e-4, 1.0).to(device_);
+    tq.boxes = TrackReferenceBoxes(boxes, width, height).unsqueeze(0).to(device_);
   }
   FramePrediction p = net_->InferFromMemory(memory, tq, rng_);
   FrameOutputs out;

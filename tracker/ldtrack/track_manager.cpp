@@ -64,7 +64,9 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
       t.inactive_frames = 0;
       t.box = outputs.tracks[i].box;
       t.embedding = outputs.tracks[i].embedding;
+      if (!t.confirmed && ++t.active_frames >= config_.birth_frames) t.confirmed = true;
     } else {
+      if (!t.confirmed) continue;  // 5. a tentative track lost before confirmation
       t.active = false;
       t.inactive_frames += 1;
       if (t.inactive_frames > config_.n_reid) continue;
@@ -75,8 +77,9 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
 
   // 4. new tracks from the box queries, suppressed by active tracks and by each other
   std::vector<size_t> fresh;
+  const double birth_threshold = std::max(config_.sigma_cls, config_.sigma_birth);
   for (size_t j = 0; j < outputs.boxes.size(); ++j) {
-    if (outputs.boxes[j].score > config_.sigma_cls) fresh.push_back(j);
+    if (outputs.boxes[j].score > birth_threshold) fresh.push_back(j);
   }
   std::stable_sort(fresh.begin(), fresh.end(), [&](size_t a, size_t b) {
     return outputs.boxes[a].score > outputs.boxes[b].score;
@@ -94,6 +97,8 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
     t.id = next_id_++;
     t.box = out.box;
     t.embedding = out.embedding;
+    t.active_frames = 1;
+    t.confirmed = config_.birth_frames <= 1;
     next.push_back(std::move(t));
     next_scores.push_back(out.score);
   }
@@ -102,7 +107,7 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
 
   std::vector<ManagedTrack> active;
   for (size_t i = 0; i < tracks_.size(); ++i) {
-    if (tracks_[i].active) active.push_back({tracks_[i].id, tracks_[i].box, scores_[i]});
+    if (tracks_[i].active && tracks_[i].confirmed) active.push_back({tracks_[i].id, tracks_[i].box, scores_[i]});
   }
   return active;
 }

@@ -10,8 +10,11 @@
 //     higher-scoring one becomes inactive.
 //  3. inactive tracks count their inactive frames; a track inactive for more than n_reid frames
 //     is removed.
-//  4. box queries with score > sigma_cls, by descending score, start new tracks unless their box
-//     has IoU >= sigma_iou with an active track or an already accepted new box.
+//  4. box queries with score > max(sigma_cls, sigma_birth), by descending score, start new tracks
+//     unless their box has IoU >= sigma_iou with an active track or an already accepted new box.
+//  5. a new track is tentative until it has been active in birth_frames consecutive frames; a
+//     tentative track that turns inactive is removed at once; only confirmed tracks are reported.
+//     (sigma_birth 0 and birth_frames 1, the defaults, are the paper's rule.)
 // Ids start at 1 and are never reused.
 #include <cstdint>
 #include <vector>
@@ -42,6 +45,8 @@ struct TrackQuery {
   std::vector<float> embedding;  // last output embedding
   bool active = true;
   int inactive_frames = 0;       // consecutive frames spent inactive
+  int active_frames = 1;         // consecutive frames active since birth (tentative tracks)
+  bool confirmed = true;         // reported (active for birth_frames frames)
 };
 
 /// A track reported for the current frame.
@@ -57,7 +62,7 @@ class TrackManager {
   /// Live tracks, active and inactive, in creation order: the track queries of the next frame.
   const std::vector<TrackQuery>& Queries() const { return tracks_; }
   /// Applies one frame's outputs (outputs.tracks.size() must equal Queries().size()) and returns
-  /// the active tracks, by ascending id.
+  /// the active confirmed tracks, by ascending id.
   std::vector<ManagedTrack> Step(const FrameOutputs& outputs);
   /// Forgets every track; ids start again at 1.
   void Reset();

@@ -55,6 +55,19 @@ void CheckFinite(const DecoderOutput& out) {
 
 }  // namespace
 
+std::vector<int64_t> SampleFalseTracks(int true_tracks, std::vector<int64_t> unmatched,
+                                       double false_prob, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<int64_t> drawn;
+  for (int t = 0; t < true_tracks && !unmatched.empty(); ++t) {
+    if (u(rng) >= false_prob) continue;
+    const size_t k = std::uniform_int_distribution<size_t>(0, unmatched.size() - 1)(rng);
+    drawn.push_back(unmatched[k]);
+    unmatched.erase(unmatched.begin() + static_cast<std::ptrdiff_t>(k));  // without replacement
+  }
+  return drawn;
+}
+
 Trainer::Trainer(const LdTrackConfig& config, const torch::Device& device)
     : config_(config), device_(device), rng_(config.train.seed) {
   config_.Validate();
@@ -76,6 +89,42 @@ Trainer::Trainer(const LdTrackConfig& config, const torch::Device& device)
                                     .weight_decay(config_.train.weight_decay)));
   optimizer_ = std::make_unique<torch::optim::AdamW>(
       groups, torch::optim::AdamWOptions(config_.train.lr).weight_decay(config_.train.weight_decay));
+}
+
+TrainingTrackQueries Trainer::SelectTrackQueries(const torch::Tensor& boxes,
+                                                 const std::vector<int>& match,
+                                                 const FrameTargets& targets) {
+  const TrainConfig& c = config_.train;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  TrainingTrackQueries result;
+  std::vector<int64_t> unmatched;
+  for (size_t q = 0; q < match.size(); ++q) {
+    if (match[q] < 0) {
+      unmatched.push_back(static_cast<int64_t>(q));
+      continue;
+    }
+    const Box pred = ToBox(boxes[q]);
+    const Box gt = ToBox(targets.boxes[match[q]]);
+    if (IoU(pred, gt) < c.track_min_iou) continue;
+    if (u(rng_) < c.track_drop_prob) continue;  // augmentation: drop a true track
+    result.rows.push_back(static_cast<int64_t>(q));
+    result.ids.push_back(targets.ids[match[q]]);
+  }
+  // augmentation: false tracks, drawn after every unmatched query is known
+  const int true_tracks = static_cast<int>(result.rows.size());
+  for (int64_t q : SampleFalseTracks(true_tracks, std::move(unmatched), c.track_false_prob, rng_)) {
+    result.rows.push_back(q);
+    result.ids.push_back(-1);
+  }
+  if (result.rows.empty()) {
+    result.boxes = torch::zeros({0, 4}, boxes.options());
+  } else {
+    const auto rows = torch::tensor(result.rows).to(boxes.device());
+    // the reference boxes inference would feed back: clipped to the image
+    result.boxes = ClipTrackReferenceBoxes(boxes.index_select(0, rows), config_.model.input_width,
+                                           config_.model.input_height);
+  }
+  return result;
 }
 
 LossParts Trainer::PairLoss(const TrainingPair& pair, int* track_queries) {
@@ -111,28 +160,13 @@ LossParts Trainer::PairLoss(const TrainingPair& pair, int* track_queries) {
     auto logits = out.logits.back()[0], boxes = out.boxes.back()[0];
     const std::vector<int> match = MatchQueries(logits, boxes, pair.previous.targets, {},
                                                 m.num_boxes, c);
-    std::vector<int64_t> unmatched;
-    for (int q = 0; q < m.num_boxes; ++q) {
-      if (match[q] < 0) {
-        unmatched.push_back(q);
-        continue;
-      }
-      const Box pred = ToBox(boxes[q]);
-      const Box gt = ToBox(pair.previous.targets.boxes[match[q]]);
-      if (IoU(pred, gt) < c.track_min_iou) continue;
-      if (u(rng_) < c.track_drop_prob) continue;  // augmentation: drop a true track
-      track_rows.push_back(q);
-      track_ids.push_back(pair.previous.targets.ids[match[q]]);
-      if (!unmatched.empty() && u(rng_) < c.track_false_prob) {  // add a false track
-        const size_t k = std::uniform_int_distribution<size_t>(0, unmatched.size() - 1)(rng_);
-        track_rows.push_back(unmatched[k]);
-        track_ids.push_back(-1);
-      }
-    }
+    TrainingTrackQueries selected = SelectTrackQueries(boxes, match, pair.previous.targets);
+    track_rows = std::move(selected.rows);
+    track_ids = std::move(selected.ids);
     if (!track_rows.empty()) {
       auto rows = torch::tensor(track_rows).to(device_);
       prev_embeddings = out.embeddings[0].index_select(0, rows).unsqueeze(0);
-      prev_boxes = boxes.index_select(0, rows).unsqueeze(0);
+      prev_boxes = selected.boxes.unsqueeze(0).to(device_);
     }
   }
   *track_queries += static_cast<int>(track_rows.size());
@@ -231,11 +265,25 @@ int64_t Trainer::LoadCheckpoint(const fs::path& path) {
     torch::Tensor config_bytes;
     archive.read("config", config_bytes);
     const LdTrackConfig stored = ConfigFromJson(nlohmann::json::parse(TensorToString(config_bytes)));
-    if (stored.model.profile != config_.model.profile ||
-        ToJson(stored)["model"] != ToJson(config_)["model"]) {
+    // inference_boxes is an inference setting (RunTraining keeps a tuned MODEL.json's)
+    nlohmann::json stored_model = ToJson(stored)["model"], own_model = ToJson(config_)["model"];
+    stored_model.erase("inference_boxes");
+    own_model.erase("inference_boxes");
+    if (stored.model.profile != config_.model.profile || stored_model != own_model) {
       throw InputError(path.string() + ": checkpoint was written for profile '" +
                        stored.model.profile + "' with another model config, not '" +
                        config_.model.profile + "'");
+    }
+    const std::vector<std::string> conflicts = TrainOptionConflicts(stored.train, config_.train);
+    if (!conflicts.empty()) {
+      std::string list;
+      for (const std::string& c : conflicts) list += (list.empty() ? "" : "; ") + c;
+      std::string resumable;
+      for (const std::string& n : ResumableTrainOptions()) resumable += (resumable.empty() ? "" : ", ") + n;
+      throw InputError(path.string() + ": checkpoint was trained with other training options " +
+                       "(checkpoint -> now): " + list + ". Only " + resumable +
+                       " may change on resume; to change the others, start a new run with "
+                       "--init-from the weights");
     }
     archive.read("model", model);
     net_->load(model);
@@ -325,9 +373,44 @@ std::vector<unsigned char> PlotLoss(const std::vector<std::pair<int64_t, double>
   return png;
 }
 
-double RunTraining(const TrainRunOptions& options) {
-  const LdTrackConfig& config = options.config;
+LdTrackConfig ResolveTrainingConfig(const TrainRunOptions& options, std::string* source) {
+  LdTrackConfig config = options.config;
+  if (source != nullptr) source->clear();
+  if (options.keep_inference_settings) {
+    std::vector<fs::path> candidates{ConfigPathFor(options.output)};
+    if (options.init_from && !options.resume) candidates.push_back(ConfigPathFor(*options.init_from));
+    if (options.resume) {
+      fs::path beside = *options.resume;
+      candidates.push_back(beside.replace_extension(".json"));
+    }
+    for (const fs::path& json : candidates) {
+      if (!fs::exists(json)) continue;
+      LdTrackConfig kept;
+      try {
+        kept = ConfigFromJson(nlohmann::json::parse(ReadFile(json)));
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError(json.string() + ": invalid LDTrack config: " + e.what());
+      }
+      if (kept.model.profile != config.model.profile) continue;
+      config = WithInferenceSettingsOf(config, kept);
+      if (source != nullptr) *source = json.string();
+      break;
+    }
+  }
+  config.tracking = options.inference_overrides.ApplyTo(config.tracking);
+  if (options.inference_boxes) config.model.inference_boxes = *options.inference_boxes;
   config.Validate();
+  return config;
+}
+
+TrainRunResult RunTraining(const TrainRunOptions& options) {
+  TrainRunResult result;
+  result.config = ResolveTrainingConfig(options, &result.settings_source);
+  const LdTrackConfig& config = result.config;
+  if (!options.quiet && !result.settings_source.empty()) {
+    std::cerr << "inference settings kept from " << result.settings_source << ": "
+              << InferenceSettingsSummary(config) << "\n";
+  }
   SetComputeThreads(options.threads > 0 ? options.threads : ComputeThreadsFromEnv());
   const torch::Device device(torch::kCPU);
 
@@ -427,7 +510,16 @@ double RunTraining(const TrainRunOptions& options) {
     }
   }
   bar.Finish("loss " + FormatFixed(last_loss, 3));
-  return last_loss;
+  result.final_loss = last_loss;
+  result.written = "wrote " + ConfigPathFor(options.output).string() + ": " +
+                   InferenceSettingsSummary(config) + " (" +
+                   (result.settings_source.empty()
+                        ? "profile '" + config.model.profile + "' defaults"
+                        : "kept from " + result.settings_source) +
+                   (options.inference_overrides.Any() || options.inference_boxes
+                        ? ", then the values given" : "") +
+                   ")";
+  return result;
 }
 
 }  // namespace ldt::tracker::ldtrack

@@ -32,6 +32,22 @@ struct StepLoss {
   int track_queries = 0;  // track queries used at T (summed over the batch)
 };
 
+/// TrackFormer's false-track augmentation at T-1: one Bernoulli(false_prob) draw per true track
+/// query (`true_tracks` of them); each success adds one query drawn uniformly from `unmatched` (the
+/// queries not matched to a ground-truth box) without replacement, so no query is drawn twice and
+/// the draws stop once `unmatched` is used up. Returns the drawn queries in the order drawn.
+/// Deterministic for a generator state.
+std::vector<int64_t> SampleFalseTracks(int true_tracks, std::vector<int64_t> unmatched,
+                                       double false_prob, std::mt19937_64& rng);
+
+/// The track queries that training carries from T-1 to T.
+struct TrainingTrackQueries {
+  std::vector<int64_t> rows;  // rows of the T-1 decoder output: the true tracks, then the false ones
+  std::vector<int> ids;       // ground-truth identity of each row, -1 for a false track
+  torch::Tensor boxes;        // [rows, 4] reference boxes (normalised cxcywh): the T-1 output boxes
+                              // clipped to the image as at inference (ClipTrackReferenceBoxes)
+};
+
 class Trainer {
  public:
   /// Builds the network (parameters drawn after torch::manual_seed(config.train.seed)) and the
@@ -51,11 +67,20 @@ class Trainer {
   /// Writes model, optimiser, step count, generator state and config (atomically).
   void SaveCheckpoint(const std::filesystem::path& path, int64_t step) const;
   /// Restores a checkpoint written by SaveCheckpoint; returns its step. InputError if the file
-  /// cannot be read or was written for another profile.
+  /// cannot be read, was written for another profile or model config (model.inference_boxes, an
+  /// inference setting, may differ), or with training options that differ from this trainer's
+  /// other than ResumableTrainOptions() (the message names each: "train.NAME: OLD -> NEW").
   int64_t LoadCheckpoint(const std::filesystem::path& path);
   /// Warm start from a weights file of any config: copies every parameter and buffer whose name
   /// and shape match, leaves the rest as initialised. Returns {copied, total} tensor counts.
   std::pair<int, int> InitFrom(const std::filesystem::path& weights);
+
+  /// Picks the track queries from the T-1 decoder output `boxes` [N_bx, 4] and its matching
+  /// `match` to `targets` (MatchQueries): a matched query whose box has IoU >= track_min_iou with
+  /// its ground truth is kept unless dropped (track_drop_prob), then SampleFalseTracks adds false
+  /// tracks from all unmatched queries. Draws from the trainer's generator. (Public for tests.)
+  TrainingTrackQueries SelectTrackQueries(const torch::Tensor& boxes, const std::vector<int>& match,
+                                          const FrameTargets& targets);
 
   LdTrackNet& Net() { return net_; }
   std::mt19937_64& Rng() { return rng_; }
@@ -79,9 +104,32 @@ struct TrainRunOptions {
   std::optional<std::filesystem::path> resume;
   std::optional<std::filesystem::path> init_from;  // warm start (ignored when resuming)
   LdTrackConfig config;
+  // The inference and tracking settings written into MODEL.json (model.inference_boxes and the
+  // tracking section; WithInferenceSettingsOf). With keep_inference_settings they are kept from
+  // the first of: an existing MODEL.json; the JSON beside --init-from's weights; the JSON beside
+  // --resume's checkpoint (CKPT with extension .json) - each only when it holds the same profile;
+  // config's values otherwise. Without it, config's values are written. inference_overrides and
+  // inference_boxes then replace single values.
+  bool keep_inference_settings = true;
+  TrackManagementOverrides inference_overrides;
+  std::optional<int> inference_boxes;
   int threads = 0;                          // 0 = all cores
   bool quiet = false;
 };
+
+/// What RunTraining did.
+struct TrainRunResult {
+  double final_loss = 0.0;     // the last logged loss
+  LdTrackConfig config;        // the config written into MODEL.json
+  std::string settings_source; // the JSON the inference settings were kept from, empty: none
+  /// "wrote MODEL.json: inference_boxes ..., sigma_cls ..., ... (kept from F | profile defaults)"
+  std::string written;
+};
+
+/// The config RunTraining trains with and writes: options.config with the inference settings
+/// resolved as TrainRunOptions describes. `source` (optional) receives the JSON they were kept
+/// from (empty when none).
+LdTrackConfig ResolveTrainingConfig(const TrainRunOptions& options, std::string* source = nullptr);
 
 /// Paths written next to the model.
 std::filesystem::path CheckpointPathFor(const std::filesystem::path& model);
@@ -89,9 +137,9 @@ std::filesystem::path LossCsvPathFor(const std::filesystem::path& model);
 std::filesystem::path LossPlotPathFor(const std::filesystem::path& model);
 
 /// Runs training to config.train.steps, logging every log_every steps (CSV + PNG, progress bar),
-/// checkpointing every checkpoint_every steps and at the end, and writing the weights.
-/// Returns the final logged loss.
-double RunTraining(const TrainRunOptions& options);
+/// checkpointing every checkpoint_every steps and at the end, and writing the weights and
+/// MODEL.json (ResolveTrainingConfig).
+TrainRunResult RunTraining(const TrainRunOptions& options);
 
 /// PNG bytes of a loss curve (x: step, y: loss).
 std::vector<unsigned char> PlotLoss(const std::vector<std::pair<int64_t, double>>& points);

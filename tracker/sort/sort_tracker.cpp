@@ -52,7 +52,9 @@ std::vector<Track> SortTracker::Update(const FrameInput& frame) {
 
   // associate detections (rows) with predicted tracks (columns) on IoU
   const int nd = static_cast<int>(dets.size()), nt = static_cast<int>(tracks_.size());
-  std::vector<char> det_matched(nd, 0);
+  // sort.py's order of new tracks: first the detections no pair touched (index order), then
+  // those whose assigned pair fell below the threshold (in match order); ids follow this order
+  std::vector<int> unmatched_dets;
   if (nd > 0 && nt > 0) {
     std::vector<double> iou(static_cast<size_t>(nd) * nt);
     for (int i = 0; i < nd; ++i)
@@ -73,21 +75,28 @@ std::vector<Track> SortTracker::Update(const FrameInput& frame) {
       for (size_t k = 0; k < iou.size(); ++k) cost[k] = -iou[k];
       pairs = SolveAssignment(cost, nd, nt);
     }
+    std::vector<char> in_pair(nd, 0);
+    for (const auto& [i, j] : pairs) in_pair[i] = 1;
+    for (int i = 0; i < nd; ++i)
+      if (!in_pair[i]) unmatched_dets.push_back(i);
     for (const auto& [i, j] : pairs) {
-      if (iou[i * nt + j] < config_.iou_threshold) continue;
+      if (iou[i * nt + j] < config_.iou_threshold) {
+        unmatched_dets.push_back(i);
+        continue;
+      }
       BoxTrack& t = tracks_[j];
       t.time_since_update = 0;
       ++t.hits;
       ++t.hit_streak;
       t.score = dets[i]->score;
       t.filter.Update(dets[i]->box);
-      det_matched[i] = 1;
     }
+  } else {
+    for (int i = 0; i < nd; ++i) unmatched_dets.push_back(i);
   }
 
-  // a new track per unmatched detection
-  for (int i = 0; i < nd; ++i) {
-    if (det_matched[i]) continue;
+  // a new track per unmatched detection, in sort.py's order
+  for (int i : unmatched_dets) {
     BoxTrack t{SortKalmanFilter(dets[i]->box)};
     t.id = next_id_++;
     t.score = dets[i]->score;

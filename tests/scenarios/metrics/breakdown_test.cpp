@@ -86,9 +86,11 @@ TEST(Breakdown, AttributeCsvErrors) {
     return std::string();
   };
   EXPECT_EQ(error("frame,visibility\n1,0.5\n"), "extra.csv:1: header needs the columns frame and id");
-  EXPECT_EQ(error("frame,id,pose\n1,1,run\n"), "extra.csv:2: pose 'run' is not one of walk, stand, sit, bend");
+  EXPECT_EQ(error("frame,id,pose\n1,1,run\n"), "extra.csv:2: pose 'run' is not one of walk, stand, sit, bend, gesture");
   EXPECT_EQ(error("frame,id,occluder\n1,1,wall\n"),
-            "extra.csv:2: occluder 'wall' is not one of none, person, scene, border");
+            "extra.csv:2: occluder 'wall' is not one of none, person, scene, robot, border");
+  // every value the dataset writer produces is accepted
+  EXPECT_EQ(error("frame,id,occluder,pose\n1,1,robot,gesture\n"), "");
   EXPECT_EQ(error("frame,id,lighting\n1,1\n"), "extra.csv:2: malformed row: 2 fields, header has 3");
   EXPECT_EQ(error("frame,id,lighting\n1,1,x\n"), "extra.csv:2: lighting 'x' is not a finite number");
 }

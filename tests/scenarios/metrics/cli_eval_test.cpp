@@ -70,7 +70,7 @@ TEST_F(CliEval, TrackEvalLayoutWithTwoSequences) {
   EXPECT_EQ(c["CLR_TP"], 25);
   EXPECT_EQ(c["GT_IDs"], 4);
   EXPECT_DOUBLE_EQ(c["MOTA"].get<double>(), 25.0 / 40.0);
-  EXPECT_EQ(j["breakdown"]["COMBINED_SEQ"].size(), 15u);
+  EXPECT_EQ(j["breakdown"]["COMBINED_SEQ"].size(), 17u);  // visibility 4, occluder 5, lighting 3, pose 5
   EXPECT_TRUE(fs::exists(csv));
   EXPECT_TRUE(fs::exists(root_ / "out" / "metrics_breakdown.csv"));
   EXPECT_TRUE(fs::exists(root_ / "out" / "timelines" / "seqA_timeline.png"));

@@ -138,7 +138,7 @@ TEST_F(CliRun, UnknownTrackerListsValidNames) {
 TEST_F(CliRun, UnknownDetectorListsValidNames) {
   const RunResult r = RunLdtrack("run " + kScenario + " --tracker sort --detector yolo -o " + Path("out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("unknown detector 'yolo' (valid detectors: sim, hog, ldtrack)"), std::string::npos)
+  EXPECT_NE(r.output.find("unknown detector 'yolo' (valid detectors: sim, hog, ldtrack, public)"), std::string::npos)
       << r.output;
 }
 
@@ -192,3 +192,29 @@ TEST_F(CliRun, InvalidScenarioAndConfigAreReported) {
 }
 
 }  // namespace
+
+TEST_F(CliRun, DatasetWithoutImageAppearanceColumnsFallsBackWithANote) {
+  const fs::path data = Path("data"), out = Path("out");
+  ASSERT_EQ(RunLdtrack("generate " + kScenario + " -q -o " + data.string()).exit_code, 0);
+  // what the final image shows of each person is in extra.csv, by name
+  const fs::path extra = data / kSeq / "gt" / "extra.csv";
+  const std::string text = ldt::ReadFile(extra);
+  const std::string header = text.substr(0, text.find('\n'));
+  EXPECT_NE(header.find(",luminance,background_luminance,contrast,noise"), std::string::npos) << header;
+  // a dataset written before those columns: drop them (the last four of every row)
+  std::string old;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    for (int k = 0; k < 4 && !line.empty(); ++k) line = line.substr(0, line.rfind(','));
+    if (!line.empty()) old += line + "\n";
+    start = end + 1;
+  }
+  ldt::WriteFileAtomic(extra, old);
+  const RunResult r = RunLdtrack("run --data " + data.string() + " --tracker sort --no-video -q -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("note: " + extra.string() + " has no column 'luminance'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the sim detector uses the frame lighting level"), std::string::npos) << r.output;
+}

@@ -14,6 +14,19 @@ GroundTruthObject Person(int id, double visibility, double height = 200.0) {
   o.visible_box = Box{100, 100, height * 0.4, height * std::max(visibility, 0.01)};
   o.visibility = visibility;
   o.distance_m = 4.0;
+  // what a well lit image shows of a person: clear contrast, little noise (grey levels)
+  o.luminance = 120.0;
+  o.background_luminance = 80.0;
+  o.contrast = 45.0;
+  o.noise = 1.5;
+  return o;
+}
+
+// the same person as the image shows it with contrast `contrast` and noise sigma `noise`
+GroundTruthObject Seen(int id, double contrast, double noise) {
+  GroundTruthObject o = Person(id, 1.0);
+  o.contrast = contrast;
+  o.noise = noise;
   return o;
 }
 
@@ -69,7 +82,7 @@ TEST(SimDetector, DetectionRatesFollowTheModel) {
   for (int f = 0; f < frames; ++f) {
     visible_hits += static_cast<int>(detector.Detect(Frame(f, {Person(1, 1.0)})).size());
     hidden_hits += static_cast<int>(detector.Detect(Frame(f, {Person(2, 0.05)})).size());
-    dark_hits += static_cast<int>(detector.Detect(Frame(f, {Person(3, 1.0)}, 0.05)).size());
+    dark_hits += static_cast<int>(detector.Detect(Frame(f, {Seen(3, 3.0, 1.2)})).size());
     small_hits += static_cast<int>(detector.Detect(Frame(f, {Person(4, 1.0, 15.0)})).size());
   }
   EXPECT_NEAR(visible_hits / double(frames), 0.98, 0.01);
@@ -77,6 +90,51 @@ TEST(SimDetector, DetectionRatesFollowTheModel) {
   EXPECT_LT(dark_hits / double(frames), 0.05);
   EXPECT_LT(small_hits / double(frames), 0.2);
   EXPECT_NEAR(detector.DetectionProbability(Person(1, 1.0), 1.0), 0.98, 1e-3);
+}
+
+TEST(SimDetector, ImageTermReadsWhatTheImageShowsNotTheLightLevel) {
+  SimDetectorConfig c;
+  c.false_positives_per_frame = 0.0;
+  const SimDetector detector(c);
+  // well lit, fully visible, tall: 0.98 whatever the frame's nominal light level says
+  EXPECT_NEAR(detector.DetectionProbability(Person(1, 1.0), 1.0), 0.98, 2e-3);
+  EXPECT_NEAR(detector.DetectionProbability(Person(1, 1.0), 0.05), 0.98, 2e-3);
+  // a dark scene that the auto-exposure brightened: the contrast is back, noise about 8x
+  EXPECT_GT(detector.DetectionProbability(Seen(1, 40.0, 8.0), 0.12), 0.95);
+  // the same scene without compensation: a few grey levels of contrast: missed
+  EXPECT_LT(detector.DetectionProbability(Seen(1, 3.0, 0.3), 0.12), 0.02);
+  // drowned in gain noise: contrast half the noise sigma
+  EXPECT_LT(detector.DetectionProbability(Seen(1, 10.0, 20.0), 1.0), 0.05);
+  // no visible pixels (all zeros): nothing to detect
+  EXPECT_LT(detector.DetectionProbability(Seen(1, 0.0, 0.0), 1.0), 1e-3);
+  // a clean render (no noise): the noise floor keeps the ratio finite
+  EXPECT_NEAR(detector.DetectionProbability(Seen(1, 45.0, 0.0), 1.0), 0.98, 2e-3);
+  // sampled rates and scores: the dark-noisy person is found less often and scores lower
+  int lit_hits = 0, noisy_hits = 0;
+  double lit_score = 0, noisy_score = 0;
+  for (int f = 0; f < 4000; ++f) {
+    for (const Detection& d : detector.Detect(Frame(f, {Person(1, 1.0)}))) lit_score += d.score, ++lit_hits;
+    for (const Detection& d : detector.Detect(Frame(f, {Seen(2, 11.0, 6.0)}))) noisy_score += d.score, ++noisy_hits;
+  }
+  EXPECT_NEAR(lit_hits / 4000.0, 0.98, 0.01);
+  EXPECT_LT(noisy_hits, lit_hits * 0.8);
+  ASSERT_GT(noisy_hits, 0);
+  EXPECT_GT(lit_score / lit_hits, noisy_score / noisy_hits + 0.03);
+}
+
+TEST(SimDetector, WithoutImageMeasurementFallsBackToFrameLighting) {
+  SimDetectorConfig c;
+  c.false_positives_per_frame = 0.0;
+  const SimDetector detector(c);
+  GroundTruthObject o = Person(1, 1.0);
+  o.luminance = o.background_luminance = o.contrast = o.noise = -1.0;  // a dataset without the columns
+  ASSERT_FALSE(o.HasImageMeasurement());
+  EXPECT_NEAR(detector.DetectionProbability(o, 1.0), 0.98, 1e-3);
+  EXPECT_LT(detector.DetectionProbability(o, 0.05), 0.05);
+  EXPECT_NEAR(detector.ImageQuality(o, 0.2), 0.5, 1e-9);  // lighting_mid
+  int dark_hits = 0;
+  for (int f = 0; f < 2000; ++f) dark_hits += static_cast<int>(detector.Detect(Frame(f, {o}, 0.05)).size());
+  EXPECT_LT(dark_hits, 100);
 }
 
 TEST(SimDetector, FalsePositiveRateAndScoreRanges) {
@@ -143,4 +201,27 @@ TEST(SimDetector, RejectsBadConfig) {
   } catch (const ldt::InputError& e) {
     EXPECT_EQ(std::string(e.what()), "sim_detector.p_max must be in [0, 1]");
   }
+  const auto message = [](const SimDetectorConfig& bad) {
+    try {
+      SimDetector d(bad);
+    } catch (const ldt::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  SimDetectorConfig a;
+  a.contrast_scale = 0.0;
+  EXPECT_EQ(message(a), "sim_detector.contrast_scale must be > 0");
+  SimDetectorConfig b;
+  b.contrast_mid = -1.0;
+  EXPECT_EQ(message(b), "sim_detector.contrast_mid must be >= 0");
+  SimDetectorConfig s;
+  s.snr_scale = -0.1;
+  EXPECT_EQ(message(s), "sim_detector.snr_scale must be > 0");
+  SimDetectorConfig m;
+  m.snr_mid = -0.5;
+  EXPECT_EQ(message(m), "sim_detector.snr_mid must be >= 0");
+  SimDetectorConfig n;
+  n.noise_floor = 0.0;
+  EXPECT_EQ(message(n), "sim_detector.noise_floor must be > 0");
 }

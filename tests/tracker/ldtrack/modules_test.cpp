@@ -46,6 +46,81 @@ TEST(LdTrackConfig, JsonRoundTripKeepsTheModel) {
   EXPECT_EQ(back.tracking.n_reid, 9);
 }
 
+// (d) the paper flattens the last ResNet-18 block's feature map (Sec. 3.1.1): one level; the
+// small profile keeps two (a documented departure)
+TEST(LdTrackConfig, PaperProfileHasOneFeatureLevelAndSmallTwo) {
+  EXPECT_EQ(LdTrackConfig::Profile("paper").model.feature_levels, 1);
+  EXPECT_EQ(LdTrackConfig::Profile("small").model.feature_levels, 2);
+  EXPECT_EQ(ToJson(LdTrackConfig::Profile("paper"))["model"]["feature_levels"], 1);
+}
+
+// (c) every training option is written and read back
+TEST(LdTrackConfig, JsonRecordsEveryTrainingOption) {
+  LdTrackConfig c = LdTrackConfig::Profile("tiny");
+  TrainConfig& t = c.train;
+  t.steps = 77;
+  t.batch = 2;
+  t.lr_backbone = 2e-5;
+  t.lr = 3e-4;
+  t.lr_drop_step = 50;
+  t.lr_drop_factor = 0.2;
+  t.weight_decay = 2e-4;
+  t.grad_clip = 0.5;
+  t.cost_class = 1.5;
+  t.cost_l1 = 4.0;
+  t.cost_giou = 2.5;
+  t.focal_alpha = 0.3;
+  t.focal_gamma = 1.5;
+  t.aux_loss = false;
+  t.min_frame_gap = 2;
+  t.max_frame_gap = 4;
+  t.track_drop_prob = 0.3;
+  t.track_false_prob = 0.2;
+  t.track_min_iou = 0.3;
+  t.min_visibility = 0.2;
+  t.high_noise_fraction = 0.5;
+  t.brightness_jitter = 0.3;
+  t.contrast_jitter = 0.1;
+  t.horizontal_flip = false;
+  t.log_every = 5;
+  t.checkpoint_every = 20;
+  t.seed = 12345678901234ull;
+  const nlohmann::json j = ToJson(c);
+  EXPECT_EQ(j["train"].size(), 27u) << j["train"].dump();
+  for (const char* key : {"contrast_jitter", "horizontal_flip", "cost_class", "cost_l1", "cost_giou",
+                          "focal_alpha", "focal_gamma", "aux_loss", "log_every", "checkpoint_every"}) {
+    EXPECT_TRUE(j["train"].contains(key)) << key;
+  }
+  const LdTrackConfig back = ConfigFromJson(j);
+  EXPECT_EQ(ToJson(back), j);
+  EXPECT_FALSE(back.train.horizontal_flip);
+  EXPECT_DOUBLE_EQ(back.train.contrast_jitter, 0.1);
+  EXPECT_EQ(back.train.seed, 12345678901234ull);
+}
+
+// (c) a JSON written before the training options were recorded (or with no train / tracking
+// section at all) loads, the missing fields at the profile's defaults
+TEST(LdTrackConfig, OlderJsonWithoutTrainingOptionsLoadsWithDefaults) {
+  nlohmann::json old = ToJson(LdTrackConfig::Profile("tiny"));
+  for (const char* key : {"contrast_jitter", "horizontal_flip", "cost_class", "cost_l1", "cost_giou",
+                          "focal_alpha", "focal_gamma", "aux_loss", "log_every", "checkpoint_every"}) {
+    old["train"].erase(key);
+  }
+  old["train"]["high_noise_fraction"] = 0.5;
+  const LdTrackConfig c = ConfigFromJson(old);
+  const TrainConfig defaults;
+  EXPECT_DOUBLE_EQ(c.train.high_noise_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(c.train.contrast_jitter, defaults.contrast_jitter);
+  EXPECT_EQ(c.train.horizontal_flip, defaults.horizontal_flip);
+  EXPECT_EQ(c.train.aux_loss, defaults.aux_loss);
+  EXPECT_DOUBLE_EQ(c.train.cost_l1, defaults.cost_l1);
+  EXPECT_EQ(c.train.checkpoint_every, defaults.checkpoint_every);
+  nlohmann::json model_only;
+  model_only["model"] = old["model"];
+  const LdTrackConfig m = ConfigFromJson(model_only);
+  EXPECT_EQ(ToJson(m), ToJson(LdTrackConfig::Profile("tiny")));
+}
+
 TEST(LdTrackModules, BackboneReturnsTheLastStagesAtStrides8To32) {
   torch::manual_seed(0);
   ResNet18 net(std::vector<int>{8, 16, 16, 32}, 3);

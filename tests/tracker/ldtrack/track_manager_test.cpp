@@ -166,5 +166,50 @@ TEST(TrackManager, WrongNumberOfTrackOutputsIsAnInternalError) {
   EXPECT_EQ(m.Step(g)[0].id, 1);
 }
 
+
+TEST(TrackManager, BirthThresholdAboveSigmaClsStartsOnlyConfidentTracks) {
+  TrackManagementConfig c = Config();
+  c.sigma_birth = 0.6;
+  TrackManager m(c);
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9), Out(100, 0.5), Out(200, 0.61)};
+  const auto tracks = m.Step(f);
+  ASSERT_EQ(tracks.size(), 2u);
+  EXPECT_DOUBLE_EQ(tracks[0].box.left, 0.0);
+  EXPECT_DOUBLE_EQ(tracks[1].box.left, 200.0);
+  // a live track still needs only sigma_cls to stay active
+  const auto next = m.Step(TracksAt(m, 0.45));
+  EXPECT_EQ(next.size(), 2u);
+}
+
+TEST(TrackManager, TentativeTracksAreReportedOnlyAfterBirthFramesAndDroppedWhenLostEarly) {
+  TrackManagementConfig c = Config();
+  c.birth_frames = 3;
+  TrackManager m(c);
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9), Out(200, 0.8)};
+  EXPECT_TRUE(m.Step(f).empty()) << "tentative in its first frame";
+  ASSERT_EQ(m.Queries().size(), 2u) << "tentative tracks are still fed back as track queries";
+  FrameOutputs g = TracksAt(m, 0.7);
+  g.tracks[1].score = 0.1;  // the second one turns inactive before its confirmation: dropped
+  EXPECT_TRUE(m.Step(g).empty());
+  ASSERT_EQ(m.Queries().size(), 1u);
+  const auto third = m.Step(TracksAt(m, 0.7));
+  ASSERT_EQ(third.size(), 1u) << "active in 3 consecutive frames: confirmed";
+  EXPECT_EQ(third[0].id, 1);
+  // once confirmed, it follows the paper's rules again: inactive, then kept for n_reid frames
+  EXPECT_TRUE(m.Step(TracksAt(m, 0.1)).empty());
+  EXPECT_EQ(m.Queries().size(), 1u);
+  const auto back = m.Step(TracksAt(m, 0.8));
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].id, 1);
+}
+
+TEST(TrackManager, DefaultBirthRuleIsThePapers) {
+  const TrackManagementConfig c;
+  EXPECT_EQ(c.sigma_birth, 0.0);
+  EXPECT_EQ(c.birth_frames, 1);
+}
+
 }  // namespace
 }  // namespace ldt::tracker::ldtrack

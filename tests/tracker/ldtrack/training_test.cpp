@@ -3,15 +3,20 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/atomic_file.h"
 #include "common/error.h"
+#include "tracker/ldtrack/box_ops.h"
 #include "tracker/ldtrack/mot_data.h"
 #include "tracker/ldtrack/set_loss.h"
 #include "tracker/ldtrack/trainer.h"
+#include "tracker/ldtrack/weights.h"
 
 namespace ldt::tracker::ldtrack {
 namespace {
@@ -95,9 +100,12 @@ TEST(Training, CheckpointRestoresModelOptimiserStepAndGenerator) {
   Trainer a(c, torch::kCPU);
   a.Step({pair});
   a.SaveCheckpoint(dir / "a.ckpt", 1);
-  LdTrackConfig other = c;
-  other.train.seed = 99;  // different initial weights and generator
-  Trainer b(other, torch::kCPU);
+  // other weights, optimiser state and generator (another --seed is refused on resume: it is a
+  // training option of the checkpoint)
+  Trainer b(c, torch::kCPU);
+  b.Step({pair});
+  b.Step({pair});
+  b.Rng().discard(12345);
   EXPECT_EQ(b.LoadCheckpoint(dir / "a.ckpt"), 1);
   // the next step is identical in both
   const double la = a.Step({pair}).total;
@@ -221,6 +229,221 @@ TEST(Training, RunTrainingWritesWeightsLogsAndResumes) {
   std::getline(csv2, header);
   while (std::getline(csv2, row)) ++rows;
   EXPECT_EQ(rows, 3);
+  fs::remove_all(dir);
+}
+
+// (a) false tracks: drawn from every unmatched query, never twice, at track_false_prob per true track
+TEST(TrackAugmentation, FalseTracksComeFromAllUnmatchedQueriesWithoutRepeatAtTheRate) {
+  std::vector<int64_t> unmatched;
+  for (int64_t q = 10; q < 100; ++q) unmatched.push_back(q);
+  std::mt19937_64 rng(4);
+  const int trials = 4000, true_tracks = 10;
+  int64_t drawn_total = 0;
+  std::set<int64_t> seen;
+  for (int t = 0; t < trials; ++t) {
+    const std::vector<int64_t> drawn = SampleFalseTracks(true_tracks, unmatched, 0.1, rng);
+    drawn_total += static_cast<int64_t>(drawn.size());
+    const std::set<int64_t> distinct(drawn.begin(), drawn.end());
+    ASSERT_EQ(distinct.size(), drawn.size()) << "a query was drawn twice";
+    for (int64_t q : drawn) {
+      ASSERT_GE(q, 10);
+      ASSERT_LT(q, 100);
+    }
+    seen.insert(drawn.begin(), drawn.end());
+  }
+  const double rate = static_cast<double>(drawn_total) / (trials * true_tracks);
+  EXPECT_NEAR(rate, 0.1, 0.01);  // standard error 0.0015
+  EXPECT_EQ(seen.size(), unmatched.size()) << "every unmatched query can be drawn";
+  // more successes than unmatched queries: each is drawn once, then the draws stop
+  std::vector<int64_t> few{3, 7, 8};
+  std::vector<int64_t> all = SampleFalseTracks(50, few, 1.0, rng);
+  std::sort(all.begin(), all.end());
+  EXPECT_EQ(all, few);
+  EXPECT_TRUE(SampleFalseTracks(5, {}, 1.0, rng).empty());
+  EXPECT_TRUE(SampleFalseTracks(0, few, 1.0, rng).empty());
+  // deterministic for a generator state
+  std::mt19937_64 a(9), b(9);
+  EXPECT_EQ(SampleFalseTracks(10, unmatched, 0.5, a), SampleFalseTracks(10, unmatched, 0.5, b));
+}
+
+// (a) in the trainer: the padded ground-truth queries come first (all matched), the unmatched
+// ones after them, and false tracks must still be drawn from those
+TEST(TrackAugmentation, TrainerDrawsFalseTracksFromUnmatchedQueriesAfterTheTrueOnes) {
+  LdTrackConfig c = LdTrackConfig::Profile("tiny");  // 12 box queries
+  c.train.track_drop_prob = 0.0;
+  c.train.track_min_iou = 0.0;
+  c.train.track_false_prob = 1.0;
+  Trainer trainer(c, torch::kCPU);
+  FrameTargets targets;
+  targets.boxes = torch::tensor({0.2f, 0.3f, 0.1f, 0.2f, 0.5f, 0.5f, 0.1f, 0.2f, 0.7f, 0.4f, 0.1f, 0.2f})
+                      .view({3, 4});
+  targets.ids = {4, 5, 6};
+  auto boxes = torch::full({12, 4}, 0.1f);
+  boxes.narrow(0, 0, 3).copy_(targets.boxes);
+  const std::vector<int> match{0, 1, 2, -1, -1, -1, -1, -1, -1, -1, -1, -1};
+  const TrainingTrackQueries q = trainer.SelectTrackQueries(boxes, match, targets);
+  ASSERT_EQ(q.rows.size(), 6u);
+  EXPECT_EQ(q.ids, (std::vector<int>{4, 5, 6, -1, -1, -1}));
+  EXPECT_EQ(std::vector<int64_t>(q.rows.begin(), q.rows.begin() + 3), (std::vector<int64_t>{0, 1, 2}));
+  const std::set<int64_t> false_rows(q.rows.begin() + 3, q.rows.end());
+  EXPECT_EQ(false_rows.size(), 3u);
+  for (int64_t r : false_rows) EXPECT_GE(r, 3);
+  // at track_false_prob 0.3 the rate is 0.3 per true track
+  LdTrackConfig rated = c;
+  rated.train.track_false_prob = 0.3;
+  Trainer t2(rated, torch::kCPU);
+  int false_tracks = 0;
+  const int calls = 1000;
+  for (int i = 0; i < calls; ++i) {
+    for (int id : t2.SelectTrackQueries(boxes, match, targets).ids) false_tracks += id < 0;
+  }
+  EXPECT_NEAR(false_tracks / (3.0 * calls), 0.3, 0.04);
+}
+
+// (e) the reference boxes of training's track queries are clipped to the image as at inference
+TEST(TrackAugmentation, TrackReferenceBoxesAreClippedToTheImageAsAtInference) {
+  // the shared function: corners clipped to the image, sizes kept >= 1e-4
+  const auto clipped = ClipTrackReferenceBoxes(
+      torch::tensor({0.95f, 0.5f, 0.3f, 0.2f, 0.02f, -0.01f, 0.1f, 0.1f, 0.5f, 0.5f, 0.2f, 0.4f}).view({3, 4}),
+      320, 240);
+  const auto expected =
+      torch::tensor({0.9f, 0.5f, 0.2f, 0.2f, 0.035f, 0.02f, 0.07f, 0.04f, 0.5f, 0.5f, 0.2f, 0.4f}).view({3, 4});
+  EXPECT_TRUE(torch::allclose(clipped, expected, 0.0, 1e-6)) << clipped;
+  // it is inference's path: decoder box -> pixel track box (clipped) -> reference box
+  const float raw[4] = {0.95f, 0.5f, 0.3f, 0.2f};
+  const Box px = NormalisedBoxToPixels(raw, 640, 480);
+  EXPECT_DOUBLE_EQ(px.Right(), 640.0);
+  EXPECT_TRUE(torch::allclose(TrackReferenceBoxes({px}, 640, 480), expected.narrow(0, 0, 1), 0.0, 1e-6));
+
+  // the trainer: a matched box reaching past the right and bottom edges
+  LdTrackConfig c = LdTrackConfig::Profile("tiny");
+  c.train.track_drop_prob = 0.0;
+  c.train.track_min_iou = 0.0;
+  c.train.track_false_prob = 0.0;
+  Trainer trainer(c, torch::kCPU);
+  FrameTargets targets;
+  targets.boxes = torch::tensor({0.9f, 0.9f, 0.3f, 0.4f}).view({1, 4});
+  targets.ids = {2};
+  auto boxes = torch::full({12, 4}, 0.1f);
+  boxes[0].copy_(torch::tensor({0.95f, 0.9f, 0.3f, 0.4f}));
+  std::vector<int> match(12, -1);
+  match[0] = 0;
+  const TrainingTrackQueries q = trainer.SelectTrackQueries(boxes, match, targets);
+  ASSERT_EQ(q.rows, (std::vector<int64_t>{0}));
+  ASSERT_EQ(q.boxes.sizes(), (std::vector<int64_t>{1, 4}));
+  const auto xyxy = CxcywhToXyxy(q.boxes);
+  EXPECT_LE(xyxy.max().item<float>(), 1.0f + 1e-6f) << q.boxes;
+  EXPECT_GE(xyxy.min().item<float>(), -1e-6f) << q.boxes;
+  EXPECT_TRUE(torch::allclose(q.boxes, torch::tensor({0.9f, 0.85f, 0.2f, 0.3f}).view({1, 4}), 0.0, 1e-6))
+      << q.boxes;
+  EXPECT_TRUE(torch::equal(q.boxes, ClipTrackReferenceBoxes(boxes.narrow(0, 0, 1), 64, 48)));
+}
+
+// (c) a resumed run must use the checkpoint's training options, except the resumable ones
+TEST(Training, ResumeRefusesOtherTrainingOptionsNamingEachAndAllowsTheResumableOnes) {
+  const fs::path dir = TempDir("resume_opts");
+  LdTrackConfig c = LdTrackConfig::Profile("tiny");
+  Trainer a(c, torch::kCPU);
+  a.SaveCheckpoint(dir / "a.ckpt", 3);
+  LdTrackConfig other = c;
+  other.train.contrast_jitter = 0.3;
+  other.train.horizontal_flip = false;
+  other.train.aux_loss = false;
+  other.train.cost_l1 = 4.0;
+  Trainer b(other, torch::kCPU);
+  try {
+    b.LoadCheckpoint(dir / "a.ckpt");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("checkpoint was trained with other training options"), std::string::npos) << m;
+    EXPECT_NE(m.find("train.contrast_jitter: 0.2 -> 0.3"), std::string::npos) << m;
+    EXPECT_NE(m.find("train.horizontal_flip: true -> false"), std::string::npos) << m;
+    EXPECT_NE(m.find("train.aux_loss: true -> false"), std::string::npos) << m;
+    EXPECT_NE(m.find("train.cost_l1: 5.0 -> 4.0"), std::string::npos) << m;
+    EXPECT_EQ(m.find("train.steps"), std::string::npos) << m;
+  }
+  // the card's stage 4: --resume ... --lr-drop 17600 --steps 23000 (and other rates / cadence,
+  // and other inference settings) resumes
+  LdTrackConfig resumable = c;
+  resumable.train.steps = 23000;
+  resumable.train.lr_drop_step = 17600;
+  resumable.train.lr_drop_factor = 0.5;
+  resumable.train.lr = 3e-5;
+  resumable.train.lr_backbone = 2e-5;
+  resumable.train.log_every = 20;
+  resumable.train.checkpoint_every = 100;
+  resumable.train.high_noise_fraction = 0.5;  // the card's stage 2 switched it on at a resume
+  resumable.model.inference_boxes = 30;
+  resumable.tracking.sigma_cls = 0.3;
+  Trainer r(resumable, torch::kCPU);
+  EXPECT_EQ(r.LoadCheckpoint(dir / "a.ckpt"), 3);
+  EXPECT_TRUE(TrainOptionConflicts(c.train, resumable.train).empty());
+  fs::remove_all(dir);
+}
+
+// (b) training keeps the tuned inference / tracking settings of an existing or warm-start JSON
+TEST(Training, RunTrainingKeepsTunedInferenceSettingsAndSaysWhatItWrote) {
+  const fs::path dir = TempDir("keep_inference");
+  TrainRunOptions o;
+  o.synthetic = true;
+  o.output = dir / "tiny.pt";
+  o.config = LdTrackConfig::Profile("tiny");
+  o.config.train.steps = 2;
+  o.config.train.log_every = 1;
+  o.config.train.checkpoint_every = 2;
+  o.threads = 1;
+  o.quiet = true;
+  TrainRunResult first = RunTraining(o);
+  EXPECT_TRUE(first.settings_source.empty());
+  EXPECT_EQ(first.written, "wrote " + (dir / "tiny.json").string() +
+                               ": inference_boxes 0, sigma_cls 0.4, sigma_iou 0.9, n_reid 5, "
+                               "detect_nms_iou 0.5 (profile 'tiny' defaults)");
+  // tune the settings by hand, as the model card did
+  nlohmann::json j = nlohmann::json::parse(ReadFile(dir / "tiny.json"));
+  j["model"]["inference_boxes"] = 20;
+  j["tracking"] = {{"sigma_cls", 0.3}, {"sigma_iou", 0.45}, {"n_reid", 7}, {"detect_nms_iou", 0.6}};
+  WriteFileAtomic(dir / "tiny.json", j.dump(2));
+  auto expect_tuned = [](const fs::path& json) {
+    const LdTrackConfig c = ConfigFromJson(nlohmann::json::parse(ReadFile(json)));
+    EXPECT_EQ(c.model.inference_boxes, 20) << json;
+    EXPECT_DOUBLE_EQ(c.tracking.sigma_cls, 0.3) << json;
+    EXPECT_DOUBLE_EQ(c.tracking.sigma_iou, 0.45) << json;
+    EXPECT_EQ(c.tracking.n_reid, 7) << json;
+    EXPECT_DOUBLE_EQ(c.tracking.detect_nms_iou, 0.6) << json;
+  };
+  const std::string tuned = "inference_boxes 20, sigma_cls 0.3, sigma_iou 0.45, n_reid 7, detect_nms_iou 0.6";
+  // 1. MODEL.json exists: training again into it keeps them
+  TrainRunResult again = RunTraining(o);
+  expect_tuned(dir / "tiny.json");
+  EXPECT_EQ(again.written, "wrote " + (dir / "tiny.json").string() + ": " + tuned + " (kept from " +
+                               (dir / "tiny.json").string() + ")");
+  // 2. --resume CKPT into a new file: the JSON beside the checkpoint
+  TrainRunOptions resumed = o;
+  resumed.output = dir / "resumed.pt";
+  resumed.resume = dir / "tiny.ckpt";
+  resumed.config.train.steps = 3;
+  EXPECT_EQ(RunTraining(resumed).settings_source, (dir / "tiny.json").string());
+  expect_tuned(dir / "resumed.json");
+  // 3. --init-from W into a new file: W's JSON
+  TrainRunOptions warm = o;
+  warm.output = dir / "warm.pt";
+  warm.init_from = dir / "tiny.pt";
+  EXPECT_EQ(RunTraining(warm).settings_source, (dir / "tiny.json").string());
+  expect_tuned(dir / "warm.json");
+  // 4. the user asks otherwise: single values, or the profile's defaults
+  TrainRunOptions one = warm;
+  one.inference_overrides.sigma_cls = 0.25;
+  one.inference_boxes = 24;
+  const LdTrackConfig c1 = RunTraining(one).config;
+  EXPECT_DOUBLE_EQ(c1.tracking.sigma_cls, 0.25);
+  EXPECT_EQ(c1.model.inference_boxes, 24);
+  EXPECT_DOUBLE_EQ(c1.tracking.sigma_iou, 0.45);
+  TrainRunOptions reset = o;
+  reset.keep_inference_settings = false;
+  const TrainRunResult r = RunTraining(reset);
+  EXPECT_EQ(ToJson(r.config)["tracking"], ToJson(LdTrackConfig::Profile("tiny"))["tracking"]);
+  EXPECT_EQ(ConfigFromJson(nlohmann::json::parse(ReadFile(dir / "tiny.json"))).model.inference_boxes, 0);
   fs::remove_all(dir);
 }
 

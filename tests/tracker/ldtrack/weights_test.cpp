@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "common/atomic_file.h"
 #include "common/error.h"
 #include "tracker/ldtrack/ld_tracker.h"
 #include "tracker/ldtrack/trainer.h"
@@ -210,6 +211,30 @@ TEST(LdTrackWarmStart, CopiesTensorsOfMatchingNameAndShapeOnly) {
   EXPECT_FALSE(params["sfen.level_embed"].sizes().equals(source->named_parameters()["sfen.level_embed"].sizes()));
   EXPECT_THROW(other.InitFrom(dir / "missing.pt"), InputError);
   fs::remove_all(dir);
+}
+
+// The committed small.json (written before the training options were recorded) loads unchanged:
+// its inference and tracking values as in the file, the missing training options at defaults.
+TEST(LdTrackWeights, CommittedJsonLoadsWithItsValuesAndDefaultTrainingOptions) {
+  const fs::path json_path = ConfigPathFor(DefaultWeightsPath());
+  const nlohmann::json file = nlohmann::json::parse(ReadFile(json_path));
+  EXPECT_FALSE(file["train"].contains("contrast_jitter")) << "small.json is meant to stay as committed";
+  const LdTrackConfig c = ConfigFromJson(file);
+  const nlohmann::json back = ToJson(c);
+  EXPECT_EQ(back["model"], file["model"]);
+  for (const auto& item : file["tracking"].items())
+    EXPECT_EQ(back["tracking"][item.key()], item.value()) << item.key();
+  EXPECT_EQ(back["tracking"]["birth_frames"], 1) << "the birth rule the file predates: the paper's";
+  EXPECT_EQ(back["tracking"]["sigma_birth"], 0.0);
+  for (const auto& item : file["train"].items()) EXPECT_EQ(back["train"][item.key()], item.value()) << item.key();
+  EXPECT_EQ(c.model.inference_boxes, 200);
+  EXPECT_DOUBLE_EQ(c.tracking.sigma_cls, 0.35);
+  EXPECT_DOUBLE_EQ(c.tracking.sigma_iou, 0.4);
+  EXPECT_EQ(c.train.lr_drop_step, 17600);
+  const TrainConfig defaults;
+  EXPECT_DOUBLE_EQ(c.train.contrast_jitter, defaults.contrast_jitter);
+  EXPECT_EQ(c.train.aux_loss, defaults.aux_loss);
+  EXPECT_EQ(c.train.horizontal_flip, defaults.horizontal_flip);
 }
 
 TEST(LdTrackConfigTest, HighNoiseFractionMustBeAShare) {

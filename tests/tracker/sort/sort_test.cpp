@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <cmath>
+#include <map>
 #include <sstream>
 
 #include "common/atomic_file.h"
@@ -88,4 +90,26 @@ TEST(Sort, RejectsBadConfig) {
   } catch (const ldt::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("sort.iou_threshold must be in [0, 1]"), std::string::npos);
   }
+}
+
+TEST(Sort, NewTracksAreCreatedInSortPyOrder) {
+  // sort.py creates new trackers from the detections no assignment touched first (index order),
+  // then from those whose assigned pair fell below the threshold (in match order): here
+  // detection 1 (untouched) gets id 2 before detection 0 (rejected pair) gets id 3.
+  SortConfig config;
+  config.min_hits = 0;
+  SortTracker tracker(config);
+  FrameInput first;
+  first.detections = {Detection{Box{100, 100, 40, 100}, 0.9, 1, {}}};
+  ASSERT_EQ(tracker.Update(first).size(), 1u);
+  FrameInput second;
+  // detection 0 overlaps the track a little (IoU ~0.08 < 0.3): the Hungarian step pairs it with
+  // the track and the threshold rejects the pair; detection 1 is far away and untouched
+  second.detections = {Detection{Box{130, 100, 40, 100}, 0.9, 1, {}}, Detection{Box{400, 100, 40, 100}, 0.9, 1, {}}};
+  std::map<int, int> id_of_left;
+  for (const Track& t : tracker.Update(second)) id_of_left[static_cast<int>(std::lround(t.box.left))] = t.id;
+  ASSERT_EQ(id_of_left.count(130), 1u);
+  ASSERT_EQ(id_of_left.count(400), 1u);
+  EXPECT_EQ(id_of_left.at(400), 2) << "untouched detection first";
+  EXPECT_EQ(id_of_left.at(130), 3) << "then the detection of the rejected pair";
 }

@@ -1,0 +1,1 @@
+ldtrack_add_test(sim_image_appearance_test SOURCES image_appearance_test.cpp LIBS ldtrack_sim)
