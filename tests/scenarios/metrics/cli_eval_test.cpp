@@ -10,6 +10,7 @@
 
 #include "common/atomic_file.h"
 #include "tests/common/run_ldtrack.h"
+#include "tests/common/temp_dir_test.h"
 #include "tests/scenarios/metrics/metrics_test_util.h"
 
 namespace fs = std::filesystem;
@@ -19,17 +20,9 @@ namespace {
 using ldt::testing::RunLdtrack;
 using ldt::testing::RunResult;
 
-class CliEval : public ::testing::Test {
+class CliEval : public ldt::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("ldtrack_cli_eval_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  fs::path root_;
+  CliEval() : TempDirTest("cli_eval") {}
 };
 
 TEST_F(CliEval, TrackEvalLayoutWithTwoSequences) {

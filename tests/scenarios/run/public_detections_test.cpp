@@ -16,6 +16,7 @@
 #include "common/atomic_file.h"
 #include "common/text.h"
 #include "tests/common/run_ldtrack.h"
+#include "tests/common/temp_dir_test.h"
 
 namespace fs = std::filesystem;
 
@@ -28,18 +29,9 @@ const fs::path kPeer = fs::path(LDTRACK_SOURCE_DIR) / "tests" / "data" / "peer";
 const std::vector<std::string> kMot15 = {"ADL-Rundle-6", "ETH-Bahnhof", "KITTI-13",
                                          "PETS09-S2L1",  "TUD-Campus",  "Venice-2"};
 
-class PublicDetections : public ::testing::Test {
+class PublicDetections : public ldt::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("ldtrack_public_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  std::string Path(const std::string& name) const { return (root_ / name).string(); }
-  fs::path root_;
+  PublicDetections() : TempDirTest("public") {}
 };
 
 // (frame, id) -> box (left, top, width, height) of a MOTChallenge result file

@@ -13,6 +13,7 @@
 
 #include "common/atomic_file.h"
 #include "tests/common/run_ldtrack.h"
+#include "tests/common/temp_dir_test.h"
 
 namespace fs = std::filesystem;
 
@@ -24,18 +25,9 @@ using ldt::testing::RunResult;
 const std::string kScenario = std::string(LDTRACK_SOURCE_DIR) + "/tests/scenarios/run/tiny_corridor.yaml";
 const std::string kSeq = "tiny_corridor-front";
 
-class CliRun : public ::testing::Test {
+class CliRun : public ldt::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("ldtrack_cli_run_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  std::string Path(const std::string& name) const { return (root_ / name).string(); }
-  fs::path root_;
+  CliRun() : TempDirTest("cli_run") {}
 };
 
 // every tracker of the report has per-sequence and COMBINED_SEQ metrics with sane values
