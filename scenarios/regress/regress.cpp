@@ -140,6 +140,8 @@ RegressResult RunRegression(const RegressOptions& o) {
   RegressResult result;
   result.tier = o.tier;
   result.shard = o.shard.Text();
+  result.all_items = keys;
+  std::sort(result.all_items.begin(), result.all_items.end());
   const std::vector<size_t> mine = ShardByKey(keys, o.shard);
   size_t done = 0;
   for (size_t index : mine) {
@@ -247,7 +249,8 @@ nlohmann::json RegressToJson(const RegressResult& r) {
                      {"seed", c.seed}, {"frames", c.frames}, {"cameras", c.cameras}, {"checks", checks},
                      {"error", c.error}, {"seconds", c.seconds}, {"pass", c.Passed()}});
   }
-  return {{"tool", "ldtrack regress"}, {"tier", r.tier}, {"shard", r.shard}, {"cases", cases}};
+  return {{"tool", "ldtrack regress"}, {"tier", r.tier}, {"shard", r.shard}, {"items", r.all_items},
+          {"cases", cases}};
 }
 
 RegressResult RegressFromJson(const nlohmann::json& j, const std::string& file) {
@@ -256,6 +259,7 @@ RegressResult RegressFromJson(const nlohmann::json& j, const std::string& file) 
     if (j.at("tool").get<std::string>() != "ldtrack regress") throw InputError(file + ": not a regress.json");
     r.tier = j.at("tier").get<std::string>();
     r.shard = j.at("shard").get<std::string>();
+    if (j.contains("items")) r.all_items = j.at("items").get<std::vector<std::string>>();
     for (const auto& jc : j.at("cases")) {
       RegressCase c;
       c.scenario = jc.at("scenario").get<std::string>();

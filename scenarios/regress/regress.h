@@ -54,6 +54,9 @@ struct RegressResult {
   std::string tier;
   std::string shard = "1/1";
   std::vector<RegressCase> cases;  // sorted by Key()
+  // keys "<scenario>|s<seed>|<detector>" of every work item of the whole (unsharded) run, so a
+  // merge can tell which items a missing shard held; empty in regress.json files that predate it
+  std::vector<std::string> all_items;
   int Failures() const;
 };
 

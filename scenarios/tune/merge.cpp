@@ -5,6 +5,8 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/text.h"
+#include "scenarios/shard/shard.h"
 #include "scenarios/tune/tune_outputs.h"
 
 namespace ldt::scenarios {
@@ -46,10 +48,33 @@ RegressResult MergeRegress(const std::vector<RegressResult>& shards, const std::
   RegressResult m;
   m.tier = shards.front().tier;
   m.shard = "1/1";
+  m.all_items = shards.front().all_items;
+  // every shard K/N of one run, each once
+  const int count = ParseShard(shards.front().shard, names.front() + ": shard").count;
+  std::vector<std::string> given(count);
   for (size_t i = 0; i < shards.size(); ++i) {
     if (shards[i].tier != m.tier) throw InputError(names[i] + ": tier " + shards[i].tier + " differs from " + names[0] + "'s " + m.tier);
+    const ShardSpec spec = ParseShard(shards[i].shard, names[i] + ": shard");
+    if (spec.count != count)
+      throw InputError(names[i] + ": shard " + shards[i].shard + " is not of the same split as " + names[0] + "'s " +
+                       shards.front().shard);
+    if (!given[spec.index - 1].empty())
+      throw InputError(names[i] + ": shard " + shards[i].shard + " is given twice (also " + given[spec.index - 1] + ")");
+    given[spec.index - 1] = names[i];
+    if (shards[i].all_items != m.all_items)
+      throw InputError(names[i] + ": not a shard of the same regress run as " + names[0] + " (its work items differ)");
     m.cases.insert(m.cases.end(), shards[i].cases.begin(), shards[i].cases.end());
   }
+  std::vector<std::string> missing;
+  for (int k = 1; k <= count; ++k) {
+    if (!given[k - 1].empty()) continue;
+    std::string items;
+    for (size_t index : ShardByKey(m.all_items, ShardSpec{k, count}))
+      items += (items.empty() ? "" : ", ") + m.all_items[index];
+    missing.push_back(std::to_string(k) + "/" + std::to_string(count) +
+                      (m.all_items.empty() ? "" : " (" + (items.empty() ? std::string("no items") : items) + ")"));
+  }
+  if (!missing.empty()) throw InputError("missing regress shards: " + Join(missing, "; "));
   std::stable_sort(m.cases.begin(), m.cases.end(), [](const RegressCase& a, const RegressCase& b) { return a.Key() < b.Key(); });
   for (size_t i = 1; i < m.cases.size(); ++i)
     if (m.cases[i].Key() == m.cases[i - 1].Key()) throw InputError("test case " + m.cases[i].Key() + " appears in two shards");

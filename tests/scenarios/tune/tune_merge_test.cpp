@@ -135,6 +135,9 @@ TEST(TuneMergeTest, LdTrackDetectorUsesTheWeightsGiven) {
 TEST(TuneMergeTest, RegressShardsMergeToTheUnshardedVerdicts) {
   RegressResult a, b, whole;
   a.tier = b.tier = whole.tier = "short";
+  a.all_items = b.all_items = whole.all_items = {"alpha|s0|sim", "beta|s0|sim"};
+  a.shard = "2/2";  // ShardByKey: the sorted items alternate, so 1/2 holds alpha and 2/2 beta
+  b.shard = "1/2";
   RegressCase c1, c2, c3;
   c1.scenario = "alpha"; c1.tracker = "sort"; c1.detector = "sim";
   c2.scenario = "alpha"; c2.tracker = "bytetrack"; c2.detector = "sim";
@@ -145,12 +148,27 @@ TEST(TuneMergeTest, RegressShardsMergeToTheUnshardedVerdicts) {
   const RegressResult m = MergeRegress({a, b}, {"a", "b"});
   EXPECT_EQ(RegressToJson(m).dump(), RegressToJson(whole).dump());
   EXPECT_EQ(FailureLines(m), (std::vector<std::string>{"FAIL beta sort error: render failed"}));
-  try {
-    MergeRegress({a, a}, {"a", "a2"});
-    ADD_FAILURE() << "duplicate case merged";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "test case beta|s0|sim|sort appears in two shards");
-  }
+  const auto message = [](const std::vector<RegressResult>& shards, const std::vector<std::string>& names) {
+    try {
+      MergeRegress(shards, names);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("merged");
+  };
+  EXPECT_EQ(message({a, a}, {"a", "a2"}), "a2: shard 2/2 is given twice (also a)");
+  // a missing shard fails the merge, naming the shard and the items it held
+  EXPECT_EQ(message({a}, {"a"}), "missing regress shards: 1/2 (alpha|s0|sim)");
+  RegressResult empty = a;  // an empty shard of a one-item run is complete only with the other
+  empty.cases.clear();
+  empty.all_items = {"alpha|s0|sim"};
+  EXPECT_EQ(message({empty}, {"e"}), "missing regress shards: 1/2 (alpha|s0|sim)");
+  RegressResult other = b;
+  other.shard = "1/3";
+  EXPECT_EQ(message({a, other}, {"a", "o"}), "o: shard 1/3 is not of the same split as a's 2/2");
+  other = b;
+  other.all_items = {"alpha|s0|sim"};
+  EXPECT_EQ(message({a, other}, {"a", "o"}), "o: not a shard of the same regress run as a (its work items differ)");
 }
 
 }  // namespace
