@@ -54,7 +54,7 @@ void BM_Inference(benchmark::State& state, const std::string& profile) {
   state.counters["threads"] = Threads();
 }
 
-// the committed small weights with their config (200 inference boxes, sigma_cls 0.35): the cost
+// the committed small weights with their config (200 inference boxes, sigma_cls 0.4): the cost
 // of `ldtrack run --tracker ldtrack` per camera frame, without rendering
 void BM_InferenceCommitted(benchmark::State& state) {
   SetComputeThreads(Threads());

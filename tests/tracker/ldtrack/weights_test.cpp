@@ -228,8 +228,8 @@ TEST(LdTrackWeights, CommittedJsonLoadsWithItsValuesAndDefaultTrainingOptions) {
   EXPECT_EQ(back["tracking"]["sigma_birth"], 0.0);
   for (const auto& item : file["train"].items()) EXPECT_EQ(back["train"][item.key()], item.value()) << item.key();
   EXPECT_EQ(c.model.inference_boxes, 200);
-  EXPECT_DOUBLE_EQ(c.tracking.sigma_cls, 0.35);
-  EXPECT_DOUBLE_EQ(c.tracking.sigma_iou, 0.4);
+  EXPECT_DOUBLE_EQ(c.tracking.sigma_cls, 0.4);
+  EXPECT_DOUBLE_EQ(c.tracking.sigma_iou, 0.5);
   EXPECT_EQ(c.train.lr_drop_step, 17600);
   const TrainConfig defaults;
   EXPECT_DOUBLE_EQ(c.train.contrast_jitter, defaults.contrast_jitter);
