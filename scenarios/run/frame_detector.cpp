@@ -1,5 +1,7 @@
 #include "scenarios/run/frame_detector.h"
 
+#include <algorithm>
+
 #include "common/error.h"
 #include "common/text.h"
 #include "tracker/detection/hog_detector.h"
@@ -58,9 +60,22 @@ std::vector<std::string> DetectorNames() { return {"sim", "hog", "ldtrack", "pub
 
 bool DetectorNeedsImages(const std::string& name) { return name == "hog" || name == "ldtrack"; }
 
-void CheckDetectorInputs(const std::string& name, const std::vector<SequenceDesc>& sequences, bool online) {
+void CheckDetectorOptions(const std::string& name, bool online, double min_score) {
   if (name == "public" && online)
     throw InputError("--detector public reads each sequence's det/det.txt: give --data DIR (a MOTChallenge folder)");
+  if (!(min_score >= 0.0 && min_score <= 1.0))
+    throw InputError("--min-score must be in [0, 1], got " + FormatFixed(min_score, 3));
+}
+
+void DropDetectionsBelow(double min_score, std::vector<tracker::Detection>* detections) {
+  if (!(min_score > 0.0)) return;
+  detections->erase(std::remove_if(detections->begin(), detections->end(),
+                                   [&](const tracker::Detection& d) { return d.score < min_score; }),
+                    detections->end());
+}
+
+void CheckDetectorInputs(const std::string& name, const std::vector<SequenceDesc>& sequences, bool online) {
+  CheckDetectorOptions(name, online, 0.0);
   for (const SequenceDesc& d : sequences) {
     if (name == "public" && !d.has_detections)
       throw InputError((d.dir / "det" / "det.txt").string() + ": missing (--detector public reads it)");

@@ -26,6 +26,13 @@ std::vector<std::string> DetectorNames();
 /// Whether detector `name` runs on the images (hog, ldtrack).
 bool DetectorNeedsImages(const std::string& name);
 
+/// Refuses --detector public without a dataset (online = the frames are rendered), and a
+/// min_score outside [0, 1]. Throws ldt::InputError naming the flag.
+void CheckDetectorOptions(const std::string& name, bool online, double min_score);
+
+/// Drops the detections scoring below `min_score` (none when it is 0), keeping the order.
+void DropDetectionsBelow(double min_score, std::vector<tracker::Detection>* detections);
+
 /// Checks that every sequence has what detector `name` reads (public: det/det.txt and a dataset
 /// source; sim: gt/gt.txt; hog, ldtrack: images). Throws ldt::InputError naming the file or folder.
 void CheckDetectorInputs(const std::string& name, const std::vector<SequenceDesc>& sequences, bool online);

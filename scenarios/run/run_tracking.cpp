@@ -96,8 +96,7 @@ void CheckRunOptions(const RunOptions& o) {
   const std::vector<std::string> detectors = DetectorNames();
   if (std::find(detectors.begin(), detectors.end(), o.detector) == detectors.end())
     throw InputError("unknown detector '" + o.detector + "' (valid detectors: " + JoinNames(detectors) + ")");
-  if (!(o.min_score >= 0.0 && o.min_score <= 1.0))
-    throw InputError("--min-score must be in [0, 1], got " + FormatFixed(o.min_score, 3));
+  CheckDetectorOptions(o.detector, o.scenario.has_value(), o.min_score);
   metrics::ParseBenchmark(o.benchmark);
   if (!o.video_tracker.empty() && std::find(o.trackers.begin(), o.trackers.end(), o.video_tracker) == o.trackers.end())
     throw InputError("--video-tracker '" + o.video_tracker + "' is not one of the run's trackers (" + JoinNames(o.trackers) + ")");
@@ -172,10 +171,7 @@ RunSummary RunTracking(const RunOptions& o) {
       if (frame > sequences[s].length) continue;
       start = Clock::now();
       std::vector<tracker::Detection> detections = detector->Detect(frames[s]);
-      if (o.min_score > 0.0)
-        detections.erase(std::remove_if(detections.begin(), detections.end(),
-                                        [&](const tracker::Detection& d) { return d.score < o.min_score; }),
-                         detections.end());
+      DropDetectionsBelow(o.min_score, &detections);
       summary.detector_seconds += Since(start);
       if (o.save_detections)
         for (size_t k = 0; k < detections.size(); ++k)

@@ -39,10 +39,7 @@ CachedScenario CaptureSource(FrameSource* source, const RunConfig& config, const
       CachedSequence& seq = c.sequences[s];
       if (frame > seq.desc.length) continue;
       std::vector<tracker::Detection> dets = detector->Detect(views[s]);
-      if (o.min_score > 0.0)
-        dets.erase(std::remove_if(dets.begin(), dets.end(),
-                                  [&](const tracker::Detection& d) { return d.score < o.min_score; }),
-                   dets.end());
+      DropDetectionsBelow(o.min_score, &dets);
       if (embedder) {
         std::vector<tracker::Box> boxes;
         for (const auto& d : dets) boxes.push_back(d.box);

@@ -10,6 +10,7 @@
 #include "common/text.h"
 #include "scenarios/metrics/evaluation.h"
 #include "scenarios/regress/regress.h"
+#include "scenarios/run/frame_detector.h"
 #include "scenarios/tune/tune_cache.h"
 #include "tracker/core/tracker_factory.h"
 #include "tracker/ldtrack/ld_tracker.h"
@@ -91,10 +92,7 @@ double RoundMetric(const std::string& column, double value) {
 void CheckTuneOptions(const TuneOptions& o) {
   if (o.scenarios.empty() && o.data.empty()) throw InputError("give at least one SCENARIO or --data DIR");
   if (!o.scenarios.empty() && !o.data.empty()) throw InputError("give either SCENARIO files or --data DIR, not both");
-  if (o.detector == "public" && o.data.empty())
-    throw InputError("--detector public reads each sequence's det/det.txt: give --data DIR (a MOTChallenge folder)");
-  if (!(o.min_score >= 0.0 && o.min_score <= 1.0))
-    throw InputError("--min-score must be in [0, 1], got " + FormatFixed(o.min_score, 3));
+  CheckDetectorOptions(o.detector, o.data.empty(), o.min_score);
   metrics::ParseBenchmark(o.benchmark);
   const auto metrics = TuneMetricNames();
   if (std::find(metrics.begin(), metrics.end(), o.metric) == metrics.end())
