@@ -30,6 +30,8 @@ struct TrainArgs {
   double lr_backbone = -1.0;
   int64_t lr_drop = 0;
   int max_gap = 0;
+  int feature_levels = 0;
+  int encoded_levels = -1;
   double high_noise = -1.0;
   bool reset_inference = false;
   std::optional<int> inference_boxes;
@@ -51,6 +53,8 @@ void RunTrain(const TrainArgs& a) {
   if (a.lr_backbone >= 0.0) o.config.train.lr_backbone = a.lr_backbone;
   o.config.train.lr_drop_step = a.lr_drop;
   if (a.max_gap > 0) o.config.train.max_frame_gap = a.max_gap;
+  if (a.feature_levels > 0) o.config.model.feature_levels = a.feature_levels;
+  if (a.encoded_levels >= 0) o.config.model.encoded_levels = a.encoded_levels;
   if (a.high_noise >= 0.0) o.config.train.high_noise_fraction = a.high_noise;
   o.config.Validate();
   for (const std::string& d : a.data) o.data.emplace_back(d);
@@ -132,6 +136,15 @@ void RegisterTrainCommand(CLI::App& app) {
                   "step after which both learning rates are x0.1 (default 0: never); applies on "
                   "--resume too and may differ from the checkpoint's")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--feature-levels", args->feature_levels,
+                  "ResNet levels fed to the encoder, 1-3, counted from the last (default: the "
+                  "profile's; small 2 = strides 16, 32; 3 adds stride 8). With --init-from a "
+                  "model with fewer levels, its levels are kept and the finest one is added")
+      ->check(CLI::Range(1, 3));
+  cmd->add_option("--encoded-levels", args->encoded_levels,
+                  "levels the encoder updates, from the coarsest (default 0 = all); e.g. "
+                  "--feature-levels 3 --encoded-levels 2 reads stride 8 without encoding it")
+      ->check(CLI::Range(0, 3));
   cmd->add_option("--max-gap", args->max_gap, "largest frame gap between T-1 and T (default 3)");
   cmd->add_option("--high-noise", args->high_noise,
                   "share of pairs with diffusion step from the noisiest 20% (default 0: uniform)")

@@ -21,6 +21,8 @@ void LdTrackConfig::Validate() const {
   for (int w : m.backbone_widths) Require(w > 0 && w % 8 == 0, "model.backbone_widths",
                                           "each width must be a positive multiple of 8");
   Require(m.feature_levels >= 1 && m.feature_levels <= 3, "model.feature_levels", "must be 1..3");
+  Require(m.encoded_levels >= 0 && m.encoded_levels <= m.feature_levels, "model.encoded_levels",
+          "must be 0 (all) .. feature_levels");
   Require(m.hidden_dim > 0 && m.hidden_dim % 4 == 0, "model.hidden_dim",
           "must be a positive multiple of 4");
   Require(m.num_heads > 0 && m.hidden_dim % m.num_heads == 0, "model.num_heads",
@@ -128,6 +130,7 @@ nlohmann::json ToJson(const LdTrackConfig& c) {
                 {"input_height", m.input_height},
                 {"backbone_widths", m.backbone_widths},
                 {"feature_levels", m.feature_levels},
+                {"encoded_levels", m.encoded_levels},
                 {"hidden_dim", m.hidden_dim},
                 {"ffn_dim", m.ffn_dim},
                 {"num_heads", m.num_heads},
@@ -223,6 +226,7 @@ LdTrackConfig ConfigFromJson(const nlohmann::json& j) {
   c.model.input_height = m.value("input_height", c.model.input_height);
   c.model.backbone_widths = m.value("backbone_widths", c.model.backbone_widths);
   c.model.feature_levels = m.value("feature_levels", c.model.feature_levels);
+  c.model.encoded_levels = m.value("encoded_levels", c.model.encoded_levels);
   c.model.hidden_dim = m.value("hidden_dim", c.model.hidden_dim);
   c.model.ffn_dim = m.value("ffn_dim", c.model.ffn_dim);
   c.model.num_heads = m.value("num_heads", c.model.num_heads);

@@ -52,6 +52,10 @@ struct ModelConfig {
   int feature_levels = 2;       // backbone stages fed to the encoder, counted from the last one
                                 // (small: strides 16 and 32; one level of 10 x 8 tokens at 320 x 240
                                 // was too coarse for 10 px wide people; paper: 1, the last block)
+  // levels whose tokens the encoder updates, counted from the coarsest (0 = all). Finer levels are
+  // then values only: the encoder's queries read them and the decoder samples their projected
+  // features, at a fraction of the cost of encoding them (stride 8 at 320 x 240 is 1200 tokens).
+  int encoded_levels = 0;
   int hidden_dim = 128;         // D
   int ffn_dim = 512;            // transformer feed-forward width
   int num_heads = 8;            // attention heads

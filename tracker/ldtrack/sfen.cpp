@@ -34,12 +34,14 @@ EncoderLayerImpl::EncoderLayerImpl(const ModelConfig& c) {
 
 torch::Tensor EncoderLayerImpl::forward(const torch::Tensor& tokens, const torch::Tensor& pos,
                                         const torch::Tensor& reference,
-                                        const std::vector<LevelShape>& shapes) {
-  auto x = norm1_(tokens + attention_(tokens + pos, reference, tokens, shapes));
+                                        const std::vector<LevelShape>& shapes,
+                                        const torch::Tensor& fixed) {
+  const torch::Tensor values = fixed.defined() && fixed.size(1) > 0 ? torch::cat({fixed, tokens}, 1) : tokens;
+  auto x = norm1_(tokens + attention_(tokens + pos, reference, values, shapes));
   return norm2_(x + ffn2_(torch::relu(ffn1_(x))));
 }
 
-SfenImpl::SfenImpl(const ModelConfig& c) : dim_(c.hidden_dim) {
+SfenImpl::SfenImpl(const ModelConfig& c) : dim_(c.hidden_dim), encoded_levels_(c.encoded_levels) {
   backbone = register_module("backbone", ResNet18(c.backbone_widths, c.feature_levels));
   const std::vector<int> channels = backbone->OutputChannels();
   const int groups = c.hidden_dim % 32 == 0 ? 32 : 4;
@@ -67,14 +69,25 @@ Memory SfenImpl::forward(const torch::Tensor& image) {
     positions.push_back((SinePositionalEncoding(h, w, dim_).to(image.device()) +
                          level_embed_[static_cast<int64_t>(l)]).unsqueeze(0));
   }
-  auto x = torch::cat(tokens, 1);
-  auto pos = torch::cat(positions, 1);
-  auto reference = TokenReferencePoints(memory.shapes).to(image.device()).unsqueeze(0).expand(
-      {x.size(0), x.size(1), 2});
+  // the finest levels beyond encoded_levels are values only: [fixed ; encoded]
+  const size_t fixed_levels =
+      encoded_levels_ > 0 ? maps.size() - static_cast<size_t>(encoded_levels_) : 0;
+  const auto split = [&](const std::vector<torch::Tensor>& parts, bool encoded) {
+    std::vector<torch::Tensor> chosen(encoded ? parts.begin() + fixed_levels : parts.begin(),
+                                      encoded ? parts.end() : parts.begin() + fixed_levels);
+    return chosen.empty() ? torch::Tensor() : torch::cat(chosen, 1);
+  };
+  auto x = split(tokens, true);
+  const torch::Tensor fixed = split(tokens, false);
+  auto pos = split(positions, true);
+  auto reference = TokenReferencePoints(memory.shapes).to(image.device());
+  if (fixed.defined()) reference = reference.narrow(0, fixed.size(1), x.size(1));
+  reference = reference.unsqueeze(0).expand({x.size(0), x.size(1), 2});
   for (const auto& layer : *layers_) {
-    x = layer->as<EncoderLayerImpl>()->forward(x, pos, reference, memory.shapes);
+    x = layer->as<EncoderLayerImpl>()->forward(x, pos, reference, memory.shapes, fixed);
   }
-  memory.tokens = x;
+  // the decoder samples every level by location: the fine ones as projected, the rest encoded
+  memory.tokens = fixed.defined() ? torch::cat({fixed, x}, 1) : x;
   return memory;
 }
 

@@ -25,9 +25,12 @@ struct Memory {
 class EncoderLayerImpl : public torch::nn::Module {
  public:
   EncoderLayerImpl(const ModelConfig& config);
-  /// tokens, pos [B, S, D]; reference [B, S, 2]. Returns [B, S, D].
+  /// tokens, pos [B, S, D]; reference [B, S, 2]. `fixed` [B, F, D] are tokens of the finest
+  /// levels that are read but not updated (ModelConfig::encoded_levels; F = 0: none): the values
+  /// are [fixed ; tokens], laid out as `shapes`. Returns the updated tokens [B, S, D].
   torch::Tensor forward(const torch::Tensor& tokens, const torch::Tensor& pos,
-                        const torch::Tensor& reference, const std::vector<LevelShape>& shapes);
+                        const torch::Tensor& reference, const std::vector<LevelShape>& shapes,
+                        const torch::Tensor& fixed = {});
 
  private:
   DeformableAttention attention_{nullptr};
@@ -50,6 +53,7 @@ class SfenImpl : public torch::nn::Module {
   torch::Tensor level_embed_;  // [L, D]
   torch::nn::ModuleList layers_{nullptr};
   int dim_;
+  int encoded_levels_;  // 0 = all
 };
 TORCH_MODULE(Sfen);
 

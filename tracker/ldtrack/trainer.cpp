@@ -301,17 +301,75 @@ int64_t Trainer::LoadCheckpoint(const fs::path& path) {
   }
 }
 
+namespace {
+
+// The source tensor for target tensor `name` when the source has `shift` fewer feature levels
+// (levels finest first, so source level l is target level l + shift): the level-indexed tensors
+// get the source's levels copied into the coarsest slots and keep their fresh values in the new
+// finest ones. Returns false when `name` is not level-shaped or the shapes do not fit.
+bool CopyShiftedLevels(const std::string& name, const std::map<std::string, torch::Tensor>& from,
+                       int shift, const ModelConfig& target, torch::Tensor& dst) {
+  auto ends_with = [&](const std::string& suffix) {
+    return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  const std::string proj = "sfen.input_proj";
+  if (name.rfind(proj, 0) == 0) {  // sfen.input_projK.rest -> sfen.input_proj(K - shift).rest
+    const size_t dot = name.find('.', proj.size());
+    const int level = std::stoi(name.substr(proj.size(), dot - proj.size()));
+    if (level < shift) return false;
+    const auto it = from.find(proj + std::to_string(level - shift) + name.substr(dot));
+    if (it == from.end() || !it->second.sizes().equals(dst.sizes())) return false;
+    dst.copy_(it->second);
+    return true;
+  }
+  const auto it = from.find(name);
+  if (it == from.end()) return false;
+  const torch::Tensor& src = it->second;
+  const int levels = target.feature_levels, old_levels = levels - shift;
+  if (name == "sfen.level_embed") {
+    if (src.size(0) != old_levels) return false;
+    dst.narrow(0, shift, old_levels).copy_(src);
+    return true;
+  }
+  // deformable attention rows are (head, level, point[, xy]) major
+  const int64_t heads = target.num_heads, points = target.num_points;
+  const bool offsets = ends_with("sampling_offsets.weight") || ends_with("sampling_offsets.bias");
+  const bool weights = ends_with("attention_weights.weight") || ends_with("attention_weights.bias");
+  if (!offsets && !weights) return false;
+  const int64_t per_point = offsets ? 2 : 1;
+  const int64_t cols = dst.dim() == 2 ? dst.size(1) : 1;
+  if (src.size(0) != heads * old_levels * points * per_point || src.numel() / src.size(0) != cols) return false;
+  auto d = dst.view({heads, levels, points * per_point, cols});
+  auto s = src.view({heads, old_levels, points * per_point, cols});
+  d.narrow(1, shift, old_levels).copy_(s);
+  if (weights && dst.dim() == 1) {
+    // new levels start with a small share of each head's attention (2 below its mean logit), so
+    // the copied levels keep their function while the fine level is learned
+    auto mean = s.mean({1, 2, 3}, /*keepdim=*/true);
+    d.narrow(1, 0, shift).copy_((mean - 2.0).expand({heads, shift, points, 1}));
+  }
+  return true;
+}
+
+}  // namespace
+
 std::pair<int, int> Trainer::InitFrom(const fs::path& weights) {
   LoadedModel source = LoadWeights(weights, device_);
   std::map<std::string, torch::Tensor> from;
   for (const auto& item : source.net->named_parameters()) from[item.key()] = item.value();
   for (const auto& item : source.net->named_buffers()) from[item.key()] = item.value();
+  const int shift = config_.model.feature_levels - source.config.model.feature_levels;
   int copied = 0, total = 0;
   torch::NoGradGuard no_grad;
   auto take = [&](const std::string& name, torch::Tensor& target) {
     ++total;
     const auto it = from.find(name);
-    if (it == from.end() || !it->second.sizes().equals(target.sizes())) return;
+    const bool same = it != from.end() && it->second.sizes().equals(target.sizes());
+    if (shift > 0 && (name.rfind("sfen.input_proj", 0) == 0 || !same)) {
+      if (CopyShiftedLevels(name, from, shift, config_.model, target)) ++copied;
+      return;
+    }
+    if (!same) return;
     target.copy_(it->second);
     ++copied;
   };

@@ -72,7 +72,10 @@ class Trainer {
   /// other than ResumableTrainOptions() (the message names each: "train.NAME: OLD -> NEW").
   int64_t LoadCheckpoint(const std::filesystem::path& path);
   /// Warm start from a weights file of any config: copies every parameter and buffer whose name
-  /// and shape match, leaves the rest as initialised. Returns {copied, total} tensor counts.
+  /// and shape match, leaves the rest as initialised. From a source with fewer feature levels
+  /// (e.g. 2 -> 3, adding stride 8) its levels go to the coarsest slots of the level-shaped
+  /// tensors (input projections, level embedding, deformable offsets and attention weights) and
+  /// the new finest level starts fresh with a small attention share. Returns {copied, total}.
   std::pair<int, int> InitFrom(const std::filesystem::path& weights);
 
   /// Picks the track queries from the T-1 decoder output `boxes` [N_bx, 4] and its matching

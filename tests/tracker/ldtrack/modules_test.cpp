@@ -145,6 +145,36 @@ TEST(LdTrackModules, SfenFlattensFeatureMapsIntoTokens) {
   EXPECT_EQ(SinePositionalEncoding(3, 4, 32).sizes(), (std::vector<int64_t>{12, 32}));
 }
 
+TEST(LdTrackModules, FineLevelsBeyondEncodedLevelsAreReadButNotUpdated) {
+  torch::manual_seed(0);
+  ModelConfig c = LdTrackConfig::Profile("tiny").model;
+  c.feature_levels = 3;  // strides 8, 16, 32: 6x8 + 3x4 + 2x2 tokens at 64 x 48
+  c.encoded_levels = 2;  // the encoder updates strides 16 and 32 only
+  Sfen sfen(c);
+  const auto image = torch::randn({1, 3, 48, 64});
+  torch::NoGradGuard no_grad;
+  Memory before = sfen(image);
+  ASSERT_EQ(before.shapes.size(), 3u);
+  ASSERT_EQ(before.tokens.size(1), 48 + 12 + 4);
+  // change every encoder weight: the stride-8 tokens stay the projected features, the rest move
+  for (auto& p : sfen->named_parameters()) {
+    if (p.key().rfind("layers.", 0) == 0) p.value().add_(0.1);
+  }
+  Memory after = sfen(image);
+  EXPECT_TRUE(after.tokens.narrow(1, 0, 48).equal(before.tokens.narrow(1, 0, 48)));
+  EXPECT_FALSE(torch::allclose(after.tokens.narrow(1, 48, 16), before.tokens.narrow(1, 48, 16)));
+  // and the encoder's queries read them: changing the fine level's projection moves the others
+  for (auto& p : sfen->named_parameters()) {
+    if (p.key().rfind("input_proj0.", 0) == 0) p.value().add_(0.5);
+  }
+  Memory moved = sfen(image);
+  EXPECT_FALSE(torch::allclose(moved.tokens.narrow(1, 48, 16), after.tokens.narrow(1, 48, 16)));
+  c.encoded_levels = 4;
+  LdTrackConfig bad = LdTrackConfig::Profile("tiny");
+  bad.model = c;
+  EXPECT_THROW(bad.Validate(), InputError);
+}
+
 TEST(LdTrackModules, LfenMapsBoxesToLatents) {
   torch::manual_seed(0);
   Lfen lfen(32);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include <opencv2/imgcodecs.hpp>
@@ -444,6 +445,47 @@ TEST(Training, RunTrainingKeepsTunedInferenceSettingsAndSaysWhatItWrote) {
   const TrainRunResult r = RunTraining(reset);
   EXPECT_EQ(ToJson(r.config)["tracking"], ToJson(LdTrackConfig::Profile("tiny"))["tracking"]);
   EXPECT_EQ(ConfigFromJson(nlohmann::json::parse(ReadFile(dir / "tiny.json"))).model.inference_boxes, 0);
+  fs::remove_all(dir);
+}
+
+TEST(Training, WarmStartAddsAFinerFeatureLevelAndKeepsTheCoarseOnes) {
+  const fs::path dir = TempDir("levels");
+  LdTrackConfig two = LdTrackConfig::Profile("tiny");  // strides 16 and 32
+  torch::manual_seed(3);
+  LdTrackNet source(two.model);
+  SaveWeights(source, two, dir / "two.pt");
+  LdTrackConfig three = two;
+  three.model.feature_levels = 3;  // adds stride 8 as the new finest level
+  Trainer trainer(three, torch::Device(torch::kCPU));
+  const auto [copied, total] = trainer.InitFrom(dir / "two.pt");
+  std::map<std::string, torch::Tensor> src, dst;
+  for (const auto& item : source->named_parameters()) src[item.key()] = item.value();
+  for (const auto& item : trainer.Net()->named_parameters()) dst[item.key()] = item.value();
+  // only the new level's input projection (conv and GroupNorm, weight and bias) starts fresh
+  EXPECT_EQ(copied, total - 4);
+  EXPECT_TRUE(dst["sfen.input_proj1.0.weight"].equal(src["sfen.input_proj0.0.weight"]));
+  EXPECT_TRUE(dst["sfen.input_proj2.1.bias"].equal(src["sfen.input_proj1.1.bias"]));
+  EXPECT_TRUE(dst["sfen.level_embed"].narrow(0, 1, 2).equal(src["sfen.level_embed"]));
+  const int64_t heads = two.model.num_heads, points = two.model.num_points;
+  for (const std::string name : {"sfen.layers.0.attention.sampling_offsets.bias",
+                                 "itrn.layers.1.cross_attention.sampling_offsets.weight",
+                                 "sfen.layers.0.attention.attention_weights.weight"}) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(dst.count(name) && src.count(name));
+    auto d = dst[name].reshape({heads, 3, -1});
+    auto s = src[name].reshape({heads, 2, -1});
+    EXPECT_TRUE(d.narrow(1, 1, 2).equal(s));
+  }
+  // the new level's attention logits sit 2 below each head's mean: a small share at the start
+  const std::string bias = "sfen.layers.0.attention.attention_weights.bias";
+  auto d = dst[bias].view({heads, 3, points});
+  auto s = src[bias].view({heads, 2, points});
+  EXPECT_TRUE(torch::allclose(d.select(1, 0), s.mean({1, 2}, true).squeeze(1).expand({heads, points}) - 2.0));
+  // a 3-level net runs on the warm-started weights
+  torch::NoGradGuard no_grad;
+  trainer.Net()->eval();
+  Memory memory = trainer.Net()->Encode(torch::rand({1, 3, three.model.input_height, three.model.input_width}));
+  EXPECT_EQ(memory.shapes.size(), 3u);
   fs::remove_all(dir);
 }
 

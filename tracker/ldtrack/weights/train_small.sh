@@ -1,0 +1,49 @@
+#!/bin/bash
+# Reproduces the committed LDTrack `small` weights' last stage (MODEL_CARD.md, "Stage 5"):
+# generates the training data (finished parts are skipped) and warm-starts from the weights in
+# the repository, adding a stride-8 feature level that the encoder reads without updating.
+# Usage: tracker/ldtrack/weights/train_small.sh DATA OUT [STEPS=13000] [DROP=9500]
+#   DATA: folder for the generated sequences (about 12 GB); OUT: run folder (OUT/small.pt ...)
+# One CPU thread; an interrupted run continues with: ... --resume OUT/small.ckpt (same command).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$here/../../..
+ldtrack=${LDTRACK_BIN:-$root/build/ldtrack}
+data=${1:?usage: $0 DATA OUT [STEPS] [DROP]}
+out=${2:?usage: $0 DATA OUT [STEPS] [DROP]}
+steps=${3:-13000}
+drop=${4:-9500}
+# 1. the suite data of the previous stages: 14 scenarios x 2 training seeds x 120 frames
+LDTRACK_BIN=$ldtrack "$root/scenarios/suite/generate_training_data.sh" "$data/suite" 120 2
+# 2. the default corridor, seeds 101-106, 300 frames
+for s in 101 102 103 104 105 106; do
+  d=$data/corridor/seed-$s
+  [ -f "$d/.done" ] || { "$ldtrack" generate "$root/scenarios/suite/default.yaml" --seed $s --frames 300 -o "$d" --force -q && touch "$d/.done"; }
+done
+# 3. crowd weighting: the remaining training seeds (3rd on) of the crowd and pose scenes, 240 frames
+for name in rcpc1_guide_corridor rcpc2_conference_crowd rcpc3_poster_room iod_hallway_groups \
+            isrt_campus_poses focus_pose_change focus_similar_clothing; do
+  f=$root/scenarios/suite/$name.yaml
+  n=0
+  for seed in $(sed -n 's/^train_seeds: *\[\(.*\)\].*/\1/p' "$f" | tr -d ' ' | tr ',' ' '); do
+    n=$((n + 1)); [ "$n" -ge 3 ] || continue
+    d=$data/crowd/$name/seed-$seed
+    [ -f "$d/.done" ] || { "$ldtrack" generate "$f" --seed "$seed" --frames 240 -o "$d" --force -q && touch "$d/.done"; }
+  done
+done
+# 4. training, warm-started from the weights committed before this stage (git history)
+init=$out/init
+if [ ! -f "$init/small.pt" ]; then
+  mkdir -p "$init"
+  git -C "$root" show 3765dc3:tracker/ldtrack/weights/small.pt > "$init/small.pt.tmp" && mv "$init/small.pt.tmp" "$init/small.pt"
+  git -C "$root" show 3765dc3:tracker/ldtrack/weights/small.json > "$init/small.json"
+fi
+args=()
+for d in "$data"/suite/*/seed-* "$data"/corridor/seed-* "$data"/crowd/*/seed-*; do args+=(--data "$d"); done
+resume=()
+[ -f "$out/small.ckpt" ] && resume=(--resume "$out/small.ckpt")
+mkdir -p "$out"
+OPENBLAS_NUM_THREADS=1 "$ldtrack" train "${args[@]}" --profile small -o "$out/small.pt" \
+  --steps "$steps" --lr-drop "$drop" --threads 1 --lr-backbone 1e-4 --log-every 20 \
+  --checkpoint-every 250 --seed 5 --high-noise 0.5 --feature-levels 3 --encoded-levels 2 \
+  --init-from "$init/small.pt" "${resume[@]}"
