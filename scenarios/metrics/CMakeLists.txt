@@ -5,6 +5,7 @@ ldtrack_add_library(ldtrack_metrics
   seqinfo.cpp
   preprocessing.cpp
   clear_mot.cpp
+  sparse_matching.cpp
   identity.cpp
   hota.cpp
   sequence_metrics.cpp

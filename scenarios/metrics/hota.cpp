@@ -36,9 +36,10 @@ double PairwiseSum(const double* a, size_t n, size_t stride) {
 
 // state of one (gt id, tracker id) pair that ever overlapped
 struct PairState {
-  double potential = 0.0;      // sum of normalised similarities
-  double alignment = 0.0;      // global alignment score
-  AlphaArray matches{};        // matched timesteps per alpha
+  long long key = 0;                    // gt * num_tracker_ids + tracker
+  double potential = 0.0;               // sum of normalised similarities
+  double alignment = 0.0;               // global alignment score
+  std::array<int, kNumAlphas> matches{};  // matched timesteps per alpha
 };
 
 }  // namespace
@@ -71,8 +72,12 @@ HotaResult EvaluateHota(const SequenceData& data) {
   }
   const AlphaArray& alphas = HotaAlphas();
   const long long T = data.num_tracker_ids;
-  std::unordered_map<long long, PairState> pairs;  // key gt * T + tracker
-  pairs.reserve(static_cast<size_t>(data.num_gt_ids) * 4 + 16);
+  // the pairs that overlap in some frame, and for each overlapping cell (in frame, row-major
+  // order) its pair: pass 2 reads them back in the same order instead of hashing again
+  std::vector<PairState> pairs;
+  std::unordered_map<long long, int> pair_index;  // key -> index into pairs
+  pair_index.reserve(static_cast<size_t>(data.num_gt_ids) * 4 + 16);
+  std::vector<int> cell_pairs;
   std::vector<double> gt_id_count(data.num_gt_ids, 0.0), tracker_id_count(T, 0.0);
 
   // pass 1: potential matches, normalised by the per-timestep similarity sums
@@ -91,25 +96,32 @@ HotaResult EvaluateHota(const SequenceData& data) {
       for (size_t i = 0; i < ng; ++i) {
         for (size_t j = 0; j < nt; ++j) {
           const double s = sim[i * nt + j];
+          if (!(s > 0.0)) continue;
           const double denom = col_sum[j] + row_sum[i] - s;
           const double sim_iou = denom > 0.0 + kEps ? s / denom : 0.0;
-          if (s > 0.0) pairs[gt_ids[i] * T + tr_ids[j]].potential += sim_iou;
+          const long long key = gt_ids[i] * T + tr_ids[j];
+          const auto [it, inserted] = pair_index.emplace(key, static_cast<int>(pairs.size()));
+          if (inserted) pairs.push_back(PairState{key});
+          pairs[it->second].potential += sim_iou;
+          cell_pairs.push_back(it->second);
         }
       }
     }
     for (int g : gt_ids) gt_id_count[g] += 1;
     for (int k : tr_ids) tracker_id_count[k] += 1;
   }
+  pair_index = {};
 
   // global alignment (Jaccard) score between ids
-  for (auto& [key, p] : pairs) {
-    const long long g = key / T, k = key % T;
+  for (PairState& p : pairs) {
+    const long long g = p.key / T, k = p.key % T;
     p.alignment = p.potential / (gt_id_count[g] + tracker_id_count[k] - p.potential);
   }
 
   // pass 2: per-timestep matching on alignment * similarity, counted per alpha
   std::vector<double> neg_score;
-  std::vector<PairState*> cell;
+  std::vector<int> cell;
+  size_t next_cell = 0;
   for (int t = 0; t < data.num_timesteps; ++t) {
     const auto& gt_ids = data.gt_ids[t];
     const auto& tr_ids = data.tracker_ids[t];
@@ -124,16 +136,12 @@ HotaResult EvaluateHota(const SequenceData& data) {
     }
     const auto& sim = data.similarity[t];
     neg_score.assign(sim.size(), -0.0);
-    cell.assign(sim.size(), nullptr);
-    for (int i = 0; i < ng; ++i) {
-      for (int j = 0; j < nt; ++j) {
-        const size_t c = static_cast<size_t>(i) * nt + j;
-        if (sim[c] > 0.0) {
-          PairState* p = &pairs.at(gt_ids[i] * T + tr_ids[j]);
-          cell[c] = p;
-          neg_score[c] = -(p->alignment * sim[c]);
-        }
-      }
+    cell.assign(sim.size(), -1);
+    for (size_t c = 0; c < sim.size(); ++c) {
+      if (!(sim[c] > 0.0)) continue;
+      const int p = cell_pairs[next_cell++];
+      cell[c] = p;
+      neg_score[c] = -(pairs[p].alignment * sim[c]);
     }
     const auto assignment = tracker::SolveAssignment(neg_score, ng, nt);
     for (int a = 0; a < kNumAlphas; ++a) {
@@ -144,7 +152,7 @@ HotaResult EvaluateHota(const SequenceData& data) {
         if (sim[c] >= alphas[a] - kEps) {
           ++num_matches;
           loc_sum += sim[c];
-          cell[c]->matches[a] += 1;
+          pairs[cell[c]].matches[a] += 1;
         }
       }
       res.HOTA_TP[a] += num_matches;
@@ -155,16 +163,13 @@ HotaResult EvaluateHota(const SequenceData& data) {
   }
 
   // association scores per alpha, summed over id pairs in row-major (gt, tracker) order
-  std::vector<std::pair<long long, const PairState*>> ordered;
-  ordered.reserve(pairs.size());
-  for (const auto& [key, p] : pairs) ordered.emplace_back(key, &p);
-  std::sort(ordered.begin(), ordered.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::sort(pairs.begin(), pairs.end(), [](const PairState& x, const PairState& y) { return x.key < y.key; });
   for (int a = 0; a < kNumAlphas; ++a) {
     double ass_a = 0, ass_re = 0, ass_pr = 0;
-    for (const auto& [key, p] : ordered) {
-      const double m = p->matches[a];
+    for (const PairState& p : pairs) {
+      const double m = p.matches[a];
       if (m == 0.0) continue;
-      const double gc = gt_id_count[key / T], tc = tracker_id_count[key % T];
+      const double gc = gt_id_count[p.key / T], tc = tracker_id_count[p.key % T];
       ass_a += m * (m / std::max(1.0, gc + tc - m));
       ass_re += m * (m / std::max(1.0, gc));
       ass_pr += m * (m / std::max(1.0, tc));

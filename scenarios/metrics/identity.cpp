@@ -2,7 +2,9 @@
 
 #include <algorithm>
 
-#include "tracker/core/hungarian.h"
+#include <unordered_map>
+
+#include "scenarios/metrics/sparse_matching.h"
 
 namespace ldt::metrics {
 namespace {
@@ -20,10 +22,10 @@ IdentityResult EvaluateIdentity(const SequenceData& data) {
     return res;
   }
 
-  // potential matches per (gt id, tracker id) and dets per id
-  const int G = data.num_gt_ids, T = data.num_tracker_ids;
-  std::vector<double> potential(static_cast<size_t>(G) * T, 0.0);
-  std::vector<double> gt_id_count(G, 0.0), tracker_id_count(T, 0.0);
+  // potential matches of the (gt id, tracker id) pairs that co-occur with IoU >= 0.5, and dets per id
+  const long long T = data.num_tracker_ids;
+  std::unordered_map<long long, double> potential;  // key gt * T + tracker
+  std::vector<double> gt_id_count(data.num_gt_ids, 0.0), tracker_id_count(T, 0.0);
   for (int t = 0; t < data.num_timesteps; ++t) {
     const auto& gt_ids = data.gt_ids[t];
     const auto& tr_ids = data.tracker_ids[t];
@@ -31,45 +33,29 @@ IdentityResult EvaluateIdentity(const SequenceData& data) {
     const auto& sim = data.similarity[t];
     for (size_t i = 0; i < gt_ids.size(); ++i)
       for (size_t j = 0; j < nt; ++j)
-        if (sim[i * nt + j] >= kThreshold) potential[static_cast<size_t>(gt_ids[i]) * T + tr_ids[j]] += 1;
+        if (sim[i * nt + j] >= kThreshold) potential[gt_ids[i] * T + tr_ids[j]] += 1;
     for (int g : gt_ids) gt_id_count[g] += 1;
     for (int k : tr_ids) tracker_id_count[k] += 1;
   }
 
-  // (G+T) x (G+T) cost: rows gt ids then dummy rows, columns tracker ids then dummy columns
-  const int N = G + T;
-  std::vector<double> fn(static_cast<size_t>(N) * N, 0.0), fp(static_cast<size_t>(N) * N, 0.0);
-  for (int r = G; r < N; ++r)
-    for (int c = 0; c < T; ++c) fp[static_cast<size_t>(r) * N + c] = 1e10;
-  for (int r = 0; r < G; ++r)
-    for (int c = T; c < N; ++c) fn[static_cast<size_t>(r) * N + c] = 1e10;
-  for (int g = 0; g < G; ++g) {
-    for (int c = 0; c < T; ++c) fn[static_cast<size_t>(g) * N + c] = gt_id_count[g];
-    fn[static_cast<size_t>(g) * N + T + g] = gt_id_count[g];
-  }
-  for (int k = 0; k < T; ++k) {
-    for (int r = 0; r < G; ++r) fp[static_cast<size_t>(r) * N + k] = tracker_id_count[k];
-    fp[static_cast<size_t>(k + G) * N + k] = tracker_id_count[k];
-  }
-  for (int g = 0; g < G; ++g) {
-    for (int k = 0; k < T; ++k) {
-      fn[static_cast<size_t>(g) * N + k] -= potential[static_cast<size_t>(g) * T + k];
-      fp[static_cast<size_t>(g) * N + k] -= potential[static_cast<size_t>(g) * T + k];
-    }
-  }
-  std::vector<double> cost(fn.size());
-  for (size_t k = 0; k < cost.size(); ++k) cost[k] = fn[k] + fp[k];
-
-  double idfn = 0, idfp = 0;
-  for (const auto& [r, c] : tracker::SolveAssignment(cost, N, N)) {
-    idfn += fn[static_cast<size_t>(r) * N + c];
-    idfp += fp[static_cast<size_t>(r) * N + c];
-  }
-  double total_gt = 0;
+  // TrackEval minimises IDFN + IDFP over a (G+T)^2 assignment with dummy rows and columns. A matched
+  // pair (g, k) costs gt_count(g) + tracker_count(k) - 2 potential(g, k) and an unmatched id its
+  // count, so the optimum is sum(counts) - 2 max_matching(sum of potentials): the same IDTP as any
+  // optimal dense assignment, found on the sparse graph of co-occurring pairs.
+  std::vector<WeightedEdge> edges;
+  edges.reserve(potential.size());
+  for (const auto& [key, count] : potential)
+    edges.push_back({static_cast<int>(key / T), static_cast<int>(key % T), count});
+  std::sort(edges.begin(), edges.end(), [](const WeightedEdge& x, const WeightedEdge& y) {
+    return x.left != y.left ? x.left < y.left : x.right < y.right;  // deterministic order
+  });
+  const double idtp = MaxWeightMatching(data.num_gt_ids, data.num_tracker_ids, edges).total_weight;
+  double total_gt = 0, total_tracker = 0;
   for (double c : gt_id_count) total_gt += c;
-  res.IDFN = static_cast<double>(static_cast<long long>(idfn));
-  res.IDFP = static_cast<double>(static_cast<long long>(idfp));
-  res.IDTP = static_cast<double>(static_cast<long long>(total_gt - res.IDFN));
+  for (double c : tracker_id_count) total_tracker += c;
+  res.IDTP = static_cast<double>(static_cast<long long>(idtp));
+  res.IDFN = static_cast<double>(static_cast<long long>(total_gt - idtp));
+  res.IDFP = static_cast<double>(static_cast<long long>(total_tracker - idtp));
   ComputeIdentityFinalFields(res);
   return res;
 }

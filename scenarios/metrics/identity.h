@@ -1,6 +1,8 @@
 #pragma once
 // Identity metrics (IDF1, IDR, IDP), a port of TrackEval's metrics/identity.py: one global
-// assignment of gt ids to tracker ids minimising IDFN + IDFP (a det pair counts with IoU >= 0.5).
+// assignment of gt ids to tracker ids minimising IDFN + IDFP (a det pair counts with IoU >= 0.5),
+// solved exactly on the sparse graph of co-occurring id pairs (sparse_matching.h) instead of
+// TrackEval's dense (G + T)^2 matrices: memory O(rows + pairs).
 #include "scenarios/metrics/preprocessing.h"
 
 namespace ldt::metrics {

@@ -16,12 +16,12 @@ enum class MotFileKind { kGroundTruth, kResult, kDetections };
 
 /// One row of a MOTChallenge file, as TrackEval reads it.
 struct MotRow {
-  int frame = 0;               // 1-based timestep
   long long id = 0;            // object / track id as written
   tracker::Box box;            // px
   double conf = 1.0;           // column 7 (gt: 0 = ignore); results with 6 columns get 1
-  int object_class = 1;        // column 8 truncated to int (TrackEval's class); results with < 8 columns get 1
   double visibility = -1.0;    // column 9 when present (gt visibility ratio), else -1
+  int frame = 0;               // 1-based timestep
+  int object_class = 1;        // column 8 truncated to int (TrackEval's class); results with < 8 columns get 1
   int line = 0;                // 1-based line number in the file
 };
 

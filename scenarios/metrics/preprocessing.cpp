@@ -27,13 +27,15 @@ std::vector<std::vector<int>> GroupByFrame(const MotFile& file, int num_timestep
   return out;
 }
 
-// sorted unique ids -> contiguous index
+// the distinct ids of `ids` in increasing order, and each id's index among them
 std::unordered_map<long long, int> ContiguousIds(std::vector<long long>& ids) {
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   std::unordered_map<long long, int> map;
-  map.reserve(ids.size());
-  for (size_t k = 0; k < ids.size(); ++k) map.emplace(ids[k], static_cast<int>(k));
+  for (long long id : ids) map.emplace(id, 0);
+  ids.clear();
+  ids.reserve(map.size());
+  for (const auto& [id, unused] : map) ids.push_back(id);
+  std::sort(ids.begin(), ids.end());
+  for (size_t k = 0; k < ids.size(); ++k) map[ids[k]] = static_cast<int>(k);
   return map;
 }
 
@@ -80,6 +82,7 @@ SequenceData PreprocessSequence(const MotFile& gt, const MotFile& result, int nu
   data.gt_rows.resize(num_timesteps);
   std::vector<std::vector<long long>> gt_raw_ids(num_timesteps), tr_raw_ids(num_timesteps);
   std::vector<long long> all_gt_ids, all_tr_ids;
+  std::vector<tracker::Box> tracker_boxes;  // one frame's, contiguous
 
   for (int t = 0; t < num_timesteps; ++t) {
     const auto& g = gt_by_t[t];
@@ -98,8 +101,12 @@ SequenceData PreprocessSequence(const MotFile& gt, const MotFile& result, int nu
 
     // IoU of every raw gt det with every raw tracker det
     std::vector<double> sim(static_cast<size_t>(ng) * nr);
-    for (int i = 0; i < ng; ++i)
-      for (int j = 0; j < nr; ++j) sim[i * nr + j] = tracker::IoU(gt.rows[g[i]].box, result.rows[r[j]].box);
+    tracker_boxes.clear();
+    for (int j : r) tracker_boxes.push_back(result.rows[j].box);
+    for (int i = 0; i < ng; ++i) {
+      const tracker::Box& gt_box = gt.rows[g[i]].box;
+      for (int j = 0; j < nr; ++j) sim[i * nr + j] = tracker::IoU(gt_box, tracker_boxes[j]);
+    }
 
     // tracker dets matched to a distractor gt det are removed
     std::vector<char> remove_tracker(nr, 0);
@@ -136,9 +143,13 @@ SequenceData PreprocessSequence(const MotFile& gt, const MotFile& result, int nu
       if (!remove_tracker[j]) keep_tr.push_back(j);
 
     auto& s = data.similarity[t];
-    s.resize(keep_gt.size() * keep_tr.size());
-    for (size_t a = 0; a < keep_gt.size(); ++a)
-      for (size_t b = 0; b < keep_tr.size(); ++b) s[a * keep_tr.size() + b] = sim[keep_gt[a] * nr + keep_tr[b]];
+    if (static_cast<int>(keep_gt.size()) == ng && static_cast<int>(keep_tr.size()) == nr) {
+      s = std::move(sim);  // nothing removed
+    } else {
+      s.resize(keep_gt.size() * keep_tr.size());
+      for (size_t a = 0; a < keep_gt.size(); ++a)
+        for (size_t b = 0; b < keep_tr.size(); ++b) s[a * keep_tr.size() + b] = sim[keep_gt[a] * nr + keep_tr[b]];
+    }
     for (int i : keep_gt) {
       gt_raw_ids[t].push_back(gt.rows[g[i]].id);
       data.gt_rows[t].push_back(g[i]);

@@ -12,6 +12,8 @@ double IoU(const Box& a, const Box& b) {
   const double bx2 = b.left + b.width, by2 = b.top + b.height;
   const double iw = std::max(std::min(ax2, bx2) - std::max(a.left, b.left), 0.0);
   const double ih = std::max(std::min(ay2, by2) - std::max(a.top, b.top), 0.0);
+  // disjoint boxes: TrackEval's formula gives 0 / union = 0 for them too (no division needed)
+  if (iw == 0.0 || ih == 0.0) return 0.0;
   double intersection = iw * ih;
   const double area_a = (ax2 - a.left) * (ay2 - a.top);
   const double area_b = (bx2 - b.left) * (by2 - b.top);
