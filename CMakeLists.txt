@@ -47,6 +47,7 @@ add_subdirectory(common)
 add_subdirectory(robot)
 add_subdirectory(scenes)
 add_subdirectory(sim)
+add_subdirectory(motchallenge)
 add_subdirectory(tracker)
 add_subdirectory(scenarios)
 

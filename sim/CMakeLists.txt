@@ -23,5 +23,5 @@ ldtrack_add_library(ldtrack_sim
   simulation.cpp)
 # OSMesa before MuJoCo so that GL entry points resolve to Mesa's software renderer
 target_link_libraries(ldtrack_sim PUBLIC
-  ldtrack_crowd ldtrack_lighting ldtrack_camera_model ldtrack_scenes ldtrack_robot ldtrack_common
+  ldtrack_motchallenge ldtrack_crowd ldtrack_lighting ldtrack_camera_model ldtrack_scenes ldtrack_robot ldtrack_common
   PkgConfig::OSMESA mujoco::mujoco ${OpenCV_LIBS} Eigen3::Eigen nlohmann_json::nlohmann_json)

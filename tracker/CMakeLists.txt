@@ -35,6 +35,6 @@ ldtrack_add_library(ldtrack_tracker
   detection/sim_detector.cpp
   detection/hog_detector.cpp
   runtime/compute_threads.cpp)
-target_link_libraries(ldtrack_tracker PUBLIC ldtrack_tracker_core ldtrack_common Eigen3::Eigen)
+target_link_libraries(ldtrack_tracker PUBLIC ldtrack_motchallenge ldtrack_tracker_core ldtrack_common Eigen3::Eigen)
 target_link_libraries(ldtrack_tracker PUBLIC ${OpenCV_LIBS} ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 target_compile_definitions(ldtrack_tracker PRIVATE LDTRACK_SOURCE_ROOT_DIR="${LDTRACK_SOURCE_ROOT}")

@@ -15,6 +15,7 @@
 
 #include "common/error.h"
 #include "common/text.h"
+#include "motchallenge/sequence_folders.h"
 #include "scenarios/cli/commands.h"
 #include "tracker/reid/color_histogram_embedder.h"
 #include "tracker/reid/reid_dataset.h"
@@ -45,19 +46,12 @@ struct TrainReidArgs {
 std::vector<fs::path> SequenceFolders(const std::vector<std::string>& dirs, const std::string& option) {
   std::vector<fs::path> out;
   for (const std::string& d : dirs) {
-    const fs::path dir(d);
-    if (!fs::is_directory(dir)) throw InputError(option + " " + d + ": folder does not exist");
-    if (fs::exists(dir / "gt" / "gt.txt")) {
-      out.push_back(dir);
-      continue;
+    try {
+      const std::vector<fs::path> found = mot::FindSequenceFolders(d, {"gt/gt.txt"});
+      out.insert(out.end(), found.begin(), found.end());
+    } catch (const InputError& e) {
+      throw InputError(option + " " + e.what());
     }
-    std::vector<fs::path> found;
-    for (const auto& e : fs::directory_iterator(dir))
-      if (e.is_directory() && fs::exists(e.path() / "gt" / "gt.txt")) found.push_back(e.path());
-    if (found.empty())
-      throw InputError(option + " " + d + ": no sequence (<seq>/gt/gt.txt) in this folder");
-    std::sort(found.begin(), found.end());
-    out.insert(out.end(), found.begin(), found.end());
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/progress_bar.h"
+#include "motchallenge/sequence_folders.h"
 #include "scenarios/scenario/scenario_world.h"
 #include "sim/dataset/mot_sequence_writer.h"
 
@@ -88,7 +89,7 @@ GenerateSummary GenerateDataset(const ScenarioSpec& spec, const GenerateOptions&
   // every writer restarts from the common frame so the logs stay in step
   for (size_t c = 0; c < writers.size(); ++c) {
     std::error_code ec;
-    fs::remove(out / summary.sequences[c] / "seqinfo.ini", ec);
+    fs::remove(mot::SeqInfoPath(out / summary.sequences[c]), ec);
     writers[c]->Resume(done);
   }
   summary.frames_resumed = done;

@@ -1,8 +1,6 @@
 # ldtrack_metrics: MOTChallenge evaluation (TrackEval-exact CLEAR MOT, Identity, HOTA, Count),
 # breakdowns by ground-truth attributes and per-person timelines.
 ldtrack_add_library(ldtrack_metrics
-  mot_file.cpp
-  seqinfo.cpp
   preprocessing.cpp
   clear_mot.cpp
   sparse_matching.cpp
@@ -16,5 +14,5 @@ ldtrack_add_library(ldtrack_metrics
   evaluation.cpp
   report.cpp)
 target_link_libraries(ldtrack_metrics
-  PUBLIC ldtrack_tracker_core ldtrack_common nlohmann_json::nlohmann_json
+  PUBLIC ldtrack_motchallenge ldtrack_tracker_core ldtrack_common nlohmann_json::nlohmann_json
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

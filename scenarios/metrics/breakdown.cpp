@@ -104,7 +104,7 @@ AttributeTable ReadAttributeCsv(const std::filesystem::path& path) {
 }
 
 std::vector<BinStats> ComputeBreakdown(const SequenceData& data, const ClearDetail& detail,
-                                       const MotFile& gt, const AttributeTable* attributes) {
+                                       const mot::MotFile& gt, const AttributeTable* attributes) {
   // fixed layout: visibility (4), occluder (5), lighting (3), pose (5)
   std::vector<BinStats> bins;
   for (const auto& b : kVisibilityBins) bins.push_back({"visibility", b});
@@ -128,7 +128,7 @@ std::vector<BinStats> ComputeBreakdown(const SequenceData& data, const ClearDeta
 
   for (int t = 0; t < data.num_timesteps; ++t) {
     for (size_t i = 0; i < data.gt_ids[t].size(); ++i) {
-      const MotRow& row = gt.rows[data.gt_rows[t][i]];
+      const mot::MotRow& row = gt.rows[data.gt_rows[t][i]];
       const GtAttributes* a = nullptr;
       if (attributes) {
         const auto it = attributes->find({row.frame, row.id});

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "scenarios/metrics/clear_mot.h"
-#include "scenarios/metrics/mot_file.h"
+#include "motchallenge/mot_file.h"
 #include "scenarios/metrics/preprocessing.h"
 
 namespace ldt::metrics {
@@ -48,7 +48,7 @@ struct BinStats {
 /// Visibility comes from `attributes` when given, else from the gt file's visibility column
 /// (rows with visibility < 0 fall in no visibility bin); the other groups need `attributes`.
 std::vector<BinStats> ComputeBreakdown(const SequenceData& data, const ClearDetail& detail,
-                                       const MotFile& gt, const AttributeTable* attributes);
+                                       const mot::MotFile& gt, const AttributeTable* attributes);
 
 /// Sums bins of several sequences (same group/bin layout) into one list.
 std::vector<BinStats> CombineBreakdowns(const std::vector<std::vector<BinStats>>& per_sequence);

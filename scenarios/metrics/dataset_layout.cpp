@@ -5,20 +5,23 @@
 
 #include "common/error.h"
 #include "common/text.h"
+#include "motchallenge/sequence_folders.h"
 
 namespace fs = std::filesystem;
 
 namespace ldt::metrics {
 namespace {
 
-// a sequence folder is one with gt/gt.txt inside
+// a sequence folder is one with gt/gt.txt inside; searched `depth` levels down, as TrackEval's
+// layouts nest them (gt/mot_challenge/<benchmark>-<split>/<seq>/gt/gt.txt)
 void FindGtSequences(const fs::path& dir, int depth, std::map<std::string, fs::path>& out) {
-  if (fs::is_regular_file(dir / "gt" / "gt.txt")) {
+  const fs::path gt = mot::GroundTruthPath(dir);
+  if (fs::is_regular_file(gt)) {
     const std::string name = dir.filename().string();
     if (out.count(name))
       throw InputError("ground truth: sequence '" + name + "' found twice: " + out[name].string() + " and " +
-                       (dir / "gt" / "gt.txt").string());
-    out[name] = dir / "gt" / "gt.txt";
+                       gt.string());
+    out[name] = gt;
   }
   if (depth == 0) return;
   std::vector<fs::path> children;
@@ -115,7 +118,7 @@ std::vector<SequenceInput> ResolveSequences(const fs::path& gt, const fs::path& 
   for (auto& s : out) {
     const fs::path gt_dir = fs::absolute(s.gt_file).parent_path();
     const fs::path seq_dir = gt_dir.filename() == "gt" ? gt_dir.parent_path() : gt_dir;
-    if (fs::is_regular_file(seq_dir / "seqinfo.ini")) s.seqinfo = seq_dir / "seqinfo.ini";
+    if (fs::is_regular_file(mot::SeqInfoPath(seq_dir))) s.seqinfo = mot::SeqInfoPath(seq_dir);
     if (fs::is_regular_file(gt_dir / "extra.csv")) s.extra_csv = gt_dir / "extra.csv";
   }
   return out;

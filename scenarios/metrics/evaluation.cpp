@@ -2,12 +2,12 @@
 
 #include <algorithm>
 
-#include "scenarios/metrics/seqinfo.h"
+#include "motchallenge/seqinfo.h"
 
 namespace ldt::metrics {
 
-int SequenceLength(const SequenceInput& input, const MotFile& gt, const MotFile& result) {
-  if (input.seqinfo) return ReadSeqInfo(*input.seqinfo).seq_length;
+int SequenceLength(const SequenceInput& input, const mot::MotFile& gt, const mot::MotFile& result) {
+  if (input.seqinfo) return mot::ReadSeqInfo(*input.seqinfo).seq_length;
   return std::max(gt.max_frame, result.max_frame);
 }
 
@@ -20,8 +20,8 @@ EvaluationReport Evaluate(const std::vector<SequenceInput>& inputs, const EvalOp
   std::vector<SequenceMetrics> all;
   std::vector<std::vector<BinStats>> all_bins;
   for (const auto& input : inputs) {
-    const MotFile gt = ReadMotFile(input.gt_file, MotFileKind::kGroundTruth);
-    const MotFile res = ReadMotFile(input.result_file, MotFileKind::kResult);
+    const mot::MotFile gt = mot::ReadMotFile(input.gt_file, mot::MotFileKind::kGroundTruth);
+    const mot::MotFile res = mot::ReadMotFile(input.result_file, mot::MotFileKind::kResult);
     const int length = SequenceLength(input, gt, res);
     const SequenceData data = PreprocessSequence(gt, res, length, options.benchmark, input.name);
     SequenceEvaluation ev;

@@ -36,7 +36,7 @@ struct EvaluationReport {
 };
 
 /// Sequence length: seqinfo.ini's seqLength when present, else the largest frame in gt or results.
-int SequenceLength(const SequenceInput& input, const MotFile& gt, const MotFile& result);
+int SequenceLength(const SequenceInput& input, const mot::MotFile& gt, const mot::MotFile& result);
 
 /// Evaluates the sequences (see SequenceInput); throws ldt::InputError for bad files.
 EvaluationReport Evaluate(const std::vector<SequenceInput>& inputs, const EvalOptions& options,

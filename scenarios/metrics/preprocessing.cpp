@@ -13,10 +13,10 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // rows of a file grouped by timestep (indices into file.rows, file order)
-std::vector<std::vector<int>> GroupByFrame(const MotFile& file, int num_timesteps) {
+std::vector<std::vector<int>> GroupByFrame(const mot::MotFile& file, int num_timesteps) {
   std::vector<std::vector<int>> out(num_timesteps);
   for (size_t k = 0; k < file.rows.size(); ++k) {
-    const MotRow& row = file.rows[k];
+    const mot::MotRow& row = file.rows[k];
     if (row.frame > num_timesteps) {
       throw InputError(file.path + ":" + std::to_string(row.line) + ": frame " +
                        std::to_string(row.frame) + " is beyond the sequence length " +
@@ -59,7 +59,7 @@ std::string BenchmarkName(Benchmark benchmark) {
   return "MOT17";
 }
 
-SequenceData PreprocessSequence(const MotFile& gt, const MotFile& result, int num_timesteps,
+SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& result, int num_timesteps,
                                 Benchmark benchmark, const std::string& name) {
   LDT_CHECK(num_timesteps >= 0, "negative sequence length");
   const bool remove_distractors = benchmark != Benchmark::kMOT15;
@@ -91,7 +91,7 @@ SequenceData PreprocessSequence(const MotFile& gt, const MotFile& result, int nu
 
     // evaluation is only valid for the pedestrian class
     for (int j : r) {
-      const MotRow& row = result.rows[j];
+      const mot::MotRow& row = result.rows[j];
       if (row.object_class > 1) {
         throw InputError(result.path + ":" + std::to_string(row.line) + ": class " +
                          std::to_string(row.object_class) +
@@ -112,7 +112,7 @@ SequenceData PreprocessSequence(const MotFile& gt, const MotFile& result, int nu
     std::vector<char> remove_tracker(nr, 0);
     if (remove_distractors && ng > 0 && nr > 0) {
       for (int i : g) {
-        const MotRow& row = gt.rows[i];
+        const mot::MotRow& row = gt.rows[i];
         if (row.object_class < 1 || row.object_class > 13) {
           throw InputError(gt.path + ":" + std::to_string(row.line) + ": gt class " +
                            std::to_string(row.object_class) + " is not a MOTChallenge class (1..13); " +
@@ -134,7 +134,7 @@ SequenceData PreprocessSequence(const MotFile& gt, const MotFile& result, int nu
     // the pedestrian class
     std::vector<int> keep_gt, keep_tr;
     for (int i = 0; i < ng; ++i) {
-      const MotRow& row = gt.rows[g[i]];
+      const mot::MotRow& row = gt.rows[g[i]];
       const bool zero_marked = static_cast<long long>(row.conf) == 0;
       const bool keep = remove_distractors ? (!zero_marked && row.object_class == kPedestrian) : !zero_marked;
       if (keep) keep_gt.push_back(i);

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/metrics/mot_file.h"
+#include "motchallenge/mot_file.h"
 
 namespace ldt::metrics {
 
@@ -33,7 +33,7 @@ struct SequenceData {
   std::vector<std::vector<int>> gt_ids;        // [timestep][det]
   std::vector<std::vector<int>> tracker_ids;   // [timestep][det]
   std::vector<std::vector<double>> similarity; // [timestep][gt det * n_tracker + tracker det]
-  std::vector<std::vector<int>> gt_rows;       // [timestep][det] -> index into the gt MotFile rows
+  std::vector<std::vector<int>> gt_rows;       // [timestep][det] -> index into the gt mot::MotFile rows
   std::vector<long long> gt_original_ids;      // [gt index] -> id in the file
   std::vector<long long> tracker_original_ids; // [tracker index] -> id in the file
 };
@@ -41,7 +41,7 @@ struct SequenceData {
 /// Builds SequenceData from the raw files. `num_timesteps` is the sequence length (seqinfo.ini);
 /// a row with a frame beyond it is an ldt::InputError, and so are a tracker class > 1 (TrackEval:
 /// only pedestrians are evaluated) and, with distractor removal, a gt class outside 1..13.
-SequenceData PreprocessSequence(const MotFile& gt, const MotFile& result, int num_timesteps,
+SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& result, int num_timesteps,
                                 Benchmark benchmark, const std::string& name);
 
 }  // namespace ldt::metrics

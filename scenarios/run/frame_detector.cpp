@@ -4,6 +4,7 @@
 
 #include "common/error.h"
 #include "common/text.h"
+#include "motchallenge/sequence_folders.h"
 #include "tracker/detection/hog_detector.h"
 #include "tracker/detection/sim_detector.h"
 #include "tracker/ldtrack/ld_tracker.h"
@@ -78,9 +79,9 @@ void CheckDetectorInputs(const std::string& name, const std::vector<SequenceDesc
   CheckDetectorOptions(name, online, 0.0);
   for (const SequenceDesc& d : sequences) {
     if (name == "public" && !d.has_detections)
-      throw InputError((d.dir / "det" / "det.txt").string() + ": missing (--detector public reads it)");
+      throw InputError(mot::DetectionsPath(d.dir).string() + ": missing (--detector public reads it)");
     if (name == "sim" && !d.has_ground_truth)
-      throw InputError((d.dir / "gt" / "gt.txt").string() +
+      throw InputError(mot::GroundTruthPath(d.dir).string() +
                        ": missing (--detector sim makes its detections from the ground truth; use "
                        "--detector public for det/det.txt)");
     if (DetectorNeedsImages(name) && !d.has_images)

@@ -11,20 +11,16 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/text.h"
+#include "motchallenge/mot_file.h"
+#include "motchallenge/mot_writer.h"
+#include "motchallenge/seqinfo.h"
+#include "motchallenge/sequence_folders.h"
 #include "scenarios/generate/generate_dataset.h"
-#include "scenarios/metrics/mot_file.h"
 #include "scenarios/scenario/scenario_world.h"
 #include "sim/dataset/mot_sequence_writer.h"
 
 namespace ldt::scenarios {
 namespace fs = std::filesystem;
-
-double RoundAsWritten(double value, int decimals) {
-  // the same text round trip as the writers' printf, so online and --data agree to the bit
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", decimals, value);
-  return std::strtod(buf, nullptr);
-}
 
 namespace {
 
@@ -72,24 +68,24 @@ class OnlineSource : public FrameSource {
       f.truth.camera = sequences_[c].camera;
       f.truth.image_width = sequences_[c].width;
       f.truth.image_height = sequences_[c].height;
-      f.truth.lighting = std::clamp(RoundAsWritten(record.lighting, 4), 0.0, 1.0);
+      f.truth.lighting = std::clamp(mot::RoundAsWritten(record.lighting, 4), 0.0, 1.0);
       for (const sim::PersonTruth& p : record.people) {
         // values as gt.txt (%.2f boxes, %.4f visibility) and extra.csv (%.0f visible box) hold them
         tracker::GroundTruthObject o;
         o.id = p.id;
-        o.full_box = {RoundAsWritten(p.full_box.x1, 2), RoundAsWritten(p.full_box.y1, 2),
-                      RoundAsWritten(p.full_box.Width(), 2), RoundAsWritten(p.full_box.Height(), 2)};
-        o.visible_box = {RoundAsWritten(p.visible_box.x1, 0), RoundAsWritten(p.visible_box.y1, 0),
-                         RoundAsWritten(p.visible_box.Width(), 0), RoundAsWritten(p.visible_box.Height(), 0)};
-        o.visibility = RoundAsWritten(p.visibility, 4);
-        o.distance_m = RoundAsWritten(p.distance_m, 3);
+        o.full_box = {mot::RoundAsWritten(p.full_box.x1, 2), mot::RoundAsWritten(p.full_box.y1, 2),
+                      mot::RoundAsWritten(p.full_box.Width(), 2), mot::RoundAsWritten(p.full_box.Height(), 2)};
+        o.visible_box = {mot::RoundAsWritten(p.visible_box.x1, 0), mot::RoundAsWritten(p.visible_box.y1, 0),
+                         mot::RoundAsWritten(p.visible_box.Width(), 0), mot::RoundAsWritten(p.visible_box.Height(), 0)};
+        o.visibility = mot::RoundAsWritten(p.visibility, 4);
+        o.distance_m = mot::RoundAsWritten(p.distance_m, 3);
         // what the final image shows of the person, as extra.csv holds it (%.2f, noise %.3f)
-        o.luminance = RoundAsWritten(p.appearance.luminance, 2);
-        o.background_luminance = RoundAsWritten(p.appearance.background_luminance, 2);
-        o.contrast = RoundAsWritten(p.appearance.contrast, 2);
-        o.noise = RoundAsWritten(p.appearance.noise, 3);
+        o.luminance = mot::RoundAsWritten(p.appearance.luminance, 2);
+        o.background_luminance = mot::RoundAsWritten(p.appearance.background_luminance, 2);
+        o.contrast = mot::RoundAsWritten(p.appearance.contrast, 2);
+        o.noise = mot::RoundAsWritten(p.appearance.noise, 3);
         f.truth.objects.push_back(o);
-        f.gt_class.push_back(p.visibility < spec_.output.min_visibility ? 8 : 1);
+        f.gt_class.push_back(mot::GroundTruthClass(p.visibility, spec_.output.min_visibility));
       }
     }
     return out;
@@ -148,26 +144,6 @@ struct DatasetSequence {
   std::map<int, std::vector<tracker::Detection>> detections;  // frame -> det/det.txt rows
 };
 
-// key=value lines of seqinfo.ini
-std::map<std::string, std::string> IniValues(const std::string& text) {
-  std::map<std::string, std::string> values;
-  for (const std::string& raw : Split(text, '\n')) {
-    const std::string line = Trim(raw);
-    const size_t eq = line.find('=');
-    if (line.empty() || line[0] == '[' || line[0] == ';' || eq == std::string::npos) continue;
-    values[Trim(line.substr(0, eq))] = Trim(line.substr(eq + 1));
-  }
-  return values;
-}
-
-int IniInt(const std::map<std::string, std::string>& values, const std::string& key, const fs::path& file) {
-  const auto it = values.find(key);
-  if (it == values.end()) throw InputError(file.string() + ": " + key + " missing");
-  const auto v = ParseInt(it->second);
-  if (!v || *v < 1) throw InputError(file.string() + ": " + key + " must be a positive integer, got '" + it->second + "'");
-  return static_cast<int>(*v);
-}
-
 double Field(const std::vector<std::string>& f, size_t k, const std::string& name, const std::string& where) {
   const auto v = k < f.size() ? ParseDouble(f[k]) : std::nullopt;
   if (!v || !std::isfinite(*v))
@@ -176,66 +152,46 @@ double Field(const std::vector<std::string>& f, size_t k, const std::string& nam
 }
 
 void ReadSequence(DatasetSequence* s, int max_frames) {
-  const fs::path seqinfo = s->dir / "seqinfo.ini";
+  const fs::path seqinfo = mot::SeqInfoPath(s->dir);
   if (!fs::is_regular_file(seqinfo))
     throw InputError(s->dir.string() + ": malformed sequence folder: seqinfo.ini missing (an unfinished `ldtrack generate` run?)");
-  s->seqinfo_text = ReadFile(seqinfo);
-  const auto ini = IniValues(s->seqinfo_text);
-  s->desc.length = IniInt(ini, "seqLength", seqinfo);
-  s->desc.width = IniInt(ini, "imWidth", seqinfo);
-  s->desc.height = IniInt(ini, "imHeight", seqinfo);
-  if (ini.count("frameRate")) {
-    const auto fps = ParseDouble(ini.at("frameRate"));
-    if (!fps || !(*fps > 0)) throw InputError(seqinfo.string() + ": frameRate must be a positive number");
-    s->desc.fps = *fps;
-  }
-  if (ini.count("imDir")) s->image_dir = ini.at("imDir");
-  if (ini.count("imExt")) s->image_ext = ini.at("imExt");
+  mot::SeqInfo info = mot::ReadSeqInfo(seqinfo);
+  s->desc.length = info.seq_length;
+  s->desc.width = info.RequireWidth();
+  s->desc.height = info.RequireHeight();
+  if (info.frame_rate > 0) s->desc.fps = info.frame_rate;
+  s->image_dir = info.image_dir;
+  s->image_ext = info.image_ext;
   s->desc.has_images = fs::is_directory(s->dir / s->image_dir);
   if (max_frames > 0 && max_frames < s->desc.length) {
-    s->desc.length = max_frames;
-    // the truncated sequence's seqinfo.ini says its new length
-    std::string text;
-    for (const std::string& line : Split(s->seqinfo_text, '\n')) {
-      if (line.empty()) continue;
-      text += (Trim(line).rfind("seqLength", 0) == 0 ? "seqLength=" + std::to_string(max_frames) : line) + "\n";
-    }
-    s->seqinfo_text = text;
+    s->desc.length = max_frames;  // the truncated sequence's seqinfo.ini says its new length
+    info.seq_length = max_frames;
   }
-
+  if (info.name.empty()) info.name = s->dir.filename().string();
+  s->seqinfo_text = mot::FormatSeqInfo(info);
   // det/det.txt (optional, MOTChallenge public detections): frame,id,left,top,width,height,score
-  const fs::path det_path = s->dir / "det" / "det.txt";
+  const fs::path det_path = mot::DetectionsPath(s->dir);
   s->desc.has_detections = fs::is_regular_file(det_path);
   if (s->desc.has_detections) {
-    const metrics::MotFile det = metrics::ReadMotFile(det_path, metrics::MotFileKind::kDetections);
-    for (const metrics::MotRow& row : det.rows) {
+    const mot::MotFile det = mot::ReadMotFile(det_path, mot::MotFileKind::kDetections);
+    for (const mot::MotRow& row : det.rows) {
       if (row.frame > s->desc.length) continue;
       s->detections[row.frame].push_back(tracker::Detection{row.box, row.conf, 1, {}});
     }
   }
 
-  // gt.txt: frame,id,left,top,width,height,conf,class,visibility
-  const fs::path gt_path = s->dir / "gt" / "gt.txt";
+  // gt.txt: frame,id,left,top,width,height,conf,class[,visibility]
+  const fs::path gt_path = mot::GroundTruthPath(s->dir);
   s->desc.has_ground_truth = fs::is_regular_file(gt_path);
   if (!s->desc.has_ground_truth) return;
-  const std::vector<std::string> lines = Split(ReadFile(gt_path), '\n');
-  static const char* kGt[9] = {"frame", "id", "left", "top", "width", "height", "conf", "class", "visibility"};
-  for (size_t n = 0; n < lines.size(); ++n) {
-    const std::string line = Trim(lines[n]);
-    if (line.empty()) continue;
-    const std::string where = gt_path.string() + ":" + std::to_string(n + 1);
-    const std::vector<std::string> f = Split(line, ',');
-    if (f.size() < 9)
-      throw InputError(where + ": expected 9 fields (frame,id,left,top,width,height,conf,class,visibility), got " +
-                       std::to_string(f.size()));
-    double v[9];
-    for (int k = 0; k < 9; ++k) v[k] = Field(f, k, kGt[k], where);
-    const int frame = static_cast<int>(v[0]);
-    if (frame < 1 || frame != v[0]) throw InputError(where + ": field 'frame' must be an integer >= 1");
-    if (v[4] < 0 || v[5] < 0) throw InputError(where + ": negative box size");
-    if (frame > s->desc.length) continue;
-    s->gt_lines.push_back(line);
-    s->gt[frame].push_back(GtRow{static_cast<int>(v[1]), {v[2], v[3], v[4], v[5]}, static_cast<int>(v[7]), v[8]});
+  const std::string gt_text = ReadFile(gt_path);
+  const mot::MotFile gt = mot::ParseMotText(gt_text, gt_path.string(), mot::MotFileKind::kGroundTruth);
+  const std::vector<std::string> lines = Split(gt_text, '\n');
+  for (const mot::MotRow& row : gt.rows) {
+    if (row.frame > s->desc.length) continue;
+    s->gt_lines.push_back(Trim(lines[row.line - 1]));
+    s->gt[row.frame].push_back(GtRow{static_cast<int>(row.id), row.box, row.object_class,
+                                     row.visibility < 0 ? 1.0 : row.visibility});
   }
 
   // extra.csv (optional): visible boxes, lighting and distance by column name
@@ -313,18 +269,13 @@ class DatasetSource : public FrameSource {
     }
     // one sequence folder, or a folder of them
     std::vector<fs::path> dirs;
-    if (fs::exists(dir / "gt" / "gt.txt") || fs::exists(dir / "seqinfo.ini")) {
-      dirs.push_back(dir);
-    } else {
-      for (const auto& e : fs::directory_iterator(dir))
-        if (e.is_directory() && (fs::exists(e.path() / "gt") || fs::exists(e.path() / "seqinfo.ini")))
-          dirs.push_back(e.path());
-      std::sort(dirs.begin(), dirs.end());
-    }
-    if (dirs.empty())
+    try {
+      dirs = mot::FindSequenceFolders(dir, {"seqinfo.ini", "gt"});
+    } catch (const InputError&) {
       throw InputError("--data " + dir.string() +
                        ": malformed dataset folder: no sequence (<seq>/seqinfo.ini, with gt/gt.txt, "
                        "det/det.txt or img1/) in it");
+    }
     scenario_ = scenario.empty() ? dir.filename().string() : scenario;
     seed_ = seed ? *seed : recorded_seed ? *recorded_seed : 1;
     if (!seed && !recorded_seed)
@@ -407,11 +358,11 @@ class DatasetSource : public FrameSource {
   void FinishGroundTruth() override {
     for (const DatasetSequence& s : sequences_) {
       const fs::path out = gt_root_ / s.desc.name;
-      WriteFileAtomic(out / "seqinfo.ini", s.seqinfo_text);
+      WriteFileAtomic(mot::SeqInfoPath(out), s.seqinfo_text);
       if (!s.desc.has_ground_truth) continue;
       std::string gt;
       for (const std::string& line : s.gt_lines) gt += line + "\n";
-      WriteFileAtomic(out / "gt" / "gt.txt", gt);
+      WriteFileAtomic(mot::GroundTruthPath(out), gt);
       if (s.has_extra) {
         std::string extra = s.extra_header + "\n";
         for (const std::string& line : s.extra_lines) extra += line + "\n";

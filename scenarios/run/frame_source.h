@@ -70,7 +70,4 @@ std::unique_ptr<FrameSource> MakeDatasetSource(const std::filesystem::path& dir,
                                                std::optional<uint64_t> seed,
                                                const std::filesystem::path& gt_root);
 
-/// Rounds a value as the gt files store it (`decimals` digits after the point).
-double RoundAsWritten(double value, int decimals);
-
 }  // namespace ldt::scenarios

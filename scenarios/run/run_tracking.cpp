@@ -13,6 +13,8 @@
 #include "common/error.h"
 #include "common/progress_bar.h"
 #include "common/text.h"
+#include "motchallenge/mot_writer.h"
+#include "motchallenge/sequence_folders.h"
 #include "scenarios/metrics/evaluation.h"
 #include "scenarios/metrics/report.h"
 #include "scenarios/run/frame_detector.h"
@@ -41,13 +43,6 @@ bool IsEmptyFolder(const fs::path& p) {
 }
 
 // one MOTChallenge result row: frame,id,left,top,width,height,score,-1,-1,-1
-void AppendRow(std::string* out, int frame, const tracker::Track& t) {
-  char buf[160];
-  std::snprintf(buf, sizeof(buf), "%d,%d,%.2f,%.2f,%.2f,%.2f,%.4f,-1,-1,-1\n", frame, t.id, t.box.left, t.box.top,
-                t.box.width, t.box.height, t.score);
-  *out += buf;
-}
-
 // removes the partial folder (and OUT when this run created it) unless the run finished
 class PartialOutput {
  public:
@@ -175,7 +170,7 @@ RunSummary RunTracking(const RunOptions& o) {
       summary.detector_seconds += Since(start);
       if (o.save_detections)
         for (size_t k = 0; k < detections.size(); ++k)
-          AppendRow(&detection_rows[s], frame, tracker::Track{static_cast<int>(k) + 1, detections[k].box, detections[k].score});
+          mot::AppendResultRow(&detection_rows[s], frame, static_cast<int>(k) + 1, detections[k].box, detections[k].score);
       tracker::FrameInput input;
       input.image = frames[s].image.empty() ? nullptr : &frames[s].image;
       input.detections = std::move(detections);
@@ -185,7 +180,7 @@ RunSummary RunTracking(const RunOptions& o) {
         const std::vector<tracker::Track> tracks = trackers[t][s]->Update(input);
         summary.trackers[t].seconds += Since(start);
         ++summary.trackers[t].frames;
-        for (const tracker::Track& track : tracks) AppendRow(&rows[t][s], frame, track);
+        for (const tracker::Track& track : tracks) mot::AppendResultRow(&rows[t][s], frame, track.id, track.box, track.score);
         if (video && t == video_t)
           videos[s]->Write(frames[s], tracks, o.trackers[t] + " / " + o.detector + "  frame " + std::to_string(frame));
       }
@@ -228,9 +223,9 @@ RunSummary RunTracking(const RunOptions& o) {
       if (!d.has_ground_truth) continue;
       metrics::SequenceInput in;
       in.name = d.name;
-      in.gt_file = work / "gt" / d.name / "gt" / "gt.txt";
+      in.gt_file = mot::GroundTruthPath(work / "gt" / d.name);
       in.result_file = work / "trackers" / o.trackers[t] / "data" / (d.name + ".txt");
-      in.seqinfo = work / "gt" / d.name / "seqinfo.ini";
+      in.seqinfo = mot::SeqInfoPath(work / "gt" / d.name);
       if (fs::exists(work / "gt" / d.name / "gt" / "extra.csv")) in.extra_csv = work / "gt" / d.name / "gt" / "extra.csv";
       inputs.push_back(in);
     }

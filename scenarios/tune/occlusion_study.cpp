@@ -9,6 +9,8 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/text.h"
+#include "motchallenge/mot_file.h"
+#include "motchallenge/sequence_folders.h"
 #include "scenarios/tune/tune_cache.h"
 #include "scenarios/tune/tune_outputs.h"
 
@@ -59,12 +61,11 @@ cv::Mat SeriesPlot(const std::string& title, const std::vector<std::string>& x_l
 }  // namespace
 
 int LongestOcclusion(const fs::path& gt_file) {
-  // frame,id,left,top,width,height,conf,class,visibility
-  std::map<int, std::vector<std::pair<int, double>>> rows;
-  for (const std::string& line : Split(ReadFile(gt_file), '\n')) {
-    const auto cells = Split(line, ',');
-    if (cells.size() < 9) continue;
-    rows[static_cast<int>(*ParseInt(cells[1]))].push_back({static_cast<int>(*ParseInt(cells[0])), *ParseDouble(cells[8])});
+  // (frame, visibility) of each person, from frame,id,left,top,width,height,conf,class,visibility
+  std::map<long long, std::vector<std::pair<int, double>>> rows;
+  for (const mot::MotRow& row : mot::ReadMotFile(gt_file, mot::MotFileKind::kGroundTruth).rows) {
+    if (row.visibility < 0) continue;  // no visibility column
+    rows[row.id].push_back({row.frame, row.visibility});
   }
   int longest = 0;
   for (auto& [id, r] : rows) {
@@ -110,7 +111,7 @@ std::string RunOcclusionStudy(const OcclusionStudyOptions& o) {
   CaptureOptions capture;
   const fs::path calib = o.tune.out / "calibration";
   const CachedScenario c = CaptureScenario(RetimeCrossing(base, 1.0), RunConfig{}, capture, calib / "gt");
-  const int frames_at_1mps = LongestOcclusion(calib / "gt" / c.sequences.front().desc.name / "gt" / "gt.txt");
+  const int frames_at_1mps = LongestOcclusion(mot::GroundTruthPath(calib / "gt" / c.sequences.front().desc.name));
   if (frames_at_1mps < 1) throw InputError(base.source + ": no full occlusion found at 1 m/s (is it a crossing scenario?)");
 
   const GridAxis& axis = o.tune.axes.front();

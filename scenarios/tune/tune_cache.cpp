@@ -5,6 +5,7 @@
 
 #include "common/error.h"
 #include "common/progress_bar.h"
+#include "motchallenge/sequence_folders.h"
 #include "scenarios/run/frame_detector.h"
 #include "tracker/reid/embedder_factory.h"
 
@@ -73,7 +74,7 @@ CachedScenario CaptureDataset(const std::filesystem::path& dir, int max_frames, 
   CheckDetectorInputs(o.detector, source->Sequences(), false);
   for (const SequenceDesc& d : source->Sequences()) {
     if (!d.has_ground_truth)
-      throw InputError((d.dir / "gt" / "gt.txt").string() + ": missing (tune scores every sequence)");
+      throw InputError(mot::GroundTruthPath(d.dir).string() + ": missing (tune scores every sequence)");
     if ((o.keep_images || o.embed) && !d.has_images)
       throw InputError(d.dir.string() + ": no image folder (img1/): the tuned tracker reads the images");
   }

@@ -8,6 +8,8 @@
 #include "common/error.h"
 #include "common/progress_bar.h"
 #include "common/text.h"
+#include "motchallenge/mot_writer.h"
+#include "motchallenge/sequence_folders.h"
 #include "scenarios/metrics/evaluation.h"
 #include "scenarios/regress/regress.h"
 #include "scenarios/run/frame_detector.h"
@@ -22,13 +24,6 @@ namespace fs = std::filesystem;
 namespace {
 using Clock = std::chrono::steady_clock;
 double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-void AppendRow(std::string* out, int frame, const tracker::Track& t) {
-  char buf[160];
-  std::snprintf(buf, sizeof(buf), "%d,%d,%.2f,%.2f,%.2f,%.2f,%.4f,-1,-1,-1\n", frame, t.id, t.box.left, t.box.top,
-                t.box.width, t.box.height, t.score);
-  *out += buf;
-}
 
 // LDTrack's network, loaded once per tune run (empty for the baselines)
 struct LdModel {
@@ -65,15 +60,16 @@ std::vector<metrics::SequenceInput> TrackScenario(const CachedScenario& c, const
           ld != nullptr && !seq.memories.empty()
               ? ld->UpdateFromMemory(seq.memories[f], seq.desc.width, seq.desc.height)
               : t->Update(input);
-      for (const tracker::Track& track : tracks) AppendRow(&rows, static_cast<int>(f) + 1, track);
+      for (const tracker::Track& track : tracks)
+        mot::AppendResultRow(&rows, static_cast<int>(f) + 1, track.id, track.box, track.score);
     }
     const fs::path result = work / (seq.desc.name + ".txt");
     WriteFileAtomic(result, rows);
     metrics::SequenceInput in;
     in.name = seq.desc.name;
-    in.gt_file = c.gt_root / seq.desc.name / "gt" / "gt.txt";
+    in.gt_file = mot::GroundTruthPath(c.gt_root / seq.desc.name);
     in.result_file = result;
-    in.seqinfo = c.gt_root / seq.desc.name / "seqinfo.ini";
+    in.seqinfo = mot::SeqInfoPath(c.gt_root / seq.desc.name);
     inputs.push_back(in);
   }
   return inputs;

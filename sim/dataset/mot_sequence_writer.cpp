@@ -8,6 +8,9 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "motchallenge/mot_writer.h"
+#include "motchallenge/seqinfo.h"
+#include "motchallenge/sequence_folders.h"
 
 namespace ldt::sim {
 namespace fs = std::filesystem;
@@ -36,7 +39,7 @@ std::string AppearanceColumns(const ImageAppearance& a) {
 namespace {
 
 bool IsDistractor(const PersonTruth& p, const GtRules& rules) {
-  return p.visibility < rules.min_visibility;
+  return mot::GroundTruthClass(p.visibility, rules.min_visibility) == mot::kDistractorClass;
 }
 
 }  // namespace
@@ -47,7 +50,7 @@ MotSequenceWriter::MotSequenceWriter(fs::path dir, SequenceInfo info, GtRules ru
   fs::create_directories(dir_ / "gt");
 }
 
-bool MotSequenceWriter::IsFinished(const fs::path& dir) { return fs::exists(dir / "seqinfo.ini"); }
+bool MotSequenceWriter::IsFinished(const fs::path& dir) { return fs::exists(mot::SeqInfoPath(dir)); }
 
 int MotSequenceWriter::Resume(int max_frames) {
   records_.clear();
@@ -86,23 +89,21 @@ void MotSequenceWriter::WriteFrame(const cv::Mat& bgr, const FrameRecord& record
 }
 
 std::string MotSequenceWriter::GtText(const std::vector<FrameRecord>& records, const GtRules& rules) {
-  std::ostringstream gt;
+  std::string gt;
   for (const auto& r : records) {
     for (const auto& p : r.people) {
-      const bool distractor = IsDistractor(p, rules);
-      gt << r.frame << "," << p.id << "," << Fmt("%.2f", p.full_box.x1) << ","
-         << Fmt("%.2f", p.full_box.y1) << "," << Fmt("%.2f", p.full_box.Width()) << ","
-         << Fmt("%.2f", p.full_box.Height()) << "," << (distractor ? 0 : 1) << ","
-         << (distractor ? 8 : 1) << "," << Fmt("%.4f", p.visibility) << "\n";
+      mot::AppendGroundTruthRow(&gt, r.frame, p.id,
+                                tracker::Box{p.full_box.x1, p.full_box.y1, p.full_box.Width(), p.full_box.Height()},
+                                mot::GroundTruthClass(p.visibility, rules.min_visibility), p.visibility);
     }
   }
-  return gt.str();
+  return gt;
 }
 
 void MotSequenceWriter::Finish() {
   LDT_CHECK(static_cast<int>(records_.size()) == info_.length,
             "sequence " << info_.name << " has " << records_.size() << " of " << info_.length << " frames");
-  WriteFileAtomic(dir_ / "gt" / "gt.txt", GtText(records_, rules_));
+  WriteFileAtomic(mot::GroundTruthPath(dir_), GtText(records_, rules_));
 
   // breakdown attributes (first columns as the evaluator reads them)
   std::ostringstream extra;
@@ -149,11 +150,13 @@ void MotSequenceWriter::Finish() {
       {"categories", {{{"id", 1}, {"name", "person"}}}}};
   WriteFileAtomic(dir_ / "annotations.coco.json", coco.dump());
 
-  std::ostringstream ini;
-  ini << "[Sequence]\nname=" << info_.name << "\nimDir=img1\nframeRate=" << Fmt("%g", info_.frame_rate)
-      << "\nseqLength=" << info_.length << "\nimWidth=" << info_.width << "\nimHeight=" << info_.height
-      << "\nimExt=.jpg\n";
-  WriteFileAtomic(dir_ / "seqinfo.ini", ini.str());
+  mot::SeqInfo ini;
+  ini.name = info_.name;
+  ini.frame_rate = info_.frame_rate;
+  ini.seq_length = info_.length;
+  ini.image_width = info_.width;
+  ini.image_height = info_.height;
+  WriteFileAtomic(mot::SeqInfoPath(dir_), mot::FormatSeqInfo(ini));
 }
 
 void MotSequenceWriter::RemoveProgressLog() {

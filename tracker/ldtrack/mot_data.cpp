@@ -2,13 +2,15 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.h"
-#include "common/text.h"
+#include "motchallenge/mot_file.h"
+#include "motchallenge/mot_writer.h"
+#include "motchallenge/seqinfo.h"
+#include "motchallenge/sequence_folders.h"
 
 namespace ldt::tracker::ldtrack {
 namespace fs = std::filesystem;
@@ -21,64 +23,22 @@ fs::path MotSequence::ImagePath(int frame) const {
 
 MotSequence LoadMotSequence(const fs::path& folder) {
   MotSequence seq;
-  seq.name = folder.filename().string();
-  seq.image_dir = folder / "img1";
-  const fs::path ini = folder / "seqinfo.ini";
-  if (fs::exists(ini)) {
-    std::ifstream in(ini);
-    std::string line;
-    while (std::getline(in, line)) {
-      const auto eq = line.find('=');
-      if (eq == std::string::npos) continue;
-      const std::string key = Trim(line.substr(0, eq)), value = Trim(line.substr(eq + 1));
-      if (key == "imDir") seq.image_dir = folder / value;
-      if (key == "imExt") seq.image_ext = value;
-      if (key == "imWidth") seq.width = static_cast<int>(ParseInt(value).value_or(0));
-      if (key == "imHeight") seq.height = static_cast<int>(ParseInt(value).value_or(0));
-      if (key == "seqLength") seq.length = static_cast<int>(ParseInt(value).value_or(0));
-      if (key == "name") seq.name = value;
-    }
-  }
-  const fs::path gt = folder / "gt" / "gt.txt";
-  std::ifstream in(gt);
-  if (!in) throw InputError(gt.string() + ": cannot read ground truth");
-  std::string line;
-  int line_number = 0;
-  int max_frame = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (Trim(line).empty()) continue;
-    const std::vector<std::string> f = Split(line, ',');
-    std::vector<double> v;
-    for (const std::string& s : f) {
-      auto d = ParseDouble(Trim(s));
-      if (!d) {
-        throw InputError(gt.string() + ":" + std::to_string(line_number) + ": field '" + s +
-                         "' is not a number");
-      }
-      v.push_back(*d);
-    }
-    if (v.size() < 6) {
-      throw InputError(gt.string() + ":" + std::to_string(line_number) +
-                       ": expected frame,id,left,top,width,height,conf,class,visibility");
-    }
-    const int frame = static_cast<int>(v[0]);
-    max_frame = std::max(max_frame, frame);
-    const double conf = v.size() > 6 ? v[6] : 1.0;
-    const int cls = v.size() > 7 ? static_cast<int>(v[7]) : 1;
-    if (conf == 0.0 || cls != 1) continue;
+  const mot::SeqInfo info = mot::ReadSeqInfo(mot::SeqInfoPath(folder));
+  seq.name = info.name.empty() ? folder.filename().string() : info.name;
+  seq.image_dir = folder / info.image_dir;
+  seq.image_ext = info.image_ext;
+  seq.width = info.RequireWidth();
+  seq.height = info.RequireHeight();
+  seq.length = info.seq_length;
+  // the persons to learn: class 1 rows with conf != 0 (distractors and ignored rows left out)
+  const mot::MotFile gt = mot::ReadMotFile(mot::GroundTruthPath(folder), mot::MotFileKind::kGroundTruth);
+  for (const mot::MotRow& row : gt.rows) {
+    if (row.conf == 0.0 || row.object_class != mot::kPedestrianClass) continue;
     GtPerson p;
-    p.id = static_cast<int>(v[1]);
-    p.box = Box{v[2], v[3], v[4], v[5]};
-    p.visibility = v.size() > 8 ? v[8] : 1.0;
-    seq.frames[frame].push_back(p);
-  }
-  if (seq.length == 0) seq.length = max_frame;
-  if (seq.width == 0 || seq.height == 0) {
-    cv::Mat first = cv::imread(seq.ImagePath(1).string());
-    if (first.empty()) throw InputError(seq.ImagePath(1).string() + ": cannot read image");
-    seq.width = first.cols;
-    seq.height = first.rows;
+    p.id = static_cast<int>(row.id);
+    p.box = row.box;
+    p.visibility = row.visibility < 0 ? 1.0 : row.visibility;
+    seq.frames[row.frame].push_back(p);
   }
   if (seq.length < 2) throw InputError(folder.string() + ": sequence has fewer than 2 frames");
   return seq;
@@ -87,22 +47,7 @@ MotSequence LoadMotSequence(const fs::path& folder) {
 std::vector<MotSequence> FindMotSequences(const std::vector<fs::path>& roots) {
   std::vector<MotSequence> out;
   for (const fs::path& root : roots) {
-    if (!fs::is_directory(root)) throw InputError(root.string() + ": no such data folder");
-    if (fs::exists(root / "gt" / "gt.txt")) {
-      out.push_back(LoadMotSequence(root));
-      continue;
-    }
-    std::vector<fs::path> children;
-    for (const auto& entry : fs::directory_iterator(root)) {
-      if (entry.is_directory() && fs::exists(entry.path() / "gt" / "gt.txt")) {
-        children.push_back(entry.path());
-      }
-    }
-    std::sort(children.begin(), children.end());
-    if (children.empty()) {
-      throw InputError(root.string() + ": no MOTChallenge sequence (SEQ/gt/gt.txt) found");
-    }
-    for (const fs::path& c : children) out.push_back(LoadMotSequence(c));
+    for (const fs::path& dir : mot::FindSequenceFolders(root, {"gt/gt.txt"})) out.push_back(LoadMotSequence(dir));
   }
   return out;
 }

@@ -8,7 +8,8 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
-#include "common/text.h"
+#include "motchallenge/mot_file.h"
+#include "motchallenge/sequence_folders.h"
 
 namespace ldt::tracker {
 namespace {
@@ -49,34 +50,18 @@ std::vector<ReidSample> LoadMotReidSamples(const std::vector<std::filesystem::pa
     const std::filesystem::path& dir = sequence_dirs[s];
     if (!std::filesystem::is_directory(dir))
       throw InputError(dir.string() + ": not a sequence folder");
-    const std::filesystem::path gt_path = dir / "gt" / "gt.txt";
+    const std::filesystem::path gt_path = mot::GroundTruthPath(dir);
     if (!std::filesystem::exists(gt_path)) throw InputError(gt_path.string() + ": file missing");
 
-    // parse and filter the ground-truth rows
+    // read and filter the ground-truth rows
     std::map<int, std::vector<GtRow>> rows_by_frame;
-    const std::vector<std::string> lines = Split(ReadFile(gt_path), '\n');
-    for (size_t n = 0; n < lines.size(); ++n) {
-      const std::string line = Trim(lines[n]);
-      if (line.empty()) continue;
-      const std::vector<std::string> f = Split(line, ',');
-      const std::string where = gt_path.string() + ":" + std::to_string(n + 1);
-      if (f.size() < 9)
-        throw InputError(where + ": expected 9 fields (frame,id,left,top,width,height,conf,class," +
-                         "visibility), got " + std::to_string(f.size()));
-      static const char* kNames[9] = {"frame", "id",   "left",  "top",       "width",
-                                      "height", "conf", "class", "visibility"};
-      double v[9];
-      for (int k = 0; k < 9; ++k) {
-        const auto parsed = ParseDouble(f[k]);
-        if (!parsed || !std::isfinite(*parsed))
-          throw InputError(where + ": field '" + kNames[k] + "' is not a number: '" + f[k] + "'");
-        v[k] = *parsed;
-      }
-      if (static_cast<int>(v[7]) != config.person_class || v[8] < config.min_visibility) continue;
-      if (v[5] < config.min_height_px || v[4] < 1.0) continue;
-      const int frame = static_cast<int>(v[0]);
-      if ((frame - 1) % config.frame_stride != 0) continue;
-      rows_by_frame[frame].push_back(GtRow{frame, static_cast<int>(v[1]), v[2], v[3], v[4], v[5]});
+    const mot::MotFile gt = mot::ReadMotFile(gt_path, mot::MotFileKind::kGroundTruth);
+    for (const mot::MotRow& row : gt.rows) {
+      if (row.object_class != config.person_class || row.visibility < config.min_visibility) continue;
+      if (row.box.height < config.min_height_px || row.box.width < 1.0) continue;
+      if ((row.frame - 1) % config.frame_stride != 0) continue;
+      rows_by_frame[row.frame].push_back(
+          GtRow{row.frame, static_cast<int>(row.id), row.box.left, row.box.top, row.box.width, row.box.height});
     }
 
     // crop each kept row from its frame image

@@ -1,5 +1,5 @@
 ldtrack_add_test(scenarios_metrics_test
-  SOURCES mot_file_test.cpp clear_mot_test.cpp preprocessing_test.cpp properties_test.cpp
+  SOURCES clear_mot_test.cpp preprocessing_test.cpp properties_test.cpp
           breakdown_test.cpp tud_campus_test.cpp sparse_matching_test.cpp
   LIBS ldtrack_metrics opencv_imgcodecs)
 

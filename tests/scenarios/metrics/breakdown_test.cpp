@@ -23,12 +23,12 @@ const BinStats& Bin(const std::vector<BinStats>& bins, const std::string& group,
 
 // gt 1 in frames 1..4 (visibility 0.9, 0.5, 0.2, 0.9), tracked by 10 in 1-2, missed in 3, by 20 in 4
 struct Fixture {
-  MotFile gt = ParseMotText(GtRow(1, 1, 0, 0, 50, 100, 1, 1, 0.9) + GtRow(2, 1, 0, 0, 50, 100, 1, 1, 0.5) +
+  mot::MotFile gt = mot::ParseMotText(GtRow(1, 1, 0, 0, 50, 100, 1, 1, 0.9) + GtRow(2, 1, 0, 0, 50, 100, 1, 1, 0.5) +
                                 GtRow(3, 1, 0, 0, 50, 100, 1, 1, 0.2) + GtRow(4, 1, 0, 0, 50, 100, 1, 1, 0.9) +
                                 GtRow(3, 2, 300, 0),
-                            "gt.txt", MotFileKind::kGroundTruth);
-  MotFile res = ParseMotText(ResRow(1, 10, 0, 0) + ResRow(2, 10, 5, 0) + ResRow(3, 30, 300, 0) + ResRow(4, 20, 0, 0),
-                             "res.txt", MotFileKind::kResult);
+                            "gt.txt", mot::MotFileKind::kGroundTruth);
+  mot::MotFile res = mot::ParseMotText(ResRow(1, 10, 0, 0) + ResRow(2, 10, 5, 0) + ResRow(3, 30, 300, 0) + ResRow(4, 20, 0, 0),
+                             "res.txt", mot::MotFileKind::kResult);
   SequenceData data = PreprocessSequence(gt, res, 4, Benchmark::kMOT17, "seq");
   ClearDetail detail;
   Fixture() { EvaluateClear(data, &detail); }

@@ -17,7 +17,7 @@
 #include <sstream>
 #include <string>
 
-#include "scenarios/metrics/mot_file.h"
+#include "motchallenge/mot_file.h"
 #include "scenarios/metrics/preprocessing.h"
 #include "scenarios/metrics/sequence_metrics.h"
 
@@ -141,8 +141,8 @@ void BM_ParseAndEvaluateAll(benchmark::State& state) {
   const std::string& res_text = ResText();
   for (auto _ : state) {
     using namespace ldt::metrics;
-    const MotFile gt = ParseMotText(gt_text, "gt.txt", MotFileKind::kGroundTruth);
-    const MotFile res = ParseMotText(res_text, "res.txt", MotFileKind::kResult);
+    const ldt::mot::MotFile gt = ldt::mot::ParseMotText(gt_text, "gt.txt", ldt::mot::MotFileKind::kGroundTruth);
+    const ldt::mot::MotFile res = ldt::mot::ParseMotText(res_text, "res.txt", ldt::mot::MotFileKind::kResult);
     const SequenceData data = PreprocessSequence(gt, res, kFrames, Benchmark::kMOT17, "bench");
     ClearDetail detail;
     const SequenceMetrics m = EvaluateSequence(data, &detail);
@@ -161,8 +161,8 @@ void BM_ManyIds(benchmark::State& state) {
   MakeManyIdTexts(frames, &gt_text, &res_text);
   ResetPeakRss();
   for (auto _ : state) {
-    const MotFile gt = ParseMotText(gt_text, "gt.txt", MotFileKind::kGroundTruth);
-    const MotFile res = ParseMotText(res_text, "res.txt", MotFileKind::kResult);
+    const ldt::mot::MotFile gt = ldt::mot::ParseMotText(gt_text, "gt.txt", ldt::mot::MotFileKind::kGroundTruth);
+    const ldt::mot::MotFile res = ldt::mot::ParseMotText(res_text, "res.txt", ldt::mot::MotFileKind::kResult);
     const SequenceData data = PreprocessSequence(gt, res, frames, Benchmark::kMOT15, "many-ids");
     const SequenceMetrics m = EvaluateSequence(data);
     benchmark::DoNotOptimize(m.clear.MOTA);
@@ -185,8 +185,8 @@ BENCHMARK(BM_ManyIds)->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond)->It
 // the metrics alone on preprocessed data
 void BM_MetricsOnly(benchmark::State& state) {
   using namespace ldt::metrics;
-  const MotFile gt = ParseMotText(GtText(), "gt.txt", MotFileKind::kGroundTruth);
-  const MotFile res = ParseMotText(ResText(), "res.txt", MotFileKind::kResult);
+  const ldt::mot::MotFile gt = ldt::mot::ParseMotText(GtText(), "gt.txt", ldt::mot::MotFileKind::kGroundTruth);
+  const ldt::mot::MotFile res = ldt::mot::ParseMotText(ResText(), "res.txt", ldt::mot::MotFileKind::kResult);
   const SequenceData data = PreprocessSequence(gt, res, kFrames, Benchmark::kMOT17, "bench");
   for (auto _ : state) {
     const SequenceMetrics m = EvaluateSequence(data);

@@ -2,7 +2,7 @@
 // Helpers for the metrics tests: evaluate MOTChallenge text held in strings.
 #include <string>
 
-#include "scenarios/metrics/mot_file.h"
+#include "motchallenge/mot_file.h"
 #include "scenarios/metrics/preprocessing.h"
 #include "scenarios/metrics/sequence_metrics.h"
 
@@ -13,8 +13,8 @@ namespace ldt::metrics::testing {
 inline SequenceMetrics EvaluateText(const std::string& gt_text, const std::string& res_text,
                                     Benchmark benchmark = Benchmark::kMOT15, int num_timesteps = 0,
                                     ClearDetail* detail = nullptr, SequenceData* data_out = nullptr) {
-  const MotFile gt = ParseMotText(gt_text, "gt.txt", MotFileKind::kGroundTruth);
-  const MotFile res = ParseMotText(res_text, "res.txt", MotFileKind::kResult);
+  const mot::MotFile gt = mot::ParseMotText(gt_text, "gt.txt", mot::MotFileKind::kGroundTruth);
+  const mot::MotFile res = mot::ParseMotText(res_text, "res.txt", mot::MotFileKind::kResult);
   const int n = num_timesteps > 0 ? num_timesteps : std::max(gt.max_frame, res.max_frame);
   const SequenceData data = PreprocessSequence(gt, res, n, benchmark, "seq");
   if (data_out) *data_out = data;

@@ -68,16 +68,16 @@ TEST(Preprocessing, IdsAreRelabelledContiguouslyInIdOrder) {
 }
 
 TEST(Preprocessing, RejectsFramesBeyondTheSequenceAndNonPedestrianResults) {
-  const MotFile gt = ParseMotText(GtRow(1, 1, 0, 0), "gt.txt", MotFileKind::kGroundTruth);
-  const MotFile res = ParseMotText("1,1,0,0,50,100,1,-1,-1,-1\n6,1,0,0,50,100,1,-1,-1,-1\n", "res.txt",
-                                   MotFileKind::kResult);
+  const mot::MotFile gt = mot::ParseMotText(GtRow(1, 1, 0, 0), "gt.txt", mot::MotFileKind::kGroundTruth);
+  const mot::MotFile res = mot::ParseMotText("1,1,0,0,50,100,1,-1,-1,-1\n6,1,0,0,50,100,1,-1,-1,-1\n", "res.txt",
+                                   mot::MotFileKind::kResult);
   try {
     PreprocessSequence(gt, res, 5, Benchmark::kMOT17, "s");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "res.txt:2: frame 6 is beyond the sequence length 5");
   }
-  const MotFile car = ParseMotText("1,1,0,0,50,100,1,3\n", "car.txt", MotFileKind::kResult);
+  const mot::MotFile car = mot::ParseMotText("1,1,0,0,50,100,1,3\n", "car.txt", mot::MotFileKind::kResult);
   try {
     PreprocessSequence(gt, car, 5, Benchmark::kMOT17, "s");
     FAIL();

@@ -14,8 +14,8 @@ namespace {
 const std::string kDir = std::string(LDTRACK_TEST_DATA_DIR) + "/oracle/TUD-Campus/";
 
 SequenceMetrics EvaluateTudCampus(Benchmark benchmark) {
-  const MotFile gt = ReadMotFile(kDir + "gt.txt", MotFileKind::kGroundTruth);
-  const MotFile res = ReadMotFile(kDir + "test.txt", MotFileKind::kResult);
+  const mot::MotFile gt = mot::ReadMotFile(kDir + "gt.txt", mot::MotFileKind::kGroundTruth);
+  const mot::MotFile res = mot::ReadMotFile(kDir + "test.txt", mot::MotFileKind::kResult);
   const SequenceData data = PreprocessSequence(gt, res, 71, benchmark, "TUD-Campus");
   return EvaluateSequence(data);
 }

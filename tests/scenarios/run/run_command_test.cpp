@@ -154,7 +154,7 @@ TEST_F(CliRun, MissingOrMalformedDataFolderIsNamed) {
   ldt::WriteFileAtomic(root_ / "broken" / "seq-front" / "gt" / "gt.txt", "1,1,10,10,20,40,1,1,1.0\n1,2,x,10,20,40,1,1,1\n");
   r = RunLdtrack("run --data " + Path("broken") + " --tracker sort -o " + Path("out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find(Path("broken") + "/seq-front/gt/gt.txt:2: field 'left' is not a number: 'x'"),
+  EXPECT_NE(r.output.find(Path("broken") + "/seq-front/gt/gt.txt:2: malformed row: left 'x' is not a number"),
             std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(Path("out")));
 }

@@ -193,7 +193,7 @@ TEST(MotData, ReadsGeneratedSequencesAndSamplesPairs) {
     FindMotSequences({dir / "seq-a" / "img1"});
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("no MOTChallenge sequence (SEQ/gt/gt.txt) found"),
+    EXPECT_NE(std::string(e.what()).find("no MOTChallenge sequence (<seq>/gt/gt.txt) found"),
               std::string::npos);
   }
   fs::remove_all(dir);

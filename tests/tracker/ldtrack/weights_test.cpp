@@ -221,7 +221,9 @@ TEST(LdTrackWeights, CommittedJsonLoadsWithItsValuesAndDefaultTrainingOptions) {
   EXPECT_FALSE(file["train"].contains("contrast_jitter")) << "small.json is meant to stay as committed";
   const LdTrackConfig c = ConfigFromJson(file);
   const nlohmann::json back = ToJson(c);
-  EXPECT_EQ(back["model"], file["model"]);
+  for (const auto& item : file["model"].items())
+    EXPECT_EQ(back["model"][item.key()], item.value()) << item.key();
+  EXPECT_EQ(back["model"]["encoded_levels"], 0) << "a file without the key encodes every level";
   for (const auto& item : file["tracking"].items())
     EXPECT_EQ(back["tracking"][item.key()], item.value()) << item.key();
   EXPECT_EQ(back["tracking"]["birth_frames"], 1) << "the birth rule the file predates: the paper's";

@@ -58,7 +58,7 @@ TEST(ReidDataset, MalformedRowNamesFileLineAndField) {
     FAIL() << "expected InputError";
   } catch (const ldt::InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              (seq / "gt" / "gt.txt").string() + ":2: field 'left' is not a number: 'abc'");
+              (seq / "gt" / "gt.txt").string() + ":2: malformed row: left 'abc' is not a number");
   }
   fs::remove_all(seq);
 }

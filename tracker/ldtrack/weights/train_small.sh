@@ -2,17 +2,17 @@
 # Reproduces the committed LDTrack `small` weights' last stage (MODEL_CARD.md, "Stage 5"):
 # generates the training data (finished parts are skipped) and warm-starts from the weights in
 # the repository, adding a stride-8 feature level that the encoder reads without updating.
-# Usage: tracker/ldtrack/weights/train_small.sh DATA OUT [STEPS=13000] [DROP=9500]
+# Usage: tracker/ldtrack/weights/train_small.sh DATA OUT [STEPS=14000] [DROP=10500]
 #   DATA: folder for the generated sequences (about 12 GB); OUT: run folder (OUT/small.pt ...)
-# One CPU thread; an interrupted run continues with: ... --resume OUT/small.ckpt (same command).
+# One CPU thread; run the same command again to continue an interrupted run from OUT/small.ckpt.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$here/../../..
 ldtrack=${LDTRACK_BIN:-$root/build/ldtrack}
 data=${1:?usage: $0 DATA OUT [STEPS] [DROP]}
 out=${2:?usage: $0 DATA OUT [STEPS] [DROP]}
-steps=${3:-13000}
-drop=${4:-9500}
+steps=${3:-14000}
+drop=${4:-10500}
 # 1. the suite data of the previous stages: 14 scenarios x 2 training seeds x 120 frames
 LDTRACK_BIN=$ldtrack "$root/scenarios/suite/generate_training_data.sh" "$data/suite" 120 2
 # 2. the default corridor, seeds 101-106, 300 frames
@@ -40,10 +40,10 @@ if [ ! -f "$init/small.pt" ]; then
 fi
 args=()
 for d in "$data"/suite/*/seed-* "$data"/corridor/seed-* "$data"/crowd/*/seed-*; do args+=(--data "$d"); done
-resume=()
-[ -f "$out/small.ckpt" ] && resume=(--resume "$out/small.ckpt")
+start=(--init-from "$init/small.pt")
+[ -f "$out/small.ckpt" ] && start=(--resume "$out/small.ckpt")  # continue an interrupted run
 mkdir -p "$out"
 OPENBLAS_NUM_THREADS=1 "$ldtrack" train "${args[@]}" --profile small -o "$out/small.pt" \
   --steps "$steps" --lr-drop "$drop" --threads 1 --lr-backbone 1e-4 --log-every 20 \
   --checkpoint-every 250 --seed 5 --high-noise 0.5 --feature-levels 3 --encoded-levels 2 \
-  --init-from "$init/small.pt" "${resume[@]}"
+  "${start[@]}"

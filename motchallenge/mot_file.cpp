@@ -1,4 +1,4 @@
-#include "scenarios/metrics/mot_file.h"
+#include "motchallenge/mot_file.h"
 
 #include <algorithm>
 #include <charconv>
@@ -10,7 +10,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 
-namespace ldt::metrics {
+namespace ldt::mot {
 namespace {
 
 constexpr size_t kMaxColumns = 10;
@@ -231,4 +231,4 @@ MotFile ReadMotFile(const std::filesystem::path& path, MotFileKind kind) {
   return ParseMotText(ReadFile(path), path.string(), kind);
 }
 
-}  // namespace ldt::metrics
+}  // namespace ldt::mot

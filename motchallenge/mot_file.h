@@ -7,7 +7,7 @@
 
 #include "tracker/core/box.h"
 
-namespace ldt::metrics {
+namespace ldt::mot {
 
 /// Which kind of file is read: ground truth needs 8..10 columns, results 6..10, detections
 /// (MOTChallenge det/det.txt: frame,id,left,top,width,height,score[,x,y,z], ids usually -1, so
@@ -42,4 +42,4 @@ MotFile ParseMotText(const std::string& text, const std::string& name, MotFileKi
 /// Reads and parses a file (see ParseMotText). An empty file is valid (no rows).
 MotFile ReadMotFile(const std::filesystem::path& path, MotFileKind kind);
 
-}  // namespace ldt::metrics
+}  // namespace ldt::mot

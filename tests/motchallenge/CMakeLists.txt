@@ -1,0 +1,1 @@
+ldtrack_add_test(motchallenge_test SOURCES mot_file_test.cpp LIBS ldtrack_motchallenge)
