@@ -213,12 +213,13 @@ TEST(LdTrackWarmStart, CopiesTensorsOfMatchingNameAndShapeOnly) {
   fs::remove_all(dir);
 }
 
-// The committed small.json (written before the training options were recorded) loads unchanged:
-// its inference and tracking values as in the file, the missing training options at defaults.
-TEST(LdTrackWeights, CommittedJsonLoadsWithItsValuesAndDefaultTrainingOptions) {
-  const fs::path json_path = ConfigPathFor(DefaultWeightsPath());
+// A small.json written before the training options were recorded (the committed one until
+// 2026-12-16, kept in tests/data/ldtrack) loads unchanged: its inference and tracking values as in
+// the file, the missing training options at defaults.
+TEST(LdTrackWeights, OlderJsonLoadsWithItsValuesAndDefaultTrainingOptions) {
+  const fs::path json_path = fs::path(LDTRACK_TEST_DATA_DIR) / "ldtrack" / "small_before_training_options.json";
   const nlohmann::json file = nlohmann::json::parse(ReadFile(json_path));
-  EXPECT_FALSE(file["train"].contains("contrast_jitter")) << "small.json is meant to stay as committed";
+  EXPECT_FALSE(file["train"].contains("contrast_jitter")) << "the file is meant to stay as it was";
   const LdTrackConfig c = ConfigFromJson(file);
   const nlohmann::json back = ToJson(c);
   for (const auto& item : file["model"].items())
@@ -237,6 +238,17 @@ TEST(LdTrackWeights, CommittedJsonLoadsWithItsValuesAndDefaultTrainingOptions) {
   EXPECT_DOUBLE_EQ(c.train.contrast_jitter, defaults.contrast_jitter);
   EXPECT_EQ(c.train.aux_loss, defaults.aux_loss);
   EXPECT_EQ(c.train.horizontal_flip, defaults.horizontal_flip);
+}
+
+// The committed small.json loads with every value it holds.
+TEST(LdTrackWeights, CommittedJsonLoadsWithEveryValueItHolds) {
+  const nlohmann::json file = nlohmann::json::parse(ReadFile(ConfigPathFor(DefaultWeightsPath())));
+  const nlohmann::json back = ToJson(ConfigFromJson(file));
+  for (const char* section : {"model", "tracking", "train"}) {
+    ASSERT_TRUE(file.contains(section)) << section;
+    for (const auto& item : file[section].items())
+      EXPECT_EQ(back[section][item.key()], item.value()) << section << "." << item.key();
+  }
 }
 
 TEST(LdTrackConfigTest, HighNoiseFractionMustBeAShare) {
