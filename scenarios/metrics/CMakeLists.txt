@@ -2,6 +2,7 @@
 # breakdowns by ground-truth attributes and per-person timelines.
 ldtrack_add_library(ldtrack_metrics
   preprocessing.cpp
+  frame_assignment.cpp
   clear_mot.cpp
   sparse_matching.cpp
   identity.cpp

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "tracker/core/hungarian.h"
+#include "scenarios/metrics/frame_assignment.h"
 
 namespace ldt::metrics {
 namespace {
@@ -44,7 +44,7 @@ ClearResult EvaluateClear(const SequenceData& data, ClearDetail* detail) {
   std::vector<int> prev_tracker_id(num_gt_ids, -1), prev_timestep_tracker_id(num_gt_ids, -1);
   std::vector<char> not_previously_tracked(num_gt_ids);
 
-  std::vector<double> neg_score;
+  std::vector<double> neg_score, sim;
   for (int t = 0; t < data.num_timesteps; ++t) {
     const auto& gt_ids = data.gt_ids[t];
     const auto& tr_ids = data.tracker_ids[t];
@@ -61,7 +61,7 @@ ClearResult EvaluateClear(const SequenceData& data, ClearDetail* detail) {
     }
 
     // score: continue the previous timestep's matches first, then maximise IoU
-    const auto& sim = data.similarity[t];
+    DenseSimilarity(data, t, &sim);
     neg_score.assign(sim.size(), 0.0);
     for (int i = 0; i < ng; ++i) {
       for (int j = 0; j < nt; ++j) {
@@ -72,7 +72,7 @@ ClearResult EvaluateClear(const SequenceData& data, ClearDetail* detail) {
       }
     }
     std::vector<std::pair<int, int>> matches;
-    for (const auto& [i, j] : tracker::SolveAssignment(neg_score, ng, nt))
+    for (const auto& [i, j] : AssignGainfulPairs(neg_score, ng, nt))
       if (-neg_score[static_cast<size_t>(i) * nt + j] > 0.0 + kEps) matches.emplace_back(i, j);
 
     // ID switches against the last matched id, however long ago

@@ -5,7 +5,7 @@
 #include <limits>
 #include <unordered_map>
 
-#include "tracker/core/hungarian.h"
+#include "scenarios/metrics/frame_assignment.h"
 
 namespace ldt::metrics {
 namespace {
@@ -81,13 +81,13 @@ HotaResult EvaluateHota(const SequenceData& data) {
   std::vector<double> gt_id_count(data.num_gt_ids, 0.0), tracker_id_count(T, 0.0);
 
   // pass 1: potential matches, normalised by the per-timestep similarity sums
-  std::vector<double> col_sum, row_sum;
+  std::vector<double> col_sum, row_sum, sim;
   for (int t = 0; t < data.num_timesteps; ++t) {
     const auto& gt_ids = data.gt_ids[t];
     const auto& tr_ids = data.tracker_ids[t];
     const size_t ng = gt_ids.size(), nt = tr_ids.size();
-    const auto& sim = data.similarity[t];
     if (ng > 0 && nt > 0) {
+      DenseSimilarity(data, t, &sim);
       col_sum.assign(nt, 0.0);
       row_sum.assign(ng, 0.0);
       for (size_t i = 0; i < ng; ++i)
@@ -134,7 +134,7 @@ HotaResult EvaluateHota(const SequenceData& data) {
       for (auto& fn : res.HOTA_FN) fn += ng;
       continue;
     }
-    const auto& sim = data.similarity[t];
+    DenseSimilarity(data, t, &sim);
     neg_score.assign(sim.size(), -0.0);
     cell.assign(sim.size(), -1);
     for (size_t c = 0; c < sim.size(); ++c) {
@@ -143,7 +143,8 @@ HotaResult EvaluateHota(const SequenceData& data) {
       cell[c] = p;
       neg_score[c] = -(pairs[p].alignment * sim[c]);
     }
-    const auto assignment = tracker::SolveAssignment(neg_score, ng, nt);
+    // pairs assigned at zero gain have no overlap (sim 0): they never count as matches
+    const auto assignment = AssignGainfulPairs(neg_score, ng, nt);
     for (int a = 0; a < kNumAlphas; ++a) {
       int num_matches = 0;
       double loc_sum = 0.0;

@@ -29,11 +29,10 @@ IdentityResult EvaluateIdentity(const SequenceData& data) {
   for (int t = 0; t < data.num_timesteps; ++t) {
     const auto& gt_ids = data.gt_ids[t];
     const auto& tr_ids = data.tracker_ids[t];
-    const size_t nt = tr_ids.size();
-    const auto& sim = data.similarity[t];
-    for (size_t i = 0; i < gt_ids.size(); ++i)
-      for (size_t j = 0; j < nt; ++j)
-        if (sim[i * nt + j] >= kThreshold) potential[gt_ids[i] * T + tr_ids[j]] += 1;
+    for (size_t k = data.overlap_begin[t]; k < data.overlap_begin[t + 1]; ++k) {
+      const SequenceData::Overlap& o = data.overlaps[k];
+      if (o.iou >= kThreshold) potential[gt_ids[o.gt] * T + tr_ids[o.tracker]] += 1;
+    }
     for (int g : gt_ids) gt_id_count[g] += 1;
     for (int k : tr_ids) tracker_id_count[k] += 1;
   }

@@ -5,25 +5,37 @@
 #include <unordered_map>
 
 #include "common/error.h"
-#include "tracker/core/hungarian.h"
+#include "scenarios/metrics/frame_assignment.h"
 
 namespace ldt::metrics {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-// rows of a file grouped by timestep (indices into file.rows, file order)
-std::vector<std::vector<int>> GroupByFrame(const mot::MotFile& file, int num_timesteps) {
-  std::vector<std::vector<int>> out(num_timesteps);
-  for (size_t k = 0; k < file.rows.size(); ++k) {
-    const mot::MotRow& row = file.rows[k];
+// rows of a file grouped by timestep, in file order: timestep t's row indices (into file.rows) are
+// rows[begin[t]] .. rows[begin[t + 1] - 1] (a counting sort: two passes, no per-frame vectors)
+struct FrameGroups {
+  std::vector<int> begin;  // size num_timesteps + 1
+  std::vector<int> rows;
+  const int* Begin(int t) const { return rows.data() + begin[t]; }
+  int Size(int t) const { return begin[t + 1] - begin[t]; }
+};
+
+FrameGroups GroupByFrame(const mot::MotFile& file, int num_timesteps) {
+  FrameGroups out;
+  out.begin.assign(static_cast<size_t>(num_timesteps) + 1, 0);
+  for (const mot::MotRow& row : file.rows) {
     if (row.frame > num_timesteps) {
       throw InputError(file.path + ":" + std::to_string(row.line) + ": frame " +
                        std::to_string(row.frame) + " is beyond the sequence length " +
                        std::to_string(num_timesteps));
     }
-    out[row.frame - 1].push_back(static_cast<int>(k));
+    ++out.begin[row.frame];
   }
+  for (int t = 0; t < num_timesteps; ++t) out.begin[t + 1] += out.begin[t];
+  out.rows.resize(file.rows.size());
+  std::vector<int> next(out.begin.begin(), out.begin.end() - 1);
+  for (size_t k = 0; k < file.rows.size(); ++k) out.rows[next[file.rows[k].frame - 1]++] = static_cast<int>(k);
   return out;
 }
 
@@ -59,6 +71,15 @@ std::string BenchmarkName(Benchmark benchmark) {
   return "MOT17";
 }
 
+void DenseSimilarity(const SequenceData& data, int t, std::vector<double>* dense) {
+  const size_t nt = data.tracker_ids[t].size();
+  dense->assign(data.gt_ids[t].size() * nt, 0.0);
+  for (size_t k = data.overlap_begin[t]; k < data.overlap_begin[t + 1]; ++k) {
+    const SequenceData::Overlap& o = data.overlaps[k];
+    (*dense)[static_cast<size_t>(o.gt) * nt + o.tracker] = o.iou;
+  }
+}
+
 SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& result, int num_timesteps,
                                 Benchmark benchmark, const std::string& name) {
   LDT_CHECK(num_timesteps >= 0, "negative sequence length");
@@ -78,20 +99,23 @@ SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& resu
   data.num_timesteps = num_timesteps;
   data.gt_ids.resize(num_timesteps);
   data.tracker_ids.resize(num_timesteps);
-  data.similarity.resize(num_timesteps);
+  data.overlap_begin.assign(static_cast<size_t>(num_timesteps) + 1, 0);
   data.gt_rows.resize(num_timesteps);
   std::vector<std::vector<long long>> gt_raw_ids(num_timesteps), tr_raw_ids(num_timesteps);
   std::vector<long long> all_gt_ids, all_tr_ids;
   std::vector<tracker::Box> tracker_boxes;  // one frame's, contiguous
 
+  std::vector<double> sim;  // scratch of one timestep
+  std::vector<char> remove_tracker;
+  std::vector<int> keep_gt, keep_tr;
   for (int t = 0; t < num_timesteps; ++t) {
-    const auto& g = gt_by_t[t];
-    const auto& r = res_by_t[t];
-    const int ng = static_cast<int>(g.size()), nr = static_cast<int>(r.size());
+    const int* g = gt_by_t.Begin(t);
+    const int* r = res_by_t.Begin(t);
+    const int ng = gt_by_t.Size(t), nr = res_by_t.Size(t);
 
     // evaluation is only valid for the pedestrian class
-    for (int j : r) {
-      const mot::MotRow& row = result.rows[j];
+    for (int j = 0; j < nr; ++j) {
+      const mot::MotRow& row = result.rows[r[j]];
       if (row.object_class > 1) {
         throw InputError(result.path + ":" + std::to_string(row.line) + ": class " +
                          std::to_string(row.object_class) +
@@ -100,19 +124,19 @@ SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& resu
     }
 
     // IoU of every raw gt det with every raw tracker det
-    std::vector<double> sim(static_cast<size_t>(ng) * nr);
+    sim.resize(static_cast<size_t>(ng) * nr);
     tracker_boxes.clear();
-    for (int j : r) tracker_boxes.push_back(result.rows[j].box);
+    for (int j = 0; j < nr; ++j) tracker_boxes.push_back(result.rows[r[j]].box);
     for (int i = 0; i < ng; ++i) {
       const tracker::Box& gt_box = gt.rows[g[i]].box;
       for (int j = 0; j < nr; ++j) sim[i * nr + j] = tracker::IoU(gt_box, tracker_boxes[j]);
     }
 
     // tracker dets matched to a distractor gt det are removed
-    std::vector<char> remove_tracker(nr, 0);
+    remove_tracker.assign(nr, 0);
     if (remove_distractors && ng > 0 && nr > 0) {
-      for (int i : g) {
-        const mot::MotRow& row = gt.rows[i];
+      for (int i = 0; i < ng; ++i) {
+        const mot::MotRow& row = gt.rows[g[i]];
         if (row.object_class < 1 || row.object_class > 13) {
           throw InputError(gt.path + ":" + std::to_string(row.line) + ": gt class " +
                            std::to_string(row.object_class) + " is not a MOTChallenge class (1..13); " +
@@ -124,7 +148,7 @@ SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& resu
         const double s = sim[k] < 0.5 - kEps ? 0.0 : sim[k];
         neg[k] = -s;
       }
-      for (const auto& [i, j] : tracker::SolveAssignment(neg, ng, nr)) {
+      for (const auto& [i, j] : AssignGainfulPairs(neg, ng, nr)) {
         if (-neg[static_cast<size_t>(i) * nr + j] > 0.0 + kEps && is_distractor(gt.rows[g[i]].object_class))
           remove_tracker[j] = 1;
       }
@@ -132,7 +156,8 @@ SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& resu
 
     // ground truth kept: conf != 0 (TrackEval's zero_marked, truncated to int) and, except MOT15,
     // the pedestrian class
-    std::vector<int> keep_gt, keep_tr;
+    keep_gt.clear();
+    keep_tr.clear();
     for (int i = 0; i < ng; ++i) {
       const mot::MotRow& row = gt.rows[g[i]];
       const bool zero_marked = static_cast<long long>(row.conf) == 0;
@@ -142,13 +167,13 @@ SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& resu
     for (int j = 0; j < nr; ++j)
       if (!remove_tracker[j]) keep_tr.push_back(j);
 
-    auto& s = data.similarity[t];
-    if (static_cast<int>(keep_gt.size()) == ng && static_cast<int>(keep_tr.size()) == nr) {
-      s = std::move(sim);  // nothing removed
-    } else {
-      s.resize(keep_gt.size() * keep_tr.size());
-      for (size_t a = 0; a < keep_gt.size(); ++a)
-        for (size_t b = 0; b < keep_tr.size(); ++b) s[a * keep_tr.size() + b] = sim[keep_gt[a] * nr + keep_tr[b]];
+    // the nonzero IoUs of the kept dets (NaN included: it is not zero)
+    data.overlap_begin[t] = data.overlaps.size();
+    for (size_t a = 0; a < keep_gt.size(); ++a) {
+      for (size_t b = 0; b < keep_tr.size(); ++b) {
+        const double iou = sim[static_cast<size_t>(keep_gt[a]) * nr + keep_tr[b]];
+        if (!(iou == 0.0)) data.overlaps.push_back({static_cast<int>(a), static_cast<int>(b), iou});
+      }
     }
     for (int i : keep_gt) {
       gt_raw_ids[t].push_back(gt.rows[g[i]].id);
@@ -162,6 +187,9 @@ SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& resu
     data.num_gt_dets += static_cast<int>(keep_gt.size());
     data.num_tracker_dets += static_cast<int>(keep_tr.size());
   }
+
+  data.overlap_begin[num_timesteps] = data.overlaps.size();
+  data.overlaps.shrink_to_fit();
 
   // relabel ids so that there are no empty ids
   const auto gt_map = ContiguousIds(all_gt_ids);

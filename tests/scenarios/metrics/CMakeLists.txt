@@ -1,6 +1,7 @@
 ldtrack_add_test(scenarios_metrics_test
   SOURCES clear_mot_test.cpp preprocessing_test.cpp properties_test.cpp
           breakdown_test.cpp tud_campus_test.cpp sparse_matching_test.cpp
+          frame_assignment_test.cpp
   LIBS ldtrack_metrics opencv_imgcodecs)
 
 # end to end through the ldtrack binary

@@ -6,7 +6,9 @@
 //   false tracks, as in a long robot log or a MOT20-like crowd. Target at N = 10,000: <= 0.3 s
 //   and <= 100 MB; N = 20,000 shows the growth is linear.
 // peak_MB is the process's peak resident memory during the timed loop (the counter is reset
-// through /proc/self/clear_refs before it), inputs included.
+// through /proc/self/clear_refs before it), inputs included. It also counts what earlier benchmarks
+// left resident (the 20-id texts are static), so measure it alone:
+//   metrics_benchmark --benchmark_filter=ManyIds
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
