@@ -5,7 +5,24 @@ ldtrack_add_library(ldtrack_tracker_core
   core/hungarian.cpp)
 target_link_libraries(ldtrack_tracker_core PUBLIC ldtrack_common)
 
-# ldtrack_tracker: detections, baseline trackers, LDTrack; knows nothing of MuJoCo.
+# ldtrack_baselines: the detectors (simulator, HOG), the Kalman filters and the baseline trackers
+# (SORT, ByteTrack, DeepSORT with a pluggable appearance embedder and the colour-histogram one);
+# OpenCV and Eigen, no LibTorch, so their tests and tools build and link without it.
+ldtrack_add_library(ldtrack_baselines
+  kalman/sort_kalman.cpp
+  kalman/xyah_kalman.cpp
+  sort/sort_tracker.cpp
+  deepsort/deepsort_tracker.cpp
+  bytetrack/bytetrack_tracker.cpp
+  reid/color_histogram_embedder.cpp
+  detection/sim_detector.cpp
+  detection/hog_detector.cpp)
+target_link_libraries(ldtrack_baselines PUBLIC ldtrack_tracker_core ldtrack_common Eigen3::Eigen
+  opencv_core opencv_imgproc opencv_objdetect)
+
+# ldtrack_tracker: the LibTorch layer on top: LDTrack (network, training, track management), the
+# re-ID CNN and its data, the compute-thread choice, and the factory that builds any tracker by
+# name; knows nothing of MuJoCo.
 ldtrack_add_library(ldtrack_tracker
   ldtrack/config.cpp
   ldtrack/box_ops.cpp
@@ -22,19 +39,11 @@ ldtrack_add_library(ldtrack_tracker
   ldtrack/set_loss.cpp
   ldtrack/mot_data.cpp
   ldtrack/trainer.cpp
-  core/tracker_factory.cpp
-  kalman/sort_kalman.cpp
-  kalman/xyah_kalman.cpp
-  sort/sort_tracker.cpp
-  deepsort/deepsort_tracker.cpp
-  bytetrack/bytetrack_tracker.cpp
-  reid/color_histogram_embedder.cpp
   reid/embedder_factory.cpp
   reid/reid_dataset.cpp
   reid/reid_net.cpp
-  detection/sim_detector.cpp
-  detection/hog_detector.cpp
-  runtime/compute_threads.cpp)
-target_link_libraries(ldtrack_tracker PUBLIC ldtrack_motchallenge ldtrack_tracker_core ldtrack_common Eigen3::Eigen)
+  runtime/compute_threads.cpp
+  factory/tracker_factory.cpp)
+target_link_libraries(ldtrack_tracker PUBLIC ldtrack_baselines ldtrack_motchallenge ldtrack_tracker_core ldtrack_common)
 target_link_libraries(ldtrack_tracker PUBLIC ${OpenCV_LIBS} ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 target_compile_definitions(ldtrack_tracker PRIVATE LDTRACK_SOURCE_ROOT_DIR="${LDTRACK_SOURCE_ROOT}")

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "tracker/core/tracker_factory.h"
+#include "tracker/factory/tracker_factory.h"
 #include "tracker/detection/hog_detector.h"
 #include "tracker/detection/sim_detector.h"
 #include "tracker/ldtrack/config.h"

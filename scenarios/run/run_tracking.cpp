@@ -21,7 +21,7 @@
 #include "scenarios/run/frame_source.h"
 #include "scenarios/run/overlay_video.h"
 #include "scenarios/run/run_report.h"
-#include "tracker/core/tracker_factory.h"
+#include "tracker/factory/tracker_factory.h"
 #include "tracker/runtime/compute_threads.h"
 
 namespace ldt::scenarios {

@@ -14,7 +14,7 @@
 #include "scenarios/regress/regress.h"
 #include "scenarios/run/frame_detector.h"
 #include "scenarios/tune/tune_cache.h"
-#include "tracker/core/tracker_factory.h"
+#include "tracker/factory/tracker_factory.h"
 #include "tracker/ldtrack/ld_tracker.h"
 #include "tracker/ldtrack/weights.h"
 #include "tracker/runtime/compute_threads.h"

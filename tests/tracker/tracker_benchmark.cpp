@@ -7,7 +7,7 @@
 #include <random>
 
 #include "tests/tracker/synthetic_sequence.h"
-#include "tracker/core/tracker_factory.h"
+#include "tracker/factory/tracker_factory.h"
 #include "tracker/reid/reid_net.h"
 #include "tracker/runtime/compute_threads.h"
 

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
-#include "tracker/core/tracker_factory.h"
+#include "tracker/factory/tracker_factory.h"
 
 using namespace ldt::tracker;
 

@@ -1,4 +1,4 @@
-#include "tracker/core/tracker_factory.h"
+#include "tracker/factory/tracker_factory.h"
 
 #include <filesystem>
 
