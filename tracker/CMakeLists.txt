@@ -26,6 +26,7 @@ target_link_libraries(ldtrack_baselines PUBLIC ldtrack_tracker_core ldtrack_comm
 ldtrack_add_library(ldtrack_tracker
   ldtrack/config.cpp
   ldtrack/box_ops.cpp
+  ldtrack/image_input.cpp
   ldtrack/backbone.cpp
   ldtrack/deformable_attention.cpp
   ldtrack/sfen.cpp
@@ -43,6 +44,7 @@ ldtrack_add_library(ldtrack_tracker
   reid/reid_dataset.cpp
   reid/reid_net.cpp
   runtime/compute_threads.cpp
+  runtime/compute_device.cpp
   factory/tracker_factory.cpp)
 target_link_libraries(ldtrack_tracker PUBLIC ldtrack_baselines ldtrack_motchallenge ldtrack_tracker_core ldtrack_common)
 target_link_libraries(ldtrack_tracker PUBLIC ${OpenCV_LIBS} ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})

@@ -8,6 +8,7 @@
 #include "tracker/detection/hog_detector.h"
 #include "tracker/detection/sim_detector.h"
 #include "tracker/ldtrack/ld_tracker.h"
+#include "tracker/runtime/compute_device.h"
 
 namespace ldt::scenarios {
 namespace {
@@ -37,7 +38,7 @@ class HogFrameDetector : public FrameDetector {
 class LdTrackFrameDetector : public FrameDetector {
  public:
   LdTrackFrameDetector(const RunConfig& config, uint64_t seed)
-      : detector_(tracker::ldtrack::WeightsOrDefault(config.trackers.ldtrack_weights), torch::kCPU, seed,
+      : detector_(tracker::ldtrack::WeightsOrDefault(config.trackers.ldtrack_weights), tracker::ComputeDevice(), seed,
                   &config.ldtrack) {}
   std::vector<tracker::Detection> Detect(const SequenceFrame& frame) override {
     return detector_.Detect(frame.image);

@@ -17,6 +17,7 @@
 #include "tracker/factory/tracker_factory.h"
 #include "tracker/ldtrack/ld_tracker.h"
 #include "tracker/ldtrack/weights.h"
+#include "tracker/runtime/compute_device.h"
 #include "tracker/runtime/compute_threads.h"
 
 namespace ldt::scenarios {
@@ -36,7 +37,7 @@ std::unique_ptr<tracker::Tracker> BuildTracker(const std::string& name, const Ru
   if (name == "ldtrack") {
     tracker::ldtrack::LdTrackConfig c = model.config;
     c.tracking = config.ldtrack.ApplyTo(model.config.tracking);
-    return std::make_unique<tracker::ldtrack::LdTracker>(model.net, c, torch::kCPU, seed);
+    return std::make_unique<tracker::ldtrack::LdTracker>(model.net, c, tracker::ComputeDevice(), seed);
   }
   return tracker::MakeTracker(name, config.trackers);
 }
@@ -140,7 +141,7 @@ TuneResult RunTune(const TuneOptions& o) {
   if (o.tracker == "ldtrack") {
     tracker::SetComputeThreads(tracker::ComputeThreadsFromEnv(1));  // as ldtrack run
     tracker::ldtrack::LoadedModel loaded = tracker::ldtrack::LoadWeights(
-        tracker::ldtrack::WeightsOrDefault(o.ldtrack_weights), torch::kCPU);
+        tracker::ldtrack::WeightsOrDefault(o.ldtrack_weights), tracker::ComputeDevice());
     model.config = loaded.config;
     model.net = loaded.net;
     model.net->eval();
@@ -151,7 +152,7 @@ TuneResult RunTune(const TuneOptions& o) {
     if (o.tracker == "ldtrack") {
       const auto start = Clock::now();
       for (CachedScenario& c : cached) {
-        tracker::ldtrack::LdTracker encoder(model.net, model.config, torch::kCPU, c.seed);
+        tracker::ldtrack::LdTracker encoder(model.net, model.config, tracker::ComputeDevice(), c.seed);
         for (CachedSequence& seq : c.sequences) {
           for (const cv::Mat& image : seq.images) seq.memories.push_back(encoder.Encode(image));
           seq.images.clear();

@@ -70,7 +70,7 @@ void BM_DeepSortUpdate20PrecomputedEmbeddings(benchmark::State& state) {
 void BM_ReidNetBatch20(benchmark::State& state) {
   SetComputeThreads(2);
   torch::manual_seed(1);
-  ReidNetEmbedder embedder{ReidNet()};
+  ReidNetEmbedder embedder{ReidNet(), torch::kCPU};
   cv::Mat image(480, 640, CV_8UC3);
   cv::randu(image, 0, 255);
   std::vector<Box> boxes;

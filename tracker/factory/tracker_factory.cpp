@@ -9,6 +9,7 @@
 #include "tracker/bytetrack/bytetrack_tracker.h"
 #include "tracker/deepsort/deepsort_tracker.h"
 #include "tracker/reid/embedder_factory.h"
+#include "tracker/runtime/compute_device.h"
 #include "tracker/sort/sort_tracker.h"
 
 namespace ldt::tracker {
@@ -29,7 +30,7 @@ std::unique_ptr<Tracker> MakeTracker(const std::string& name, const TrackerConfi
     const std::filesystem::path weights = ldtrack::WeightsOrDefault(configs.ldtrack_weights);
     if (!std::filesystem::exists(weights))
       throw InputError(weights.string() + ": LDTrack weights not found (train them with `ldtrack train`)");
-    return std::make_unique<ldtrack::LdTracker>(weights, torch::kCPU, configs.ldtrack_seed,
+    return std::make_unique<ldtrack::LdTracker>(weights, ComputeDevice(), configs.ldtrack_seed,
                                                 &configs.ldtrack);
   }
   const std::string valid = Join(TrackerNames(), ", ");

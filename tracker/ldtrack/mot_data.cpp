@@ -11,6 +11,7 @@
 #include "motchallenge/mot_writer.h"
 #include "motchallenge/seqinfo.h"
 #include "motchallenge/sequence_folders.h"
+#include "tracker/ldtrack/image_input.h"
 
 namespace ldt::tracker::ldtrack {
 namespace fs = std::filesystem;
@@ -56,23 +57,8 @@ TrainingFrame MakeTrainingFrame(const cv::Mat& bgr, const std::vector<GtPerson>&
                                 const LdTrackConfig& config, bool flip, double brightness,
                                 double contrast) {
   const ModelConfig& m = config.model;
-  cv::Mat resized;
-  cv::resize(bgr, resized, cv::Size(m.input_width, m.input_height), 0, 0, cv::INTER_AREA);
-  if (flip) cv::flip(resized, resized, 1);
-  cv::Mat rgb;
-  cv::cvtColor(resized, rgb, cv::COLOR_BGR2RGB);
-  auto t = torch::from_blob(rgb.data, {rgb.rows, rgb.cols, 3}, torch::kUInt8)
-               .permute({2, 0, 1})
-               .to(torch::kFloat)
-               .div(255.0);
-  // photometric jitter: contrast around the mean, then brightness scale
-  const double mean_value = t.mean().item<double>();
-  t = ((t - mean_value) * contrast + mean_value) * brightness;
-  t = t.clamp(0.0, 1.0);
-  auto mean = torch::tensor({0.485f, 0.456f, 0.406f}).view({3, 1, 1});
-  auto std = torch::tensor({0.229f, 0.224f, 0.225f}).view({3, 1, 1});
   TrainingFrame frame;
-  frame.image = ((t - mean) / std).unsqueeze(0).contiguous();
+  frame.image = ImageToInput(bgr, m.input_width, m.input_height, ImageAugmentation{flip, brightness, contrast});
   std::vector<float> boxes;
   const double w = bgr.cols, h = bgr.rows;
   for (const GtPerson& p : people) {

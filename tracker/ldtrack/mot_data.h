@@ -47,7 +47,7 @@ std::vector<MotSequence> FindMotSequences(const std::vector<std::filesystem::pat
 
 /// One training frame at the network's input size.
 struct TrainingFrame {
-  torch::Tensor image;   // [1, 3, H, W] normalised like LdTrackNet::Preprocess
+  torch::Tensor image;   // [1, 3, H, W] ImageToInput with the pair's augmentation
   FrameTargets targets;  // normalised cxcywh boxes + ids
 };
 

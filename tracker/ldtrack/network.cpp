@@ -1,9 +1,8 @@
 #include "tracker/ldtrack/network.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include "common/error.h"
 #include "tracker/ldtrack/box_ops.h"
+#include "tracker/ldtrack/image_input.h"
 
 namespace ldt::tracker::ldtrack {
 
@@ -15,19 +14,7 @@ LdTrackNetImpl::LdTrackNetImpl(const ModelConfig& config)
 }
 
 torch::Tensor LdTrackNetImpl::Preprocess(const cv::Mat& bgr, const torch::Device& device) const {
-  LDT_CHECK(!bgr.empty() && bgr.type() == CV_8UC3, "expected a BGR 8-bit image");
-  cv::Mat resized;
-  cv::resize(bgr, resized, cv::Size(config_.input_width, config_.input_height), 0, 0,
-             cv::INTER_AREA);
-  cv::Mat rgb;
-  cv::cvtColor(resized, rgb, cv::COLOR_BGR2RGB);
-  auto t = torch::from_blob(rgb.data, {rgb.rows, rgb.cols, 3}, torch::kUInt8)
-               .permute({2, 0, 1})
-               .to(torch::kFloat)
-               .div(255.0);
-  auto mean = torch::tensor({0.485f, 0.456f, 0.406f}).view({3, 1, 1});
-  auto std = torch::tensor({0.229f, 0.224f, 0.225f}).view({3, 1, 1});
-  return ((t - mean) / std).unsqueeze(0).contiguous().to(device);
+  return ImageToInput(bgr, config_.input_width, config_.input_height).to(device);
 }
 
 Memory LdTrackNetImpl::Encode(const torch::Tensor& image) { return sfen(image); }

@@ -19,6 +19,7 @@
 #include "tracker/ldtrack/box_ops.h"
 #include "tracker/ldtrack/diffusion.h"
 #include "tracker/ldtrack/weights.h"
+#include "tracker/runtime/compute_device.h"
 #include "tracker/runtime/compute_threads.h"
 
 namespace ldt::tracker::ldtrack {
@@ -470,7 +471,7 @@ TrainRunResult RunTraining(const TrainRunOptions& options) {
               << InferenceSettingsSummary(config) << "\n";
   }
   SetComputeThreads(options.threads > 0 ? options.threads : ComputeThreadsFromEnv());
-  const torch::Device device(torch::kCPU);
+  const torch::Device device = ComputeDevice();
 
   // data
   std::unique_ptr<PairSource> source;

@@ -12,6 +12,7 @@
 #include "common/error.h"
 #include "common/progress_bar.h"
 #include "tracker/reid/embedder_factory.h"
+#include "tracker/runtime/compute_device.h"
 
 namespace ldt::tracker {
 namespace {
@@ -147,7 +148,7 @@ std::vector<std::vector<float>> ReidNetEmbedder::Embed(const cv::Mat& image,
 }
 
 std::unique_ptr<Embedder> MakeReidNetEmbedder(const std::string& weights_path) {
-  return std::make_unique<ReidNetEmbedder>(LoadReidNet(weights_path));
+  return std::make_unique<ReidNetEmbedder>(LoadReidNet(weights_path), ComputeDevice());
 }
 
 void ReidTrainConfig::Validate() const {

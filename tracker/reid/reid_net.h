@@ -51,7 +51,7 @@ ReidNet LoadReidNet(const std::string& path, const ReidNetOptions& options = Rei
 /// Embedder backed by a ReidNet in eval mode on `device`.
 class ReidNetEmbedder : public Embedder {
  public:
-  ReidNetEmbedder(ReidNet net, torch::Device device = torch::kCPU);
+  ReidNetEmbedder(ReidNet net, torch::Device device);
   /// One forward pass over the batch of crops.
   std::vector<std::vector<float>> Embed(const cv::Mat& image, const std::vector<Box>& boxes) override;
   int Dimension() const override { return net_->embedding_dim(); }

@@ -33,7 +33,7 @@ TEST(ReidNet, EmbedderBatchesCropsAndSavesLoadsIdentically) {
   cv::Mat image(240, 320, CV_8UC3);
   cv::randu(image, 0, 255);
   const std::vector<Box> boxes = {Box{10, 10, 40, 100}, Box{100, 50, 50, 120}, Box{500, 0, 10, 10}};
-  ReidNetEmbedder a(net);
+  ReidNetEmbedder a(net, torch::kCPU);
   const auto ea = a.Embed(image, boxes);
   const auto eb = MakeEmbedder(path.string())->Embed(image, boxes);
   std::filesystem::remove(path);
