@@ -4,5 +4,7 @@ ldtrack_add_library(ldtrack_crowd
   floor_geometry.cpp
   nav_grid.cpp
   neighbour_grid.cpp
-  social_force.cpp)
+  social_force.cpp
+  agent_spawn.cpp
+  agent_script.cpp)
 target_link_libraries(ldtrack_crowd PUBLIC ldtrack_scenes ldtrack_common Eigen3::Eigen)

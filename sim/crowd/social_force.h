@@ -1,5 +1,7 @@
 #pragma once
-// The social force crowd model.
+// The social force crowd model. The force model is in social_force.cpp, agents and their
+// spawning in agent_spawn.cpp, the running scripts (tasks, postures, steering) in agent_script.cpp,
+// their shared state in agent_script.h.
 //
 // Each agent i accelerates toward its desired velocity and is pushed by its neighbours, the
 // obstacles and its social group (units: m, s, accelerations in m/s^2, i.e. forces per unit mass):
@@ -114,18 +116,39 @@ class SocialForceModel : public CrowdModel {
   struct Task;
   struct Group;
 
+  // the agents and their spawning (agent_spawn.cpp)
+  void CheckGroupSpec(size_t g, const PeopleGroupSpec& p) const;
   void BuildAgents(const CrowdSpec& spec);
   void Spawn(int index);
-  void Substep(double h, const RobotFloorState& robot);
-  void ProjectContacts(const RobotFloorState& robot);
-  void UpdateTasks(double dt, const RobotFloorState& robot);
+  std::optional<FloorPoint> GroupTargets(int index);
+  FloorPoint StartPoint(int index);
+  void BuildScript(int index, const FloorPoint& start, const std::optional<FloorPoint>& slot,
+                   bool converse_in_place);
+  void AppendTerminalTasks(int index, const FloorPoint& start, const FloorPoint& last,
+                           const std::optional<FloorPoint>& slot, bool converse_in_place);
+  FloorPoint SampleInRegion(const scenes::Region& region, std::mt19937_64& rng, bool avoid_people) const;
+
+  // the running scripts (agent_script.cpp)
+  void UpdateTasks(double dt);
+  bool GoToDone(const Agent& a, const AgentState& s, const Task& t) const;
+  bool AdvanceSit(int index, const Task& t);
+  bool AdvanceBend(Agent& a, AgentState& s, const Task& t);
   void UpdatePose(int index, double dt);
+  void ScriptedPose(int index, const Task& t, double speed, PoseState* pose, double* target_yaw) const;
   void DesiredVelocity(int index, const RobotFloorState& robot, double* vx, double* vy);
   void SteerAlongPath(int index, const FloorPoint& target, bool stop_at_end, double* vx, double* vy);
-  bool ObstacleIgnored(const Agent& agent, int obstacle) const;
-  FloorPoint SampleInRegion(const scenes::Region& region, std::mt19937_64& rng, bool avoid_people) const;
   int NearestFreeSeat(double x, double y) const;
   double FacingNearestObstacle(double x, double y, double fallback, bool toward) const;
+
+  // the force model (social_force.cpp)
+  void Substep(double h, const RobotFloorState& robot);
+  void AccumulateForces(int i, const RobotFloorState& robot);
+  void AddGroupForces(int i, double speed, double ex, double ey);
+  void Integrate(double h);
+  void ProjectContacts(const RobotFloorState& robot);
+  void SeparatePeople(double min_gap);
+  void PushOutOfObstacles(const RobotFloorState& robot);
+  bool ObstacleIgnored(const Agent& agent, int obstacle) const;
 
   SocialForceConfig config_;
   scenes::SceneDescription scene_;
