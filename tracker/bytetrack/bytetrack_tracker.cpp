@@ -138,166 +138,183 @@ std::vector<double> ByteTracker::IoUDistance(const std::vector<STrack*>& tracks,
   return cost;
 }
 
+// One frame of BYTE, in the steps of the official BYTETracker.update (each helper below is one).
 std::vector<Track> ByteTracker::Update(const FrameInput& frame) {
   ++frame_id_;
-  std::vector<std::pair<int, int>> matches;
-  std::vector<int> u_track, u_det;
-
-  // split detections by score
   std::vector<STrack> high, low;
-  for (const Detection& d : frame.detections) {
+  SplitByScore(frame.detections, &high, &low);
+  FrameWork w;
+  CollectPool(&w, high.size());
+  const std::vector<int> u_det = AssociateTracked(high, low, &w);
+  std::vector<STrack> left;
+  for (int id : u_det) left.push_back(high[id]);
+  AssociateUnconfirmed(left, &w);
+  ExpireLost(&w);
+  MergeLists(w);
+  return Report();
+}
+
+void ByteTracker::SplitByScore(const std::vector<Detection>& detections, std::vector<STrack>* high,
+                               std::vector<STrack>* low) const {
+  for (const Detection& d : detections) {
     STrack s;
     s.box = d.box;
     s.score = d.score;
-    if (d.score > config_.track_thresh) high.push_back(s);
-    else if (d.score > config_.low_thresh && d.score < config_.track_thresh) low.push_back(s);
+    if (d.score > config_.track_thresh) high->push_back(s);
+    else if (d.score > config_.low_thresh && d.score < config_.track_thresh) low->push_back(s);
   }
+}
 
-  // Step 1: tracks to match: activated tracked + lost ones; unconfirmed are kept apart
-  std::vector<STrack> all;  // stable storage for this frame: tracked first, then lost
-  all.reserve(tracked_.size() + lost_.size() + high.size());
-  for (STrack& t : tracked_) all.push_back(t);
-  for (STrack& t : lost_) all.push_back(t);
-  const int n_tracked = static_cast<int>(tracked_.size());
-  std::vector<STrack*> unconfirmed, pool;
-  for (int k = 0; k < n_tracked; ++k) (all[k].is_activated ? pool : unconfirmed).push_back(&all[k]);
-  {
-    std::set<int> pool_ids;
-    for (STrack* t : pool) pool_ids.insert(t->id);
-    for (size_t k = n_tracked; k < all.size(); ++k)
-      if (!pool_ids.count(all[k].id)) pool.push_back(&all[k]);
-  }
+// Step 1: tracks to match: activated tracked + lost ones; unconfirmed are kept apart. `all` is
+// this frame's stable storage (tracked first, then lost), reserved so the pointers stay valid.
+void ByteTracker::CollectPool(FrameWork* w, size_t num_high) {
+  w->all.reserve(tracked_.size() + lost_.size() + num_high);
+  for (STrack& t : tracked_) w->all.push_back(t);
+  for (STrack& t : lost_) w->all.push_back(t);
+  w->n_tracked = static_cast<int>(tracked_.size());
+  for (int k = 0; k < w->n_tracked; ++k) (w->all[k].is_activated ? w->pool : w->unconfirmed).push_back(&w->all[k]);
+  std::set<int> pool_ids;
+  for (STrack* t : w->pool) pool_ids.insert(t->id);
+  for (size_t k = w->n_tracked; k < w->all.size(); ++k)
+    if (!pool_ids.count(w->all[k].id)) w->pool.push_back(&w->all[k]);
   // predict the pool (lost tracks get zero height velocity first)
-  for (STrack* t : pool) {
+  for (STrack* t : w->pool) {
     if (t->state != TrackState::kTracked) t->gaussian.mean(7) = 0.0;
     t->gaussian = filter_.Predict(t->gaussian);
   }
+}
 
-  std::vector<STrack*> activated, refound, newly_lost, removed;
-
-  // Step 2: first association with high-score detections
-  LinearAssignment(IoUDistance(pool, high, config_.fuse_score), static_cast<int>(pool.size()),
-                   static_cast<int>(high.size()), config_.match_thresh, &matches, &u_track, &u_det);
+void ByteTracker::ApplyMatches(const std::vector<std::pair<int, int>>& matches,
+                               const std::vector<STrack*>& tracks, const std::vector<STrack>& dets,
+                               FrameWork* w) {
   for (const auto& [it, id] : matches) {
-    STrack* t = pool[it];
+    STrack* t = tracks[it];
     if (t->state == TrackState::kTracked) {
-      UpdateTrack(t, high[id]);
-      activated.push_back(t);
+      UpdateTrack(t, dets[id]);
+      w->activated.push_back(t);
     } else {
-      ReActivate(t, high[id]);
-      refound.push_back(t);
+      ReActivate(t, dets[id]);
+      w->refound.push_back(t);
     }
   }
+}
 
-  // Step 3: second association of the remaining tracked tracks with low-score detections
+// Steps 2 and 3: the pool against the high-score detections, then the pool's remaining tracked
+// tracks against the low-score ones (those still unmatched are lost). Returns the indices of the
+// unmatched high-score detections.
+std::vector<int> ByteTracker::AssociateTracked(const std::vector<STrack>& high,
+                                               const std::vector<STrack>& low, FrameWork* w) {
+  std::vector<std::pair<int, int>> matches;
+  std::vector<int> u_track, u_det;
+  LinearAssignment(IoUDistance(w->pool, high, config_.fuse_score), static_cast<int>(w->pool.size()),
+                   static_cast<int>(high.size()), config_.match_thresh, &matches, &u_track, &u_det);
+  ApplyMatches(matches, w->pool, high, w);
+
   std::vector<STrack*> remaining;
   for (int it : u_track)
-    if (pool[it]->state == TrackState::kTracked) remaining.push_back(pool[it]);
+    if (w->pool[it]->state == TrackState::kTracked) remaining.push_back(w->pool[it]);
   std::vector<int> u_remaining, u_low;
   LinearAssignment(IoUDistance(remaining, low, false), static_cast<int>(remaining.size()),
                    static_cast<int>(low.size()), config_.second_match_thresh, &matches,
                    &u_remaining, &u_low);
-  for (const auto& [it, id] : matches) {
-    STrack* t = remaining[it];
-    if (t->state == TrackState::kTracked) {
-      UpdateTrack(t, low[id]);
-      activated.push_back(t);
-    } else {
-      ReActivate(t, low[id]);
-      refound.push_back(t);
-    }
-  }
+  ApplyMatches(matches, remaining, low, w);
   for (int it : u_remaining) {
     STrack* t = remaining[it];
     if (t->state != TrackState::kLost) {
       t->state = TrackState::kLost;
-      newly_lost.push_back(t);
+      w->newly_lost.push_back(t);
     }
   }
+  return u_det;
+}
 
-  // unconfirmed tracks (one frame old) against the leftover high-score detections
-  std::vector<STrack> left;
-  for (int id : u_det) left.push_back(high[id]);
+// unconfirmed tracks (one frame old) against the leftover high-score detections; those unmatched
+// are removed. Step 4: new tracks from the confident leftovers.
+void ByteTracker::AssociateUnconfirmed(const std::vector<STrack>& left, FrameWork* w) {
+  std::vector<std::pair<int, int>> matches;
   std::vector<int> u_unconfirmed, u_left;
-  LinearAssignment(IoUDistance(unconfirmed, left, config_.fuse_score),
-                   static_cast<int>(unconfirmed.size()), static_cast<int>(left.size()),
+  LinearAssignment(IoUDistance(w->unconfirmed, left, config_.fuse_score),
+                   static_cast<int>(w->unconfirmed.size()), static_cast<int>(left.size()),
                    config_.unconfirmed_match_thresh, &matches, &u_unconfirmed, &u_left);
   for (const auto& [it, id] : matches) {
-    UpdateTrack(unconfirmed[it], left[id]);
-    activated.push_back(unconfirmed[it]);
+    UpdateTrack(w->unconfirmed[it], left[id]);
+    w->activated.push_back(w->unconfirmed[it]);
   }
   for (int it : u_unconfirmed) {
-    unconfirmed[it]->state = TrackState::kRemoved;
-    removed.push_back(unconfirmed[it]);
+    w->unconfirmed[it]->state = TrackState::kRemoved;
+    w->removed.push_back(w->unconfirmed[it]);
   }
-
-  // Step 4: new tracks from confident leftovers
-  std::vector<STrack> fresh;
-  fresh.reserve(u_left.size());
+  w->fresh.reserve(u_left.size());
   for (int id : u_left) {
     if (left[id].score < config_.track_thresh + config_.new_track_margin) continue;
-    fresh.push_back(left[id]);
-    Activate(&fresh.back());
-    activated.push_back(&fresh.back());  // reserved above: the pointer stays valid
+    w->fresh.push_back(left[id]);
+    Activate(&w->fresh.back());
+    w->activated.push_back(&w->fresh.back());  // reserved above: the pointer stays valid
   }
+}
 
-  // Step 5: state bookkeeping (lost tracks past the buffer are removed)
+// Step 5: lost tracks past the buffer are removed
+void ByteTracker::ExpireLost(FrameWork* w) {
   const int max_time_lost = static_cast<int>(config_.frame_rate / 30.0 * config_.track_buffer);
-  for (size_t k = n_tracked; k < all.size(); ++k) {
-    STrack& t = all[k];
+  for (size_t k = w->n_tracked; k < w->all.size(); ++k) {
+    STrack& t = w->all[k];
     if (frame_id_ - t.frame_id > max_time_lost) {
       t.state = TrackState::kRemoved;
-      removed.push_back(&t);
+      w->removed.push_back(&t);
     }
   }
+}
 
+// the next frame's tracked and lost lists
+void ByteTracker::MergeLists(const FrameWork& w) {
   // tracked = old tracked still tracked, then activated, then refound (joined by id)
   std::vector<STrack> new_tracked;
   std::set<int> tracked_ids;
   auto join = [&](const STrack& t) {
     if (tracked_ids.insert(t.id).second) new_tracked.push_back(t);
   };
-  for (int k = 0; k < n_tracked; ++k)
-    if (all[k].state == TrackState::kTracked) join(all[k]);
-  for (STrack* t : activated) join(*t);
-  for (STrack* t : refound) join(*t);
+  for (int k = 0; k < w.n_tracked; ++k)
+    if (w.all[k].state == TrackState::kTracked) join(w.all[k]);
+  for (STrack* t : w.activated) join(*t);
+  for (STrack* t : w.refound) join(*t);
   // lost = old lost not tracked again, plus newly lost, minus the tracks removed in earlier
   // frames; this frame's removed join that list only afterwards (the official order), so a track
   // removed now stays in the lost list, as removed, for one more frame
   std::vector<STrack> new_lost;
   std::set<int> lost_ids;
-  for (size_t k = n_tracked; k < all.size(); ++k)
-    if (!tracked_ids.count(all[k].id) && !removed_ids_.count(all[k].id) &&
-        lost_ids.insert(all[k].id).second)
-      new_lost.push_back(all[k]);
-  for (STrack* t : newly_lost)
+  for (size_t k = w.n_tracked; k < w.all.size(); ++k)
+    if (!tracked_ids.count(w.all[k].id) && !removed_ids_.count(w.all[k].id) &&
+        lost_ids.insert(w.all[k].id).second)
+      new_lost.push_back(w.all[k]);
+  for (STrack* t : w.newly_lost)
     if (!tracked_ids.count(t->id) && !removed_ids_.count(t->id) && lost_ids.insert(t->id).second)
       new_lost.push_back(*t);
-  for (STrack* t : removed) removed_ids_.insert(t->id);
+  for (STrack* t : w.removed) removed_ids_.insert(t->id);
+  RemoveDuplicates(std::move(new_tracked), std::move(new_lost));
+}
 
-  // remove duplicates between tracked and lost: the younger of a close pair goes
-  {
-    std::set<size_t> dup_tracked, dup_lost;
-    for (size_t p = 0; p < new_tracked.size(); ++p)
-      for (size_t q = 0; q < new_lost.size(); ++q) {
-        if (1.0 - PairIoU(TrackBox(new_tracked[p]), TrackBox(new_lost[q])) >=
-            config_.duplicate_iou_distance)
-          continue;
-        const int time_p = new_tracked[p].frame_id - new_tracked[p].start_frame;
-        const int time_q = new_lost[q].frame_id - new_lost[q].start_frame;
-        if (time_p > time_q) dup_lost.insert(q);
-        else dup_tracked.insert(p);
-      }
-    std::vector<STrack> a, b;
-    for (size_t p = 0; p < new_tracked.size(); ++p)
-      if (!dup_tracked.count(p)) a.push_back(new_tracked[p]);
-    for (size_t q = 0; q < new_lost.size(); ++q)
-      if (!dup_lost.count(q)) b.push_back(new_lost[q]);
-    tracked_ = std::move(a);
-    lost_ = std::move(b);
-  }
+// duplicates between tracked and lost: the younger of a close pair goes
+void ByteTracker::RemoveDuplicates(std::vector<STrack> tracked, std::vector<STrack> lost) {
+  std::set<size_t> dup_tracked, dup_lost;
+  for (size_t p = 0; p < tracked.size(); ++p)
+    for (size_t q = 0; q < lost.size(); ++q) {
+      if (1.0 - PairIoU(TrackBox(tracked[p]), TrackBox(lost[q])) >= config_.duplicate_iou_distance)
+        continue;
+      const int time_p = tracked[p].frame_id - tracked[p].start_frame;
+      const int time_q = lost[q].frame_id - lost[q].start_frame;
+      if (time_p > time_q) dup_lost.insert(q);
+      else dup_tracked.insert(p);
+    }
+  tracked_.clear();
+  lost_.clear();
+  for (size_t p = 0; p < tracked.size(); ++p)
+    if (!dup_tracked.count(p)) tracked_.push_back(tracked[p]);
+  for (size_t q = 0; q < lost.size(); ++q)
+    if (!dup_lost.count(q)) lost_.push_back(lost[q]);
+}
 
-  // report activated tracked tracks (official MOT17 evaluation filters tiny and wide boxes)
+// activated tracked tracks (the official MOT17 evaluation filters tiny and wide boxes)
+std::vector<Track> ByteTracker::Report() const {
   std::vector<Track> out;
   for (const STrack& t : tracked_) {
     if (!t.is_activated) continue;

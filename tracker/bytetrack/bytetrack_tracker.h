@@ -60,6 +60,27 @@ class ByteTracker : public Tracker {
   std::vector<double> IoUDistance(const std::vector<STrack*>& tracks,
                                   const std::vector<STrack>& dets, bool fuse) const;
 
+  // one frame's work: `all` holds copies of the tracked then the lost tracks (n_tracked of the
+  // former); the pointer lists point into it or into `fresh` (the frame's new tracks)
+  struct FrameWork {
+    std::vector<STrack> all;
+    int n_tracked = 0;
+    std::vector<STrack*> pool, unconfirmed, activated, refound, newly_lost, removed;
+    std::vector<STrack> fresh;
+  };
+  void SplitByScore(const std::vector<Detection>& detections, std::vector<STrack>* high,
+                    std::vector<STrack>* low) const;
+  void CollectPool(FrameWork* w, size_t num_high);
+  void ApplyMatches(const std::vector<std::pair<int, int>>& matches, const std::vector<STrack*>& tracks,
+                    const std::vector<STrack>& dets, FrameWork* w);
+  std::vector<int> AssociateTracked(const std::vector<STrack>& high, const std::vector<STrack>& low,
+                                    FrameWork* w);
+  void AssociateUnconfirmed(const std::vector<STrack>& left, FrameWork* w);
+  void ExpireLost(FrameWork* w);
+  void MergeLists(const FrameWork& w);
+  void RemoveDuplicates(std::vector<STrack> tracked, std::vector<STrack> lost);
+  std::vector<Track> Report() const;
+
   ByteTrackConfig config_;
   XyahKalmanFilter filter_;
   std::vector<STrack> tracked_;
