@@ -103,121 +103,142 @@ void CheckRunOptions(const RunOptions& o) {
   o.config.Validate();
 }
 
-RunSummary RunTracking(const RunOptions& o) {
-  CheckRunOptions(o);
-  // LDTrack and the re-ID CNN run one frame at a time: one thread unless LDTRACK_THREADS says more
-  // (two threads on 2 cores were 5x slower than one whenever another process held a core)
-  tracker::SetComputeThreads(tracker::ComputeThreadsFromEnv(1));
-  const auto run_start = Clock::now();
-  PartialOutput partial(o.out);
-  const fs::path work = partial.dir();
+namespace {
 
-  // frames, detector, one tracker per (tracker, sequence)
-  std::unique_ptr<FrameSource> source =
-      o.scenario ? MakeOnlineSource(*o.scenario, work / "gt", o.keep_images)
-                 : MakeDatasetSource(o.data, o.max_frames, o.cameras, o.seed, work / "gt");
-  const std::vector<SequenceDesc>& sequences = source->Sequences();
+// One run's moving parts: the frames, the detector, one tracker per (tracker, sequence), the
+// overlay videos and the text the frame loop accumulates.
+struct RunState {
+  std::unique_ptr<FrameSource> source;
+  std::unique_ptr<FrameDetector> detector;
+  std::vector<std::vector<std::unique_ptr<tracker::Tracker>>> trackers;  // [tracker][sequence]
+  bool video = false;
+  std::string video_tracker;  // the tracker drawn into the videos
+  size_t video_t = 0;         // its index
+  std::vector<std::unique_ptr<OverlayVideo>> videos;          // [sequence]
+  std::vector<std::vector<std::string>> rows;                 // [tracker][sequence] MOT results
+  std::vector<std::string> detection_rows;                    // [sequence] (--save-detections)
+};
+
+// the frame source, detector, trackers and videos, after checking the inputs they need
+RunState OpenRun(const RunOptions& o, const fs::path& work, RunSummary* summary) {
+  RunState r;
+  r.source = o.scenario ? MakeOnlineSource(*o.scenario, work / "gt", o.keep_images)
+                        : MakeDatasetSource(o.data, o.max_frames, o.cameras, o.seed, work / "gt");
+  const std::vector<SequenceDesc>& sequences = r.source->Sequences();
   CheckDetectorInputs(o.detector, sequences, o.scenario.has_value());
-  RunSummary summary;
-  bool video = o.video;
+  r.video = o.video;
   for (const SequenceDesc& d : sequences) {
     if (d.has_images) continue;
     for (const std::string& t : o.trackers)
       if (tracker::TrackerNeedsImages(t))
         throw InputError(d.dir.string() + ": no image folder (img1/): tracker " + t + " reads the images");
-    if (video) {
-      video = false;
-      summary.notes.push_back("no overlay videos: " + d.dir.string() + " has no image folder (img1/)");
+    if (r.video) {
+      r.video = false;
+      summary->notes.push_back("no overlay videos: " + d.dir.string() + " has no image folder (img1/)");
     }
   }
-  std::unique_ptr<FrameDetector> detector = MakeFrameDetector(o.detector, o.config, source->Seed());
+  r.detector = MakeFrameDetector(o.detector, o.config, r.source->Seed());
   const size_t nt = o.trackers.size(), ns = sequences.size();
-  std::vector<std::vector<std::unique_ptr<tracker::Tracker>>> trackers(nt);
+  r.trackers.resize(nt);
   tracker::TrackerConfigs configs = o.config.trackers;
   configs.ldtrack = o.config.ldtrack;
-  configs.ldtrack_seed = source->Seed();
+  configs.ldtrack_seed = r.source->Seed();
   for (size_t t = 0; t < nt; ++t)
-    for (size_t s = 0; s < ns; ++s) trackers[t].push_back(tracker::MakeTracker(o.trackers[t], configs));
-  const std::string video_tracker = o.video_tracker.empty() ? o.trackers.front() : o.video_tracker;
-  const size_t video_t = std::find(o.trackers.begin(), o.trackers.end(), video_tracker) - o.trackers.begin();
-  std::vector<std::unique_ptr<OverlayVideo>> videos;
-  if (video) {
+    for (size_t s = 0; s < ns; ++s) r.trackers[t].push_back(tracker::MakeTracker(o.trackers[t], configs));
+  r.video_tracker = o.video_tracker.empty() ? o.trackers.front() : o.video_tracker;
+  r.video_t = std::find(o.trackers.begin(), o.trackers.end(), r.video_tracker) - o.trackers.begin();
+  if (r.video) {
     fs::create_directories(work / "videos");
     for (const SequenceDesc& d : sequences)
-      videos.push_back(std::make_unique<OverlayVideo>(work / "videos" / d.name, d.fps, d.width, d.height));
+      r.videos.push_back(std::make_unique<OverlayVideo>(work / "videos" / d.name, d.fps, d.width, d.height));
   }
-
-  // every frame: all sequences, the detector once, each tracker on the same detections
+  r.rows.assign(nt, std::vector<std::string>(ns));
+  r.detection_rows.assign(ns, "");
   for (const SequenceDesc& d : sequences) {
-    summary.sequences.push_back(d.name);
-    summary.frames = std::max(summary.frames, d.length);
+    summary->sequences.push_back(d.name);
+    summary->frames = std::max(summary->frames, d.length);
   }
-  summary.trackers.resize(nt);
-  for (size_t t = 0; t < nt; ++t) summary.trackers[t].name = o.trackers[t];
-  std::vector<std::vector<std::string>> rows(nt, std::vector<std::string>(ns));
-  std::vector<std::string> detection_rows(ns);  // --save-detections
-  ProgressBar bar("run " + source->ScenarioName() + " (" + std::to_string(ns) + " cameras)", summary.frames,
-                  "frames/s");
-  for (int frame = 1; frame <= summary.frames; ++frame) {
-    auto start = Clock::now();
-    const std::vector<SequenceFrame> frames = source->Frame(frame);
-    summary.source_seconds += Since(start);
-    for (size_t s = 0; s < ns; ++s) {
-      if (frame > sequences[s].length) continue;
-      start = Clock::now();
-      std::vector<tracker::Detection> detections = detector->Detect(frames[s]);
-      DropDetectionsBelow(o.min_score, &detections);
-      summary.detector_seconds += Since(start);
-      if (o.save_detections)
-        for (size_t k = 0; k < detections.size(); ++k)
-          mot::AppendResultRow(&detection_rows[s], frame, static_cast<int>(k) + 1, detections[k].box, detections[k].score);
-      tracker::FrameInput input;
-      input.image = frames[s].image.empty() ? nullptr : &frames[s].image;
-      input.detections = std::move(detections);
-      input.frame_index = frame - 1;
-      for (size_t t = 0; t < nt; ++t) {
-        start = Clock::now();
-        const std::vector<tracker::Track> tracks = trackers[t][s]->Update(input);
-        summary.trackers[t].seconds += Since(start);
-        ++summary.trackers[t].frames;
-        for (const tracker::Track& track : tracks) mot::AppendResultRow(&rows[t][s], frame, track.id, track.box, track.score);
-        if (video && t == video_t)
-          videos[s]->Write(frames[s], tracks, o.trackers[t] + " / " + o.detector + "  frame " + std::to_string(frame));
-      }
-    }
+  summary->trackers.resize(nt);
+  for (size_t t = 0; t < nt; ++t) summary->trackers[t].name = o.trackers[t];
+  return r;
+}
+
+// one frame of one sequence: the detector once, each tracker on the same detections
+void TrackOneFrame(const RunOptions& o, int frame, size_t s, const SequenceFrame& image, RunState* r,
+                   RunSummary* summary) {
+  auto start = Clock::now();
+  std::vector<tracker::Detection> detections = r->detector->Detect(image);
+  DropDetectionsBelow(o.min_score, &detections);
+  summary->detector_seconds += Since(start);
+  if (o.save_detections)
+    for (size_t k = 0; k < detections.size(); ++k)
+      mot::AppendResultRow(&r->detection_rows[s], frame, static_cast<int>(k) + 1, detections[k].box, detections[k].score);
+  tracker::FrameInput input;
+  input.image = image.image.empty() ? nullptr : &image.image;
+  input.detections = std::move(detections);
+  input.frame_index = frame - 1;
+  for (size_t t = 0; t < r->trackers.size(); ++t) {
+    start = Clock::now();
+    const std::vector<tracker::Track> tracks = r->trackers[t][s]->Update(input);
+    summary->trackers[t].seconds += Since(start);
+    ++summary->trackers[t].frames;
+    for (const tracker::Track& track : tracks) mot::AppendResultRow(&r->rows[t][s], frame, track.id, track.box, track.score);
+    if (r->video && t == r->video_t)
+      r->videos[s]->Write(image, tracks, o.trackers[t] + " / " + o.detector + "  frame " + std::to_string(frame));
+  }
+}
+
+// every frame of every sequence, with a progress bar
+void TrackAllFrames(const RunOptions& o, RunState* r, RunSummary* summary) {
+  const std::vector<SequenceDesc>& sequences = r->source->Sequences();
+  ProgressBar bar("run " + r->source->ScenarioName() + " (" + std::to_string(sequences.size()) + " cameras)",
+                  summary->frames, "frames/s");
+  for (int frame = 1; frame <= summary->frames; ++frame) {
+    const auto start = Clock::now();
+    const std::vector<SequenceFrame> frames = r->source->Frame(frame);
+    summary->source_seconds += Since(start);
+    for (size_t s = 0; s < sequences.size(); ++s)
+      if (frame <= sequences[s].length) TrackOneFrame(o, frame, s, frames[s], r, summary);
     if (o.progress) {
       std::string status;
-      for (const TrackerTiming& t : summary.trackers)
+      for (const TrackerTiming& t : summary->trackers)
         status += (status.empty() ? "" : ", ") + t.name + " " +
                   FormatFixed(t.seconds > 0 ? t.frames / t.seconds : 0.0, 0) + " f/s";
       bar.Update(frame, status);
     }
   }
   if (o.progress) bar.Finish();
-  for (auto& v : videos) v->Close();
-  if (!videos.empty()) summary.video_codec = videos.front()->codec();
+  for (auto& v : r->videos) v->Close();
+  if (!r->videos.empty()) summary->video_codec = r->videos.front()->codec();
+}
 
-  // ground truth and results in TrackEval's layout
-  source->FinishGroundTruth();
-  for (size_t t = 0; t < nt; ++t)
-    for (size_t s = 0; s < ns; ++s)
-      WriteFileAtomic(work / "trackers" / o.trackers[t] / "data" / (sequences[s].name + ".txt"), rows[t][s]);
+// ground truth and results in TrackEval's layout
+void WriteTrackerFiles(const RunOptions& o, const fs::path& work, RunState* r) {
+  const std::vector<SequenceDesc>& sequences = r->source->Sequences();
+  r->source->FinishGroundTruth();
+  for (size_t t = 0; t < o.trackers.size(); ++t)
+    for (size_t s = 0; s < sequences.size(); ++s)
+      WriteFileAtomic(work / "trackers" / o.trackers[t] / "data" / (sequences[s].name + ".txt"), r->rows[t][s]);
   if (o.save_detections)
-    for (size_t s = 0; s < ns; ++s)
-      WriteFileAtomic(work / "detections" / (sequences[s].name + ".txt"), detection_rows[s]);
+    for (size_t s = 0; s < sequences.size(); ++s)
+      WriteFileAtomic(work / "detections" / (sequences[s].name + ".txt"), r->detection_rows[s]);
+}
 
-  // scores: the project's evaluator (MOT17 preprocessing unless --benchmark says otherwise), on
-  // the sequences that have ground truth
+// scores: the project's evaluator (MOT17 preprocessing unless --benchmark says otherwise), on the
+// sequences that have ground truth; each tracker's report also goes into *tracker_json
+std::vector<TrackerResult> ScoreTrackers(const RunOptions& o, const std::vector<SequenceDesc>& sequences,
+                                         const fs::path& work, RunSummary* summary,
+                                         nlohmann::json* tracker_json) {
   for (const SequenceDesc& d : sequences)
-    if (!d.has_ground_truth) summary.unscored.push_back(d.name);
-  if (!summary.unscored.empty())
-    summary.notes.push_back("not scored (no gt/gt.txt): " + JoinNames(summary.unscored));
+    if (!d.has_ground_truth) summary->unscored.push_back(d.name);
+  if (!summary->unscored.empty())
+    summary->notes.push_back("not scored (no gt/gt.txt): " + JoinNames(summary->unscored));
   std::vector<TrackerResult> results;
   metrics::EvalOptions eval;
   eval.benchmark = metrics::ParseBenchmark(o.benchmark);
   eval.breakdown = o.breakdown;
-  nlohmann::json tracker_json = nlohmann::json::object();
-  for (size_t t = 0; t < nt; ++t) {
+  *tracker_json = nlohmann::json::object();
+  for (size_t t = 0; t < o.trackers.size(); ++t) {
     std::vector<metrics::SequenceInput> inputs;
     for (const SequenceDesc& d : sequences) {
       if (!d.has_ground_truth) continue;
@@ -233,52 +254,79 @@ RunSummary RunTracking(const RunOptions& o) {
     TrackerResult r;
     r.name = o.trackers[t];
     r.report = metrics::Evaluate(inputs, eval, r.name);
-    const TrackerTiming& timing = summary.trackers[t];
+    const TrackerTiming& timing = summary->trackers[t];
     r.frames_per_second = timing.seconds > 0 ? timing.frames / timing.seconds : 0.0;
-    tracker_json[r.name] = metrics::ReportToJson(r.report);
+    (*tracker_json)[r.name] = metrics::ReportToJson(r.report);
     results.push_back(std::move(r));
   }
+  return results;
+}
 
-  // report.json and report.md
-  summary.total_seconds = Since(run_start);
-  nlohmann::json timing = {{"total_s", summary.total_seconds},
-                           {"source_s", summary.source_seconds},
-                           {"detector_s", summary.detector_seconds}};
-  for (const TrackerTiming& t : summary.trackers)
+// report.json and report.md
+void WriteReports(const RunOptions& o, const RunState& r, const fs::path& work,
+                  const std::vector<TrackerResult>& results, const nlohmann::json& tracker_json,
+                  RunSummary* summary) {
+  const FrameSource& source = *r.source;
+  nlohmann::json timing = {{"total_s", summary->total_seconds},
+                           {"source_s", summary->source_seconds},
+                           {"detector_s", summary->detector_seconds}};
+  for (const TrackerTiming& t : summary->trackers)
     timing["trackers"][t.name] = {{"update_s", t.seconds}, {"camera_frames", t.frames},
                                   {"frames_per_second", t.seconds > 0 ? t.frames / t.seconds : 0.0}};
   const nlohmann::json report = {{"tool", "ldtrack run"},
-                                 {"scenario", source->ScenarioName()},
-                                 {"source", source->Description()},
-                                 {"seed", source->Seed()},
+                                 {"scenario", source.ScenarioName()},
+                                 {"source", source.Description()},
+                                 {"seed", source.Seed()},
                                  {"detector", o.detector},
                                  {"benchmark", o.benchmark},
                                  {"min_score", o.min_score},
-                                 {"unscored_sequences", summary.unscored},
-                                 {"notes", summary.notes},
-                                 {"frames", summary.frames},
-                                 {"sequence_names", summary.sequences},
+                                 {"unscored_sequences", summary->unscored},
+                                 {"notes", summary->notes},
+                                 {"frames", summary->frames},
+                                 {"sequence_names", summary->sequences},
                                  {"tracker_names", o.trackers},
-                                 {"video_tracker", video ? video_tracker : ""},
-                                 {"video_codec", summary.video_codec},
+                                 {"video_tracker", r.video ? r.video_tracker : ""},
+                                 {"video_codec", summary->video_codec},
                                  {"trackers", tracker_json},
                                  {"timing", timing}};
   WriteFileAtomic(work / "report.json", report.dump(2) + "\n");
   std::vector<std::string> header = {
-      "- scenario: `" + source->ScenarioName() + "` (" + source->Description() + "), seed " +
-          std::to_string(source->Seed()) + ", " + std::to_string(summary.frames) + " frames",
-      "- sequences: " + JoinNames(summary.sequences),
+      "- scenario: `" + source.ScenarioName() + "` (" + source.Description() + "), seed " +
+          std::to_string(source.Seed()) + ", " + std::to_string(summary->frames) + " frames",
+      "- sequences: " + JoinNames(summary->sequences),
       "- detector: `" + o.detector + "`" +
           (o.min_score > 0.0 ? " (detections below score " + FormatFixed(o.min_score, 2) + " dropped)" : "") +
           "; trackers: " + JoinNames(o.trackers),
       "- evaluation: the project's TrackEval-exact evaluator, " +
           (o.benchmark == "MOT15" ? std::string("MOT15 (no preprocessing)")
                                   : std::string("MOT17 preprocessing (distractors removed)")),
-      "- wall time " + FormatFixed(summary.total_seconds, 1) + " s (frames " + FormatFixed(summary.source_seconds, 1) +
-          " s, detector " + FormatFixed(summary.detector_seconds, 1) + " s)"};
-  for (const std::string& note : summary.notes) header.push_back("- note: " + note);
-  summary.table = results.empty() ? "(no sequence has ground truth: nothing scored)\n" : CombinedTable(results);
-  WriteFileAtomic(work / "report.md", ReportMarkdown("ldtrack run: " + source->ScenarioName(), header, results));
+      "- wall time " + FormatFixed(summary->total_seconds, 1) + " s (frames " + FormatFixed(summary->source_seconds, 1) +
+          " s, detector " + FormatFixed(summary->detector_seconds, 1) + " s)"};
+  for (const std::string& note : summary->notes) header.push_back("- note: " + note);
+  summary->table = results.empty() ? "(no sequence has ground truth: nothing scored)\n" : CombinedTable(results);
+  WriteFileAtomic(work / "report.md", ReportMarkdown("ldtrack run: " + source.ScenarioName(), header, results));
+}
+
+}  // namespace
+
+RunSummary RunTracking(const RunOptions& o) {
+  CheckRunOptions(o);
+  // LDTrack and the re-ID CNN run one frame at a time: one thread unless LDTRACK_THREADS says more
+  // (two threads on 2 cores were 5x slower than one whenever another process held a core)
+  tracker::SetComputeThreads(tracker::ComputeThreadsFromEnv(1));
+  const auto run_start = Clock::now();
+  PartialOutput partial(o.out);
+  const fs::path work = partial.dir();
+
+  RunSummary summary;
+  RunState state = OpenRun(o, work, &summary);
+  TrackAllFrames(o, &state, &summary);
+  WriteTrackerFiles(o, work, &state);
+  nlohmann::json tracker_json;
+  const std::vector<TrackerResult> results =
+      ScoreTrackers(o, state.source->Sequences(), work, &summary, &tracker_json);
+  summary.total_seconds = Since(run_start);
+  WriteReports(o, state, work, results, tracker_json, &summary);
 
   partial.Commit();
   summary.report_md = o.out / "report.md";
