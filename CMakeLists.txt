@@ -15,6 +15,10 @@ option(LDTRACK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 # warnings for our own code (third-party headers are included as SYSTEM by their targets)
 set(LDTRACK_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+option(LDTRACK_WERROR "treat warnings in the project's own code as errors (CI turns it on)" OFF)
+if(LDTRACK_WERROR)
+  list(APPEND LDTRACK_WARNINGS -Werror)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every dependency from Debian's packages and builds the project (Release).
 # Usage: ./setup.sh [--no-build]
+# LDTRACK_CMAKE_ARGS (environment) adds CMake options, e.g. -DLDTRACK_WERROR=ON as CI does.
 set -euo pipefail
 cd "$(dirname "$0")"
 SUDO=""
@@ -16,6 +17,7 @@ $SUDO apt-get install -y --no-install-recommends \
   libgtest-dev libgmock-dev libbenchmark-dev \
   ffmpeg slurm-wlm
 if [ "${1:-}" != "--no-build" ]; then
-  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+  # shellcheck disable=SC2086  # LDTRACK_CMAKE_ARGS holds several words
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${LDTRACK_CMAKE_ARGS:-}
   cmake --build build -j"$(nproc)"
 fi
