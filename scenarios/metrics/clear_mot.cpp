@@ -1,5 +1,8 @@
 #include "scenarios/metrics/clear_mot.h"
 
+// EvaluateClear follows TrackEval's CLEAR.eval_sequence step by step and is kept as one function
+// on purpose: reading it side by side with clear.py is how its equality with TrackEval is checked.
+
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -1,5 +1,9 @@
 #include "scenarios/metrics/hota.h"
 
+// EvaluateHota follows TrackEval's HOTA.eval_sequence step by step (two passes over the
+// timesteps, the global alignment, the per-alpha counts) and is kept as one function on purpose:
+// reading it side by side with hota.py is how its equality with TrackEval is checked.
+
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -1,5 +1,9 @@
 #include "scenarios/metrics/preprocessing.h"
 
+// PreprocessSequence follows TrackEval's MotChallenge2DBox.get_preprocessed_seq_data step by step
+// and is kept as one function on purpose: reading it side by side with mot_challenge_2d_box.py is
+// how its equality with TrackEval is checked.
+
 #include <algorithm>
 #include <limits>
 #include <unordered_map>
