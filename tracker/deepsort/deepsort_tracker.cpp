@@ -214,25 +214,45 @@ void DeepSortTracker::MinCostMatching(const std::vector<double>& cost_in, double
   *detection_indices = std::move(still_free);
 }
 
+// One frame of deep_sort's Tracker.predict and Tracker.update, in their steps.
 std::vector<Track> DeepSortTracker::Update(const FrameInput& frame) {
   const std::vector<Candidate> dets = MakeCandidates(frame);
-
   // predict every track one frame ahead
   for (KalmanTrack& t : tracks_) {
     t.gaussian = filter_.Predict(t.gaussian);
     ++t.age;
     ++t.time_since_update;
   }
+  std::vector<int> free_dets(dets.size());
+  for (size_t d = 0; d < dets.size(); ++d) free_dets[d] = static_cast<int>(d);
+  Matches matches;
+  std::vector<int> unmatched_tracks;
+  Associate(dets, &free_dets, &matches, &unmatched_tracks);
+  ApplyMatches(dets, matches, unmatched_tracks, free_dets);
+  UpdateGallery();
 
+  // report confirmed tracks seen within max_output_time_since_update frames
+  std::vector<Track> out;
+  for (const KalmanTrack& t : tracks_)
+    if (t.state == TrackState::kConfirmed &&
+        t.time_since_update <= config_.max_output_time_since_update)
+      out.push_back(Track{t.id, XyahToBox(t.gaussian.mean), t.score});
+  return out;
+}
+
+// the matching cascade (linear_assignment.matching_cascade), then IoU matching of unconfirmed
+// tracks and confirmed ones missed only this frame; *free_dets keeps the unmatched candidates
+void DeepSortTracker::Associate(const std::vector<Candidate>& dets, std::vector<int>* free_dets_out,
+                                Matches* matches_out, std::vector<int>* unmatched_out) const {
+  std::vector<int>& free_dets = *free_dets_out;
+  Matches& matches = *matches_out;
+  std::vector<int>& unmatched_tracks = *unmatched_out;
   // matching cascade (linear_assignment.matching_cascade): confirmed tracks by time since update
   // 1..max_age, on the cosine distance gated by the Mahalanobis distance (gate_cost_matrix). As the
   // reference, not the paper: the cost is the appearance distance alone (lambda = 0).
   std::vector<int> confirmed, unconfirmed;
   for (int k = 0; k < static_cast<int>(tracks_.size()); ++k)
     (tracks_[k].state == TrackState::kConfirmed ? confirmed : unconfirmed).push_back(k);
-  std::vector<int> free_dets(dets.size());
-  for (size_t d = 0; d < dets.size(); ++d) free_dets[d] = static_cast<int>(d);
-  Matches matches;
   for (int level = 0; level < config_.max_age && !free_dets.empty(); ++level) {
     std::vector<int> level_tracks;
     for (int k : confirmed)
@@ -247,15 +267,18 @@ std::vector<Track> DeepSortTracker::Update(const FrameInput& frame) {
 
   // IoU matching of unconfirmed tracks and confirmed ones missed only this frame
   std::vector<int> iou_candidates = unconfirmed;
-  std::vector<int> unmatched_tracks;
   for (int k : confirmed) {
     if (matched_a.count(k)) continue;
     (tracks_[k].time_since_update == 1 ? iou_candidates : unmatched_tracks).push_back(k);
   }
   MinCostMatching(IoUCost(dets, iou_candidates, free_dets), config_.max_iou_distance,
                   iou_candidates, &free_dets, &matches, &unmatched_tracks);
+}
 
-  // update matched tracks, mark missed ones, start new ones
+// matched tracks are updated, missed ones marked (deleted when tentative or too old), and a new
+// track starts per free candidate
+void DeepSortTracker::ApplyMatches(const std::vector<Candidate>& dets, const Matches& matches,
+                                   const std::vector<int>& unmatched_tracks, const std::vector<int>& free_dets) {
   for (const auto& [k, d] : matches) {
     KalmanTrack& t = tracks_[k];
     t.gaussian = filter_.Update(t.gaussian, dets[d].xyah);
@@ -283,7 +306,10 @@ std::vector<Track> DeepSortTracker::Update(const FrameInput& frame) {
                                [](const KalmanTrack& t) { return t.state == TrackState::kDeleted; }),
                 tracks_.end());
 
-  // gallery update (partial_fit): confirmed tracks hand over their new features
+}
+
+// gallery update (partial_fit): confirmed tracks hand over their new features
+void DeepSortTracker::UpdateGallery() {
   std::map<int, Eigen::MatrixXf> gallery;
   for (KalmanTrack& t : tracks_) {
     if (t.state != TrackState::kConfirmed) continue;
@@ -306,13 +332,6 @@ std::vector<Track> DeepSortTracker::Update(const FrameInput& frame) {
   }
   gallery_ = std::move(gallery);
 
-  // report confirmed tracks seen within max_output_time_since_update frames
-  std::vector<Track> out;
-  for (const KalmanTrack& t : tracks_)
-    if (t.state == TrackState::kConfirmed &&
-        t.time_since_update <= config_.max_output_time_since_update)
-      out.push_back(Track{t.id, XyahToBox(t.gaussian.mean), t.score});
-  return out;
 }
 
 }  // namespace ldt::tracker

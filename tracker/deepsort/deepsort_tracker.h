@@ -97,6 +97,11 @@ class DeepSortTracker : public Tracker {
                               const std::vector<int>& track_indices,
                               const std::vector<int>& detection_indices) const;
   std::vector<Candidate> MakeCandidates(const FrameInput& frame);
+  void Associate(const std::vector<Candidate>& dets, std::vector<int>* free_dets, Matches* matches,
+                 std::vector<int>* unmatched_tracks) const;
+  void ApplyMatches(const std::vector<Candidate>& dets, const Matches& matches,
+                    const std::vector<int>& unmatched_tracks, const std::vector<int>& free_dets);
+  void UpdateGallery();
 
   DeepSortConfig config_;
   std::unique_ptr<Embedder> embedder_;

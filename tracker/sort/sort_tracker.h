@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "tracker/core/hungarian.h"
 #include "tracker/core/tracker.h"
 #include "tracker/kalman/sort_kalman.h"
 #include "tracker/sort/sort_config.h"
@@ -29,6 +30,12 @@ class SortTracker : public Tracker {
     int age = 0;
     double score = 0.0;
   };
+  std::vector<Box> PredictTracks();
+  std::vector<int> AssociateAndUpdate(const std::vector<const Detection*>& dets,
+                                      const std::vector<Box>& predicted);
+  Assignment MatchOnIoU(const std::vector<double>& iou, int nd, int nt) const;
+  std::vector<Track> ReportAndPrune();
+
   SortConfig config_;
   std::vector<BoxTrack> tracks_;
   int frame_count_ = 0;
