@@ -168,34 +168,112 @@ int SurfaceSampleCount(const mjModel* model, const PersonBinding& person) {
   return n;
 }
 
+namespace {
+
+// the bounding rectangle and pixel count of one person in the id image
+struct PixelStats {
+  int x1 = 1 << 30, y1 = 1 << 30, x2 = -1, y2 = -1, count = 0;
+};
+
+// visible boxes: one pass over the id image, per person id
+std::unordered_map<int, PixelStats> VisiblePixels(const World& world, const CameraImages& images) {
+  std::unordered_map<int, PixelStats> pixels;
+  if (images.geom_id.empty()) return pixels;
+  for (int r = 0; r < images.geom_id.rows; ++r) {
+    const int* row = images.geom_id.ptr<int>(r);
+    for (int c = 0; c < images.geom_id.cols; ++c) {
+      const int g = row[c];
+      if (g < 0 || world.geom_person[g] == 0) continue;
+      PixelStats& s = pixels[world.geom_person[g]];
+      s.x1 = std::min(s.x1, c);
+      s.y1 = std::min(s.y1, r);
+      s.x2 = std::max(s.x2, c);
+      s.y2 = std::max(s.y2, r);
+      ++s.count;
+    }
+  }
+  return pixels;
+}
+
+// what became of a person's surface samples in one camera
+struct SampleCounts {
+  int total = 0, visible = 0, by_person = 0, by_scene = 0, by_robot = 0, border = 0;
+  std::map<int, int> occluding_people;  // person id -> samples it hides
+};
+
+// visibility: surface samples inside the image and not hidden by something nearer
+SampleCounts CountSurfaceSamples(const mjModel* m, const mjData* d, const World& world,
+                                 const CameraView& view, const CameraImages& images,
+                                 const PersonBinding& person, const GroundTruthConfig& config) {
+  const bool have_ids = !images.geom_id.empty();
+  SampleCounts n;
+  for (int g : person.geoms) {
+    const GeomPose pose = PoseOf(d, g);
+    for (const Vec3& local : LocalSamples(m, g)) {
+      ++n.total;
+      double depth = 0;
+      const Eigen::Vector2d uv = view.Project(pose.pos + pose.rot * local, &depth);
+      const int u = static_cast<int>(std::floor(uv.x())), v = static_cast<int>(std::floor(uv.y()));
+      if (depth <= view.near || u < 0 || v < 0 || u >= view.width || v >= view.height) {
+        ++n.border;
+        continue;
+      }
+      const int seen = have_ids ? images.geom_id.at<int>(v, u) : -1;
+      if (seen >= 0 && world.geom_person[seen] == person.id) {
+        ++n.visible;  // the person's own surface (self-occlusion is not occlusion)
+        continue;
+      }
+      const float rendered = images.depth_m.at<float>(v, u);
+      if (rendered >= depth - config.depth_tolerance_m || seen < 0) {
+        ++n.visible;
+        continue;
+      }
+      switch (world.geom_owner[seen]) {
+        case GeomOwner::kPerson:
+          ++n.by_person;
+          ++n.occluding_people[world.geom_person[seen]];
+          break;
+        case GeomOwner::kRobot: ++n.by_robot; break;
+        case GeomOwner::kScene: ++n.by_scene; break;
+      }
+    }
+  }
+  return n;
+}
+
+// the visibility fractions and the main occluder from the sample counts
+void SetVisibility(const SampleCounts& n, PersonTruth* t) {
+  const int total = n.total;
+  t->visibility = total > 0 ? double(n.visible) / total : 0.0;
+  t->occluded_by_person = total > 0 ? double(n.by_person) / total : 0.0;
+  t->occluded_by_scene = total > 0 ? double(n.by_scene + n.by_robot) / total : 0.0;
+  t->truncated = total > 0 ? double(n.border) / total : 0.0;
+  const int hidden_max = std::max({n.by_person, n.by_scene, n.by_robot, n.border});
+  if (n.visible == total || hidden_max == 0) {
+    t->occluder = Occluder::kNone;
+  } else if (hidden_max == n.by_person) {
+    t->occluder = Occluder::kPerson;
+    t->occluder_person = std::max_element(n.occluding_people.begin(), n.occluding_people.end(),
+                                          [](auto& a, auto& b) { return a.second < b.second; })
+                             ->first;
+  } else if (hidden_max == n.by_scene) {
+    t->occluder = Occluder::kScene;
+  } else if (hidden_max == n.border) {
+    t->occluder = Occluder::kBorder;
+  } else {
+    t->occluder = Occluder::kRobot;
+  }
+}
+
+}  // namespace
+
 std::vector<PersonTruth> ComputeGroundTruth(const mjModel* m, const mjData* d, const World& world,
                                             const CameraView& view, const CameraImages& images,
                                             const std::vector<AgentState>& agents,
                                             const GroundTruthConfig& config) {
   std::unordered_map<int, const AgentState*> agent_by_id;
   for (const auto& a : agents) agent_by_id[a.id] = &a;
-
-  // visible boxes: one pass over the id image
-  struct PixelStats {
-    int x1 = 1 << 30, y1 = 1 << 30, x2 = -1, y2 = -1, count = 0;
-  };
-  std::unordered_map<int, PixelStats> pixels;
-  const bool have_ids = !images.geom_id.empty();
-  if (have_ids) {
-    for (int r = 0; r < images.geom_id.rows; ++r) {
-      const int* row = images.geom_id.ptr<int>(r);
-      for (int c = 0; c < images.geom_id.cols; ++c) {
-        const int g = row[c];
-        if (g < 0 || world.geom_person[g] == 0) continue;
-        PixelStats& s = pixels[world.geom_person[g]];
-        s.x1 = std::min(s.x1, c);
-        s.y1 = std::min(s.y1, r);
-        s.x2 = std::max(s.x2, c);
-        s.y2 = std::max(s.y2, r);
-        ++s.count;
-      }
-    }
-  }
+  const std::unordered_map<int, PixelStats> pixels = VisiblePixels(world, images);
 
   std::vector<PersonTruth> out;
   for (const PersonBinding& person : world.people) {
@@ -215,40 +293,6 @@ std::vector<PersonTruth> ComputeGroundTruth(const mjModel* m, const mjData* d, c
     const PixelBox clipped = Clip(full, view.width, view.height);
     if (clipped.Empty()) continue;  // outside the field of view
 
-    // visibility: surface samples inside the image and not hidden by something nearer
-    int total = 0, visible = 0, by_person = 0, by_scene = 0, by_robot = 0, border = 0;
-    std::map<int, int> occluding_people;
-    for (int g : person.geoms) {
-      const GeomPose pose = PoseOf(d, g);
-      for (const Vec3& local : LocalSamples(m, g)) {
-        ++total;
-        double depth = 0;
-        const Eigen::Vector2d uv = view.Project(pose.pos + pose.rot * local, &depth);
-        const int u = static_cast<int>(std::floor(uv.x())), v = static_cast<int>(std::floor(uv.y()));
-        if (depth <= view.near || u < 0 || v < 0 || u >= view.width || v >= view.height) {
-          ++border;
-          continue;
-        }
-        const int seen = have_ids ? images.geom_id.at<int>(v, u) : -1;
-        if (seen >= 0 && world.geom_person[seen] == person.id) {
-          ++visible;  // the person's own surface (self-occlusion is not occlusion)
-          continue;
-        }
-        const float rendered = images.depth_m.at<float>(v, u);
-        if (rendered >= depth - config.depth_tolerance_m || seen < 0) {
-          ++visible;
-          continue;
-        }
-        switch (world.geom_owner[seen]) {
-          case GeomOwner::kPerson:
-            ++by_person;
-            ++occluding_people[world.geom_person[seen]];
-            break;
-          case GeomOwner::kRobot: ++by_robot; break;
-          case GeomOwner::kScene: ++by_scene; break;
-        }
-      }
-    }
     PersonTruth t;
     t.id = person.id;
     t.full_box = clipped;
@@ -258,25 +302,7 @@ std::vector<PersonTruth> ComputeGroundTruth(const mjModel* m, const mjData* d, c
                                double(px->second.y2 + 1)};
       t.visible_pixels = px->second.count;
     }
-    t.visibility = total > 0 ? double(visible) / total : 0.0;
-    t.occluded_by_person = total > 0 ? double(by_person) / total : 0.0;
-    t.occluded_by_scene = total > 0 ? double(by_scene + by_robot) / total : 0.0;
-    t.truncated = total > 0 ? double(border) / total : 0.0;
-    const int hidden_max = std::max({by_person, by_scene, by_robot, border});
-    if (visible == total || hidden_max == 0) {
-      t.occluder = Occluder::kNone;
-    } else if (hidden_max == by_person) {
-      t.occluder = Occluder::kPerson;
-      t.occluder_person = std::max_element(occluding_people.begin(), occluding_people.end(),
-                                           [](auto& a, auto& b) { return a.second < b.second; })
-                              ->first;
-    } else if (hidden_max == by_scene) {
-      t.occluder = Occluder::kScene;
-    } else if (hidden_max == border) {
-      t.occluder = Occluder::kBorder;
-    } else {
-      t.occluder = Occluder::kRobot;
-    }
+    SetVisibility(CountSurfaceSamples(m, d, world, view, images, person, config), &t);
     const Vec3 pelvis = Eigen::Map<const Vec3>(d->xpos + 3 * person.root_body);
     t.distance_m = (pelvis - view.position_W).norm();
     t.pose = it->second->pose;
