@@ -15,34 +15,29 @@ void TrackManager::Reset() {
   next_id_ = 1;
 }
 
-std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
-  LDT_CHECK(outputs.tracks.size() == tracks_.size(),
-            "got " << outputs.tracks.size() << " track outputs for " << tracks_.size() << " tracks");
-  const size_t n = tracks_.size();
-  std::vector<double> score(n, 0.0);
+namespace {
+
+// 1. classification threshold on the track queries (deactivation / reactivation), then
+// 2. NMS among the surviving tracks at sigma_iou (higher score wins; ties: older track).
+// Returns which tracks continue (active this frame).
+std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs, const std::vector<TrackQuery>& tracks,
+                                  const TrackManagementConfig& config) {
+  const size_t n = tracks.size();
   std::vector<bool> candidate(n, false);
-
-  // 1. classification threshold on the track queries (deactivation / reactivation)
   for (size_t i = 0; i < n; ++i) {
-    const QueryOutput& out = outputs.tracks[i];
-    score[i] = out.score;
-    const bool keep = tracks_[i].active ? out.score >= config_.sigma_cls
-                                        : out.score > config_.sigma_cls;
-    candidate[i] = keep;
+    candidate[i] = tracks[i].active ? outputs[i].score >= config.sigma_cls : outputs[i].score > config.sigma_cls;
   }
-
-  // 2. NMS among the surviving tracks at sigma_iou (higher score wins; ties: older track)
   std::vector<size_t> order;
   for (size_t i = 0; i < n; ++i) {
     if (candidate[i]) order.push_back(i);
   }
   std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return score[a] > score[b]; });
+                   [&](size_t a, size_t b) { return outputs[a].score > outputs[b].score; });
   std::vector<size_t> kept;
   for (size_t i : order) {
     bool suppressed = false;
     for (size_t k : kept) {
-      if (IoU(outputs.tracks[i].box, outputs.tracks[k].box) >= config_.sigma_iou) {
+      if (IoU(outputs[i].box, outputs[k].box) >= config.sigma_iou) {
         suppressed = true;
         break;
       }
@@ -53,11 +48,51 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
       kept.push_back(i);
     }
   }
+  return candidate;
+}
+
+// 4. new tracks from the box queries, suppressed by active tracks and by each other; appended to
+// *next (whose first `existing` entries are the continuing tracks) with their scores
+void BirthTracks(const std::vector<QueryOutput>& boxes, const TrackManagementConfig& config, int* next_id,
+                 std::vector<TrackQuery>* next, std::vector<double>* next_scores) {
+  std::vector<size_t> fresh;
+  const double birth_threshold = std::max(config.sigma_cls, config.sigma_birth);
+  for (size_t j = 0; j < boxes.size(); ++j) {
+    if (boxes[j].score > birth_threshold) fresh.push_back(j);
+  }
+  std::stable_sort(fresh.begin(), fresh.end(),
+                   [&](size_t a, size_t b) { return boxes[a].score > boxes[b].score; });
+  const size_t existing = next->size();
+  for (size_t j : fresh) {
+    const QueryOutput& out = boxes[j];
+    bool suppressed = false;
+    for (size_t k = 0; k < next->size() && !suppressed; ++k) {
+      if (k < existing && !(*next)[k].active) continue;
+      suppressed = IoU(out.box, (*next)[k].box) >= config.sigma_iou;
+    }
+    if (suppressed) continue;
+    TrackQuery t;
+    t.id = (*next_id)++;
+    t.box = out.box;
+    t.embedding = out.embedding;
+    t.active_frames = 1;
+    t.confirmed = config.birth_frames <= 1;
+    next->push_back(std::move(t));
+    next_scores->push_back(out.score);
+  }
+}
+
+}  // namespace
+
+std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
+  LDT_CHECK(outputs.tracks.size() == tracks_.size(),
+            "got " << outputs.tracks.size() << " track outputs for " << tracks_.size() << " tracks");
+  const std::vector<bool> candidate = SurvivingTracks(outputs.tracks, tracks_, config_);
 
   // 3. update active tracks; age and remove inactive ones
   std::vector<TrackQuery> next;
   std::vector<double> next_scores;
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = 0; i < tracks_.size(); ++i) {
     TrackQuery t = tracks_[i];
     if (candidate[i]) {
       t.active = true;
@@ -72,36 +107,9 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
       if (t.inactive_frames > config_.n_reid) continue;
     }
     next.push_back(std::move(t));
-    next_scores.push_back(score[i]);
+    next_scores.push_back(outputs.tracks[i].score);
   }
-
-  // 4. new tracks from the box queries, suppressed by active tracks and by each other
-  std::vector<size_t> fresh;
-  const double birth_threshold = std::max(config_.sigma_cls, config_.sigma_birth);
-  for (size_t j = 0; j < outputs.boxes.size(); ++j) {
-    if (outputs.boxes[j].score > birth_threshold) fresh.push_back(j);
-  }
-  std::stable_sort(fresh.begin(), fresh.end(), [&](size_t a, size_t b) {
-    return outputs.boxes[a].score > outputs.boxes[b].score;
-  });
-  const size_t existing = next.size();
-  for (size_t j : fresh) {
-    const QueryOutput& out = outputs.boxes[j];
-    bool suppressed = false;
-    for (size_t k = 0; k < next.size() && !suppressed; ++k) {
-      if (k < existing && !next[k].active) continue;
-      suppressed = IoU(out.box, next[k].box) >= config_.sigma_iou;
-    }
-    if (suppressed) continue;
-    TrackQuery t;
-    t.id = next_id_++;
-    t.box = out.box;
-    t.embedding = out.embedding;
-    t.active_frames = 1;
-    t.confirmed = config_.birth_frames <= 1;
-    next.push_back(std::move(t));
-    next_scores.push_back(out.score);
-  }
+  BirthTracks(outputs.boxes, config_, &next_id_, &next, &next_scores);
   tracks_ = std::move(next);
   scores_ = std::move(next_scores);
 
