@@ -462,6 +462,89 @@ LdTrackConfig ResolveTrainingConfig(const TrainRunOptions& options, std::string*
   return config;
 }
 
+namespace {
+
+// the training pairs: synthetic rectangles or the MOTChallenge sequences under options.data
+std::unique_ptr<PairSource> OpenTrainingData(const TrainRunOptions& options, const LdTrackConfig& config) {
+  if (options.synthetic) return std::make_unique<SyntheticPairSource>(config);
+  if (options.data.empty()) throw InputError("ldtrack train: --data needs at least one folder");
+  auto mot = std::make_unique<MotPairSource>(FindMotSequences(options.data), config);
+  if (!options.quiet) std::cerr << "training data: " << mot->FrameCount() << " frames\n";
+  return mot;
+}
+
+// MODEL.loss.csv and MODEL.loss.png: one row per log_every steps (means over the window)
+class LossLog {
+ public:
+  /// Keeps the rows of an existing log up to `step` (a resumed run continues it).
+  void KeepUpTo(const fs::path& csv, int64_t step) {
+    if (!fs::exists(csv)) return;
+    std::istringstream in(ReadFile(csv));
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      const auto f = Split(line, ',');
+      if (f.size() < 2) continue;
+      const auto s = ParseInt(f[0]);
+      const auto v = ParseDouble(f[1]);
+      if (!s || !v || *s > step) continue;
+      rows_.push_back(line);
+      curve_.emplace_back(*s, *v);
+    }
+  }
+  /// Adds the window's means (`n` steps) at `step`, `seconds` into the run; returns the mean loss.
+  double Add(int64_t step, const StepLoss& window, int count, double seconds) {
+    const double n = count;  // a double: some StepLoss fields are counts
+    const double mean = window.total / n;
+    std::ostringstream row;
+    row << step << "," << std::setprecision(6) << mean << "," << window.classification / n << ","
+        << window.l1 / n << "," << window.giou / n << "," << window.track_queries / n << ","
+        << std::setprecision(1) << std::fixed << seconds;
+    rows_.push_back(row.str());
+    curve_.emplace_back(step, mean);
+    return mean;
+  }
+  /// Writes both files atomically beside `output`.
+  void Write(const fs::path& output) const {
+    std::string csv = "step,loss,classification,l1,giou,track_queries,seconds\n";
+    for (const std::string& r : rows_) csv += r + "\n";
+    WriteFileAtomic(LossCsvPathFor(output), csv);
+    WriteFileAtomic(LossPlotPathFor(output), PlotLoss(curve_));
+  }
+  double LastLoss() const { return curve_.empty() ? std::nan("") : curve_.back().second; }
+
+ private:
+  std::vector<std::string> rows_;
+  std::vector<std::pair<int64_t, double>> curve_;
+};
+
+// --resume (returns the checkpoint's step, the log kept up to it) or --init-from (returns 0)
+int64_t StartTraining(const TrainRunOptions& options, Trainer* trainer, LossLog* log) {
+  if (options.resume) {
+    const int64_t step = trainer->LoadCheckpoint(*options.resume);
+    log->KeepUpTo(LossCsvPathFor(options.output), step);
+    if (!options.quiet) std::cerr << "resumed from " << options.resume->string() << " at step " << step << "\n";
+    return step;
+  }
+  if (options.init_from) {
+    const auto [copied, total] = trainer->InitFrom(*options.init_from);
+    if (!options.quiet)
+      std::cerr << "warm start from " << options.init_from->string() << ": " << copied << " of " << total
+                << " tensors copied (the rest differ in name or shape and start fresh)\n";
+  }
+  return 0;
+}
+
+void AddToWindow(const StepLoss& loss, StepLoss* window) {
+  window->total += loss.total;
+  window->classification += loss.classification;
+  window->l1 += loss.l1;
+  window->giou += loss.giou;
+  window->track_queries += loss.track_queries;
+}
+
+}  // namespace
+
 TrainRunResult RunTraining(const TrainRunOptions& options) {
   TrainRunResult result;
   result.config = ResolveTrainingConfig(options, &result.settings_source);
@@ -471,63 +554,17 @@ TrainRunResult RunTraining(const TrainRunOptions& options) {
               << InferenceSettingsSummary(config) << "\n";
   }
   SetComputeThreads(options.threads > 0 ? options.threads : ComputeThreadsFromEnv());
-  const torch::Device device = ComputeDevice();
-
-  // data
-  std::unique_ptr<PairSource> source;
-  if (options.synthetic) {
-    source = std::make_unique<SyntheticPairSource>(config);
-  } else {
-    if (options.data.empty()) throw InputError("ldtrack train: --data needs at least one folder");
-    auto mot = std::make_unique<MotPairSource>(FindMotSequences(options.data), config);
-    if (!options.quiet) {
-      std::cerr << "training data: " << mot->FrameCount() << " frames\n";
-    }
-    source = std::move(mot);
-  }
-
-  Trainer trainer(config, device);
-  int64_t step = 0;
-  std::vector<std::string> csv_rows;
-  std::vector<std::pair<int64_t, double>> curve;
+  const std::unique_ptr<PairSource> source = OpenTrainingData(options, config);
+  Trainer trainer(config, ComputeDevice());
+  LossLog log;
+  int64_t step = StartTraining(options, &trainer, &log);
   const fs::path checkpoint = CheckpointPathFor(options.output);
-  if (options.resume) {
-    step = trainer.LoadCheckpoint(*options.resume);
-    // keep the logged rows up to the checkpoint's step
-    const fs::path csv = LossCsvPathFor(options.output);
-    if (fs::exists(csv)) {
-      std::istringstream in(ReadFile(csv));
-      std::string line;
-      std::getline(in, line);
-      while (std::getline(in, line)) {
-        const auto f = Split(line, ',');
-        if (f.size() < 2) continue;
-        const auto s = ParseInt(f[0]);
-        const auto v = ParseDouble(f[1]);
-        if (!s || !v || *s > step) continue;
-        csv_rows.push_back(line);
-        curve.emplace_back(*s, *v);
-      }
-    }
-    if (!options.quiet) std::cerr << "resumed from " << options.resume->string() << " at step " << step << "\n";
-  } else if (options.init_from) {
-    const auto [copied, total] = trainer.InitFrom(*options.init_from);
-    if (!options.quiet)
-      std::cerr << "warm start from " << options.init_from->string() << ": " << copied << " of " << total
-                << " tensors copied (the rest differ in name or shape and start fresh)\n";
-  }
 
   ProgressBar bar("train", config.train.steps);
   StepLoss window;
   int window_count = 0;
-  double last_loss = curve.empty() ? std::nan("") : curve.back().second;
+  double last_loss = log.LastLoss();
   const auto start = std::chrono::steady_clock::now();
-  auto write_logs = [&]() {
-    std::string csv = "step,loss,classification,l1,giou,track_queries,seconds\n";
-    for (const std::string& r : csv_rows) csv += r + "\n";
-    WriteFileAtomic(LossCsvPathFor(options.output), csv);
-    WriteFileAtomic(LossPlotPathFor(options.output), PlotLoss(curve));
-  };
   while (step < config.train.steps) {
     std::vector<TrainingPair> batch;
     for (int b = 0; b < config.train.batch; ++b) batch.push_back(source->Sample(trainer.Rng()));
@@ -541,24 +578,12 @@ TrainRunResult RunTraining(const TrainRunOptions& options) {
                              checkpoint.string() + ")");
     }
     ++step;
-    window.total += loss.total;
-    window.classification += loss.classification;
-    window.l1 += loss.l1;
-    window.giou += loss.giou;
-    window.track_queries += loss.track_queries;
+    AddToWindow(loss, &window);
     ++window_count;
     if (step % config.train.log_every == 0 || step == config.train.steps) {
-      const double n = window_count;
-      last_loss = window.total / n;
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::ostringstream row;
-      row << step << "," << std::setprecision(6) << last_loss << "," << window.classification / n
-          << "," << window.l1 / n << "," << window.giou / n << "," << window.track_queries / n
-          << "," << std::setprecision(1) << std::fixed << seconds;
-      csv_rows.push_back(row.str());
-      curve.emplace_back(step, last_loss);
-      write_logs();
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      last_loss = log.Add(step, window, window_count, seconds);
+      log.Write(options.output);
       window = StepLoss{};
       window_count = 0;
     }
