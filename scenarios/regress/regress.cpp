@@ -104,23 +104,11 @@ double MetricValue(const metrics::SequenceMetrics& m, const std::string& name) {
   throw InputError("unknown metric '" + name + "' (metrics: " + Join(ExpectationMetricNames(), ", ") + ")");
 }
 
-RegressResult RunRegression(const RegressOptions& o) {
-  if (o.tier != "short" && o.tier != "full") throw InputError("--tier " + o.tier + ": expected short or full");
-  const std::vector<std::string> known = ExpectationTrackerNames();
-  for (const std::string& t : o.trackers)
-    if (std::find(known.begin(), known.end(), t) == known.end())
-      throw InputError("--trackers: unknown tracker '" + t + "' (valid trackers: " + Join(known, ", ") + ")");
-  if (o.out.empty()) throw InputError("give -o OUT");
-  const std::vector<ScenarioSpec> suite = LoadSuite(o.suite);
+namespace {
 
-  // work items: scenario (at its tier) x detector, with the expectations of the chosen trackers
-  std::vector<ScenarioSpec> tiered;
-  tiered.reserve(suite.size());
-  for (const ScenarioSpec& spec : suite) {
-    const auto& expectations = TierExpectations(spec, o.tier);
-    if (expectations.empty()) continue;
-    tiered.push_back(ApplyTier(spec, o.tier));
-  }
+// work items: scenario (at its tier, from `tiered`) x detector, with the expectations of the
+// chosen trackers
+std::vector<WorkItem> MakeWorkItems(const std::vector<ScenarioSpec>& tiered, const RegressOptions& o) {
   std::vector<WorkItem> items;
   for (const ScenarioSpec& spec : tiered) {
     std::map<std::string, WorkItem> by_detector;
@@ -134,6 +122,88 @@ RegressResult RunRegression(const RegressOptions& o) {
     }
     for (auto& [d, item] : by_detector) items.push_back(std::move(item));
   }
+  return items;
+}
+
+// one case per expectation of `w`, scored from the run in `run_out` (or carrying its error)
+std::vector<RegressCase> ScoreWorkItem(const WorkItem& w, const RegressOptions& o, const fs::path& run_out,
+                                       double seconds, const std::string& error) {
+  const ScenarioSpec& spec = *w.spec;
+  std::vector<RegressCase> cases;
+  for (const TrackerExpectation& e : w.expectations) {
+    RegressCase c;
+    c.scenario = spec.name;
+    c.tracker = e.tracker;
+    c.detector = w.detector;
+    c.tier = o.tier;
+    c.seed = spec.seed;
+    c.frames = spec.frames;
+    c.cameras = spec.cameras;
+    c.seconds = seconds;
+    c.error = error;
+    if (error.empty()) {
+      try {
+        const auto inputs = metrics::ResolveSequences(run_out / "gt", run_out / "trackers", e.tracker);
+        metrics::EvalOptions eval;
+        eval.benchmark = metrics::Benchmark::kMOT17;
+        const metrics::EvaluationReport report = metrics::Evaluate(inputs, eval, e.tracker);
+        for (const MetricExpectation& m : e.checks) {
+          CheckResult r;
+          r.expectation = m;
+          r.value = MetricValue(report.combined, m.metric);
+          r.pass = m.Holds(r.value);
+          c.checks.push_back(r);
+        }
+      } catch (const InputError& ex) {
+        c.error = ex.what();
+      }
+    }
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+// runs work item `w` (its trackers on its detector) and scores it
+std::vector<RegressCase> RunWorkItem(const WorkItem& w, const RegressOptions& o) {
+  const ScenarioSpec& spec = *w.spec;
+  RunOptions run;
+  run.scenario = spec;
+  for (const TrackerExpectation& e : w.expectations) run.trackers.push_back(e.tracker);
+  run.detector = w.detector;
+  run.out = o.out / "runs" / (spec.name + "-s" + std::to_string(spec.seed) + "-" + w.detector);
+  run.force = true;
+  run.video = false;
+  run.progress = false;
+  std::string error;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    RunTracking(run);
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return ScoreWorkItem(w, o, run.out, seconds, error);
+}
+
+}  // namespace
+
+RegressResult RunRegression(const RegressOptions& o) {
+  if (o.tier != "short" && o.tier != "full") throw InputError("--tier " + o.tier + ": expected short or full");
+  const std::vector<std::string> known = ExpectationTrackerNames();
+  for (const std::string& t : o.trackers)
+    if (std::find(known.begin(), known.end(), t) == known.end())
+      throw InputError("--trackers: unknown tracker '" + t + "' (valid trackers: " + Join(known, ", ") + ")");
+  if (o.out.empty()) throw InputError("give -o OUT");
+  const std::vector<ScenarioSpec> suite = LoadSuite(o.suite);
+
+  std::vector<ScenarioSpec> tiered;
+  tiered.reserve(suite.size());
+  for (const ScenarioSpec& spec : suite) {
+    const auto& expectations = TierExpectations(spec, o.tier);
+    if (expectations.empty()) continue;
+    tiered.push_back(ApplyTier(spec, o.tier));
+  }
+  const std::vector<WorkItem> items = MakeWorkItems(tiered, o);
   std::vector<std::string> keys;
   for (const WorkItem& w : items) keys.push_back(w.Key());
 
@@ -146,56 +216,11 @@ RegressResult RunRegression(const RegressOptions& o) {
   size_t done = 0;
   for (size_t index : mine) {
     const WorkItem& w = items[index];
-    const ScenarioSpec& spec = *w.spec;
     if (o.progress)
-      std::cerr << "[" << ++done << "/" << mine.size() << "] " << spec.name << " (" << o.tier << " tier, "
-                << spec.frames << " frames, " << Join(spec.cameras, ",") << "; detector " << w.detector << ")\n";
-    RunOptions run;
-    run.scenario = spec;
-    for (const TrackerExpectation& e : w.expectations) run.trackers.push_back(e.tracker);
-    run.detector = w.detector;
-    run.out = o.out / "runs" / (spec.name + "-s" + std::to_string(spec.seed) + "-" + w.detector);
-    run.force = true;
-    run.video = false;
-    run.progress = false;
-    std::string error;
-    const auto start = std::chrono::steady_clock::now();
-    try {
-      RunTracking(run);
-    } catch (const InputError& e) {
-      error = e.what();
-    }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    for (const TrackerExpectation& e : w.expectations) {
-      RegressCase c;
-      c.scenario = spec.name;
-      c.tracker = e.tracker;
-      c.detector = w.detector;
-      c.tier = o.tier;
-      c.seed = spec.seed;
-      c.frames = spec.frames;
-      c.cameras = spec.cameras;
-      c.seconds = seconds;
-      c.error = error;
-      if (error.empty()) {
-        try {
-          const auto inputs = metrics::ResolveSequences(run.out / "gt", run.out / "trackers", e.tracker);
-          metrics::EvalOptions eval;
-          eval.benchmark = metrics::Benchmark::kMOT17;
-          const metrics::EvaluationReport report = metrics::Evaluate(inputs, eval, e.tracker);
-          for (const MetricExpectation& m : e.checks) {
-            CheckResult r;
-            r.expectation = m;
-            r.value = MetricValue(report.combined, m.metric);
-            r.pass = m.Holds(r.value);
-            c.checks.push_back(r);
-          }
-        } catch (const InputError& ex) {
-          c.error = ex.what();
-        }
-      }
-      result.cases.push_back(std::move(c));
-    }
+      std::cerr << "[" << ++done << "/" << mine.size() << "] " << w.spec->name << " (" << o.tier << " tier, "
+                << w.spec->frames << " frames, " << Join(w.spec->cameras, ",") << "; detector " << w.detector
+                << ")\n";
+    for (RegressCase& c : RunWorkItem(w, o)) result.cases.push_back(std::move(c));
   }
   std::stable_sort(result.cases.begin(), result.cases.end(),
                    [](const RegressCase& a, const RegressCase& b) { return a.Key() < b.Key(); });
