@@ -151,7 +151,9 @@ double Field(const std::vector<std::string>& f, size_t k, const std::string& nam
   return *v;
 }
 
-void ReadSequence(DatasetSequence* s, int max_frames) {
+// seqinfo.ini (required): length, image size, frame rate and image folder; max_frames > 0
+// truncates the sequence
+void ReadSequenceInfo(DatasetSequence* s, int max_frames) {
   const fs::path seqinfo = mot::SeqInfoPath(s->dir);
   if (!fs::is_regular_file(seqinfo))
     throw InputError(s->dir.string() + ": malformed sequence folder: seqinfo.ini missing (an unfinished `ldtrack generate` run?)");
@@ -169,7 +171,10 @@ void ReadSequence(DatasetSequence* s, int max_frames) {
   }
   if (info.name.empty()) info.name = s->dir.filename().string();
   s->seqinfo_text = mot::FormatSeqInfo(info);
-  // det/det.txt (optional, MOTChallenge public detections): frame,id,left,top,width,height,score
+}
+
+// det/det.txt (optional, MOTChallenge public detections): frame,id,left,top,width,height,score
+void ReadPublicDetections(DatasetSequence* s) {
   const fs::path det_path = mot::DetectionsPath(s->dir);
   s->desc.has_detections = fs::is_regular_file(det_path);
   if (s->desc.has_detections) {
@@ -179,8 +184,10 @@ void ReadSequence(DatasetSequence* s, int max_frames) {
       s->detections[row.frame].push_back(tracker::Detection{row.box, row.conf, 1, {}});
     }
   }
+}
 
-  // gt.txt: frame,id,left,top,width,height,conf,class[,visibility]
+// gt.txt (optional): frame,id,left,top,width,height,conf,class[,visibility]
+void ReadGroundTruthRows(DatasetSequence* s) {
   const fs::path gt_path = mot::GroundTruthPath(s->dir);
   s->desc.has_ground_truth = fs::is_regular_file(gt_path);
   if (!s->desc.has_ground_truth) return;
@@ -193,8 +200,10 @@ void ReadSequence(DatasetSequence* s, int max_frames) {
     s->gt[row.frame].push_back(GtRow{static_cast<int>(row.id), row.box, row.object_class,
                                      row.visibility < 0 ? 1.0 : row.visibility});
   }
+}
 
-  // extra.csv (optional): visible boxes, lighting and distance by column name
+// extra.csv (optional): visible boxes, lighting and distance by column name
+void ReadExtraColumns(DatasetSequence* s) {
   const fs::path extra_path = s->dir / "gt" / "extra.csv";
   if (!fs::is_regular_file(extra_path)) return;
   s->has_extra = true;
@@ -244,6 +253,13 @@ void ReadSequence(DatasetSequence* s, int max_frames) {
     }
     s->lighting[frame] = Field(f, col["lighting"], "lighting", where);
   }
+}
+
+void ReadSequence(DatasetSequence* s, int max_frames) {
+  ReadSequenceInfo(s, max_frames);
+  ReadPublicDetections(s);
+  ReadGroundTruthRows(s);
+  if (s->desc.has_ground_truth) ReadExtraColumns(s);
 }
 
 class DatasetSource : public FrameSource {
