@@ -30,67 +30,86 @@ std::string SequenceName(const ScenarioSpec& spec, const std::string& camera) {
   return spec.name + "-" + camera;
 }
 
+namespace {
+
+// existing output in OUT: refuse, resume a matching run (its generate.json names the same run), or
+// start over (--force removes what a run of this tool writes and keeps anything else)
+void PrepareOutput(const ScenarioSpec& spec, const GenerateOptions& options, const nlohmann::json& identity) {
+  const fs::path out = options.out;
+  const fs::path run_file = out / "generate.json";
+  if (IsEmptyFolder(out)) return;
+  if (options.existing == ExistingOutput::kRefuse)
+    throw InputError(out.string() + ": folder is not empty; use --resume to continue an interrupted run "
+                     "or --force to start over");
+  if (options.existing == ExistingOutput::kResume) {
+    if (!fs::exists(run_file))
+      throw InputError(out.string() + ": no generate.json, so nothing to resume (use --force to start over)");
+    nlohmann::json previous;
+    try {
+      previous = nlohmann::json::parse(ReadFile(run_file));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(run_file.string() + ": unreadable (" + e.what() + ")");
+    }
+    if (previous.value("run", nlohmann::json()) != identity)
+      throw InputError(run_file.string() + ": the folder holds a different run (" +
+                       previous.value("run", nlohmann::json()).dump() + "); use --force to start over");
+    return;
+  }
+  for (const auto& camera : spec.cameras) fs::remove_all(out / SequenceName(spec, camera));
+  fs::remove(run_file);
+  fs::remove(out / "scenario.yaml");
+}
+
+// one writer per camera, all restarted at the first frame some camera lacks (*done); returns no
+// writers when every sequence is finished and the run resumes (nothing left to do)
+std::vector<std::unique_ptr<sim::MotSequenceWriter>> OpenWriters(const ScenarioSpec& spec,
+                                                                 const GenerateOptions& options,
+                                                                 GenerateSummary* summary, int* done) {
+  const fs::path out = options.out;
+  summary->cameras = static_cast<int>(spec.cameras.size());
+  std::vector<std::unique_ptr<sim::MotSequenceWriter>> writers;
+  *done = spec.frames;
+  for (const auto& camera : spec.cameras) {
+    const robot::CameraSpec& cam = spec.robot.Camera(camera);
+    sim::SequenceInfo info{SequenceName(spec, camera), spec.fps, spec.frames, cam.width, cam.height};
+    summary->sequences.push_back(info.name);
+    const fs::path dir = out / info.name;
+    auto writer = std::make_unique<sim::MotSequenceWriter>(
+        dir, info, sim::GtRules{spec.output.min_visibility, spec.output.jpeg_quality});
+    *done = std::min(*done, writer->Resume());
+    writers.push_back(std::move(writer));
+  }
+  bool all_finished = true;
+  for (const auto& s : summary->sequences) all_finished &= sim::MotSequenceWriter::IsFinished(out / s);
+  if (all_finished && options.existing == ExistingOutput::kResume) return {};
+  // every writer restarts from the common frame so the logs stay in step
+  for (size_t c = 0; c < writers.size(); ++c) {
+    std::error_code ec;
+    fs::remove(mot::SeqInfoPath(out / summary->sequences[c]), ec);
+    writers[c]->Resume(*done);
+  }
+  return writers;
+}
+
+}  // namespace
+
 GenerateSummary GenerateDataset(const ScenarioSpec& spec, const GenerateOptions& options) {
   const fs::path out = options.out;
   if (fs::exists(out) && !fs::is_directory(out))
     throw InputError(out.string() + ": exists and is not a folder");
   const fs::path run_file = out / "generate.json";
   const nlohmann::json identity = RunIdentity(spec);
-
-  // existing output: refuse, resume a matching run, or start over
-  if (!IsEmptyFolder(out)) {
-    if (options.existing == ExistingOutput::kRefuse)
-      throw InputError(out.string() + ": folder is not empty; use --resume to continue an interrupted run "
-                       "or --force to start over");
-    if (options.existing == ExistingOutput::kResume) {
-      if (!fs::exists(run_file))
-        throw InputError(out.string() + ": no generate.json, so nothing to resume (use --force to start over)");
-      nlohmann::json previous;
-      try {
-        previous = nlohmann::json::parse(ReadFile(run_file));
-      } catch (const nlohmann::json::exception& e) {
-        throw InputError(run_file.string() + ": unreadable (" + e.what() + ")");
-      }
-      if (previous.value("run", nlohmann::json()) != identity)
-        throw InputError(run_file.string() + ": the folder holds a different run (" +
-                         previous.value("run", nlohmann::json()).dump() + "); use --force to start over");
-    } else {
-      // --force: remove what a run of this tool writes, keep anything else
-      for (const auto& camera : spec.cameras) fs::remove_all(out / SequenceName(spec, camera));
-      fs::remove(run_file);
-      fs::remove(out / "scenario.yaml");
-    }
-  }
+  PrepareOutput(spec, options, identity);
   fs::create_directories(out);
   WriteFileAtomic(run_file, nlohmann::json{{"run", identity}, {"tool", "ldtrack generate"}}.dump(2) + "\n");
   RemoveTemporaryFiles(out);
 
-  // one writer per camera; a resume starts at the first frame some camera lacks
   GenerateSummary summary;
-  summary.cameras = static_cast<int>(spec.cameras.size());
-  std::vector<std::unique_ptr<sim::MotSequenceWriter>> writers;
-  int done = spec.frames;
-  for (const auto& camera : spec.cameras) {
-    const robot::CameraSpec& cam = spec.robot.Camera(camera);
-    sim::SequenceInfo info{SequenceName(spec, camera), spec.fps, spec.frames, cam.width, cam.height};
-    summary.sequences.push_back(info.name);
-    const fs::path dir = out / info.name;
-    auto writer = std::make_unique<sim::MotSequenceWriter>(
-        dir, info, sim::GtRules{spec.output.min_visibility, spec.output.jpeg_quality});
-    done = std::min(done, writer->Resume());
-    writers.push_back(std::move(writer));
-  }
-  bool all_finished = true;
-  for (const auto& s : summary.sequences) all_finished &= sim::MotSequenceWriter::IsFinished(out / s);
-  if (all_finished && options.existing == ExistingOutput::kResume) {
+  int done = 0;
+  std::vector<std::unique_ptr<sim::MotSequenceWriter>> writers = OpenWriters(spec, options, &summary, &done);
+  if (writers.empty()) {  // a resume of a finished run
     summary.frames_resumed = spec.frames;
     return summary;
-  }
-  // every writer restarts from the common frame so the logs stay in step
-  for (size_t c = 0; c < writers.size(); ++c) {
-    std::error_code ec;
-    fs::remove(mot::SeqInfoPath(out / summary.sequences[c]), ec);
-    writers[c]->Resume(done);
   }
   summary.frames_resumed = done;
 
