@@ -102,8 +102,10 @@ void CheckTuneOptions(const TuneOptions& o) {
         throw InputError("scenario " + o.scenarios[i].name + " is given twice (sequence names would collide)");
 }
 
-TuneResult RunTune(const TuneOptions& o) {
-  CheckTuneOptions(o);
+namespace {
+
+// the result's description of the run (before any point is evaluated)
+TuneResult DescribeTune(const TuneOptions& o) {
   TuneResult r;
   r.tracker = o.tracker;
   r.detector = o.tracker == "ldtrack" ? "ldtrack" : o.detector;
@@ -113,10 +115,75 @@ TuneResult RunTune(const TuneOptions& o) {
   r.grid_size = GridSize(o.axes);
   for (const ScenarioSpec& s : o.scenarios) r.scenarios.push_back(s.name + "@" + std::to_string(s.seed));
   if (!o.data.empty()) r.scenarios.push_back("data:" + o.data.string());
+  return r;
+}
+
+// capture: frames, ground truth, detections (+ embeddings), images for LDTrack, per scenario
+// (and the --data dataset); adds the time taken to *seconds
+std::vector<CachedScenario> CaptureAll(const TuneOptions& o, const RunConfig& defaults,
+                                       const CaptureOptions& capture, double* seconds) {
+  const auto start = Clock::now();
+  const fs::path cache = o.out / "cache";
+  std::vector<CachedScenario> cached;
+  for (const ScenarioSpec& s : o.scenarios)
+    cached.push_back(CaptureScenario(s, defaults, capture, cache / (s.name + "-s" + std::to_string(s.seed)) / "gt"));
+  if (!o.data.empty())
+    cached.push_back(CaptureDataset(o.data, o.max_frames, o.cameras, defaults, capture, cache / "data" / "gt"));
+  *seconds += Since(start);
+  return cached;
+}
+
+// the LDTrack network of --ldtrack-weights (or the committed one), in eval mode
+LdModel LoadLdModel(const TuneOptions& o) {
+  tracker::SetComputeThreads(tracker::ComputeThreadsFromEnv(1));  // as ldtrack run
+  tracker::ldtrack::LoadedModel loaded = tracker::ldtrack::LoadWeights(
+      tracker::ldtrack::WeightsOrDefault(o.ldtrack_weights), tracker::ComputeDevice());
+  LdModel model;
+  model.config = loaded.config;
+  model.net = loaded.net;
+  model.net->eval();
+  return model;
+}
+
+// LDTrack: SFEN once per frame (the images are replaced by their memories); the decoder and the
+// track manager re-run per grid point
+void EncodeFrames(const LdModel& model, std::vector<CachedScenario>* cached) {
+  for (CachedScenario& c : *cached) {
+    tracker::ldtrack::LdTracker encoder(model.net, model.config, tracker::ComputeDevice(), c.seed);
+    for (CachedSequence& seq : c.sequences) {
+      for (const cv::Mat& image : seq.images) seq.memories.push_back(encoder.Encode(image));
+      seq.images.clear();
+    }
+  }
+}
+
+// one grid point: the tracker on the cached inputs, then the evaluator
+TuneRow EvaluatePoint(const TuneOptions& o, size_t point, const RunConfig& defaults,
+                      const std::vector<CachedScenario>& cached, const LdModel& model) {
+  TuneRow row;
+  row.point = point;
+  row.values = GridPointValues(o.axes, row.point);
+  const RunConfig config = ApplyGridPoint(defaults, o.tracker, o.axes, row.values);
+  std::vector<metrics::SequenceInput> inputs;
+  for (const CachedScenario& c : cached) {
+    auto in = TrackScenario(c, o.tracker, config, o.out / ".work", model);
+    inputs.insert(inputs.end(), in.begin(), in.end());
+  }
+  metrics::EvalOptions eval;
+  eval.benchmark = metrics::ParseBenchmark(o.benchmark);
+  const metrics::EvaluationReport report = metrics::Evaluate(inputs, eval, o.tracker);
+  for (const std::string& col : TuneColumns()) row.metrics[col] = RoundMetric(col, MetricValue(report.combined, col));
+  return row;
+}
+
+}  // namespace
+
+TuneResult RunTune(const TuneOptions& o) {
+  CheckTuneOptions(o);
+  TuneResult r = DescribeTune(o);
   const std::vector<size_t> points = ShardItems(r.grid_size, o.shard);
   if (points.empty()) return r;
 
-  // capture once: frames, ground truth, detections (+ embeddings), images for LDTrack
   // the detector's settings: defaults, with the LDTrack weights asked for (as `ldtrack run`)
   RunConfig defaults;
   defaults.trackers.ldtrack_weights = o.ldtrack_weights.string();
@@ -126,68 +193,28 @@ TuneResult RunTune(const TuneOptions& o) {
   capture.embed = o.tracker == "deepsort";
   capture.progress = o.progress;
   capture.min_score = o.min_score;
-  const fs::path cache = o.out / "cache";
   std::vector<CachedScenario> cached;
-  const auto capture_all = [&]() {
-    const auto start = Clock::now();
-    cached.clear();
-    for (const ScenarioSpec& s : o.scenarios)
-      cached.push_back(CaptureScenario(s, defaults, capture, cache / (s.name + "-s" + std::to_string(s.seed)) / "gt"));
-    if (!o.data.empty())
-      cached.push_back(CaptureDataset(o.data, o.max_frames, o.cameras, defaults, capture, cache / "data" / "gt"));
-    r.capture_seconds += Since(start);
-  };
-  LdModel model;
-  if (o.tracker == "ldtrack") {
-    tracker::SetComputeThreads(tracker::ComputeThreadsFromEnv(1));  // as ldtrack run
-    tracker::ldtrack::LoadedModel loaded = tracker::ldtrack::LoadWeights(
-        tracker::ldtrack::WeightsOrDefault(o.ldtrack_weights), tracker::ComputeDevice());
-    model.config = loaded.config;
-    model.net = loaded.net;
-    model.net->eval();
-  }
+  const LdModel model = o.tracker == "ldtrack" ? LoadLdModel(o) : LdModel{};
   if (o.cache) {
-    capture_all();
-    // LDTrack: SFEN once per frame; the decoder and track manager re-run per grid point
+    cached = CaptureAll(o, defaults, capture, &r.capture_seconds);
     if (o.tracker == "ldtrack") {
       const auto start = Clock::now();
-      for (CachedScenario& c : cached) {
-        tracker::ldtrack::LdTracker encoder(model.net, model.config, tracker::ComputeDevice(), c.seed);
-        for (CachedSequence& seq : c.sequences) {
-          for (const cv::Mat& image : seq.images) seq.memories.push_back(encoder.Encode(image));
-          seq.images.clear();
-        }
-      }
+      EncodeFrames(model, &cached);
       r.encode_seconds = Since(start);
     }
   }
 
-  // every grid point: the tracker on the cached inputs, then the evaluator
-  const fs::path work = o.out / ".work";
   ProgressBar bar("tune " + o.tracker + " (" + std::to_string(points.size()) + " points)",
                   static_cast<int64_t>(points.size()), "points/s");
   for (size_t n = 0; n < points.size(); ++n) {
-    if (!o.cache) capture_all();
+    if (!o.cache) cached = CaptureAll(o, defaults, capture, &r.capture_seconds);
     const auto start = Clock::now();
-    TuneRow row;
-    row.point = points[n];
-    row.values = GridPointValues(o.axes, row.point);
-    const RunConfig config = ApplyGridPoint(defaults, o.tracker, o.axes, row.values);
-    std::vector<metrics::SequenceInput> inputs;
-    for (const CachedScenario& c : cached) {
-      auto in = TrackScenario(c, o.tracker, config, work, model);
-      inputs.insert(inputs.end(), in.begin(), in.end());
-    }
-    metrics::EvalOptions eval;
-    eval.benchmark = metrics::ParseBenchmark(o.benchmark);
-    const metrics::EvaluationReport report = metrics::Evaluate(inputs, eval, o.tracker);
-    for (const std::string& col : TuneColumns()) row.metrics[col] = RoundMetric(col, MetricValue(report.combined, col));
-    r.rows.push_back(std::move(row));
+    r.rows.push_back(EvaluatePoint(o, points[n], defaults, cached, model));
     r.tracking_seconds += Since(start);
     if (o.progress) bar.Update(static_cast<int64_t>(n + 1), o.metric + " " + FormatFixed(r.rows.back().metrics[o.metric], 3));
   }
   if (o.progress) bar.Finish();
-  fs::remove_all(work);
+  fs::remove_all(o.out / ".work");
   return r;
 }
 
