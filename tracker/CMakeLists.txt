@@ -40,6 +40,7 @@ ldtrack_add_library(ldtrack_tracker
   ldtrack/set_loss.cpp
   ldtrack/mot_data.cpp
   ldtrack/trainer.cpp
+  ldtrack/training_run.cpp
   reid/embedder_factory.cpp
   reid/reid_dataset.cpp
   reid/reid_net.cpp

@@ -9,6 +9,7 @@
 #include "scenarios/cli/commands.h"
 #include "tracker/ldtrack/config.h"
 #include "tracker/ldtrack/trainer.h"
+#include "tracker/ldtrack/training_run.h"
 
 namespace ldt::cli {
 namespace {

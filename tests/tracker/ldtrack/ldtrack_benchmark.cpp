@@ -13,6 +13,7 @@
 #include "tracker/ldtrack/ld_tracker.h"
 #include "tracker/ldtrack/mot_data.h"
 #include "tracker/ldtrack/trainer.h"
+#include "tracker/ldtrack/training_run.h"
 #include "tracker/runtime/compute_threads.h"
 
 namespace ldt::tracker::ldtrack {

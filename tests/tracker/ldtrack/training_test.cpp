@@ -17,6 +17,7 @@
 #include "tracker/ldtrack/mot_data.h"
 #include "tracker/ldtrack/set_loss.h"
 #include "tracker/ldtrack/trainer.h"
+#include "tracker/ldtrack/training_run.h"
 #include "tracker/ldtrack/weights.h"
 
 namespace ldt::tracker::ldtrack {

@@ -11,6 +11,7 @@
 #include "common/error.h"
 #include "tracker/ldtrack/ld_tracker.h"
 #include "tracker/ldtrack/trainer.h"
+#include "tracker/ldtrack/training_run.h"
 #include "tracker/ldtrack/weights.h"
 
 namespace ldt::tracker::ldtrack {
