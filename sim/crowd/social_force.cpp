@@ -178,6 +178,12 @@ void SocialForceModel::Step(double dt, const RobotFloorState& robot) {
   }
 }
 
+const std::vector<int>& SocialForceModel::ObstaclesNear(double x, double y) const {
+  const int cx = std::clamp(static_cast<int>((x - obstacle_grid_min_x_) / kObstacleCell), 0, obstacle_grid_width_ - 1);
+  const int cy = std::clamp(static_cast<int>((y - obstacle_grid_min_y_) / kObstacleCell), 0, obstacle_grid_height_ - 1);
+  return obstacle_cells_[cy * obstacle_grid_width_ + cx];
+}
+
 bool SocialForceModel::ObstacleIgnored(const Agent& agent, int obstacle) const {
   if (!agent.zone) return false;
   const scenes::Footprint& f = scene_.obstacles[obstacle];
@@ -241,11 +247,7 @@ void SocialForceModel::AccumulateForces(int i, const RobotFloorState& robot) {
   // the robot
   repel(robot.x, robot.y, r + robot.radius);
   // walls and furniture near the agent's cell
-  const int cx = std::clamp(static_cast<int>((s.x - obstacle_grid_min_x_) / kObstacleCell), 0,
-                            obstacle_grid_width_ - 1);
-  const int cy = std::clamp(static_cast<int>((s.y - obstacle_grid_min_y_) / kObstacleCell), 0,
-                            obstacle_grid_height_ - 1);
-  for (int o : obstacle_cells_[cy * obstacle_grid_width_ + cx]) {
+  for (int o : ObstaclesNear(s.x, s.y)) {
     if (ObstacleIgnored(a, o)) continue;
     const scenes::Footprint& f = scene_.obstacles[o];
     const double d = SignedDistanceToFootprint(f, s.x, s.y);
@@ -377,11 +379,7 @@ void SocialForceModel::PushOutOfObstacles(const RobotFloorState& robot) {
     Agent& a = agents_[i];
     AgentState& s = states_[i];
     if (a.immovable) continue;
-    const int cx = std::clamp(static_cast<int>((s.x - obstacle_grid_min_x_) / kObstacleCell), 0,
-                              obstacle_grid_width_ - 1);
-    const int cy = std::clamp(static_cast<int>((s.y - obstacle_grid_min_y_) / kObstacleCell), 0,
-                              obstacle_grid_height_ - 1);
-    for (int o : obstacle_cells_[cy * obstacle_grid_width_ + cx]) {
+    for (int o : ObstaclesNear(s.x, s.y)) {
       if (ObstacleIgnored(a, o)) continue;
       const scenes::Footprint& f = scene_.obstacles[o];
       const double d = SignedDistanceToFootprint(f, s.x, s.y);

@@ -148,6 +148,8 @@ class SocialForceModel : public CrowdModel {
   void ProjectContacts(const RobotFloorState& robot);
   void SeparatePeople(double min_gap);
   void PushOutOfObstacles(const RobotFloorState& robot);
+  /// The obstacles that can reach (x, y): those listed for its cell of the 1 m lookup grid.
+  const std::vector<int>& ObstaclesNear(double x, double y) const;
   bool ObstacleIgnored(const Agent& agent, int obstacle) const;
 
   SocialForceConfig config_;
