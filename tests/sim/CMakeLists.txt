@@ -1,5 +1,4 @@
 # tests of sim/: one folder per sub-library
-ldtrack_add_test(sim_world_test SOURCES world/ground_truth_test.cpp LIBS ldtrack_sim)
 foreach(sub crowd lighting camera_model dataset humanoid ground_truth)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
@@ -8,7 +7,7 @@ endforeach()
 
 if(LDTRACK_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(render_benchmark world/render_benchmark.cpp)
+  add_executable(render_benchmark render/render_benchmark.cpp)
   target_compile_options(render_benchmark PRIVATE ${LDTRACK_WARNINGS})
   target_link_libraries(render_benchmark PRIVATE ldtrack_sim benchmark::benchmark)
 endif()
