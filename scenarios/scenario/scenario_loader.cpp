@@ -294,6 +294,56 @@ std::optional<sim::CameraModelConfig> ParseCameraModel(const YamlFields& root, u
   return c;
 }
 
+// fps, frames (or duration), seed and the train / test seed lists
+void ParseTiming(const YamlFields& root, ScenarioSpec* out) {
+  ScenarioSpec& s = *out;
+  s.fps = root.Number("fps", 30.0);
+  if (s.fps <= 0 || s.fps > 240) root.Fail("fps", "must be in (0, 240]");
+  if (root.Has("frames") && root.Has("duration")) root.Fail("duration", "give frames or duration, not both");
+  s.frames = root.Integer("frames", 150);
+  if (root.Has("duration")) {
+    const double d = root.Number("duration", 5.0);
+    if (d <= 0) root.Fail("duration", "must be > 0 s");
+    s.frames = static_cast<int>(std::lround(d * s.fps));
+  }
+  if (s.frames < 1 || s.frames > 1000000) root.Fail("frames", "must be in [1, 1000000]");
+  const auto seed = root.OptionalInteger("seed");
+  if (seed && *seed < 0) root.Fail("seed", "must be >= 0");
+  s.seed = seed ? static_cast<uint64_t>(*seed) : 1;
+  s.train_seeds = SeedList(root, "train_seeds");
+  s.test_seeds = SeedList(root, "test_seeds");
+  for (uint64_t a : s.train_seeds)
+    for (uint64_t b : s.test_seeds)
+      if (a == b) root.Fail("test_seeds", "seed " + std::to_string(a) + " is also a train seed");
+}
+
+// robot: URDF and base motion; cameras: default all of the robot's
+void ParseRobotAndCameras(const YamlFields& root, const std::string& base_dir, ScenarioSpec* out) {
+  ScenarioSpec& s = *out;
+  if (root.Has("robot")) {
+    const YamlFields r = root.Child("robot", {"urdf", "motion"});
+    s.robot_urdf = r.String("urdf", "default");
+    s.motion = ParseMotion(r);
+  }
+  if (s.robot_urdf == "default") {
+    s.robot = robot::LoadDefaultRobotModel();
+  } else {
+    fs::path p(s.robot_urdf);
+    if (p.is_relative()) p = fs::path(base_dir) / p;
+    s.robot = robot::LoadRobotModelFile(p.string());
+  }
+
+  s.cameras = root.Has("cameras") ? root.StringList("cameras") : s.robot.CameraNames();
+  if (s.cameras.empty()) root.Fail("cameras", "at least one camera is needed");
+  for (const auto& c : s.cameras) {
+    const auto all = s.robot.CameraNames();
+    if (std::find(all.begin(), all.end(), c) == all.end()) {
+      const std::string list = Join(all, ", ");
+      root.Fail("cameras", "robot has no camera \"" + c + "\" (cameras: " + list + ")");
+    }
+  }
+}
+
 }  // namespace
 
 ScenarioSpec ParseScenario(const std::string& text, const std::string& source_name,
@@ -320,50 +370,10 @@ ScenarioSpec ParseScenario(const std::string& text, const std::string& source_na
     const std::string list = Join(names, ", ");
     root.Fail("scene", "unknown scene \"" + s.scene + "\" (known: " + list + ")");
   }
-  s.fps = root.Number("fps", 30.0);
-  if (s.fps <= 0 || s.fps > 240) root.Fail("fps", "must be in (0, 240]");
-  if (root.Has("frames") && root.Has("duration")) root.Fail("duration", "give frames or duration, not both");
-  s.frames = root.Integer("frames", 150);
-  if (root.Has("duration")) {
-    const double d = root.Number("duration", 5.0);
-    if (d <= 0) root.Fail("duration", "must be > 0 s");
-    s.frames = static_cast<int>(std::lround(d * s.fps));
-  }
-  if (s.frames < 1 || s.frames > 1000000) root.Fail("frames", "must be in [1, 1000000]");
-  const auto seed = root.OptionalInteger("seed");
-  if (seed && *seed < 0) root.Fail("seed", "must be >= 0");
-  s.seed = seed ? static_cast<uint64_t>(*seed) : 1;
-  s.train_seeds = SeedList(root, "train_seeds");
-  s.test_seeds = SeedList(root, "test_seeds");
-  for (uint64_t a : s.train_seeds)
-    for (uint64_t b : s.test_seeds)
-      if (a == b) root.Fail("test_seeds", "seed " + std::to_string(a) + " is also a train seed");
+  ParseTiming(root, &s);
   s.scene_options.seed = s.seed;
 
-  // robot: URDF and base motion
-  if (root.Has("robot")) {
-    const YamlFields r = root.Child("robot", {"urdf", "motion"});
-    s.robot_urdf = r.String("urdf", "default");
-    s.motion = ParseMotion(r);
-  }
-  if (s.robot_urdf == "default") {
-    s.robot = robot::LoadDefaultRobotModel();
-  } else {
-    fs::path p(s.robot_urdf);
-    if (p.is_relative()) p = fs::path(base_dir) / p;
-    s.robot = robot::LoadRobotModelFile(p.string());
-  }
-
-  // cameras: default all of the robot's
-  s.cameras = root.Has("cameras") ? root.StringList("cameras") : s.robot.CameraNames();
-  if (s.cameras.empty()) root.Fail("cameras", "at least one camera is needed");
-  for (const auto& c : s.cameras) {
-    const auto all = s.robot.CameraNames();
-    if (std::find(all.begin(), all.end(), c) == all.end()) {
-      const std::string list = Join(all, ", ");
-      root.Fail("cameras", "robot has no camera \"" + c + "\" (cameras: " + list + ")");
-    }
-  }
+  ParseRobotAndCameras(root, base_dir, &s);
 
   s.crowd = ParsePeople(root);
   std::optional<int> width, height;
