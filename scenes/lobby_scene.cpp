@@ -14,11 +14,8 @@ constexpr double kT = 0.2;            // wall thickness, m
 constexpr double kLobbyHeight = 3.5;  // m
 constexpr double kCorridorHeight = 3.0;
 
-}  // namespace
-
-SceneDescription BuildLobbyScene(const SceneOptions& options) {
-  SceneBuilder b("lobby", options);
-  b.AddStandardMaterials();
+// lobby walls with the entrance (south) and the corridor (east) gaps, the vestibule, the corridor
+void AddLobbyWalls(SceneBuilder& b) {
   const std::string wall = material::kWallGrey;
   // lobby walls: entrance gap x in [-1.5, 1.5] (south), corridor gap y in [-1.4, 1.4] (east)
   b.AddWall(-7.2, 6.1, 7.2, 6.1, kT, kLobbyHeight, material::kWallWarm);
@@ -41,14 +38,10 @@ SceneDescription BuildLobbyScene(const SceneOptions& options) {
   b.AddWall(19.1, -1.6, 19.1, 1.6, kT, kCorridorHeight, wall);
   for (double x : {10.5, 15.0}) AddDoorLeaf(b, x, 1.384, 0.0, 1.0);
   AddDoorLeaf(b, 12.5, -1.384, kPi, 1.0);
+}
 
-  b.AddFloor(-7.0, -8.0, 19.0, 6.0, material::kFloorTile);
-  b.AddCeiling(-7.0, -8.0, 7.0, 6.0, kLobbyHeight, material::kCeiling);
-  if (options.ceiling) {
-    b.AddBox(b.NextName("ceiling"), 13.0, 0.0, kCorridorHeight + 0.02, 6.2, 1.7, 0.02, 0.0,
-             material::kCeiling);
-  }
-
+// reception desk, pillars, a waiting area, plants and a shelf
+void AddLobbyFurniture(SceneBuilder& b) {
   // reception desk (an L of two counters) with the receptionist's chair and a monitor
   AddDesk(b, -4.2, 3.0, 0.0, 2.6, 0.6);
   b.AddBox(b.NextName("reception"), -4.2, 2.68, 0.55, 1.3, 0.04, 0.55, 0.0, material::kWoodDark);
@@ -66,7 +59,10 @@ SceneDescription BuildLobbyScene(const SceneOptions& options) {
   AddPlant(b, 2.3, -5.4);
   AddPlant(b, 6.4, 5.4);
   AddShelf(b, -6.8, -3.0, kPi / 2, 1.6, 0.4, 1.2, 2);
+}
 
+// four ceiling lights over the lobby, two in the corridor, daylight through the entrance, fill
+void AddLobbyLights(SceneBuilder& b) {
   // lights: four over the lobby, two in the corridor, daylight through the entrance
   for (double x : {-3.5, 3.5}) {
     for (double y : {-3.0, 3.0}) b.AddCeilingLight(x, y, kLobbyHeight, 0.38, true);
@@ -90,7 +86,10 @@ SceneDescription BuildLobbyScene(const SceneOptions& options) {
   b.AddLight(daylight);
 
   b.AddFillLight(0.12, 0.2);
+}
 
+// the named regions that scenarios spawn people in and send them to
+void AddLobbyRegions(SceneBuilder& b) {
   b.AddRegion("outside", -1.2, -7.7, 1.2, -6.6);
   b.AddRegion("entrance", -1.2, -5.8, 1.2, -4.8);
   b.AddRegion("lobby", -2.0, -3.0, 2.0, 3.0);
@@ -100,6 +99,23 @@ SceneDescription BuildLobbyScene(const SceneOptions& options) {
   b.AddRegion("corridor", 9.0, -1.0, 16.0, 1.0);
   b.AddRegion("corridor_end", 17.0, -1.1, 18.7, 1.1);
   b.AddRegion("spawn_north", -2.0, 4.6, 2.0, 5.6);
+}
+
+}  // namespace
+
+SceneDescription BuildLobbyScene(const SceneOptions& options) {
+  SceneBuilder b("lobby", options);
+  b.AddStandardMaterials();
+  AddLobbyWalls(b);
+  b.AddFloor(-7.0, -8.0, 19.0, 6.0, material::kFloorTile);
+  b.AddCeiling(-7.0, -8.0, 7.0, 6.0, kLobbyHeight, material::kCeiling);
+  if (options.ceiling) {
+    b.AddBox(b.NextName("ceiling"), 13.0, 0.0, kCorridorHeight + 0.02, 6.2, 1.7, 0.02, 0.0,
+             material::kCeiling);
+  }
+  AddLobbyFurniture(b);
+  AddLobbyLights(b);
+  AddLobbyRegions(b);
   return b.Finish();
 }
 
