@@ -45,14 +45,18 @@ class SectionReader {
   std::map<std::string, std::function<void(const YamlFields&)>> readers_;
 };
 
-std::map<std::string, SectionReader> Sections(RunConfig* c) {
-  std::map<std::string, SectionReader> s;
-  auto& sort = s["sort"];
+// the `sort:` section: SORT
+void ReadSortSection(RunConfig* c, SectionReader* r) {
+  SectionReader& sort = *r;
   sort.Int("max_age", &c->trackers.sort.max_age);
   sort.Int("min_hits", &c->trackers.sort.min_hits);
   sort.Double("iou_threshold", &c->trackers.sort.iou_threshold);
   sort.Double("min_detection_score", &c->trackers.sort.min_detection_score);
-  auto& ds = s["deepsort"];
+}
+
+// the `deepsort:` section: DeepSORT
+void ReadDeepsortSection(RunConfig* c, SectionReader* r) {
+  SectionReader& ds = *r;
   ds.Double("max_cosine_distance", &c->trackers.deepsort.max_cosine_distance);
   ds.Int("gallery_budget", &c->trackers.deepsort.gallery_budget);
   ds.Double("max_iou_distance", &c->trackers.deepsort.max_iou_distance);
@@ -64,7 +68,11 @@ std::map<std::string, SectionReader> Sections(RunConfig* c) {
   ds.String("reid_weights", &c->trackers.deepsort.reid_weights);
   ds.Double("min_detection_height", &c->trackers.deepsort.min_detection_height);
   ds.Double("nms_max_overlap", &c->trackers.deepsort.nms_max_overlap);
-  auto& bt = s["bytetrack"];
+}
+
+// the `bytetrack:` section: ByteTrack
+void ReadBytetrackSection(RunConfig* c, SectionReader* r) {
+  SectionReader& bt = *r;
   bt.Double("track_thresh", &c->trackers.bytetrack.track_thresh);
   bt.Double("low_thresh", &c->trackers.bytetrack.low_thresh);
   bt.Double("match_thresh", &c->trackers.bytetrack.match_thresh);
@@ -78,7 +86,11 @@ std::map<std::string, SectionReader> Sections(RunConfig* c) {
   bt.Double("min_box_area", &c->trackers.bytetrack.min_box_area);
   bt.Double("max_aspect_ratio", &c->trackers.bytetrack.max_aspect_ratio);
   bt.Bool("pixel_inclusive_iou", &c->trackers.bytetrack.pixel_inclusive_iou);
-  auto& ld = s["ldtrack"];
+}
+
+// the `ldtrack:` section: LDTrack (track management overrides and the weights)
+void ReadLdtrackSection(RunConfig* c, SectionReader* r) {
+  SectionReader& ld = *r;
   ld.OptionalDouble("sigma_cls", &c->ldtrack.sigma_cls);
   ld.OptionalDouble("sigma_iou", &c->ldtrack.sigma_iou);
   ld.OptionalInt("n_reid", &c->ldtrack.n_reid);
@@ -86,7 +98,11 @@ std::map<std::string, SectionReader> Sections(RunConfig* c) {
   ld.OptionalDouble("sigma_birth", &c->ldtrack.sigma_birth);
   ld.OptionalInt("birth_frames", &c->ldtrack.birth_frames);
   ld.String("weights", &c->trackers.ldtrack_weights);  // tracker and detector; empty: committed
-  auto& sd = s["sim_detector"];
+}
+
+// the `sim_detector:` section: the simulated detector
+void ReadSimDetectorSection(RunConfig* c, SectionReader* r) {
+  SectionReader& sd = *r;
   tracker::SimDetectorConfig& d = c->sim_detector;
   sd.Double("p_max", &d.p_max);
   sd.Double("visibility_mid", &d.visibility_mid);
@@ -114,7 +130,11 @@ std::map<std::string, SectionReader> Sections(RunConfig* c) {
   sd.Double("true_score_beta", &d.true_score_beta);
   sd.Double("fp_score_min", &d.fp_score_min);
   sd.Double("fp_score_max", &d.fp_score_max);
-  auto& hog = s["hog"];
+}
+
+// the `hog:` section: the HOG detector
+void ReadHogSection(RunConfig* c, SectionReader* r) {
+  SectionReader& hog = *r;
   hog.Double("hit_threshold", &c->hog.hit_threshold);
   hog.Double("scale", &c->hog.scale);
   hog.Int("win_stride_px", &c->hog.win_stride_px);
@@ -128,6 +148,16 @@ std::map<std::string, SectionReader> Sections(RunConfig* c) {
   hog.Double("margin_top_fraction", &c->hog.margin_top_fraction);
   hog.Double("kept_width_fraction", &c->hog.kept_width_fraction);
   hog.Double("kept_height_fraction", &c->hog.kept_height_fraction);
+}
+
+std::map<std::string, SectionReader> Sections(RunConfig* c) {
+  std::map<std::string, SectionReader> s;
+  ReadSortSection(c, &s["sort"]);
+  ReadDeepsortSection(c, &s["deepsort"]);
+  ReadBytetrackSection(c, &s["bytetrack"]);
+  ReadLdtrackSection(c, &s["ldtrack"]);
+  ReadSimDetectorSection(c, &s["sim_detector"]);
+  ReadHogSection(c, &s["hog"]);
   return s;
 }
 
