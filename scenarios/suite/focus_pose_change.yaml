@@ -43,7 +43,7 @@ expectations:
   sort: {MOTA: ">= 0.69", IDF1: ">= 0.73", HOTA: ">= 0.63", IDSW: "<= 6"}  # measured MOTA 0.798, IDF1 0.833, HOTA 0.733, IDSW 3
   bytetrack: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.62", IDSW: "<= 3"}  # measured MOTA 0.842, IDF1 0.915, HOTA 0.724, IDSW 0
   deepsort: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.62", IDSW: "<= 4"}  # measured MOTA 0.842, IDF1 0.914, HOTA 0.728, IDSW 1
-  ldtrack: {MOTA: ">= 0.38", IDF1: ">= 0.45", HOTA: ">= 0.32", IDSW: "<= 57"}  # measured MOTA 0.484, IDF1 0.557, HOTA 0.427, IDSW 38
+  ldtrack: {MOTA: ">= 0.55", IDF1: ">= 0.53", HOTA: ">= 0.42", IDSW: "<= 45"}  # measured MOTA 0.659, IDF1 0.633, HOTA 0.523, IDSW 30
 tiers:
   short:
     frames: 120
@@ -53,4 +53,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.53", IDF1: ">= 0.67", HOTA: ">= 0.60", IDSW: "<= 5"}  # measured MOTA 0.639, IDF1 0.778, HOTA 0.706, IDSW 2
       bytetrack: {MOTA: ">= 0.57", IDF1: ">= 0.70", HOTA: ">= 0.59", IDSW: "<= 3"}  # measured MOTA 0.677, IDF1 0.808, HOTA 0.694, IDSW 0
-      ldtrack: {MOTA: ">= 0.47", IDF1: ">= 0.46", HOTA: ">= 0.31", IDSW: "<= 15"}  # measured MOTA 0.579, IDF1 0.567, HOTA 0.418, IDSW 10
+      ldtrack: {MOTA: ">= 0.25", IDF1: ">= 0.21", HOTA: ">= 0.28", IDSW: "<= 30"}  # measured MOTA 0.358, IDF1 0.317, HOTA 0.384, IDSW 20

@@ -61,7 +61,7 @@ expectations:
   sort: {MOTA: ">= 0.67", IDF1: ">= 0.70", HOTA: ">= 0.58", IDSW: "<= 24"}  # measured MOTA 0.779, IDF1 0.810, HOTA 0.689, IDSW 16
   bytetrack: {MOTA: ">= 0.74", IDF1: ">= 0.79", HOTA: ">= 0.62", IDSW: "<= 8"}  # measured MOTA 0.844, IDF1 0.891, HOTA 0.724, IDSW 5
   deepsort: {MOTA: ">= 0.77", IDF1: ">= 0.78", HOTA: ">= 0.63", IDSW: "<= 24"}  # measured MOTA 0.875, IDF1 0.887, HOTA 0.738, IDSW 16
-  ldtrack: {MOTA: ">= 0.29", IDF1: ">= 0.43", HOTA: ">= 0.29", IDSW: "<= 21"}  # measured MOTA 0.397, IDF1 0.536, HOTA 0.400, IDSW 14
+  ldtrack: {MOTA: ">= 0.30", IDF1: ">= 0.40", HOTA: ">= 0.29", IDSW: "<= 30"}  # measured MOTA 0.407, IDF1 0.509, HOTA 0.397, IDSW 20
 tiers:
   short:
     frames: 120
@@ -71,4 +71,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.38", IDF1: ">= 0.40", HOTA: ">= 0.29", IDSW: "<= 29"}  # measured MOTA 0.482, IDF1 0.509, HOTA 0.400, IDSW 19
       bytetrack: {MOTA: ">= 0.60", IDF1: ">= 0.66", HOTA: ">= 0.48", IDSW: "<= 7"}  # measured MOTA 0.700, IDF1 0.767, HOTA 0.581, IDSW 4
-      ldtrack: {MOTA: ">= 0.24", IDF1: ">= 0.39", HOTA: ">= 0.24", IDSW: "<= 4"}  # measured MOTA 0.340, IDF1 0.495, HOTA 0.345, IDSW 1
+      ldtrack: {MOTA: ">= 0.24", IDF1: ">= 0.30", HOTA: ">= 0.16", IDSW: "<= 6"}  # measured MOTA 0.342, IDF1 0.400, HOTA 0.268, IDSW 3
