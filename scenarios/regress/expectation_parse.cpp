@@ -9,12 +9,6 @@
 namespace ldt::scenarios {
 namespace {
 
-std::string JoinNames(const std::vector<std::string>& names) {
-  std::string s;
-  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
 // expectations: {<tracker>: {detector: sim, <METRIC>: "<op> <value>", ...}, ...}
 std::vector<TrackerExpectation> ParseExpectationMap(const YamlFields& parent, const std::string& key) {
   std::vector<TrackerExpectation> out;
@@ -87,7 +81,7 @@ void ParseRegressionKeys(const YamlFields& root, ScenarioSpec* spec) {
     const auto all = spec->robot.CameraNames();
     for (const std::string& c : t.cameras)
       if (std::find(all.begin(), all.end(), c) == all.end())
-        f.Fail("cameras", "robot has no camera \"" + c + "\" (cameras: " + JoinNames(all) + ")");
+        f.Fail("cameras", "robot has no camera \"" + c + "\" (cameras: " + Join(all, ", ") + ")");
     if (f.Has("width")) t.width = f.Integer("width", 0);
     if (f.Has("height")) t.height = f.Integer("height", 0);
     if (t.width && (*t.width < 16 || *t.width > 4096)) f.Fail("width", "must be in [16, 4096] px");

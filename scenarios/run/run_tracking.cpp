@@ -32,12 +32,6 @@ using Clock = std::chrono::steady_clock;
 
 double Since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-std::string JoinNames(const std::vector<std::string>& names) {
-  std::string s;
-  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
 bool IsEmptyFolder(const fs::path& p) {
   return !fs::exists(p) || (fs::is_directory(p) && fs::directory_iterator(p) == fs::directory_iterator());
 }
@@ -80,21 +74,21 @@ class PartialOutput {
 }  // namespace
 
 void CheckRunOptions(const RunOptions& o) {
-  if (o.trackers.empty()) throw InputError("give at least one --tracker (valid trackers: " + JoinNames(tracker::TrackerNames()) + ")");
+  if (o.trackers.empty()) throw InputError("give at least one --tracker (valid trackers: " + Join(tracker::TrackerNames(), ", ") + ")");
   const std::vector<std::string> valid = tracker::TrackerNames();
   for (size_t k = 0; k < o.trackers.size(); ++k) {
     if (std::find(valid.begin(), valid.end(), o.trackers[k]) == valid.end())
-      throw InputError("unknown tracker '" + o.trackers[k] + "' (valid trackers: " + JoinNames(valid) + ")");
+      throw InputError("unknown tracker '" + o.trackers[k] + "' (valid trackers: " + Join(valid, ", ") + ")");
     if (std::find(o.trackers.begin(), o.trackers.begin() + k, o.trackers[k]) != o.trackers.begin() + k)
       throw InputError("tracker '" + o.trackers[k] + "' given twice");
   }
   const std::vector<std::string> detectors = DetectorNames();
   if (std::find(detectors.begin(), detectors.end(), o.detector) == detectors.end())
-    throw InputError("unknown detector '" + o.detector + "' (valid detectors: " + JoinNames(detectors) + ")");
+    throw InputError("unknown detector '" + o.detector + "' (valid detectors: " + Join(detectors, ", ") + ")");
   CheckDetectorOptions(o.detector, o.scenario.has_value(), o.min_score);
   metrics::ParseBenchmark(o.benchmark);
   if (!o.video_tracker.empty() && std::find(o.trackers.begin(), o.trackers.end(), o.video_tracker) == o.trackers.end())
-    throw InputError("--video-tracker '" + o.video_tracker + "' is not one of the run's trackers (" + JoinNames(o.trackers) + ")");
+    throw InputError("--video-tracker '" + o.video_tracker + "' is not one of the run's trackers (" + Join(o.trackers, ", ") + ")");
   if (!o.scenario && o.data.empty()) throw InputError("give a SCENARIO (or none for the default) or --data DIR");
   if (o.out.empty()) throw InputError("give -o OUT");
   if (fs::exists(o.out) && !fs::is_directory(o.out)) throw InputError(o.out.string() + ": exists and is not a folder");
@@ -232,7 +226,7 @@ std::vector<TrackerResult> ScoreTrackers(const RunOptions& o, const std::vector<
   for (const SequenceDesc& d : sequences)
     if (!d.has_ground_truth) summary->unscored.push_back(d.name);
   if (!summary->unscored.empty())
-    summary->notes.push_back("not scored (no gt/gt.txt): " + JoinNames(summary->unscored));
+    summary->notes.push_back("not scored (no gt/gt.txt): " + Join(summary->unscored, ", "));
   std::vector<TrackerResult> results;
   metrics::EvalOptions eval;
   eval.benchmark = metrics::ParseBenchmark(o.benchmark);
@@ -293,10 +287,10 @@ void WriteReports(const RunOptions& o, const RunState& r, const fs::path& work,
   std::vector<std::string> header = {
       "- scenario: `" + source.ScenarioName() + "` (" + source.Description() + "), seed " +
           std::to_string(source.Seed()) + ", " + std::to_string(summary->frames) + " frames",
-      "- sequences: " + JoinNames(summary->sequences),
+      "- sequences: " + Join(summary->sequences, ", "),
       "- detector: `" + o.detector + "`" +
           (o.min_score > 0.0 ? " (detections below score " + FormatFixed(o.min_score, 2) + " dropped)" : "") +
-          "; trackers: " + JoinNames(o.trackers),
+          "; trackers: " + Join(o.trackers, ", "),
       "- evaluation: the project's TrackEval-exact evaluator, " +
           (o.benchmark == "MOT15" ? std::string("MOT15 (no preprocessing)")
                                   : std::string("MOT17 preprocessing (distractors removed)")),

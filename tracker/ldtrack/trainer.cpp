@@ -1,26 +1,16 @@
 #include "tracker/ldtrack/trainer.h"
 
-#include <chrono>
 #include <cstring>
 #include <cmath>
-#include <iomanip>
-#include <iostream>
 #include <map>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "common/atomic_file.h"
 #include "common/error.h"
-#include "common/progress_bar.h"
-#include "common/text.h"
 #include "tracker/core/box.h"
 #include "tracker/ldtrack/box_ops.h"
 #include "tracker/ldtrack/diffusion.h"
 #include "tracker/ldtrack/weights.h"
-#include "tracker/runtime/compute_device.h"
-#include "tracker/runtime/compute_threads.h"
 
 namespace ldt::tracker::ldtrack {
 namespace fs = std::filesystem;
