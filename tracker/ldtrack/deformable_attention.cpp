@@ -23,13 +23,16 @@ torch::Tensor DeformableAttentionCore(const torch::Tensor& value, const std::vec
     // [B, HW, M, Dh] -> [B * M, Dh, H, W]
     auto level_value = value.narrow(1, start, h * w).flatten(2).transpose(1, 2).reshape(
         {batch * heads, head_dim, h, w});
-    // [B, Lq, M, P, 2] -> [B * M, Lq, P, 2]
-    auto grid = grids.select(3, l).transpose(1, 2).flatten(0, 1);
+    // [B, Lq, M, P, 2] -> [B * M, 1, Lq * P, 2]: one row of sample points per head, so that
+    // grid_sample's CPU kernel vectorises over all Lq * P points (a [Lq, P] grid gives it rows of
+    // only P points; the values are the same, each point is sampled independently)
+    auto grid = grids.select(3, l).transpose(1, 2).reshape({batch * heads, 1, queries * points, 2});
     samples.push_back(F::grid_sample(level_value, grid,
                                      F::GridSampleFuncOptions()
                                          .mode(torch::kBilinear)
                                          .padding_mode(torch::kZeros)
-                                         .align_corners(false)));  // [B * M, Dh, Lq, P]
+                                         .align_corners(false))
+                          .view({batch * heads, head_dim, queries, points}));  // [B * M, Dh, Lq, P]
     start += h * w;
   }
   LDT_CHECK(start == value.size(1), "value has " << value.size(1) << " tokens, shapes " << start);

@@ -6,6 +6,7 @@
 #include <sys/resource.h>
 #include <torch/torch.h>
 
+#include <chrono>
 #include <cstdlib>
 
 #include <opencv2/imgproc.hpp>
@@ -14,6 +15,7 @@
 #include "tracker/ldtrack/mot_data.h"
 #include "tracker/ldtrack/trainer.h"
 #include "tracker/ldtrack/training_run.h"
+#include "tracker/ldtrack/weights.h"
 #include "tracker/runtime/compute_threads.h"
 
 namespace ldt::tracker::ldtrack {
@@ -72,6 +74,53 @@ void BM_InferenceCommitted(benchmark::State& state) {
   state.counters["threads"] = Threads();
 }
 
+// Where a committed-weights frame goes: milliseconds per frame in the ResNet, the rest of SFEN
+// (input projections and the encoder), ITRN with 200 box and 10 track queries, and the whole
+// Infer, on one 640x480 frame (counters are means over the iterations).
+void BM_InferenceStagesCommitted(benchmark::State& state) {
+  SetComputeThreads(Threads());
+  LoadedModel model = LoadWeights(DefaultWeightsPath(), torch::kCPU);
+  LdTrackNet& net = model.net;
+  net->eval();
+  torch::NoGradGuard no_grad;
+  const cv::Mat img = Frame(640, 480, 3);
+  const torch::Tensor input = net->Preprocess(img, torch::kCPU);
+  const int64_t n_box = model.config.model.inference_boxes > 0 ? model.config.model.inference_boxes
+                                                               : model.config.model.num_boxes;
+  TrackQueries tracks;
+  tracks.embeddings = torch::randn({1, 10, model.config.model.hidden_dim});
+  tracks.boxes = torch::rand({1, 10, 4}) * 0.3 + 0.2;
+  const torch::Tensor boxes = torch::rand({1, n_box, 4}) * 0.5 + 0.25;
+  const torch::Tensor t = torch::full({1}, 999.0f);
+  std::mt19937_64 rng(1);
+  using Clock = std::chrono::steady_clock;
+  const auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  double backbone = 0, sfen = 0, itrn = 0, infer = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    benchmark::DoNotOptimize(net->sfen->backbone(input));
+    const auto t1 = Clock::now();
+    const Memory memory = net->Encode(input);
+    const auto t2 = Clock::now();
+    benchmark::DoNotOptimize(net->Decode(memory, boxes, tracks, t));
+    const auto t3 = Clock::now();
+    benchmark::DoNotOptimize(net->Infer(input, tracks, rng));
+    const auto t4 = Clock::now();
+    backbone += ms(t0, t1);
+    sfen += ms(t1, t2) - ms(t0, t1);
+    itrn += ms(t2, t3);
+    infer += ms(t3, t4);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["resnet_ms"] = backbone / n;
+  state.counters["encoder_ms"] = sfen / n;
+  state.counters["itrn_ms"] = itrn / n;
+  state.counters["infer_ms"] = infer / n;
+  state.counters["threads"] = Threads();
+}
+
 void BM_TrainStep(benchmark::State& state, const std::string& profile) {
   SetComputeThreads(Threads());
   LdTrackConfig c = LdTrackConfig::Profile(profile);
@@ -88,6 +137,7 @@ void BM_TrainStep(benchmark::State& state, const std::string& profile) {
 
 BENCHMARK_CAPTURE(BM_Inference, Small, std::string("small"))->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_InferenceCommitted)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_InferenceStagesCommitted)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK_CAPTURE(BM_Inference, Paper, std::string("paper"))->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK_CAPTURE(BM_TrainStep, Small, std::string("small"))->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
 BENCHMARK_CAPTURE(BM_TrainStep, Paper, std::string("paper"))->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
