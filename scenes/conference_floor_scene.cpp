@@ -3,13 +3,13 @@
 // and chairs along one side, a projection screen on the north wall; entrance in the south wall.
 #include <cmath>
 
+#include "common/math_constants.h"
 #include "scenes/furniture.h"
 #include "scenes/scene_library.h"
 
 namespace ldt::scenes {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kT = 0.2;
 constexpr double kHeight = 3.4;
 

@@ -2,13 +2,13 @@
 // both sides, an alcove in each long wall (a bench in the north one), ceiling lights every 3 m.
 #include <cmath>
 
+#include "common/math_constants.h"
 #include "scenes/furniture.h"
 #include "scenes/scene_library.h"
 
 namespace ldt::scenes {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kHalfLength = 10.0;  // m, inner half length along x
 constexpr double kHalfWidth = 1.4;    // m, inner half width along y
 constexpr double kWallHeight = 3.0;   // m

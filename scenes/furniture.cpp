@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include "common/math_constants.h"
+
 namespace ldt::scenes {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // a point given in an object's frame (origin (x, y), heading yaw), in world coordinates
 struct Local {

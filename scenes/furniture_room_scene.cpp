@@ -3,13 +3,13 @@
 // the west wall, a window in the north wall. Chair placement is jittered from the seed.
 #include <cmath>
 
+#include "common/math_constants.h"
 #include "scenes/furniture.h"
 #include "scenes/scene_library.h"
 
 namespace ldt::scenes {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kHalfX = 5.0, kHalfY = 4.0;  // m, inner half sizes
 constexpr double kWallHeight = 3.0, kThickness = 0.2;
 

@@ -3,13 +3,13 @@
 // benches and plants; a 12 m corridor (2.8 m wide) leaves through the east wall.
 #include <cmath>
 
+#include "common/math_constants.h"
 #include "scenes/furniture.h"
 #include "scenes/scene_library.h"
 
 namespace ldt::scenes {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kT = 0.2;            // wall thickness, m
 constexpr double kLobbyHeight = 3.5;  // m
 constexpr double kCorridorHeight = 3.0;

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <string>
 
+#include "common/math_constants.h"
 #include "scenes/furniture.h"
 #include "scenes/scene_library.h"
 
 namespace ldt::scenes {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kT = 0.2;
 constexpr double kHeight = 3.2;
 

@@ -2,7 +2,8 @@
 # evaluator can use them without pulling in the networks.
 ldtrack_add_library(ldtrack_tracker_core
   core/box.cpp
-  core/hungarian.cpp)
+  core/hungarian.cpp
+  core/greedy_nms.cpp)
 target_link_libraries(ldtrack_tracker_core PUBLIC ldtrack_common)
 
 # ldtrack_baselines: the detectors (simulator, HOG), the Kalman filters and the baseline trackers

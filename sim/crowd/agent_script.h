@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "common/math_constants.h"
 #include "sim/crowd/social_force.h"
 
 namespace ldt::sim {
 
 namespace crowd_constants {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kObstacleCell = 1.0;  // m, cell of the obstacle lookup grid
 
 // spawning and sampling

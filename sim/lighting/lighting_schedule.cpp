@@ -5,11 +5,10 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/math_constants.h"
 
 namespace ldt::sim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::string EventField(size_t index, const char* field) {
   return "lighting.events[" + std::to_string(index) + "]." + field;

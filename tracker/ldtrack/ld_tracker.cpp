@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/error.h"
+#include "tracker/core/greedy_nms.h"
 #include "tracker/ldtrack/box_ops.h"
 #include "tracker/ldtrack/weights.h"
 
@@ -120,22 +121,18 @@ std::vector<Track> LdTracker::Update(const FrameInput& frame) {
 
 std::vector<Detection> LdTracker::Detect(const cv::Mat& image) {
   FrameOutputs outputs = Infer(image, {});
-  std::vector<QueryOutput> candidates;
+  std::vector<Box> boxes;
+  std::vector<double> scores;
+  std::vector<const QueryOutput*> candidates;
   for (const QueryOutput& q : outputs.boxes) {
-    if (q.score > config_.tracking.sigma_cls) candidates.push_back(q);
+    if (!(q.score > config_.tracking.sigma_cls)) continue;
+    candidates.push_back(&q);
+    boxes.push_back(q.box);
+    scores.push_back(q.score);
   }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const QueryOutput& a, const QueryOutput& b) { return a.score > b.score; });
   std::vector<Detection> detections;
-  for (const QueryOutput& q : candidates) {
-    bool suppressed = false;
-    for (const Detection& d : detections) {
-      if (IoU(q.box, d.box) >= config_.tracking.detect_nms_iou) {
-        suppressed = true;
-        break;
-      }
-    }
-    if (suppressed) continue;
+  for (size_t k : GreedyNms(boxes, scores, config_.tracking.detect_nms_iou)) {
+    const QueryOutput& q = *candidates[k];
     Detection d;
     d.box = q.box;
     d.score = q.score;

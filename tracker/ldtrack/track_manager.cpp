@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "common/error.h"
+#include "tracker/core/greedy_nms.h"
 
 namespace ldt::tracker::ldtrack {
 
@@ -27,27 +28,17 @@ std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs, const
   for (size_t i = 0; i < n; ++i) {
     candidate[i] = tracks[i].active ? outputs[i].score >= config.sigma_cls : outputs[i].score > config.sigma_cls;
   }
-  std::vector<size_t> order;
+  std::vector<size_t> rows;  // the candidates, then their boxes and scores for the NMS
+  std::vector<Box> boxes;
+  std::vector<double> scores;
   for (size_t i = 0; i < n; ++i) {
-    if (candidate[i]) order.push_back(i);
+    if (!candidate[i]) continue;
+    rows.push_back(i);
+    boxes.push_back(outputs[i].box);
+    scores.push_back(outputs[i].score);
+    candidate[i] = false;
   }
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return outputs[a].score > outputs[b].score; });
-  std::vector<size_t> kept;
-  for (size_t i : order) {
-    bool suppressed = false;
-    for (size_t k : kept) {
-      if (IoU(outputs[i].box, outputs[k].box) >= config.sigma_iou) {
-        suppressed = true;
-        break;
-      }
-    }
-    if (suppressed) {
-      candidate[i] = false;
-    } else {
-      kept.push_back(i);
-    }
-  }
+  for (size_t k : GreedyNms(boxes, scores, config.sigma_iou)) candidate[rows[k]] = true;
   return candidate;
 }
 
@@ -56,21 +47,21 @@ std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs, const
 void BirthTracks(const std::vector<QueryOutput>& boxes, const TrackManagementConfig& config, int* next_id,
                  std::vector<TrackQuery>* next, std::vector<double>* next_scores) {
   std::vector<size_t> fresh;
+  std::vector<Box> fresh_boxes;
+  std::vector<double> fresh_scores;
   const double birth_threshold = std::max(config.sigma_cls, config.sigma_birth);
   for (size_t j = 0; j < boxes.size(); ++j) {
-    if (boxes[j].score > birth_threshold) fresh.push_back(j);
+    if (!(boxes[j].score > birth_threshold)) continue;
+    fresh.push_back(j);
+    fresh_boxes.push_back(boxes[j].box);
+    fresh_scores.push_back(boxes[j].score);
   }
-  std::stable_sort(fresh.begin(), fresh.end(),
-                   [&](size_t a, size_t b) { return boxes[a].score > boxes[b].score; });
-  const size_t existing = next->size();
-  for (size_t j : fresh) {
-    const QueryOutput& out = boxes[j];
-    bool suppressed = false;
-    for (size_t k = 0; k < next->size() && !suppressed; ++k) {
-      if (k < existing && !(*next)[k].active) continue;
-      suppressed = IoU(out.box, (*next)[k].box) >= config.sigma_iou;
-    }
-    if (suppressed) continue;
+  std::vector<Box> active;  // the continuing tracks hold their place
+  for (const TrackQuery& t : *next) {
+    if (t.active) active.push_back(t.box);
+  }
+  for (size_t k : GreedyNms(fresh_boxes, fresh_scores, config.sigma_iou, active)) {
+    const QueryOutput& out = boxes[fresh[k]];
     TrackQuery t;
     t.id = (*next_id)++;
     t.box = out.box;

@@ -9,13 +9,13 @@
 #include <limits>
 
 #include "common/error.h"
+#include "common/math_constants.h"
 #include "sim/crowd/floor_geometry.h"
 
 namespace ldt::sim {
 namespace {
 
 constexpr double kDt = 1.0 / 30.0;
-constexpr double kPi = 3.14159265358979323846;
 
 scenes::Footprint Wall(double cx, double cy, double hl, double hw) {
   scenes::Footprint f;
