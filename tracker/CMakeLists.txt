@@ -39,6 +39,7 @@ ldtrack_add_library(ldtrack_tracker
   ldtrack/track_manager.cpp
   ldtrack/ld_tracker.cpp
   ldtrack/set_loss.cpp
+  ldtrack/centre_heatmap.cpp
   ldtrack/mot_data.cpp
   ldtrack/trainer.cpp
   ldtrack/training_run.cpp

@@ -34,6 +34,7 @@ struct TrainArgs {
   int feature_levels = 0;
   int encoded_levels = -1;
   double high_noise = -1.0;
+  double heatmap_weight = -1.0;
   bool reset_inference = false;
   std::optional<int> inference_boxes;
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou;
@@ -57,6 +58,7 @@ void RunTrain(const TrainArgs& a) {
   if (a.feature_levels > 0) o.config.model.feature_levels = a.feature_levels;
   if (a.encoded_levels >= 0) o.config.model.encoded_levels = a.encoded_levels;
   if (a.high_noise >= 0.0) o.config.train.high_noise_fraction = a.high_noise;
+  if (a.heatmap_weight >= 0.0) o.config.train.heatmap_weight = a.heatmap_weight;
   o.config.Validate();
   for (const std::string& d : a.data) o.data.emplace_back(d);
   o.synthetic = a.synthetic;
@@ -150,6 +152,10 @@ void RegisterTrainCommand(CLI::App& app) {
   cmd->add_option("--high-noise", args->high_noise,
                   "share of pairs with diffusion step from the noisiest 20% (default 0: uniform)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--heatmap-weight", args->heatmap_weight,
+                  "weight of the auxiliary person-centre heatmap loss on the finest feature level "
+                  "(training only, dropped at inference; default 0: off)")
+      ->check(CLI::Range(0.0, 100.0));
   cmd->add_flag("--reset-inference", args->reset_inference,
                               "write the profile's inference/tracking defaults into MODEL.json instead "
                               "of keeping the existing ones");

@@ -1,5 +1,5 @@
 ldtrack_add_test(tracker_core_test SOURCES core/box_test.cpp core/hungarian_test.cpp core/greedy_nms_test.cpp LIBS ldtrack_tracker_core)
-ldtrack_add_test(tracker_ldtrack_test SOURCES ldtrack/modules_test.cpp ldtrack/deformable_attention_test.cpp ldtrack/diffusion_test.cpp ldtrack/track_manager_test.cpp ldtrack/training_test.cpp ldtrack/weights_test.cpp ldtrack/image_input_test.cpp LIBS ldtrack_tracker)
+ldtrack_add_test(tracker_ldtrack_test SOURCES ldtrack/modules_test.cpp ldtrack/deformable_attention_test.cpp ldtrack/diffusion_test.cpp ldtrack/track_manager_test.cpp ldtrack/training_test.cpp ldtrack/weights_test.cpp ldtrack/image_input_test.cpp ldtrack/centre_heatmap_test.cpp LIBS ldtrack_tracker)
 ldtrack_add_test(tracker_kalman_test SOURCES kalman/kalman_test.cpp LIBS ldtrack_baselines)
 ldtrack_add_test(tracker_sort_test SOURCES sort/sort_test.cpp LIBS ldtrack_baselines)
 ldtrack_add_test(tracker_deepsort_test SOURCES deepsort/deepsort_test.cpp LIBS ldtrack_baselines)

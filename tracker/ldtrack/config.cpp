@@ -1,6 +1,7 @@
 #include "tracker/ldtrack/config.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/error.h"
 
@@ -61,6 +62,8 @@ void LdTrackConfig::Validate() const {
           "must be in [0, 1]");
   Require(r.high_noise_fraction >= 0.0 && r.high_noise_fraction <= 1.0, "train.high_noise_fraction",
           "must be in [0, 1]");
+  Require(r.heatmap_weight >= 0.0 && std::isfinite(r.heatmap_weight), "train.heatmap_weight",
+          "must be finite and >= 0");
   Require(r.log_every >= 1 && r.checkpoint_every >= 1, "train.log_every/checkpoint_every",
           "must be positive");
 }
@@ -165,6 +168,7 @@ nlohmann::json ToJson(const LdTrackConfig& c) {
                 {"track_min_iou", r.track_min_iou},
                 {"min_visibility", r.min_visibility},
                 {"high_noise_fraction", r.high_noise_fraction},
+                {"heatmap_weight", r.heatmap_weight},
                 {"brightness_jitter", r.brightness_jitter},
                 {"contrast_jitter", r.contrast_jitter},
                 {"horizontal_flip", r.horizontal_flip},
@@ -271,6 +275,7 @@ LdTrackConfig ConfigFromJson(const nlohmann::json& j) {
     t.track_min_iou = r.value("track_min_iou", t.track_min_iou);
     t.min_visibility = r.value("min_visibility", t.min_visibility);
     t.high_noise_fraction = r.value("high_noise_fraction", t.high_noise_fraction);
+    t.heatmap_weight = r.value("heatmap_weight", t.heatmap_weight);
     t.brightness_jitter = r.value("brightness_jitter", t.brightness_jitter);
     t.contrast_jitter = r.value("contrast_jitter", t.contrast_jitter);
     t.horizontal_flip = r.value("horizontal_flip", t.horizontal_flip);

@@ -99,6 +99,9 @@ struct TrainConfig {
   // of uniformly (DiffusionDet: 0, uniform). One-step inference starts from pure noise, so a short
   // CPU training run gains from seeing that end more often.
   double high_noise_fraction = 0.0;
+  // weight of the auxiliary centre-heatmap loss (centre_heatmap.h) on the finest feature level,
+  // added to the set prediction loss at T; training only (0: off, the paper's recipe)
+  double heatmap_weight = 0.0;
   double brightness_jitter = 0.4;    // image scale factor drawn from [1 - j, 1 + j]
   double contrast_jitter = 0.2;
   bool horizontal_flip = true;

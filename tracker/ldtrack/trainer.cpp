@@ -71,6 +71,12 @@ Trainer::Trainer(const LdTrackConfig& config, const torch::Device& device)
   for (const auto& item : net_->named_parameters()) {
     if (item.key().rfind("sfen.backbone.", 0) != 0) rest.push_back(item.value());
   }
+  if (config_.train.heatmap_weight > 0.0) {
+    heatmap_ = CentreHeatmapHead(config_.model.hidden_dim);
+    heatmap_->to(device_);
+    heatmap_->train();
+    for (const torch::Tensor& p : heatmap_->parameters()) rest.push_back(p);
+  }
   std::vector<torch::optim::OptimizerParamGroup> groups;
   groups.emplace_back(backbone, std::make_unique<torch::optim::AdamWOptions>(
                                     torch::optim::AdamWOptions(config_.train.lr_backbone)
@@ -118,7 +124,7 @@ TrainingTrackQueries Trainer::SelectTrackQueries(const torch::Tensor& boxes,
   return result;
 }
 
-LossParts Trainer::PairLoss(const TrainingPair& pair, int* track_queries) {
+LossParts Trainer::PairLoss(const TrainingPair& pair, StepLoss* stats) {
   const ModelConfig& m = config_.model;
   const TrainConfig& c = config_.train;
   const CosineSchedule& schedule = net_->Schedule();
@@ -160,7 +166,7 @@ LossParts Trainer::PairLoss(const TrainingPair& pair, int* track_queries) {
       prev_boxes = selected.boxes.unsqueeze(0).to(device_);
     }
   }
-  *track_queries += static_cast<int>(track_rows.size());
+  stats->track_queries += static_cast<int>(track_rows.size());
 
   // T: decoder on [Z_T^S ; Z_{T-1}^{s0}] (eq. 10), set prediction loss
   TrackQueries tracks = net_->NoTracks(device_);
@@ -186,6 +192,13 @@ LossParts Trainer::PairLoss(const TrainingPair& pair, int* track_queries) {
       total.giou = part.giou;
     }
   }
+  if (heatmap_) {  // dense auxiliary supervision of the finest level (training only)
+    const torch::Tensor map = FinestLevelMap(memory);
+    const torch::Tensor target = CentreHeatmapTarget(pair.current.targets.boxes, map.size(2), map.size(3));
+    const torch::Tensor loss = CentreFocalLoss(heatmap_(map)[0][0], target.to(device_));
+    stats->heatmap += loss.item<double>();
+    total.total = total.total + c.heatmap_weight * loss;
+  }
   return total;
 }
 
@@ -195,7 +208,7 @@ StepLoss Trainer::Step(const std::vector<TrainingPair>& pairs) {
   optimizer_->zero_grad();
   StepLoss result;
   for (const TrainingPair& pair : pairs) {
-    LossParts loss = PairLoss(pair, &result.track_queries);
+    LossParts loss = PairLoss(pair, &result);
     const double value = loss.total.item<double>();
     if (!std::isfinite(value)) {
       throw TrainingDiverged("loss is " + std::to_string(value) +
@@ -207,7 +220,12 @@ StepLoss Trainer::Step(const std::vector<TrainingPair>& pairs) {
     result.l1 += loss.l1 / pairs.size();
     result.giou += loss.giou / pairs.size();
   }
-  const double norm = torch::nn::utils::clip_grad_norm_(net_->parameters(), config_.train.grad_clip);
+  result.heatmap /= static_cast<double>(pairs.size());
+  std::vector<torch::Tensor> parameters = net_->parameters();
+  if (heatmap_) {
+    for (const torch::Tensor& p : heatmap_->parameters()) parameters.push_back(p);
+  }
+  const double norm = torch::nn::utils::clip_grad_norm_(parameters, config_.train.grad_clip);
   if (!std::isfinite(norm)) {
     throw TrainingDiverged("gradient norm is " + std::to_string(norm) +
                            " (not finite); stopping, the last good checkpoint is kept");
@@ -242,6 +260,11 @@ void Trainer::SaveCheckpoint(const fs::path& path, int64_t step) const {
   rng_state << rng_;
   archive.write("rng", StringToTensor(rng_state.str()));
   archive.write("config", StringToTensor(ToJson(config_).dump()));
+  if (heatmap_) {
+    torch::serialize::OutputArchive head;
+    heatmap_->save(head);
+    archive.write("heatmap_head", head);
+  }
   std::ostringstream os;
   archive.save_to(os);
   WriteFileAtomic(path, os.str());
@@ -278,6 +301,11 @@ int64_t Trainer::LoadCheckpoint(const fs::path& path) {
     }
     archive.read("model", model);
     net_->load(model);
+    if (heatmap_) {
+      torch::serialize::InputArchive head;
+      archive.read("heatmap_head", head);
+      heatmap_->load(head);
+    }
     archive.read("optimizer", optimizer);
     optimizer_->load(optimizer);
     torch::Tensor step, rng_bytes;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "tracker/ldtrack/centre_heatmap.h"
 #include "tracker/ldtrack/config.h"
 #include "tracker/ldtrack/mot_data.h"
 #include "tracker/ldtrack/network.h"
@@ -29,6 +30,7 @@ class TrainingDiverged : public std::runtime_error {
 /// Mean loss of one optimiser step.
 struct StepLoss {
   double total = 0.0, classification = 0.0, l1 = 0.0, giou = 0.0;
+  double heatmap = 0.0;   // the centre-heatmap loss, unweighted (0 when train.heatmap_weight is 0)
   int track_queries = 0;  // track queries used at T (summed over the batch)
 };
 
@@ -50,8 +52,10 @@ struct TrainingTrackQueries {
 
 class Trainer {
  public:
-  /// Builds the network (parameters drawn after torch::manual_seed(config.train.seed)) and the
-  /// optimiser: AdamW, lr_backbone for the ResNet, lr for everything else.
+  /// Builds the network (parameters drawn after torch::manual_seed(config.train.seed)), the
+  /// centre-heatmap head when train.heatmap_weight > 0 (drawn after the network, so the network's
+  /// initial weights do not depend on it) and the optimiser: AdamW, lr_backbone for the ResNet, lr
+  /// for everything else.
   Trainer(const LdTrackConfig& config, const torch::Device& device);
 
   /// One optimiser step over `pairs` (losses averaged). Throws TrainingDiverged on NaN / inf.
@@ -64,7 +68,8 @@ class Trainer {
   /// The current learning rates {backbone, transformer}.
   std::pair<double, double> LearningRates() const;
 
-  /// Writes model, optimiser, step count, generator state and config (atomically).
+  /// Writes model, optimiser, step count, generator state, config and the heatmap head, if any
+  /// (atomically).
   void SaveCheckpoint(const std::filesystem::path& path, int64_t step) const;
   /// Restores a checkpoint written by SaveCheckpoint; returns its step. InputError if the file
   /// cannot be read, was written for another profile or model config (model.inference_boxes, an
@@ -90,11 +95,13 @@ class Trainer {
   const LdTrackConfig& Config() const { return config_; }
 
  private:
-  LossParts PairLoss(const TrainingPair& pair, int* track_queries);
+  // the loss of one pair; adds its track queries and unweighted heatmap loss to `stats`
+  LossParts PairLoss(const TrainingPair& pair, StepLoss* stats);
 
   LdTrackConfig config_;
   torch::Device device_;
   LdTrackNet net_{nullptr};
+  CentreHeatmapHead heatmap_{nullptr};  // training only (train.heatmap_weight > 0)
   std::unique_ptr<torch::optim::AdamW> optimizer_;
   std::mt19937_64 rng_;
 };

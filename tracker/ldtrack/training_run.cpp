@@ -142,14 +142,15 @@ class LossLog {
     std::ostringstream row;
     row << step << "," << std::setprecision(6) << mean << "," << window.classification / n << ","
         << window.l1 / n << "," << window.giou / n << "," << window.track_queries / n << ","
-        << std::setprecision(1) << std::fixed << seconds;
+        << std::setprecision(1) << std::fixed << seconds << "," << std::setprecision(4)
+        << window.heatmap / n;
     rows_.push_back(row.str());
     curve_.emplace_back(step, mean);
     return mean;
   }
   /// Writes both files atomically beside `output`.
   void Write(const fs::path& output) const {
-    std::string csv = "step,loss,classification,l1,giou,track_queries,seconds\n";
+    std::string csv = "step,loss,classification,l1,giou,track_queries,seconds,heatmap\n";
     for (const std::string& r : rows_) csv += r + "\n";
     WriteFileAtomic(LossCsvPathFor(output), csv);
     WriteFileAtomic(LossPlotPathFor(output), PlotLoss(curve_));
@@ -183,6 +184,7 @@ void AddToWindow(const StepLoss& loss, StepLoss* window) {
   window->classification += loss.classification;
   window->l1 += loss.l1;
   window->giou += loss.giou;
+  window->heatmap += loss.heatmap;
   window->track_queries += loss.track_queries;
 }
 

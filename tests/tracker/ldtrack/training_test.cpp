@@ -219,7 +219,7 @@ TEST(Training, RunTrainingWritesWeightsLogsAndResumes) {
   std::ifstream csv((dir / "tiny.loss.csv").string());
   std::string header, row;
   std::getline(csv, header);
-  EXPECT_EQ(header, "step,loss,classification,l1,giou,track_queries,seconds");
+  EXPECT_EQ(header, "step,loss,classification,l1,giou,track_queries,seconds,heatmap");
   int rows = 0;
   while (std::getline(csv, row)) ++rows;
   EXPECT_EQ(rows, 2);
