@@ -24,5 +24,5 @@ ldtrack_add_library(ldtrack_scenarios
   ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp)
 target_link_libraries(ldtrack_scenarios PUBLIC ldtrack_sim ldtrack_robot ldtrack_scenes
   ldtrack_common yaml-cpp nlohmann_json::nlohmann_json)
-target_link_libraries(ldtrack_scenarios PUBLIC ldtrack_tracker ldtrack_metrics)
+target_link_libraries(ldtrack_scenarios PUBLIC ldtrack_tracker ldtrack_metrics ldtrack_line_chart)
 add_subdirectory(cli)

@@ -49,6 +49,6 @@ ldtrack_add_library(ldtrack_tracker
   runtime/compute_threads.cpp
   runtime/compute_device.cpp
   factory/tracker_factory.cpp)
-target_link_libraries(ldtrack_tracker PUBLIC ldtrack_baselines ldtrack_motchallenge ldtrack_tracker_core ldtrack_common)
+target_link_libraries(ldtrack_tracker PUBLIC ldtrack_baselines ldtrack_motchallenge ldtrack_tracker_core ldtrack_line_chart ldtrack_common)
 target_link_libraries(ldtrack_tracker PUBLIC ${OpenCV_LIBS} ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 target_compile_definitions(ldtrack_tracker PRIVATE LDTRACK_SOURCE_ROOT_DIR="${LDTRACK_SOURCE_ROOT}")

@@ -10,6 +10,7 @@
 #include "common/text.h"
 #include "scenarios/cli/commands.h"
 #include "scenarios/cli/scenario_args.h"
+#include "scenarios/run/run_config.h"
 #include "scenarios/run/run_tracking.h"
 
 namespace ldt::cli {
@@ -55,6 +56,15 @@ void AddRunOptions(CLI::App* cmd, RunArgs* a) {
                 "Write the detector's boxes to OUT/detections/<seq>.txt (frame,k,l,t,w,h,score,-1,-1,-1;\n"
                 "`ldtrack eval --res` on them scores detection alone: DetRe, DetPr, DetA)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
+  cmd->add_flag_callback(
+         "--print-config",
+         [] {
+           std::cout << scenarios::RunConfigReference();
+           throw CLI::Success();
+         },
+         "Print every --config section and key with its default, range and meaning (a YAML file "
+         "to edit), then exit")
+      ->trigger_on_parse();
 }
 
 // the options of one run from what the command line gave

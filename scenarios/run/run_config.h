@@ -1,21 +1,10 @@
 #pragma once
 // The tunable parameters of `ldtrack run` in one YAML file (--config FILE.yaml), written by hand or
-// by the tuning tool. Sections and keys are checked: an unknown key is an error naming its path.
-//
-//   sort:         max_age, min_hits, iou_threshold, min_detection_score
-//   deepsort:     max_cosine_distance, gallery_budget, max_iou_distance, max_age, n_init,
-//                 gate_only_position, min_detection_score, max_output_time_since_update,
-//                 reid_weights ("default" = the committed CNN weights, "" = colour histogram),
-//                 min_detection_height, nms_max_overlap (deep_sort_app's preprocessing)
-//   bytetrack:    track_thresh, low_thresh, match_thresh, second_match_thresh,
-//                 unconfirmed_match_thresh, new_track_margin, track_buffer, frame_rate, fuse_score,
-//                 duplicate_iou_distance, min_box_area, max_aspect_ratio, pixel_inclusive_iou
-//   ldtrack:      sigma_cls, sigma_iou, n_reid, detect_nms_iou, sigma_birth, birth_frames
-//                 (LDTrack's thresholds and birth rule, tracker/ldtrack/config.h; each one
-//                 given replaces the weights' JSON value, the others keep it), weights (LDTrack
-//                 tracker and detector weights file)
-//   sim_detector: every SimDetectorConfig field except seed (the scenario seed is used)
-//   hog:          every HogDetectorConfig field
+// by the tuning tool. Sections: sort, deepsort, bytetrack, ldtrack (LDTrack's thresholds and birth
+// rule, each one given replacing the weights' JSON value, and its weights file), sim_detector
+// (every SimDetectorConfig field except seed: the scenario seed is used) and hog. The keys, their
+// ranges and meaning come from each config struct's VisitFields; `ldtrack run --print-config`
+// prints them all. Sections and keys are checked: an unknown key is an error naming its path.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -36,6 +25,10 @@ struct RunConfig {
   /// Validates every section; throws ldt::InputError naming the field.
   void Validate() const;
 };
+
+/// Every section and key with its default, range and meaning, as a commented YAML file a user can
+/// edit (`ldtrack run --print-config`); generated from the config structs' VisitFields.
+std::string RunConfigReference();
 
 /// Section names accepted at the top level of a run config file, in message order.
 std::vector<std::string> RunConfigSections();

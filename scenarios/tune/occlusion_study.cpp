@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/line_chart.h"
 #include "common/text.h"
 #include "motchallenge/mot_file.h"
 #include "motchallenge/sequence_folders.h"
@@ -31,31 +32,16 @@ double PathLength(const sim::PeopleGroupSpec& g) {
 // one line per series over evenly spaced x labels
 cv::Mat SeriesPlot(const std::string& title, const std::vector<std::string>& x_labels,
                    const std::vector<std::pair<std::string, std::vector<double>>>& series) {
-  const int w = 640, h = 400, left = 70, right = 150, top = 40, bottom = 60;
-  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  double lo = 1e300, hi = -1e300;
-  for (const auto& s : series)
-    for (double v : s.second) lo = std::min(lo, v), hi = std::max(hi, v);
-  if (hi - lo < 1e-9) { lo -= 0.5; hi += 0.5; }
-  const size_t n = x_labels.size();
-  const auto px = [&](size_t i) { return left + (n > 1 ? static_cast<int>(i * (w - left - right) / (n - 1)) : 0); };
-  const auto py = [&](double y) { return top + static_cast<int>(std::lround((hi - y) / (hi - lo) * (h - top - bottom))); };
-  cv::rectangle(img, {left, top}, {w - right, h - bottom}, cv::Scalar(180, 180, 180));
-  const cv::Scalar palette[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44}, {40, 39, 214}, {189, 103, 148}, {75, 86, 140}};
-  for (size_t k = 0; k < series.size(); ++k) {
-    const cv::Scalar c = palette[k % 6];
-    const auto& v = series[k].second;
-    for (size_t i = 0; i + 1 < v.size(); ++i) cv::line(img, {px(i), py(v[i])}, {px(i + 1), py(v[i + 1])}, c, 2, cv::LINE_AA);
-    for (size_t i = 0; i < v.size(); ++i) cv::circle(img, {px(i), py(v[i])}, 3, c, cv::FILLED, cv::LINE_AA);
-    cv::line(img, {w - right + 10, top + 15 + 20 * static_cast<int>(k)}, {w - right + 30, top + 15 + 20 * static_cast<int>(k)}, c, 2);
-    cv::putText(img, series[k].first, {w - right + 35, top + 20 + 20 * static_cast<int>(k)}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
+  std::vector<LineSeries> lines;
+  for (const auto& [name, values] : series) {
+    LineSeries line{name, {}, values};
+    for (size_t i = 0; i < values.size(); ++i) line.x.push_back(static_cast<double>(i));
+    lines.push_back(std::move(line));
   }
-  for (size_t i = 0; i < n; ++i)
-    cv::putText(img, x_labels[i], {px(i) - 8, h - bottom + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
-  cv::putText(img, FormatFixed(hi, 3), {5, top + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
-  cv::putText(img, FormatFixed(lo, 3), {5, h - bottom}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
-  cv::putText(img, title, {10, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
-  return img;
+  LineChartSpec spec;
+  spec.title = title;
+  spec.x_categories = x_labels;
+  return DrawLineChart(spec, lines);
 }
 
 }  // namespace

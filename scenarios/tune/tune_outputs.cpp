@@ -9,6 +9,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/line_chart.h"
 #include "common/text.h"
 
 namespace ldt::scenarios {
@@ -65,27 +66,15 @@ cv::Mat Heatmap(const TuneResult& r) {
 
 // metric against one axis (best over the others), values evenly spaced along x
 cv::Mat LinePlot(const TuneResult& r, size_t axis) {
-  const std::vector<double> v = BestAlongAxis(r, axis);
-  const int w = 560, h = 360, left = 70, right = 20, top = 40, bottom = 60;
-  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  double lo = *std::min_element(v.begin(), v.end()), hi = *std::max_element(v.begin(), v.end());
-  if (hi - lo < 1e-9) { lo -= 0.05; hi += 0.05; }
-  const auto px = [&](size_t i) {
-    return left + (v.size() > 1 ? static_cast<int>(i * (w - left - right) / (v.size() - 1)) : (w - left - right) / 2);
-  };
-  const auto py = [&](double y) { return top + static_cast<int>(std::lround((hi - y) / (hi - lo) * (h - top - bottom))); };
-  cv::rectangle(img, {left, top}, {w - right, h - bottom}, cv::Scalar(180, 180, 180));
-  for (size_t i = 0; i + 1 < v.size(); ++i)
-    cv::line(img, {px(i), py(v[i])}, {px(i + 1), py(v[i + 1])}, cv::Scalar(180, 90, 30), 2, cv::LINE_AA);
-  for (size_t i = 0; i < v.size(); ++i) {
-    cv::circle(img, {px(i), py(v[i])}, 4, cv::Scalar(30, 30, 200), cv::FILLED, cv::LINE_AA);
-    Text(img, r.axes[axis].values[i], {px(i) - 12, h - bottom + 18}, 0.4);
-  }
-  Text(img, FormatFixed(hi, 3), {5, top + 5}, 0.4);
-  Text(img, FormatFixed(lo, 3), {5, h - bottom}, 0.4);
-  Text(img, r.metric + " vs " + r.axes[axis].name + " (" + r.tracker + ", best over the other parameters)", {10, 22}, 0.45);
-  Text(img, r.axes[axis].name, {w / 2 - 20, h - 15}, 0.5);
-  return img;
+  LineSeries line{r.metric, {}, BestAlongAxis(r, axis)};
+  for (size_t i = 0; i < line.y.size(); ++i) line.x.push_back(static_cast<double>(i));
+  LineChartSpec spec;
+  spec.title = r.metric + " vs " + r.axes[axis].name + " (" + r.tracker + ", best over the other parameters)";
+  spec.x_label = r.axes[axis].name;
+  spec.x_categories = r.axes[axis].values;
+  spec.width = 560;
+  spec.height = 360;
+  return DrawLineChart(spec, {line});
 }
 
 }  // namespace

@@ -1,1 +1,2 @@
-ldtrack_add_test(common_test SOURCES atomic_file_test.cpp text_test.cpp LIBS ldtrack_common)
+ldtrack_add_test(common_test SOURCES atomic_file_test.cpp text_test.cpp config_fields_test.cpp LIBS ldtrack_common)
+ldtrack_add_test(common_line_chart_test SOURCES line_chart_test.cpp LIBS ldtrack_line_chart opencv_imgcodecs)

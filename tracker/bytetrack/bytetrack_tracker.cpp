@@ -9,29 +9,11 @@
 namespace ldt::tracker {
 
 void ByteTrackConfig::Validate() const {
-  auto unit = [](const char* field, double v) {
-    if (!(v >= 0.0 && v <= 1.0))
-      throw InputError(std::string("bytetrack.") + field + " must be in [0, 1], got " +
-                       std::to_string(v));
-  };
-  unit("track_thresh", track_thresh);
-  unit("low_thresh", low_thresh);
-  unit("match_thresh", match_thresh);
-  unit("second_match_thresh", second_match_thresh);
-  unit("unconfirmed_match_thresh", unconfirmed_match_thresh);
-  unit("duplicate_iou_distance", duplicate_iou_distance);
-  if (!(low_thresh < track_thresh))
-    throw InputError("bytetrack.low_thresh must be below bytetrack.track_thresh");
-  if (!(new_track_margin >= 0.0))
-    throw InputError("bytetrack.new_track_margin must be >= 0, got " + std::to_string(new_track_margin));
-  if (track_buffer < 0)
-    throw InputError("bytetrack.track_buffer must be >= 0, got " + std::to_string(track_buffer));
-  if (!(frame_rate > 0.0))
-    throw InputError("bytetrack.frame_rate must be > 0, got " + std::to_string(frame_rate));
-  if (!(min_box_area >= 0.0))
-    throw InputError("bytetrack.min_box_area must be >= 0, got " + std::to_string(min_box_area));
-  if (!(max_aspect_ratio > 0.0))
-    throw InputError("bytetrack.max_aspect_ratio must be > 0, got " + std::to_string(max_aspect_ratio));
+  ValidateFields(*this, "bytetrack");
+  if (!(low_thresh < track_thresh)) {
+    throw InputError("bytetrack.low_thresh: must be below bytetrack.track_thresh, got " +
+                     FieldValueText(low_thresh) + " and " + FieldValueText(track_thresh));
+  }
 }
 
 ByteTracker::ByteTracker(const ByteTrackConfig& config) : config_(config) { config_.Validate(); }

@@ -63,27 +63,7 @@ std::vector<size_t> NonMaxSuppression(const std::vector<const Detection*>& dets,
 
 }  // namespace
 
-void DeepSortConfig::Validate() const {
-  auto fail = [](const std::string& field, const std::string& why) {
-    throw InputError("deepsort." + field + " " + why);
-  };
-  if (!(max_cosine_distance >= 0.0 && max_cosine_distance <= 2.0))
-    fail("max_cosine_distance", "must be in [0, 2], got " + std::to_string(max_cosine_distance));
-  if (gallery_budget < 1) fail("gallery_budget", "must be >= 1, got " + std::to_string(gallery_budget));
-  if (!(max_iou_distance >= 0.0 && max_iou_distance <= 1.0))
-    fail("max_iou_distance", "must be in [0, 1], got " + std::to_string(max_iou_distance));
-  if (max_age < 1) fail("max_age", "must be >= 1, got " + std::to_string(max_age));
-  if (n_init < 1) fail("n_init", "must be >= 1, got " + std::to_string(n_init));
-  if (!(min_detection_score >= 0.0 && min_detection_score <= 1.0))
-    fail("min_detection_score", "must be in [0, 1], got " + std::to_string(min_detection_score));
-  if (!(min_detection_height >= 0.0))
-    fail("min_detection_height", "must be >= 0, got " + std::to_string(min_detection_height));
-  if (!(nms_max_overlap >= 0.0))
-    fail("nms_max_overlap", "must be >= 0, got " + std::to_string(nms_max_overlap));
-  if (max_output_time_since_update < 0)
-    fail("max_output_time_since_update",
-         "must be >= 0, got " + std::to_string(max_output_time_since_update));
-}
+void DeepSortConfig::Validate() const { ValidateFields(*this, "deepsort"); }
 
 DeepSortTracker::DeepSortTracker(const DeepSortConfig& config, std::unique_ptr<Embedder> embedder)
     : config_(config), embedder_(std::move(embedder)) {

@@ -12,24 +12,7 @@ struct HogDetector::Impl {
   cv::HOGDescriptor hog;
 };
 
-void HogDetectorConfig::Validate() const {
-  if (!(scale > 1.0)) throw InputError("hog.scale must be > 1, got " + std::to_string(scale));
-  if (win_stride_px < 1) throw InputError("hog.win_stride_px must be >= 1");
-  if (padding_px < 0) throw InputError("hog.padding_px must be >= 0");
-  if (!(group_threshold >= 0.0)) throw InputError("hog.group_threshold must be >= 0");
-  if (!(upscale > 0.0)) throw InputError("hog.upscale must be > 0");
-  if (!(score_slope > 0.0)) throw InputError("hog.score_slope must be > 0");
-  auto fraction = [](const char* field, double v) {
-    if (!(v >= 0.0 && v <= 1.0))
-      throw InputError(std::string("hog.") + field + " must be in [0, 1], got " + std::to_string(v));
-  };
-  fraction("margin_left_fraction", margin_left_fraction);
-  fraction("margin_top_fraction", margin_top_fraction);
-  fraction("kept_width_fraction", kept_width_fraction);
-  fraction("kept_height_fraction", kept_height_fraction);
-  if (!(kept_width_fraction > 0.0) || !(kept_height_fraction > 0.0))
-    throw InputError("hog.kept_width_fraction and hog.kept_height_fraction must be > 0");
-}
+void HogDetectorConfig::Validate() const { ValidateFields(*this, "hog"); }
 
 HogDetector::HogDetector(const HogDetectorConfig& config)
     : config_(config), impl_(std::make_unique<Impl>()) {

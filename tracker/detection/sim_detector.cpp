@@ -52,35 +52,15 @@ uint64_t CameraHash(const std::string& camera) {
 }
 
 void SimDetectorConfig::Validate() const {
-  auto fail = [](const std::string& field, const std::string& why) {
-    throw InputError("sim_detector." + field + " " + why);
-  };
-  if (!(p_max >= 0.0 && p_max <= 1.0)) fail("p_max", "must be in [0, 1]");
-  if (!(visibility_scale > 0.0)) fail("visibility_scale", "must be > 0");
-  if (!(height_scale_px > 0.0)) fail("height_scale_px", "must be > 0");
-  if (!(lighting_scale > 0.0)) fail("lighting_scale", "must be > 0");
-  if (!(contrast_mid >= 0.0)) fail("contrast_mid", "must be >= 0");
-  if (!(contrast_scale > 0.0)) fail("contrast_scale", "must be > 0");
-  if (!(snr_mid >= 0.0)) fail("snr_mid", "must be >= 0");
-  if (!(snr_scale > 0.0)) fail("snr_scale", "must be > 0");
-  if (!(noise_floor > 0.0)) fail("noise_floor", "must be > 0");
-  if (!(position_sigma >= 0.0)) fail("position_sigma", "must be >= 0");
-  if (!(size_sigma >= 0.0 && size_sigma < 0.5)) fail("size_sigma", "must be in [0, 0.5)");
-  if (!(visible_pull_start > 0.0 && visible_pull_start <= 1.0))
-    fail("visible_pull_start", "must be in (0, 1]");
-  if (!(visible_pull_max >= 0.0 && visible_pull_max <= 1.0))
-    fail("visible_pull_max", "must be in [0, 1]");
-  if (!(false_positives_per_frame >= 0.0)) fail("false_positives_per_frame", "must be >= 0");
-  if (!(fp_min_height_px > 0.0)) fail("fp_min_height_px", "must be > 0");
-  if (!(fp_max_height_fraction > 0.0 && fp_max_height_fraction <= 1.0))
-    fail("fp_max_height_fraction", "must be in (0, 1]");
-  if (!(fp_min_aspect > 0.0 && fp_min_aspect <= fp_max_aspect))
-    fail("fp_min_aspect", "must be > 0 and <= fp_max_aspect");
-  if (!(true_score_min >= 0.0 && true_score_min < 1.0)) fail("true_score_min", "must be in [0, 1)");
-  if (!(true_score_concentration >= 0.0)) fail("true_score_concentration", "must be >= 0");
-  if (!(true_score_beta > 0.0)) fail("true_score_beta", "must be > 0");
-  if (!(fp_score_min >= 0.0 && fp_score_min < fp_score_max && fp_score_max <= 1.0))
-    fail("fp_score_min", "and fp_score_max must satisfy 0 <= min < max <= 1");
+  ValidateFields(*this, "sim_detector");
+  if (!(fp_min_aspect <= fp_max_aspect)) {
+    throw InputError("sim_detector.fp_min_aspect: must be <= fp_max_aspect, got " +
+                     FieldValueText(fp_min_aspect) + " and " + FieldValueText(fp_max_aspect));
+  }
+  if (!(fp_score_min < fp_score_max)) {
+    throw InputError("sim_detector.fp_score_min: must be below fp_score_max, got " +
+                     FieldValueText(fp_score_min) + " and " + FieldValueText(fp_score_max));
+  }
 }
 
 SimDetector::SimDetector(const SimDetectorConfig& config) : config_(config) { config_.Validate(); }

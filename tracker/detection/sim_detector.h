@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "common/config_fields.h"
 #include "tracker/core/types.h"
 
 namespace ldt::tracker {
@@ -67,34 +68,73 @@ struct SimFrame {
 };
 
 struct SimDetectorConfig {
-  uint64_t seed = 1;
-  double p_max = 0.98;            // detection probability of an ideal person
-  double visibility_mid = 0.2;    // logistic midpoint and scale in visibility
+  uint64_t seed = 1;  // set from the scenario seed (not a run-config field)
+  double p_max = 0.98;
+  double visibility_mid = 0.2;
   double visibility_scale = 0.04;
-  double height_mid_px = 25.0;    // logistic midpoint and scale in box height (px)
+  double height_mid_px = 25.0;
   double height_scale_px = 5.0;
-  double lighting_mid = 0.2;      // logistic midpoint and scale in frame lighting: the fallback
-  double lighting_scale = 0.04;   // for objects without an image measurement
-  double contrast_mid = 7.0;      // logistic midpoint and scale in the person's image contrast
-  double contrast_scale = 1.0;    // (grey levels, 0-255)
-  double snr_mid = 1.5;           // logistic midpoint and scale in contrast / noise sigma
+  double lighting_mid = 0.2;
+  double lighting_scale = 0.04;
+  double contrast_mid = 7.0;
+  double contrast_scale = 1.0;
+  double snr_mid = 1.5;
   double snr_scale = 0.3;
-  double noise_floor = 0.5;       // grey levels: noise below this counts as this much (8-bit
-                                  // quantisation), so a clean render does not divide by zero
-  double position_sigma = 0.03;   // centre jitter, fraction of w (x) and h (y)
-  double size_sigma = 0.05;       // relative jitter of w and h
-  double visible_pull_start = 0.6;  // below this visibility the box moves toward the visible box
-  double visible_pull_max = 0.8;    // fraction of the way at visibility 0
-  double false_positives_per_frame = 0.3;  // Poisson mean
-  double fp_min_height_px = 40.0;   // false positive heights uniform in [min, max_fraction * H]
+  double noise_floor = 0.5;
+  double position_sigma = 0.03;
+  double size_sigma = 0.05;
+  double visible_pull_start = 0.6;
+  double visible_pull_max = 0.8;
+  double false_positives_per_frame = 0.3;
+  double fp_min_height_px = 40.0;
   double fp_max_height_fraction = 0.6;
-  double fp_min_aspect = 0.35;      // false positive w / h uniform in [min, max]
+  double fp_min_aspect = 0.35;
   double fp_max_aspect = 0.45;
-  double true_score_min = 0.3;      // true scores in [true_score_min, 1]
-  double true_score_concentration = 7.0;  // Beta(1 + c q, true_score_beta)
+  double true_score_min = 0.3;
+  double true_score_concentration = 7.0;
   double true_score_beta = 3.0;
-  double fp_score_min = 0.1;        // false positive scores in [fp_score_min, fp_score_max]
+  double fp_score_min = 0.1;
   double fp_score_max = 0.6;
+
+  /// The fields except seed, their ranges and meaning (common/config_fields.h).
+  template <class Visitor>
+  void VisitFields(Visitor& v) {
+    v("p_max", &p_max, Closed(0, 1), "detection probability of an ideal person");
+    v("visibility_mid", &visibility_mid, AnyValue(), "logistic midpoint in visibility");
+    v("visibility_scale", &visibility_scale, Above(0), "logistic scale in visibility");
+    v("height_mid_px", &height_mid_px, AnyValue(), "logistic midpoint in box height (px)");
+    v("height_scale_px", &height_scale_px, Above(0), "logistic scale in box height (px)");
+    v("lighting_mid", &lighting_mid, AnyValue(),
+      "logistic midpoint in frame lighting (the fallback for objects without an image measurement)");
+    v("lighting_scale", &lighting_scale, Above(0), "logistic scale in frame lighting");
+    v("contrast_mid", &contrast_mid, AtLeast(0),
+      "logistic midpoint in the person's image contrast (grey levels, 0-255)");
+    v("contrast_scale", &contrast_scale, Above(0), "logistic scale in image contrast (grey levels)");
+    v("snr_mid", &snr_mid, AtLeast(0), "logistic midpoint in contrast / noise sigma");
+    v("snr_scale", &snr_scale, Above(0), "logistic scale in contrast / noise sigma");
+    v("noise_floor", &noise_floor, Above(0),
+      "grey levels: noise below this counts as this much (8-bit quantisation), so a clean render "
+      "does not divide by zero");
+    v("position_sigma", &position_sigma, AtLeast(0), "centre jitter, fraction of w (x) and h (y)");
+    v("size_sigma", &size_sigma, ClosedOpen(0, 0.5), "relative jitter of w and h");
+    v("visible_pull_start", &visible_pull_start, OpenClosed(0, 1),
+      "below this visibility the box moves toward the visible box");
+    v("visible_pull_max", &visible_pull_max, Closed(0, 1), "fraction of the way at visibility 0");
+    v("false_positives_per_frame", &false_positives_per_frame, AtLeast(0), "Poisson mean");
+    v("fp_min_height_px", &fp_min_height_px, Above(0),
+      "false positive heights uniform in [fp_min_height_px, fp_max_height_fraction * H]");
+    v("fp_max_height_fraction", &fp_max_height_fraction, OpenClosed(0, 1), "see fp_min_height_px");
+    v("fp_min_aspect", &fp_min_aspect, Above(0),
+      "false positive w / h uniform in [fp_min_aspect, fp_max_aspect] (min <= max)");
+    v("fp_max_aspect", &fp_max_aspect, Above(0), "see fp_min_aspect");
+    v("true_score_min", &true_score_min, ClosedOpen(0, 1), "true scores in [true_score_min, 1]");
+    v("true_score_concentration", &true_score_concentration, AtLeast(0),
+      "true scores: Beta(1 + c q, true_score_beta)");
+    v("true_score_beta", &true_score_beta, Above(0), "see true_score_concentration");
+    v("fp_score_min", &fp_score_min, ClosedOpen(0, 1),
+      "false positive scores in [fp_score_min, fp_score_max] (min < max)");
+    v("fp_score_max", &fp_score_max, OpenClosed(0, 1), "see fp_score_min");
+  }
   /// Throws ldt::InputError naming the field if a value is out of range.
   void Validate() const;
 };

@@ -38,14 +38,7 @@ void LdTrackConfig::Validate() const {
   Require(m.sampling_steps >= 1 && m.sampling_steps <= m.diffusion_steps, "model.sampling_steps",
           "must be in 1..diffusion_steps");
   Require(m.signal_scale > 0.0, "model.signal_scale", "must be positive");
-  const TrackManagementConfig& t = tracking;
-  Require(t.sigma_cls > 0.0 && t.sigma_cls < 1.0, "tracking.sigma_cls", "must be in (0, 1)");
-  Require(t.sigma_iou > 0.0 && t.sigma_iou <= 1.0, "tracking.sigma_iou", "must be in (0, 1]");
-  Require(t.n_reid >= 0, "tracking.n_reid", "must be >= 0");
-  Require(t.detect_nms_iou > 0.0 && t.detect_nms_iou <= 1.0, "tracking.detect_nms_iou",
-          "must be in (0, 1]");
-  Require(t.sigma_birth >= 0.0 && t.sigma_birth < 1.0, "tracking.sigma_birth", "must be in [0, 1)");
-  Require(t.birth_frames >= 1, "tracking.birth_frames", "must be >= 1");
+  ValidateFields(tracking, "ldtrack config: tracking");
   const TrainConfig& r = train;
   Require(r.steps >= 1, "train.steps", "must be positive");
   Require(r.batch >= 1, "train.batch", "must be positive");

@@ -8,20 +8,41 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/config_fields.h"
+
 namespace ldt::tracker::ldtrack {
 
-/// Track management thresholds (paper Sec. 3.1.2; TrackFormer's re-id configuration).
+/// The track-management fields, their ranges and meaning, for TrackManagementConfig and
+/// TrackManagementOverrides alike (the same names; common/config_fields.h).
+template <class Self, class Visitor>
+void VisitTrackManagementFields(Self& s, Visitor& v) {
+  v("sigma_cls", &s.sigma_cls, Open(0, 1),
+    "score below which a track becomes inactive / above which it is born");
+  v("sigma_iou", &s.sigma_iou, OpenClosed(0, 1),
+    "IoU at or above which the weaker of two boxes is suppressed");
+  v("n_reid", &s.n_reid, AtLeast(0), "frames an inactive track is kept for re-identification");
+  v("detect_nms_iou", &s.detect_nms_iou, OpenClosed(0, 1),
+    "NMS among boxes when LDTrack is used as a plain detector");
+  // Birth rule for crowds (not in the paper; the defaults are the paper's rule): suppresses
+  // one-frame false tracks.
+  v("sigma_birth", &s.sigma_birth, ClosedOpen(0, 1),
+    "a box query starts a track only with score > max(sigma_cls, sigma_birth) (0: sigma_cls)");
+  v("birth_frames", &s.birth_frames, AtLeast(1),
+    "a new track is reported once active in this many consecutive frames; a tentative track that "
+    "turns inactive before that is dropped (1: reported from its first frame)");
+}
+
+/// Track management thresholds (paper Sec. 3.1.2; TrackFormer's re-id configuration); the fields
+/// are described in VisitTrackManagementFields.
 struct TrackManagementConfig {
-  double sigma_cls = 0.4;        // score below which a track becomes inactive / above which it is born
-  double sigma_iou = 0.9;        // IoU at or above which the weaker of two boxes is suppressed
-  int n_reid = 5;                // frames an inactive track is kept for re-identification
-  double detect_nms_iou = 0.5;   // NMS among boxes when LDTrack is used as a plain detector
-  // Birth rule for crowds (not in the paper; the defaults are the paper's rule): a box query
-  // starts a track only with score > max(sigma_cls, sigma_birth), and the track is reported only
-  // once it has been active in birth_frames consecutive frames (a tentative track that turns
-  // inactive before that is dropped at once), which suppresses one-frame false tracks.
-  double sigma_birth = 0.0;      // 0: sigma_cls
-  int birth_frames = 1;          // 1: reported from its first frame
+  double sigma_cls = 0.4;
+  double sigma_iou = 0.9;
+  int n_reid = 5;
+  double detect_nms_iou = 0.5;
+  double sigma_birth = 0.0;
+  int birth_frames = 1;
+  template <class Visitor>
+  void VisitFields(Visitor& v) { VisitTrackManagementFields(*this, v); }
 };
 
 /// Track-management values a user gave (a run config's ldtrack section, a tuning grid point):
@@ -29,6 +50,8 @@ struct TrackManagementConfig {
 struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth;
   std::optional<int> n_reid, birth_frames;
+  template <class Visitor>
+  void VisitFields(Visitor& v) { VisitTrackManagementFields(*this, v); }
   /// True when any field is set.
   bool Any() const;
   /// `base` with the set fields replaced.

@@ -6,11 +6,9 @@
 #include <iostream>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/line_chart.h"
 #include "common/progress_bar.h"
 #include "common/text.h"
 #include "tracker/ldtrack/mot_data.h"
@@ -36,43 +34,18 @@ fs::path LossPlotPathFor(const fs::path& model) {
 }
 
 std::vector<unsigned char> PlotLoss(const std::vector<std::pair<int64_t, double>>& points) {
-  const int w = 800, h = 450, left = 70, right = 20, top = 30, bottom = 50;
-  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  cv::rectangle(img, cv::Point(left, top), cv::Point(w - right, h - bottom), cv::Scalar(0, 0, 0), 1);
-  cv::putText(img, "LDTrack training loss", cv::Point(left, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55,
-              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  cv::putText(img, "step", cv::Point(w / 2, h - 12), cv::FONT_HERSHEY_SIMPLEX, 0.5,
-              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  if (!points.empty()) {
-    double lo = points[0].second, hi = points[0].second;
-    for (const auto& p : points) {
-      lo = std::min(lo, p.second);
-      hi = std::max(hi, p.second);
-    }
-    if (hi - lo < 1e-9) hi = lo + 1.0;
-    const double x0 = static_cast<double>(points.front().first);
-    const double x1 = std::max(x0 + 1.0, static_cast<double>(points.back().first));
-    std::vector<cv::Point> line;
-    for (const auto& p : points) {
-      const int x = left + static_cast<int>((p.first - x0) / (x1 - x0) * (w - left - right));
-      const int y = h - bottom - static_cast<int>((p.second - lo) / (hi - lo) * (h - top - bottom));
-      line.emplace_back(x, y);
-    }
-    cv::polylines(img, line, false, cv::Scalar(200, 60, 20), 2, cv::LINE_AA);
-    auto label = [&](double v, int y) {
-      cv::putText(img, FormatFixed(v, 3), cv::Point(4, y), cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                  cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    };
-    label(hi, top + 10);
-    label(lo, h - bottom);
-    cv::putText(img, std::to_string(points.front().first), cv::Point(left, h - bottom + 18),
-                cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    cv::putText(img, std::to_string(points.back().first), cv::Point(w - right - 60, h - bottom + 18),
-                cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  LineSeries loss{"loss", {}, {}};
+  for (const auto& [step, value] : points) {
+    loss.x.push_back(static_cast<double>(step));
+    loss.y.push_back(value);
   }
-  std::vector<unsigned char> png;
-  cv::imencode(".png", img, png);
-  return png;
+  LineChartSpec spec;
+  spec.title = "LDTrack training loss";
+  spec.x_label = "step";
+  spec.width = 800;
+  spec.height = 450;
+  spec.markers = false;
+  return LineChartPng(spec, {loss});
 }
 
 LdTrackConfig ResolveTrainingConfig(const TrainRunOptions& options, std::string* source) {

@@ -8,15 +8,7 @@
 
 namespace ldt::tracker {
 
-void SortConfig::Validate() const {
-  if (max_age < 0) throw InputError("sort.max_age must be >= 0, got " + std::to_string(max_age));
-  if (min_hits < 0) throw InputError("sort.min_hits must be >= 0, got " + std::to_string(min_hits));
-  if (!(iou_threshold >= 0.0 && iou_threshold <= 1.0))
-    throw InputError("sort.iou_threshold must be in [0, 1], got " + std::to_string(iou_threshold));
-  if (!(min_detection_score >= 0.0 && min_detection_score <= 1.0))
-    throw InputError("sort.min_detection_score must be in [0, 1], got " +
-                     std::to_string(min_detection_score));
-}
+void SortConfig::Validate() const { ValidateFields(*this, "sort"); }
 
 SortTracker::SortTracker(const SortConfig& config) : config_(config) { config_.Validate(); }
 

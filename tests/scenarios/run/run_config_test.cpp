@@ -2,6 +2,7 @@
 // bad values are errors that name the key path.
 #include <gtest/gtest.h>
 
+#include "common/config_fields.h"
 #include "common/error.h"
 #include "scenarios/run/run_config.h"
 
@@ -40,6 +41,32 @@ TEST(RunConfig, ReadsEverySection) {
   EXPECT_DOUBLE_EQ(c.hog.upscale, 2.0);
 }
 
+TEST(RunConfig, PrintedReferenceIsAConfigThatKeepsEveryDefault) {
+  const std::string reference = RunConfigReference();
+  for (const char* line : {"sort:\n  max_age: 1  # >= 0; frames a track survives",
+                           "\nbytetrack:\n  track_thresh: 0.5  # in [0, 1]; ",
+                           "\nldtrack:\n  # sigma_cls:   # in (0, 1); ",
+                           "\n  reid_weights: \"default\"  # appearance source",
+                           "\nhog:\n  hit_threshold: 0  # SVM margin"}) {
+    EXPECT_NE(reference.find(line), std::string::npos) << line << "\n" << reference;
+  }
+  // the reference parses back to the defaults, field by field
+  const RunConfig back = ParseRunConfig(reference, "reference.yaml");
+  const RunConfig defaults;
+  const auto values = [](const auto& section) {
+    std::vector<std::string> v;
+    for (const FieldDoc& d : FieldDocs(section)) v.push_back(d.name + "=" + d.value);
+    return v;
+  };
+  EXPECT_EQ(values(back.trackers.sort), values(defaults.trackers.sort));
+  EXPECT_EQ(values(back.trackers.deepsort), values(defaults.trackers.deepsort));
+  EXPECT_EQ(values(back.trackers.bytetrack), values(defaults.trackers.bytetrack));
+  EXPECT_EQ(values(back.sim_detector), values(defaults.sim_detector));
+  EXPECT_EQ(values(back.hog), values(defaults.hog));
+  EXPECT_FALSE(back.ldtrack.Any());
+  EXPECT_EQ(back.trackers.ldtrack_weights, defaults.trackers.ldtrack_weights);
+}
+
 TEST(RunConfig, EmptyFileKeepsDefaults) {
   const RunConfig c = ParseRunConfig("", "tune.yaml");
   EXPECT_EQ(c.trackers.sort.max_age, 1);
@@ -65,14 +92,14 @@ TEST(RunConfig, LdtrackWeightsAloneKeepTheWeightsThresholds) {
 
 TEST(RunConfig, UnknownKeysAndBadValuesNameTheKey) {
   EXPECT_EQ(ErrorOf("sort:\n  max_agee: 3\n"),
-            "tune.yaml:2: sort.max_agee: unknown key (known keys: iou_threshold, max_age, min_detection_score, "
-            "min_hits)");
+            "tune.yaml:2: sort.max_agee: unknown key (known keys: max_age, min_hits, iou_threshold, "
+            "min_detection_score)");
   EXPECT_NE(ErrorOf("kalman: {q: 1}\n").find("kalman: unknown key (known keys: sort, deepsort, bytetrack, ldtrack, "
                                              "sim_detector, hog)"),
             std::string::npos);
   EXPECT_NE(ErrorOf("bytetrack:\n  track_thresh: high\n").find("tune.yaml:2: bytetrack.track_thresh"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("ldtrack: {sigma_cls: 1.5}\n").find("ldtrack.sigma_cls must be in (0, 1)"), std::string::npos);
+  EXPECT_NE(ErrorOf("ldtrack: {sigma_cls: 1.5}\n").find("ldtrack.sigma_cls: must be in (0, 1), got 1.5"), std::string::npos);
   EXPECT_NE(ErrorOf("sort: [1, 2]\n").find("sort: expected a mapping"), std::string::npos);
 }
 

@@ -51,7 +51,7 @@ TEST(GridTest, ValuesAreCheckedAgainstTheTrackerSection) {
   EXPECT_EQ(CheckError("ldtrack", {"n_reid=0,5", "sigma_iou=0.7,0.9"}), "");
   EXPECT_EQ(CheckError("sort", {"max_agee=1,2"}).rfind("--grid max_agee=1,2: value 1: sort.max_agee: unknown key (known keys: ", 0), 0u)
       << CheckError("sort", {"max_agee=1,2"});
-  EXPECT_EQ(CheckError("ldtrack", {"sigma_cls=0.5,1.5"}), "--grid sigma_cls=0.5,1.5: value 1.5: ldtrack.sigma_cls must be in (0, 1)");
+  EXPECT_EQ(CheckError("ldtrack", {"sigma_cls=0.5,1.5"}), "--grid sigma_cls=0.5,1.5: value 1.5: ldtrack.sigma_cls: must be in (0, 1), got 1.5");
   EXPECT_NE(CheckError("ldtrack", {"n_reid=0.5"}).find("--grid n_reid=0.5: value 0.5:"), std::string::npos);
   EXPECT_EQ(CheckError("bytetrack", {"track_buffer=5", "track_buffer=10"}),
             "--grid track_buffer=10: parameter track_buffer is already on the grid");

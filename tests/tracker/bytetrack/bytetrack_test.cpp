@@ -71,7 +71,7 @@ TEST(ByteTrack, RejectsBadConfig) {
     c.Validate();
     FAIL() << "expected InputError";
   } catch (const ldt::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "bytetrack.low_thresh must be below bytetrack.track_thresh");
+    EXPECT_EQ(std::string(e.what()), "bytetrack.low_thresh: must be below bytetrack.track_thresh, got 0.6 and 0.5");
   }
 }
 

@@ -95,7 +95,7 @@ TEST(DeepSort, RejectsBadConfig) {
     c.Validate();
     FAIL() << "expected InputError";
   } catch (const ldt::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "deepsort.gallery_budget must be >= 1, got 0");
+    EXPECT_EQ(std::string(e.what()), "deepsort.gallery_budget: must be >= 1, got 0");
   }
 }
 

@@ -26,7 +26,7 @@ TEST(HogDetector, RejectsBadConfigAndEmptyImage) {
     HogDetector d(c);
     FAIL() << "expected InputError";
   } catch (const ldt::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "hog.scale must be > 1, got 1.000000");
+    EXPECT_EQ(std::string(e.what()), "hog.scale: must be > 1, got 1");
   }
   const HogDetector detector(HogDetectorConfig{});
   EXPECT_THROW(detector.Detect(cv::Mat()), ldt::InputError);

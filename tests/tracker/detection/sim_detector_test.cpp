@@ -199,7 +199,7 @@ TEST(SimDetector, RejectsBadConfig) {
     SimDetector d(c);
     FAIL() << "expected InputError";
   } catch (const ldt::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "sim_detector.p_max must be in [0, 1]");
+    EXPECT_EQ(std::string(e.what()), "sim_detector.p_max: must be in [0, 1], got 1.2");
   }
   const auto message = [](const SimDetectorConfig& bad) {
     try {
@@ -211,17 +211,17 @@ TEST(SimDetector, RejectsBadConfig) {
   };
   SimDetectorConfig a;
   a.contrast_scale = 0.0;
-  EXPECT_EQ(message(a), "sim_detector.contrast_scale must be > 0");
+  EXPECT_EQ(message(a), "sim_detector.contrast_scale: must be > 0, got 0");
   SimDetectorConfig b;
   b.contrast_mid = -1.0;
-  EXPECT_EQ(message(b), "sim_detector.contrast_mid must be >= 0");
+  EXPECT_EQ(message(b), "sim_detector.contrast_mid: must be >= 0, got -1");
   SimDetectorConfig s;
   s.snr_scale = -0.1;
-  EXPECT_EQ(message(s), "sim_detector.snr_scale must be > 0");
+  EXPECT_EQ(message(s), "sim_detector.snr_scale: must be > 0, got -0.1");
   SimDetectorConfig m;
   m.snr_mid = -0.5;
-  EXPECT_EQ(message(m), "sim_detector.snr_mid must be >= 0");
+  EXPECT_EQ(message(m), "sim_detector.snr_mid: must be >= 0, got -0.5");
   SimDetectorConfig n;
   n.noise_floor = 0.0;
-  EXPECT_EQ(message(n), "sim_detector.noise_floor must be > 0");
+  EXPECT_EQ(message(n), "sim_detector.noise_floor: must be > 0, got 0");
 }

@@ -34,7 +34,7 @@ TEST(LdTrackConfig, ProfilesValidateAndUnknownNamesAreRejected) {
     c.Validate();
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "ldtrack config: tracking.sigma_cls: must be in (0, 1)");
+    EXPECT_STREQ(e.what(), "ldtrack config: tracking.sigma_cls: must be in (0, 1), got 1.5");
   }
 }
 

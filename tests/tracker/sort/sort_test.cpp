@@ -88,7 +88,7 @@ TEST(Sort, RejectsBadConfig) {
     SortTracker t(c);
     FAIL() << "expected InputError";
   } catch (const ldt::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("sort.iou_threshold must be in [0, 1]"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("sort.iou_threshold: must be in [0, 1], got 1.5"), std::string::npos);
   }
 }
 
