@@ -16,6 +16,7 @@ ldtrack_add_library(ldtrack_baselines
   deepsort/deepsort_tracker.cpp
   bytetrack/bytetrack_tracker.cpp
   reid/color_histogram_embedder.cpp
+  reid/embedding_separation.cpp
   detection/sim_detector.cpp
   detection/hog_detector.cpp)
 target_link_libraries(ldtrack_baselines PUBLIC ldtrack_tracker_core ldtrack_common Eigen3::Eigen
@@ -46,6 +47,7 @@ ldtrack_add_library(ldtrack_tracker
   reid/embedder_factory.cpp
   reid/reid_dataset.cpp
   reid/reid_net.cpp
+  reid/reid_check.cpp
   runtime/compute_threads.cpp
   runtime/compute_device.cpp
   factory/tracker_factory.cpp)

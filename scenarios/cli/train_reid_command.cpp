@@ -1,6 +1,7 @@
 // `ldtrack train-reid`: trains DeepSORT's re-identification CNN (ReidNet) on person crops of
 // sequences written by `ldtrack generate` (identities from the simulator), and measures how well
-// embeddings separate identities on held-out crops.
+// embeddings separate identities on held-out crops (tracker/reid/reid_check.h); this file only
+// parses the command line, finds the sequence folders and prints.
 #include <ATen/Parallel.h>
 
 #include <algorithm>
@@ -8,7 +9,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -17,7 +17,7 @@
 #include "common/text.h"
 #include "motchallenge/sequence_folders.h"
 #include "scenarios/cli/commands.h"
-#include "tracker/reid/color_histogram_embedder.h"
+#include "tracker/reid/reid_check.h"
 #include "tracker/reid/reid_dataset.h"
 #include "tracker/reid/reid_net.h"
 #include "tracker/runtime/compute_threads.h"
@@ -56,90 +56,20 @@ std::vector<fs::path> SequenceFolders(const std::vector<std::string>& dirs, cons
   return out;
 }
 
-struct SeparationStats {
-  double same = 0, different = 0;  // mean cosine distance of same-id and different-id pairs
-  double auc = 0;                  // P(d_same < d_different) over all pairs (ties count half)
-  long long same_pairs = 0, different_pairs = 0;
-};
-
-// cosine distances of all pairs of one sequence's crops, split by identity
-void AddPairs(const std::vector<std::vector<float>>& emb, const std::vector<int>& ids, std::vector<double>* same,
-              std::vector<double>* diff) {
-  for (size_t a = 0; a < emb.size(); ++a)
-    for (size_t b = a + 1; b < emb.size(); ++b) {
-      double dot = 0;
-      for (size_t k = 0; k < emb[a].size(); ++k) dot += emb[a][k] * emb[b][k];
-      (ids[a] == ids[b] ? same : diff)->push_back(1.0 - dot);
-    }
-}
-
-SeparationStats Separation(std::vector<double> same, std::vector<double> diff) {
-  SeparationStats s;
-  for (double d : same) s.same += d;
-  for (double d : diff) s.different += d;
-  s.same_pairs = static_cast<long long>(same.size());
-  s.different_pairs = static_cast<long long>(diff.size());
-  if (!same.empty()) s.same /= same.size();
-  if (!diff.empty()) s.different /= diff.size();
-  std::sort(same.begin(), same.end());
-  std::sort(diff.begin(), diff.end());
-  double wins = 0;
-  size_t lo = 0, hi = 0;
-  for (double d : same) {
-    while (lo < diff.size() && diff[lo] < d) ++lo;
-    hi = std::max(hi, lo);
-    while (hi < diff.size() && diff[hi] <= d) ++hi;
-    wins += (diff.size() - hi) + 0.5 * (hi - lo);
-  }
-  if (!same.empty() && !diff.empty()) s.auc = wins / (static_cast<double>(same.size()) * diff.size());
-  return s;
-}
-
-void PrintSeparation(const std::string& name, const SeparationStats& s) {
+void PrintSeparation(const std::string& name, const tracker::SeparationStats& s) {
   std::cout << "  " << name << ": mean cosine distance same-id " << FormatFixed(s.same, 4)
             << " (" << s.same_pairs << " pairs), different-id " << FormatFixed(s.different, 4) << " ("
             << s.different_pairs << " pairs), pair AUC " << FormatFixed(s.auc, 4) << "\n";
 }
 
-// pairs are formed within each sequence (one camera), as DeepSORT compares them
+// --check: the separation of the net's and the colour histogram's embeddings
 void CheckEmbeddings(tracker::ReidNet& net, const std::vector<fs::path>& sequences,
                      const tracker::ReidDatasetConfig& dataset, uint64_t seed) {
-  std::vector<double> reid_same, reid_diff, hist_same, hist_diff;
-  tracker::ColorHistogramEmbedder histogram{tracker::ColorHistogramConfig{}};
-  torch::NoGradGuard no_grad;
-  net->eval();
-  size_t crops_used = 0, identities = 0;
-  for (const fs::path& seq : sequences) {
-    std::vector<tracker::ReidSample> samples = tracker::LoadMotReidSamples({seq}, dataset);
-    // a fixed random subset keeps the pair count bounded
-    std::mt19937_64 rng(seed);
-    std::shuffle(samples.begin(), samples.end(), rng);
-    if (samples.size() > 600) samples.resize(600);
-    std::vector<int> ids;
-    std::vector<cv::Mat> crops;
-    for (const auto& s : samples) {
-      ids.push_back(s.identity);
-      crops.push_back(s.crop);
-    }
-    std::vector<std::vector<float>> reid, hist;
-    for (size_t start = 0; start < crops.size(); start += 128) {
-      const std::vector<cv::Mat> part(crops.begin() + start, crops.begin() + std::min(crops.size(), start + 128));
-      const torch::Tensor e = net->forward(tracker::CropImagesToTensor(part)).contiguous();
-      const float* p = e.data_ptr<float>();
-      for (size_t k = 0; k < part.size(); ++k) reid.emplace_back(p + k * e.size(1), p + (k + 1) * e.size(1));
-    }
-    for (const cv::Mat& c : crops)
-      hist.push_back(histogram.Embed(c, {tracker::Box{0, 0, double(c.cols), double(c.rows)}})[0]);
-    AddPairs(reid, ids, &reid_same, &reid_diff);
-    AddPairs(hist, ids, &hist_same, &hist_diff);
-    crops_used += crops.size();
-    identities += std::set<int>(ids.begin(), ids.end()).size();
-  }
-  if (crops_used == 0) throw InputError("--check: no crops in the check sequences");
-  std::cout << "check on " << crops_used << " held-out crops (" << identities << " identity-camera pairs, "
-            << sequences.size() << " sequences; pairs within a sequence):\n";
-  PrintSeparation("reid_net       ", Separation(reid_same, reid_diff));
-  PrintSeparation("color_histogram", Separation(hist_same, hist_diff));
+  const tracker::ReidCheckResult r = tracker::CheckReidEmbeddings(net, sequences, dataset, seed);
+  std::cout << "check on " << r.crops << " held-out crops (" << r.identity_cameras << " identity-camera pairs, "
+            << r.sequences << " sequences; pairs within a sequence):\n";
+  PrintSeparation("reid_net       ", r.reid_net);
+  PrintSeparation("color_histogram", r.color_histogram);
 }
 
 void RunTrainReid(const TrainReidArgs& a) {

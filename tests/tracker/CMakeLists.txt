@@ -7,7 +7,7 @@ ldtrack_add_test(tracker_bytetrack_test SOURCES bytetrack/bytetrack_test.cpp LIB
 ldtrack_add_test(tracker_factory_test SOURCES factory/tracker_factory_test.cpp LIBS ldtrack_tracker)
 ldtrack_add_test(tracker_detection_test SOURCES detection/sim_detector_test.cpp detection/hog_detector_test.cpp LIBS ldtrack_baselines opencv_imgcodecs)
 ldtrack_add_test(tracker_runtime_test SOURCES runtime/compute_threads_test.cpp runtime/compute_device_test.cpp LIBS ldtrack_tracker)
-ldtrack_add_test(tracker_reid_test SOURCES reid/color_histogram_test.cpp reid/reid_net_test.cpp reid/reid_dataset_test.cpp LIBS ldtrack_tracker)
+ldtrack_add_test(tracker_reid_test SOURCES reid/color_histogram_test.cpp reid/reid_net_test.cpp reid/reid_dataset_test.cpp reid/embedding_separation_test.cpp LIBS ldtrack_tracker)
 # speed targets (not a ctest): tracker update rates and the re-ID CNN per batch
 if(LDTRACK_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
