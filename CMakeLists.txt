@@ -52,6 +52,7 @@ add_subdirectory(robot)
 add_subdirectory(scenes)
 add_subdirectory(sim)
 add_subdirectory(motchallenge)
+add_subdirectory(metrics)
 add_subdirectory(tracker)
 add_subdirectory(scenarios)
 

@@ -1,5 +1,4 @@
-# scenarios/: scenario files and loader, runner, metrics, reports, and the ldtrack CLI.
-add_subdirectory(metrics)
+# scenarios/: scenario files and loader, runner, reports, and the ldtrack CLI.
 
 # the default scenario is embedded, so `ldtrack generate` works from any directory
 set(LDTRACK_DEFAULT_SCENARIO_FILE ${CMAKE_CURRENT_SOURCE_DIR}/suite/default.yaml)
@@ -19,7 +18,7 @@ ldtrack_add_library(ldtrack_scenarios
   run/overlay_video.cpp
   run/run_report.cpp
   run/run_tracking.cpp
-  regress/expectation_parse.cpp regress/regress.cpp regress/junit.cpp shard/shard.cpp
+  scenario/expectation_parse.cpp regress/regress.cpp regress/junit.cpp shard/shard.cpp
   tune/grid.cpp tune/tune_cache.cpp tune/tune_run.cpp tune/tune_outputs.cpp tune/merge.cpp tune/occlusion_study.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp)
 target_link_libraries(ldtrack_scenarios PUBLIC ldtrack_sim ldtrack_robot ldtrack_scenes

@@ -7,8 +7,8 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "scenarios/cli/commands.h"
-#include "scenarios/metrics/evaluation.h"
-#include "scenarios/metrics/report.h"
+#include "metrics/evaluation.h"
+#include "metrics/report.h"
 
 namespace ldt::cli {
 namespace {

@@ -86,6 +86,41 @@ void RunTrain(const TrainArgs& a) {
   }
 }
 
+// the recipe's model and training options beyond the learning rates
+void AddRecipeOptions(CLI::App* cmd, TrainArgs* args) {
+  cmd->add_option("--feature-levels", args->feature_levels,
+                  "ResNet levels fed to the encoder, 1-3, counted from the last (default: the "
+                  "profile's; small 2 = strides 16, 32; 3 adds stride 8). With --init-from a "
+                  "model with fewer levels, its levels are kept and the finest one is added")
+      ->check(CLI::Range(1, 3));
+  cmd->add_option("--encoded-levels", args->encoded_levels,
+                  "levels the encoder updates, from the coarsest (default 0 = all); e.g. "
+                  "--feature-levels 3 --encoded-levels 2 reads stride 8 without encoding it")
+      ->check(CLI::Range(0, 3));
+  cmd->add_option("--max-gap", args->max_gap, "largest frame gap between T-1 and T (default 3)");
+  cmd->add_option("--high-noise", args->high_noise,
+                  "share of pairs with diffusion step from the noisiest 20% (default 0: uniform)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--heatmap-weight", args->heatmap_weight,
+                  "weight of the auxiliary person-centre heatmap loss on the finest feature level "
+                  "(training only, dropped at inference; default 0: off)")
+      ->check(CLI::Range(0.0, 100.0));
+}
+
+// the inference and tracking values written into MODEL.json
+void AddInferenceSettingOptions(CLI::App* cmd, TrainArgs* args) {
+  cmd->add_flag("--reset-inference", args->reset_inference,
+                              "write the profile's inference/tracking defaults into MODEL.json instead "
+                              "of keeping the existing ones");
+  cmd->add_option("--inference-boxes", args->inference_boxes,
+                  "model.inference_boxes to write (N_bx at inference, 0: num_boxes)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--sigma-cls", args->sigma_cls, "tracking.sigma_cls to write");
+  cmd->add_option("--sigma-iou", args->sigma_iou, "tracking.sigma_iou to write");
+  cmd->add_option("--n-reid", args->n_reid, "tracking.n_reid to write")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--detect-nms-iou", args->detect_nms_iou, "tracking.detect_nms_iou to write");
+}
+
 }  // namespace
 
 void RegisterTrainCommand(CLI::App& app) {
@@ -139,33 +174,8 @@ void RegisterTrainCommand(CLI::App& app) {
                   "step after which both learning rates are x0.1 (default 0: never); applies on "
                   "--resume too and may differ from the checkpoint's")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--feature-levels", args->feature_levels,
-                  "ResNet levels fed to the encoder, 1-3, counted from the last (default: the "
-                  "profile's; small 2 = strides 16, 32; 3 adds stride 8). With --init-from a "
-                  "model with fewer levels, its levels are kept and the finest one is added")
-      ->check(CLI::Range(1, 3));
-  cmd->add_option("--encoded-levels", args->encoded_levels,
-                  "levels the encoder updates, from the coarsest (default 0 = all); e.g. "
-                  "--feature-levels 3 --encoded-levels 2 reads stride 8 without encoding it")
-      ->check(CLI::Range(0, 3));
-  cmd->add_option("--max-gap", args->max_gap, "largest frame gap between T-1 and T (default 3)");
-  cmd->add_option("--high-noise", args->high_noise,
-                  "share of pairs with diffusion step from the noisiest 20% (default 0: uniform)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--heatmap-weight", args->heatmap_weight,
-                  "weight of the auxiliary person-centre heatmap loss on the finest feature level "
-                  "(training only, dropped at inference; default 0: off)")
-      ->check(CLI::Range(0.0, 100.0));
-  cmd->add_flag("--reset-inference", args->reset_inference,
-                              "write the profile's inference/tracking defaults into MODEL.json instead "
-                              "of keeping the existing ones");
-  cmd->add_option("--inference-boxes", args->inference_boxes,
-                  "model.inference_boxes to write (N_bx at inference, 0: num_boxes)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--sigma-cls", args->sigma_cls, "tracking.sigma_cls to write");
-  cmd->add_option("--sigma-iou", args->sigma_iou, "tracking.sigma_iou to write");
-  cmd->add_option("--n-reid", args->n_reid, "tracking.n_reid to write")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--detect-nms-iou", args->detect_nms_iou, "tracking.detect_nms_iou to write");
+  AddRecipeOptions(cmd, args.get());
+  AddInferenceSettingOptions(cmd, args.get());
   cmd->add_flag("--quiet", args->quiet, "no progress output");
   cmd->callback([args]() { RunTrain(*args); });
 }

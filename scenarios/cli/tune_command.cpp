@@ -8,7 +8,7 @@
 #include "common/error.h"
 #include "common/text.h"
 #include "scenarios/cli/commands.h"
-#include "scenarios/regress/expectation_parse.h"
+#include "scenarios/scenario/expectation_parse.h"
 #include "scenarios/scenario/scenario_loader.h"
 #include "scenarios/tune/occlusion_study.h"
 #include "scenarios/tune/tune_outputs.h"

@@ -14,8 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenarios/metrics/sequence_metrics.h"
-#include "scenarios/regress/expectation_spec.h"
+#include "metrics/sequence_metrics.h"
+#include "scenarios/scenario/expectation_spec.h"
 #include "scenarios/shard/shard.h"
 
 namespace ldt::scenarios {

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "common/text.h"
-#include "scenarios/metrics/report.h"
+#include "metrics/report.h"
 
 namespace ldt::scenarios {
 namespace {

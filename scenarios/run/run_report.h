@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/metrics/evaluation.h"
+#include "metrics/evaluation.h"
 
 namespace ldt::scenarios {
 

@@ -7,7 +7,7 @@
 #include "common/error.h"
 #include "common/text.h"
 #include "robot/camera_spec.h"
-#include "scenarios/regress/expectation_parse.h"
+#include "scenarios/scenario/expectation_parse.h"
 #include "scenarios/scenario/default_scenario.h"
 #include "scenarios/scenario/yaml_fields.h"
 

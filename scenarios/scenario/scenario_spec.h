@@ -8,7 +8,7 @@
 
 #include "robot/base_motion.h"
 #include "robot/robot_model.h"
-#include "scenarios/regress/expectation_spec.h"
+#include "scenarios/scenario/expectation_spec.h"
 #include "scenes/scene.h"
 #include "sim/camera_model/camera_model.h"
 #include "sim/crowd/crowd_spec.h"

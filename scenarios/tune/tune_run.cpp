@@ -10,7 +10,7 @@
 #include "common/text.h"
 #include "motchallenge/mot_writer.h"
 #include "motchallenge/sequence_folders.h"
-#include "scenarios/metrics/evaluation.h"
+#include "metrics/evaluation.h"
 #include "scenarios/regress/regress.h"
 #include "scenarios/run/frame_detector.h"
 #include "scenarios/tune/tune_cache.h"

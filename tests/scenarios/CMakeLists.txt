@@ -1,4 +1,3 @@
-add_subdirectory(metrics)
 add_subdirectory(run)
 add_subdirectory(suite)
 add_subdirectory(regress)

@@ -92,6 +92,29 @@ struct ModelConfig {
   int diffusion_steps = 1000;   // S of the training schedule
   int sampling_steps = 1;       // DDIM steps at inference
   double signal_scale = 2.0;    // DiffusionDet box signal scale
+
+  /// The fields with their single-field ranges (cross-field rules: LdTrackConfig::Validate); the
+  /// JSON round trip (ToJson, ConfigFromJson) and Validate walk this list.
+  template <class Visitor>
+  void VisitFields(Visitor& v) {
+    v("profile", &profile, AnyValue(), "small, paper or tiny");
+    v("input_width", &input_width, AtLeast(32), "px, image resized to this");
+    v("input_height", &input_height, AtLeast(32), "px");
+    v("backbone_widths", &backbone_widths, AnyValue(), "ResNet-18 stage widths (4, multiples of 8)");
+    v("feature_levels", &feature_levels, Closed(1, 3), "backbone stages fed to the encoder");
+    v("encoded_levels", &encoded_levels, AtLeast(0), "levels the encoder updates (0: all)");
+    v("hidden_dim", &hidden_dim, AtLeast(4), "D (a multiple of 4)");
+    v("ffn_dim", &ffn_dim, AtLeast(1), "transformer feed-forward width");
+    v("num_heads", &num_heads, AtLeast(1), "attention heads (divides D)");
+    v("num_points", &num_points, AtLeast(1), "deformable sampling points per head and level");
+    v("encoder_layers", &encoder_layers, AtLeast(1), "encoder layers");
+    v("decoder_layers", &decoder_layers, AtLeast(1), "decoder layers");
+    v("num_boxes", &num_boxes, AtLeast(1), "N_bx in training");
+    v("inference_boxes", &inference_boxes, AtLeast(0), "N_bx at inference (0: num_boxes)");
+    v("diffusion_steps", &diffusion_steps, AtLeast(2), "S of the training schedule");
+    v("sampling_steps", &sampling_steps, AtLeast(1), "DDIM steps at inference (<= diffusion_steps)");
+    v("signal_scale", &signal_scale, Above(0), "DiffusionDet box signal scale");
+  }
 };
 
 /// Training settings (paper Sec. 5; TrackFormer and DiffusionDet defaults where the paper is silent).
@@ -131,6 +154,41 @@ struct TrainConfig {
   int log_every = 10;
   int checkpoint_every = 200;
   uint64_t seed = 1;
+
+  /// The fields with their single-field ranges (cross-field rules: LdTrackConfig::Validate); the
+  /// JSON round trip and Validate walk this list.
+  template <class Visitor>
+  void VisitFields(Visitor& v) {
+    v("steps", &steps, AtLeast(1), "optimiser steps");
+    v("batch", &batch, AtLeast(1), "frame pairs per optimiser step");
+    v("lr_backbone", &lr_backbone, AtLeast(0), "ResNet learning rate");
+    v("lr", &lr, Above(0), "learning rate of everything else");
+    v("lr_drop_step", &lr_drop_step, AtLeast(0), "step after which both rates are x lr_drop_factor (0: never)");
+    v("lr_drop_factor", &lr_drop_factor, OpenClosed(0, 1), "learning-rate drop factor");
+    v("weight_decay", &weight_decay, AtLeast(0), "AdamW weight decay");
+    v("grad_clip", &grad_clip, Above(0), "max gradient L2 norm");
+    v("cost_class", &cost_class, AtLeast(0), "lambda_cls");
+    v("cost_l1", &cost_l1, AtLeast(0), "lambda_L1");
+    v("cost_giou", &cost_giou, AtLeast(0), "lambda_GIoU");
+    v("focal_alpha", &focal_alpha, Closed(0, 1), "focal loss alpha");
+    v("focal_gamma", &focal_gamma, AtLeast(0), "focal loss gamma");
+    v("aux_loss", &aux_loss, AnyValue(), "loss on every decoder layer's output");
+    v("min_frame_gap", &min_frame_gap, AtLeast(1), "frames between T-1 and T, at least");
+    v("max_frame_gap", &max_frame_gap, AtLeast(1), "frames between T-1 and T, at most (>= min)");
+    v("track_drop_prob", &track_drop_prob, Closed(0, 1), "drop a true track query");
+    v("track_false_prob", &track_false_prob, Closed(0, 1), "add a false track query (per true one)");
+    v("track_min_iou", &track_min_iou, Closed(0, 1), "IoU a T-1 output needs with its GT to be a track query");
+    v("min_visibility", &min_visibility, Closed(0, 1), "ground-truth rows below this visibility are ignored");
+    v("high_noise_fraction", &high_noise_fraction, Closed(0, 1),
+      "share of pairs whose diffusion step comes from the noisiest 20%");
+    v("heatmap_weight", &heatmap_weight, AtLeast(0), "weight of the centre-heatmap loss (0: off)");
+    v("brightness_jitter", &brightness_jitter, Closed(0, 1), "image scale factor in [1 - j, 1 + j]");
+    v("contrast_jitter", &contrast_jitter, Closed(0, 1), "contrast factor in [1 - j, 1 + j]");
+    v("horizontal_flip", &horizontal_flip, AnyValue(), "flip pairs horizontally at random");
+    v("log_every", &log_every, AtLeast(1), "steps between loss rows");
+    v("checkpoint_every", &checkpoint_every, AtLeast(1), "steps between checkpoints");
+    v("seed", &seed, AnyValue(), "seed of weights, sampling and noise");
+  }
 };
 
 /// The training options (keys of ToJson's "train" section) that may differ between a checkpoint

@@ -6,7 +6,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
-#include "scenarios/regress/expectation_parse.h"
+#include "scenarios/scenario/expectation_parse.h"
 #include "scenarios/regress/junit.h"
 #include "scenarios/regress/regress.h"
 #include "scenarios/scenario/scenario_loader.h"

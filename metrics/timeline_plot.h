@@ -1,0 +1,33 @@
+#pragma once
+// Per-person timelines of the CLEAR matching: one row per ground-truth id, one column per frame,
+// each cell absent / tracked / switched / missed; drawn as a PNG with OpenCV.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "metrics/clear_mot.h"
+#include "metrics/preprocessing.h"
+
+namespace ldt::metrics {
+
+/// State of one gt id in one frame.
+enum class TimelineState : unsigned char { kAbsent = 0, kTracked = 1, kSwitched = 2, kMissed = 3 };
+
+/// states[gt index][timestep]; gt_ids[gt index] is the id in the file (rows in increasing id order).
+struct Timeline {
+  std::vector<long long> gt_ids;
+  std::vector<std::vector<TimelineState>> states;
+};
+
+/// Builds the timeline from the CLEAR matching of one sequence.
+Timeline BuildTimeline(const SequenceData& data, const ClearDetail& detail);
+
+/// Draws the timeline as PNG bytes: `title` on top, a legend, id labels on the left; at most
+/// `max_width_px` frame columns (frames are merged, worst state shown: switched > missed > tracked).
+std::vector<unsigned char> RenderTimelinePng(const Timeline& timeline, const std::string& title,
+                                             int max_width_px = 1600);
+
+/// Renders and writes the PNG atomically to `path`.
+void WriteTimelinePng(const std::filesystem::path& path, const Timeline& timeline, const std::string& title);
+
+}  // namespace ldt::metrics
