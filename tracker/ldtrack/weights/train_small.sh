@@ -1,9 +1,11 @@
 #!/bin/bash
-# Reproduces the committed LDTrack `small` weights' last two stages (MODEL_CARD.md, "Stage 5" and
-# "Stage 6"): generates the training data (finished parts are skipped), warm-starts from the
-# stage-4 weights in git, adding a stride-8 feature level that the encoder reads without updating
-# (stage 5: STEPS steps, learning rates x0.1 after DROP), then continues that run with the
-# learning rates raised again (stage 6: to STEPS6 steps, x0.1 after DROP6).
+# Reproduces the committed LDTrack `small` weights' last three stages (MODEL_CARD.md, "Stage 5",
+# "Stage 6" and "Stage 7"): generates the training data (finished parts are skipped), warm-starts
+# from the stage-4 weights in git, adding a stride-8 feature level that the encoder reads without
+# updating (stage 5: STEPS steps, learning rates x0.1 after DROP), continues that run with the
+# learning rates raised again (stage 6: to STEPS6 steps, x0.1 after DROP6), then starts a new run
+# from stage 6's weights with the centre-heatmap loss (stage 7: OUT/stage7/small.pt, 14,000 steps,
+# x0.1 after 11,750; the committed weights).
 # Usage: tracker/ldtrack/weights/train_small.sh DATA OUT [STEPS=14000] [DROP=10500]
 #                                               [STEPS6=25000] [DROP6=21500]
 #   DATA: folder for the generated sequences (about 1.5 GB); OUT: run folder (OUT/small.pt ...)
@@ -41,5 +43,17 @@ if [ ! -f "$out/.stage5-done" ]; then
   touch "$out/.stage5-done"
 fi
 # stage 6: the same run continued, the learning rates back at 1e-4 until DROP6
-OPENBLAS_NUM_THREADS=1 "$ldtrack" train "${args[@]}" "${common[@]}" --steps "$steps6" --lr-drop "$drop6" \
-  --lr 1e-4 --resume "$out/small.ckpt"
+if [ ! -f "$out/.stage6-done" ]; then
+  OPENBLAS_NUM_THREADS=1 "$ldtrack" train "${args[@]}" "${common[@]}" --steps "$steps6" --lr-drop "$drop6" \
+    --lr 1e-4 --resume "$out/small.ckpt"
+  touch "$out/.stage6-done"
+fi
+# stage 7: a new run warm-started from stage 6's weights, with the auxiliary centre-heatmap loss
+# (a training option, so not a resume) and another sampling seed
+s7=$out/stage7
+mkdir -p "$s7"
+start7=(--init-from "$out/small.pt")
+[ -f "$s7/small.ckpt" ] && start7=(--resume "$s7/small.ckpt")
+OPENBLAS_NUM_THREADS=1 "$ldtrack" train "${args[@]}" --profile small -o "$s7/small.pt" --threads 1 \
+  --lr-backbone 1e-4 --log-every 20 --checkpoint-every 250 --seed 7 --high-noise 0.5 \
+  --feature-levels 3 --encoded-levels 2 --heatmap-weight 1.0 --steps 14000 --lr-drop 11750 "${start7[@]}"
