@@ -37,15 +37,6 @@ class YamlFieldReader {
   YamlFields f_;
 };
 
-// The names of the declared fields, in declaration order.
-struct FieldNames {
-  template <class T>
-  void operator()(const char* name, T*, const Limits&, const char*) {
-    names.emplace_back(name);
-  }
-  std::vector<std::string> names;
-};
-
 // The `ldtrack:` section: the track-management overrides and the weights file.
 struct LdtrackSection {
   tracker::ldtrack::TrackManagementOverrides* overrides;
@@ -125,9 +116,9 @@ RunConfig ParseRunConfig(const std::string& text, const std::string& file) {
   const YamlFields top(root, file, "", RunConfigSections());
   ForEachSection(&config, [&](const char* name, auto& section) {
     if (!top.Has(name)) return;
-    FieldNames keys;
-    section.VisitFields(keys);
-    YamlFieldReader reader(top.Child(name, keys.names));
+    std::vector<std::string> keys;
+    for (const FieldDoc& d : FieldDocs(section)) keys.push_back(d.name);
+    YamlFieldReader reader(top.Child(name, keys));
     section.VisitFields(reader);
   });
   ValidateIn(config, file);
