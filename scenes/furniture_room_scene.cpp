@@ -33,11 +33,7 @@ SceneDescription BuildFurnitureRoomScene(const SceneOptions& options) {
   const double cx = kHalfX + kThickness / 2, cy = kHalfY + kThickness / 2;
   const double ex = cx + kThickness / 2, ey = cy + kThickness / 2;
   // walls: a 1.4 m doorway in the west wall around y = 0
-  b.AddWall(-ex, cy, ex, cy, kThickness, kWallHeight, material::kWallWarm);
-  b.AddWall(-ex, -cy, ex, -cy, kThickness, kWallHeight, material::kWallWarm);
-  b.AddWall(cx, -ey, cx, ey, kThickness, kWallHeight, material::kWallWarm);
-  b.AddWall(-cx, -ey, -cx, -0.7, kThickness, kWallHeight, material::kWallWarm);
-  b.AddWall(-cx, 0.7, -cx, ey, kThickness, kWallHeight, material::kWallWarm);
+  b.AddRoomWithWestDoor(cx, cy, ex, ey, 0.7, kThickness, kWallHeight, material::kWallWarm);
   b.AddFloor(-kHalfX, -kHalfY, kHalfX, kHalfY, material::kCarpet);
   b.AddCeiling(-kHalfX, -kHalfY, kHalfX, kHalfY, kWallHeight, material::kCeiling);
 
@@ -52,22 +48,8 @@ SceneDescription BuildFurnitureRoomScene(const SceneOptions& options) {
 
   // a window in the north wall (an emissive pane) with a daylight source
   b.AddBox(b.NextName("window"), -0.5, kHalfY - 0.01, 1.7, 1.5, 0.01, 0.7, 0.0, material::kWindow);
-  SceneLight window;
-  window.name = "scene_light_window";
-  window.pos[0] = -0.5;
-  window.pos[1] = kHalfY - 0.3;
-  window.pos[2] = 2.4;
-  window.dir[0] = 0.0;
-  window.dir[1] = -0.6;
-  window.dir[2] = -0.8;
-  window.directional = true;
-  for (int k = 0; k < 3; ++k) {
-    window.diffuse[k] = 0.25;
-    window.ambient[k] = 0.05;
-  }
-  window.diffuse[2] = 0.3;  // daylight is slightly blue
-  window.role = "window";
-  b.AddLight(window);
+  // daylight is slightly blue
+  b.AddDaylight("scene_light_window", {-0.5, kHalfY - 0.3, 2.4}, {0.0, -0.6, -0.8}, 0.25, 0.3, 0.05);
 
   // ceiling lights on a 3 x 2 grid
   for (double x : {-3.0, 0.0, 3.0}) {

@@ -68,22 +68,7 @@ void AddLobbyLights(SceneBuilder& b) {
     for (double y : {-3.0, 3.0}) b.AddCeilingLight(x, y, kLobbyHeight, 0.38, true);
   }
   for (double x : {10.5, 15.5}) b.AddCeilingLight(x, 0.0, kCorridorHeight, 0.38, true);
-  SceneLight daylight;
-  daylight.name = "scene_light_daylight";
-  daylight.pos[0] = 0.0;
-  daylight.pos[1] = -7.6;
-  daylight.pos[2] = 3.0;
-  daylight.dir[0] = 0.0;
-  daylight.dir[1] = 0.7;
-  daylight.dir[2] = -0.7;
-  daylight.directional = true;
-  for (int k = 0; k < 3; ++k) {
-    daylight.diffuse[k] = 0.25;
-    daylight.ambient[k] = 0.05;
-  }
-  daylight.diffuse[2] = 0.3;
-  daylight.role = "window";
-  b.AddLight(daylight);
+  b.AddDaylight("scene_light_daylight", {0.0, -7.6, 3.0}, {0.0, 0.7, -0.7}, 0.25, 0.3, 0.05);
 
   b.AddFillLight(0.12, 0.2);
 }

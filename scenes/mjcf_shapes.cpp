@@ -259,6 +259,33 @@ void SceneBuilder::AddCeilingLight(double x, double y, double ceiling_height, do
   AddLight(light);
 }
 
+void SceneBuilder::AddRoomWithWestDoor(double wall_x, double wall_y, double end_x, double end_y,
+                                       double door_half_width, double thickness, double height,
+                                       const std::string& material) {
+  AddWall(-end_x, wall_y, end_x, wall_y, thickness, height, material);
+  AddWall(-end_x, -wall_y, end_x, -wall_y, thickness, height, material);
+  AddWall(wall_x, -end_y, wall_x, end_y, thickness, height, material);
+  AddWall(-wall_x, -end_y, -wall_x, -door_half_width, thickness, height, material);
+  AddWall(-wall_x, door_half_width, -wall_x, end_y, thickness, height, material);
+}
+
+void SceneBuilder::AddDaylight(const std::string& name, const std::array<double, 3>& pos,
+                               const std::array<double, 3>& dir, double diffuse,
+                               double blue_diffuse, double ambient) {
+  SceneLight light;
+  light.name = name;
+  for (int k = 0; k < 3; ++k) {
+    light.pos[k] = pos[k];
+    light.dir[k] = dir[k];
+    light.diffuse[k] = diffuse;
+    light.ambient[k] = ambient;
+  }
+  light.diffuse[2] = blue_diffuse;
+  light.directional = true;
+  light.role = "window";
+  AddLight(light);
+}
+
 void SceneBuilder::AddFillLight(double diffuse, double ambient) {
   SceneLight light;
   light.name = "scene_light_fill";

@@ -7,6 +7,7 @@
 // "scene_<kind>_<index>[_<part>]" where <kind> has no underscore ("wall", "table", "chair", ...),
 // so OccluderKindFromGeomName() can read the object type back from a geom name.
 // World frame: REP-103, z up, floor at z = 0, metres, radians.
+#include <array>
 #include <cstdint>
 #include <map>
 #include <random>
@@ -131,6 +132,18 @@ class SceneBuilder {
   /// geom plus a "wall" obstacle.
   void AddWall(double x0, double y0, double x1, double y1, double thickness, double height,
                const std::string& material);
+  /// The four walls of a rectangular room centred on the origin with a doorway in its west wall
+  /// (x = -wall_x) for |y| < door_half_width: the north and south walls' centre lines lie at
+  /// y = +-wall_y and run over |x| <= end_x, the east and west walls' at x = +-wall_x over
+  /// |y| <= end_y (metres; end_* = wall_* + thickness / 2 closes the corners).
+  void AddRoomWithWestDoor(double wall_x, double wall_y, double end_x, double end_y,
+                           double door_half_width, double thickness, double height,
+                           const std::string& material);
+  /// A directional daylight source of role "window" at `pos` (m) shining along `dir` (unit
+  /// vector): diffuse `diffuse` in red and green and `blue_diffuse` in blue, grey `ambient`.
+  void AddDaylight(const std::string& name, const std::array<double, 3>& pos,
+                   const std::array<double, 3>& dir, double diffuse, double blue_diffuse,
+                   double ambient);
   /// The floor plane over the rectangle (slightly larger than it); sets the scene bounds.
   void AddFloor(double min_x, double min_y, double max_x, double max_y, const std::string& material);
   /// A thin ceiling slab at `height` over the rectangle (skipped when SceneOptions::ceiling is off).

@@ -36,11 +36,7 @@ void AddDeskPod(SceneBuilder& b, double x, double y) {
 SceneDescription BuildOfficeScene(const SceneOptions& options) {
   SceneBuilder b("office", options);
   b.AddStandardMaterials();
-  b.AddWall(-6.2, 5.1, 6.2, 5.1, kT, kHeight, material::kWallGrey);
-  b.AddWall(-6.2, -5.1, 6.2, -5.1, kT, kHeight, material::kWallGrey);
-  b.AddWall(6.1, -5.2, 6.1, 5.2, kT, kHeight, material::kWallGrey);
-  b.AddWall(-6.1, -5.2, -6.1, -0.7, kT, kHeight, material::kWallGrey);
-  b.AddWall(-6.1, 0.7, -6.1, 5.2, kT, kHeight, material::kWallGrey);
+  b.AddRoomWithWestDoor(6.1, 5.1, 6.2, 5.2, 0.7, kT, kHeight, material::kWallGrey);
   b.AddFloor(-6.0, -5.0, 6.0, 5.0, material::kCarpet);
   b.AddCeiling(-6.0, -5.0, 6.0, 5.0, kHeight, material::kCeiling);
   // window band on the north wall
@@ -61,22 +57,7 @@ SceneDescription BuildOfficeScene(const SceneOptions& options) {
   AddPlant(b, 5.5, 4.5);
   AddPlant(b, -1.2, -4.6);
 
-  SceneLight window;
-  window.name = "scene_light_window";
-  window.pos[0] = 0.0;
-  window.pos[1] = 4.7;
-  window.pos[2] = 2.5;
-  window.dir[0] = 0.2;
-  window.dir[1] = -0.6;
-  window.dir[2] = -0.77;
-  window.directional = true;
-  for (int k = 0; k < 3; ++k) {
-    window.diffuse[k] = 0.28;
-    window.ambient[k] = 0.05;
-  }
-  window.diffuse[2] = 0.33;
-  window.role = "window";
-  b.AddLight(window);
+  b.AddDaylight("scene_light_window", {0.0, 4.7, 2.5}, {0.2, -0.6, -0.77}, 0.28, 0.33, 0.05);
   for (double x : {-3.5, 0.0, 3.5}) {
     for (double y : {-2.5, 2.5}) b.AddCeilingLight(x, y, kHeight, 0.32, true);
   }

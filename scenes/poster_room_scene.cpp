@@ -85,11 +85,7 @@ SceneDescription BuildPosterRoomScene(const SceneOptions& options) {
   SceneBuilder b("poster_room", options);
   b.AddStandardMaterials();
   // hall walls: entrance gap y in [-1.2, 1.2] in the west wall
-  b.AddWall(-8.2, 6.1, 8.2, 6.1, kT, kHeight, material::kWallWarm);
-  b.AddWall(-8.2, -6.1, 8.2, -6.1, kT, kHeight, material::kWallWarm);
-  b.AddWall(8.1, -6.2, 8.1, 6.2, kT, kHeight, material::kWallWarm);
-  b.AddWall(-8.1, -6.2, -8.1, -1.2, kT, kHeight, material::kWallWarm);
-  b.AddWall(-8.1, 1.2, -8.1, 6.2, kT, kHeight, material::kWallWarm);
+  b.AddRoomWithWestDoor(8.1, 6.1, 8.2, 6.2, 1.2, kT, kHeight, material::kWallWarm);
   // the foyer west of the entrance
   b.AddWall(-8.0, 1.5, -12.2, 1.5, kT, kHeight, material::kWallGrey);
   b.AddWall(-8.0, -1.5, -12.2, -1.5, kT, kHeight, material::kWallGrey);

@@ -14,20 +14,12 @@
 #   PARTS            which parts to run, default "ld matched sim"
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-ldtrack=${LDTRACK_BIN:-$here/../../build/ldtrack}
-out=${1:?usage: $0 OUT [FRAMES] [SCENARIO.yaml...]}
-frames=${2:-120}
-shift $(( $# >= 2 ? 2 : 1 ))
-scenarios=("$@")
-[ ${#scenarios[@]} -gt 0 ] || scenarios=("$here"/*.yaml)
+source "$here/suite_script_args.sh"
 parts=" ${PARTS:-ld matched sim} "
 matched=${MATCHED_CONFIG:-$here/../configs/table1_matched_thresholds.yaml}
-mkdir -p "$out"
-weights=()
-if [ -n "${LDTRACK_WEIGHTS:-}" ]; then weights=(--ldtrack-weights "$LDTRACK_WEIGHTS"); fi
 for f in "${scenarios[@]}"; do
   name=$(basename "$f" .yaml)
-  seed=$(sed -n 's/^test_seeds: *\[ *\([0-9]*\).*/\1/p' "$f")
+  seed=$(first_test_seed "$f")
   if [ -z "$seed" ]; then echo "skip $name: no test_seeds"; continue; fi
   echo "== $name (test seed $seed, $frames frames)"
   run() {  # run PART OUTDIR ARGS...

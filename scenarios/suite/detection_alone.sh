@@ -13,18 +13,10 @@
 #                    validation seeds, in no scenario's train or test list)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-ldtrack=${LDTRACK_BIN:-$here/../../build/ldtrack}
-out=${1:?usage: $0 OUT [FRAMES] [SCENARIO.yaml...]}
-frames=${2:-120}
-shift $(( $# >= 2 ? 2 : 1 ))
-scenarios=("$@")
-[ ${#scenarios[@]} -gt 0 ] || scenarios=("$here"/*.yaml)
-mkdir -p "$out"
-weights=()
-if [ -n "${LDTRACK_WEIGHTS:-}" ]; then weights=(--ldtrack-weights "$LDTRACK_WEIGHTS"); fi
+source "$here/suite_script_args.sh"
 for f in "${scenarios[@]}"; do
   name=$(basename "$f" .yaml)
-  seed=${SEED:-$(sed -n 's/^test_seeds: *\[ *\([0-9]*\).*/\1/p' "$f")}
+  seed=${SEED:-$(first_test_seed "$f")}
   if [ -z "$seed" ]; then echo "skip $name: no test_seeds"; continue; fi
   dir="$out/$name"
   [ -f "$dir/detections.json" ] && continue

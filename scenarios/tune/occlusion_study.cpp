@@ -4,7 +4,6 @@
 #include <cmath>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "common/atomic_file.h"
 #include "common/error.h"

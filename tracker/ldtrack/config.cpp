@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <optional>
+#include <type_traits>
 
 #include "common/error.h"
 
@@ -51,27 +54,63 @@ void LdTrackConfig::Validate() const {
           "need 1 <= min <= max");
 }
 
+namespace {
+
+// The visitor that finds the field called `name` of type T in a VisitFields walk.
+template <class T>
+struct FieldByName {
+  const char* name;
+  T* found = nullptr;
+  template <class U>
+  void operator()(const char* n, U* field, const Limits& /*limits*/, const char* /*doc*/) {
+    if constexpr (std::is_same_v<U, T>) {
+      if (std::strcmp(n, name) == 0) found = field;
+    }
+  }
+};
+
+// Calls f(name, override_field, other_field) for each field of `overrides` and the field of the
+// same name in `other` (a TrackManagementConfig: T, or another TrackManagementOverrides:
+// std::optional<T>); both walk VisitTrackManagementFields, so every field has its partner.
+template <template <class> class Partner, class Other, class F>
+void ZipOverrideFields(const TrackManagementOverrides& overrides, Other& other, F f) {
+  auto visit = [&](const char* name, auto* field, const Limits&, const char*) {
+    using T = typename std::remove_const_t<std::remove_pointer_t<decltype(field)>>::value_type;
+    FieldByName<Partner<T>> partner{name};
+    other.VisitFields(partner);
+    LDT_CHECK(partner.found != nullptr, "track-management field " << name << " has no partner");
+    f(*field, *partner.found);
+  };
+  const_cast<TrackManagementOverrides&>(overrides).VisitFields(visit);  // the walk only reads
+}
+
+template <class T>
+using Plain = T;
+template <class T>
+using Optional = std::optional<T>;
+
+}  // namespace
+
 bool TrackManagementOverrides::Any() const {
-  return sigma_cls || sigma_iou || detect_nms_iou || n_reid || sigma_birth || birth_frames;
+  bool any = false;
+  auto visit = [&](const char*, const auto* field, const Limits&, const char*) { any = any || field->has_value(); };
+  const_cast<TrackManagementOverrides&>(*this).VisitFields(visit);  // the walk only reads
+  return any;
 }
 
 TrackManagementConfig TrackManagementOverrides::ApplyTo(TrackManagementConfig base) const {
-  if (sigma_cls) base.sigma_cls = *sigma_cls;
-  if (sigma_iou) base.sigma_iou = *sigma_iou;
-  if (detect_nms_iou) base.detect_nms_iou = *detect_nms_iou;
-  if (n_reid) base.n_reid = *n_reid;
-  if (sigma_birth) base.sigma_birth = *sigma_birth;
-  if (birth_frames) base.birth_frames = *birth_frames;
+  ZipOverrideFields<Plain>(*this, base, [](const auto& set, auto& value) {
+    if (set) value = *set;
+  });
   return base;
 }
 
 void TrackManagementOverrides::Merge(const TrackManagementOverrides& later) {
-  if (later.sigma_cls) sigma_cls = later.sigma_cls;
-  if (later.sigma_iou) sigma_iou = later.sigma_iou;
-  if (later.detect_nms_iou) detect_nms_iou = later.detect_nms_iou;
-  if (later.n_reid) n_reid = later.n_reid;
-  if (later.sigma_birth) sigma_birth = later.sigma_birth;
-  if (later.birth_frames) birth_frames = later.birth_frames;
+  TrackManagementOverrides merged = later;
+  ZipOverrideFields<Optional>(*this, merged, [](const auto& mine, auto& theirs) {
+    if (!theirs) theirs = mine;
+  });
+  *this = merged;
 }
 
 LdTrackConfig LdTrackConfig::Profile(const std::string& name) {

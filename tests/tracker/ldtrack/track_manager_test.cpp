@@ -211,5 +211,35 @@ TEST(TrackManager, DefaultBirthRuleIsThePapers) {
   EXPECT_EQ(c.birth_frames, 1);
 }
 
+TEST(TrackManagementOverrides, ApplyToReplacesOnlyTheSetFields) {
+  TrackManagementOverrides o;
+  EXPECT_FALSE(o.Any());
+  o.sigma_birth = 0.6;
+  o.birth_frames = 3;
+  EXPECT_TRUE(o.Any());
+  TrackManagementConfig base;
+  base.sigma_cls = 0.45;
+  const TrackManagementConfig c = o.ApplyTo(base);
+  EXPECT_DOUBLE_EQ(c.sigma_birth, 0.6);
+  EXPECT_EQ(c.birth_frames, 3);
+  EXPECT_DOUBLE_EQ(c.sigma_cls, 0.45);
+  EXPECT_DOUBLE_EQ(c.sigma_iou, base.sigma_iou);
+  EXPECT_EQ(c.n_reid, base.n_reid);
+}
+
+TEST(TrackManagementOverrides, MergeLetsTheLaterWinAndKeepsTheRest) {
+  TrackManagementOverrides first, later;
+  first.sigma_cls = 0.3;
+  first.n_reid = 9;
+  later.sigma_cls = 0.5;
+  later.sigma_iou = 0.7;
+  first.Merge(later);
+  EXPECT_EQ(first.sigma_cls, std::optional<double>(0.5));
+  EXPECT_EQ(first.sigma_iou, std::optional<double>(0.7));
+  EXPECT_EQ(first.n_reid, std::optional<int>(9));
+  EXPECT_FALSE(first.birth_frames.has_value());
+  EXPECT_FALSE(first.sigma_birth.has_value());
+}
+
 }  // namespace
 }  // namespace ldt::tracker::ldtrack
