@@ -62,8 +62,8 @@ int RemoveTemporaryFiles(const fs::path& folder) {
   int removed = 0;
   std::error_code ec;
   if (!fs::exists(folder, ec)) return 0;
-  for (auto it = fs::recursive_directory_iterator(folder, ec); it != fs::recursive_directory_iterator();
-       it.increment(ec)) {
+  for (auto it = fs::recursive_directory_iterator(folder, ec);
+       it != fs::recursive_directory_iterator(); it.increment(ec)) {
     if (ec) break;
     const std::string name = it->path().filename().string();
     if (it->is_regular_file() && name.find(".tmp-") != std::string::npos) {

@@ -17,7 +17,8 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::vector<unsign
 /// Reads a whole file; throws ldt::InputError("<path>: cannot read ...") if it cannot.
 std::string ReadFile(const std::filesystem::path& path);
 
-/// The temporary name WriteFileAtomic uses for `path` (exposed so cleanup code can remove leftovers).
+/// The temporary name WriteFileAtomic uses for `path` (exposed so cleanup code can remove
+/// leftovers).
 std::filesystem::path TemporaryPathFor(const std::filesystem::path& path);
 
 /// Removes leftover temporary files ("*.tmp-*") under `folder`, recursively. Returns how many.

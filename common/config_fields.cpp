@@ -3,7 +3,9 @@
 namespace ldt {
 namespace {
 
-std::string Number(double v) { return FieldValueText(v); }
+std::string Number(double v) {
+  return FieldValueText(v);
+}
 
 }  // namespace
 
@@ -24,13 +26,27 @@ std::string Limits::Describe() const {
   return "";
 }
 
-Limits AnyValue() { return {}; }
-Limits AtLeast(double lo) { return {lo, std::nullopt, false, false}; }
-Limits Above(double lo) { return {lo, std::nullopt, true, false}; }
-Limits Closed(double lo, double hi) { return {lo, hi, false, false}; }
-Limits OpenClosed(double lo, double hi) { return {lo, hi, true, false}; }
-Limits ClosedOpen(double lo, double hi) { return {lo, hi, false, true}; }
-Limits Open(double lo, double hi) { return {lo, hi, true, true}; }
+Limits AnyValue() {
+  return {};
+}
+Limits AtLeast(double lo) {
+  return {lo, std::nullopt, false, false};
+}
+Limits Above(double lo) {
+  return {lo, std::nullopt, true, false};
+}
+Limits Closed(double lo, double hi) {
+  return {lo, hi, false, false};
+}
+Limits OpenClosed(double lo, double hi) {
+  return {lo, hi, true, false};
+}
+Limits ClosedOpen(double lo, double hi) {
+  return {lo, hi, false, true};
+}
+Limits Open(double lo, double hi) {
+  return {lo, hi, true, true};
+}
 
 void FieldValidator::Check(const char* name, double value, const std::string& text,
                            const Limits& limits) const {

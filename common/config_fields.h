@@ -72,7 +72,8 @@ class FieldValidator {
   explicit FieldValidator(std::string section) : section_(std::move(section)) {}
   template <class T>
   void operator()(const char* name, const T* field, const Limits& limits, const char* /*doc*/) {
-    if constexpr (std::is_same_v<T, std::optional<double>> || std::is_same_v<T, std::optional<int>>) {
+    if constexpr (std::is_same_v<T, std::optional<double>> ||
+                  std::is_same_v<T, std::optional<int>>) {
       if (*field) Check(name, static_cast<double>(**field), FieldValueText(**field), limits);
     } else if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
       Check(name, static_cast<double>(*field), FieldValueText(*field), limits);

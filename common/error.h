@@ -23,12 +23,11 @@ class InternalError : public std::logic_error {
 }  // namespace ldt
 
 /// Always-on invariant check (also in Release): throws ldt::InternalError with file:line.
-#define LDT_CHECK(cond, msg)                                                      \
-  do {                                                                            \
-    if (!(cond)) {                                                                \
-      std::ostringstream ldt_check_os_;                                           \
-      ldt_check_os_ << __FILE__ << ":" << __LINE__ << ": check failed: " #cond ": " \
-                    << msg;                                                       \
-      throw ::ldt::InternalError(ldt_check_os_.str());                            \
-    }                                                                             \
+#define LDT_CHECK(cond, msg)                                                                \
+  do {                                                                                      \
+    if (!(cond)) {                                                                          \
+      std::ostringstream ldt_check_os_;                                                     \
+      ldt_check_os_ << __FILE__ << ":" << __LINE__ << ": check failed: " #cond ": " << msg; \
+      throw ::ldt::InternalError(ldt_check_os_.str());                                      \
+    }                                                                                       \
   } while (0)

@@ -17,19 +17,22 @@ void Text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.4) 
 }
 
 std::string Tick(double v) {
-  return std::abs(v - std::round(v)) < 1e-9 ? std::to_string(static_cast<long long>(std::llround(v)))
-                                            : FormatFixed(v, 3);
+  return std::abs(v - std::round(v)) < 1e-9
+             ? std::to_string(static_cast<long long>(std::llround(v)))
+             : FormatFixed(v, 3);
 }
 
 }  // namespace
 
 cv::Mat DrawLineChart(const LineChartSpec& spec, const std::vector<LineSeries>& series) {
   const bool legend = series.size() > 1;
-  const int w = spec.width, h = spec.height, left = 70, right = legend ? 150 : 20, top = 40, bottom = 60;
+  const int w = spec.width, h = spec.height, left = 70, right = legend ? 150 : 20, top = 40,
+            bottom = 60;
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
   double lo = 1e300, hi = -1e300, x0 = 1e300, x1 = -1e300;
   for (const LineSeries& s : series) {
-    LDT_CHECK(s.x.size() == s.y.size(), "series '" << s.name << "': " << s.x.size() << " x, " << s.y.size() << " y");
+    LDT_CHECK(s.x.size() == s.y.size(),
+              "series '" << s.name << "': " << s.x.size() << " x, " << s.y.size() << " y");
     for (size_t i = 0; i < s.y.size(); ++i) {
       lo = std::min(lo, s.y[i]);
       hi = std::max(hi, s.y[i]);
@@ -47,11 +50,15 @@ cv::Mat DrawLineChart(const LineChartSpec& spec, const std::vector<LineSeries>& 
   }
   const bool one_x = !(x1 - x0 > 0);
   const auto px = [&](double x) {
-    return one_x ? (left + w - right) / 2 : left + static_cast<int>(std::lround((x - x0) / (x1 - x0) * (w - left - right)));
+    return one_x ? (left + w - right) / 2
+                 : left + static_cast<int>(std::lround((x - x0) / (x1 - x0) * (w - left - right)));
   };
-  const auto py = [&](double y) { return top + static_cast<int>(std::lround((hi - y) / (hi - lo) * (h - top - bottom))); };
+  const auto py = [&](double y) {
+    return top + static_cast<int>(std::lround((hi - y) / (hi - lo) * (h - top - bottom)));
+  };
   cv::rectangle(img, {left, top}, {w - right, h - bottom}, cv::Scalar(180, 180, 180));
-  const cv::Scalar palette[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44}, {40, 39, 214}, {189, 103, 148}, {75, 86, 140}};
+  const cv::Scalar palette[] = {{180, 119, 31}, {14, 127, 255},  {44, 160, 44},
+                                {40, 39, 214},  {189, 103, 148}, {75, 86, 140}};
   for (size_t k = 0; k < series.size(); ++k) {
     const cv::Scalar c = palette[k % 6];
     const LineSeries& s = series[k];
@@ -82,7 +89,8 @@ cv::Mat DrawLineChart(const LineChartSpec& spec, const std::vector<LineSeries>& 
   return img;
 }
 
-std::vector<unsigned char> LineChartPng(const LineChartSpec& spec, const std::vector<LineSeries>& series) {
+std::vector<unsigned char> LineChartPng(const LineChartSpec& spec,
+                                        const std::vector<LineSeries>& series) {
   std::vector<unsigned char> png;
   LDT_CHECK(cv::imencode(".png", DrawLineChart(spec, series), png), "PNG encoding failed");
   return png;

@@ -18,10 +18,11 @@ struct LineSeries {
 /// What a chart shows besides its series.
 struct LineChartSpec {
   std::string title;
-  std::string x_label;                    // under the x axis; may be empty
-  std::vector<std::string> x_categories;  // non-empty: x is the category index 0..n-1, each labelled
-  int width = 640, height = 400;          // px
-  bool markers = true;                    // a dot on each point
+  std::string x_label;  // under the x axis; may be empty
+  std::vector<std::string>
+      x_categories;               // non-empty: x is the category index 0..n-1, each labelled
+  int width = 640, height = 400;  // px
+  bool markers = true;            // a dot on each point
 };
 
 /// The chart as an 8-bit BGR image of spec.width x spec.height: white background, a frame, the y
@@ -30,6 +31,7 @@ struct LineChartSpec {
 cv::Mat DrawLineChart(const LineChartSpec& spec, const std::vector<LineSeries>& series);
 
 /// PNG bytes of DrawLineChart.
-std::vector<unsigned char> LineChartPng(const LineChartSpec& spec, const std::vector<LineSeries>& series);
+std::vector<unsigned char> LineChartPng(const LineChartSpec& spec,
+                                        const std::vector<LineSeries>& series);
 
 }  // namespace ldt

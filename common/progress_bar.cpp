@@ -58,9 +58,9 @@ void ProgressBar::Draw(bool final_draw) {
     std::snprintf(buf, sizeof(buf), "%d:%02d", seconds / 60, seconds % 60);
     eta = buf;
   }
-  std::fprintf(stderr, "\r%s [%s] %lld/%lld  %.1f %s  ETA %s  %s\033[K", label_.c_str(), bar.c_str(),
-               static_cast<long long>(done_), static_cast<long long>(total_), rate, unit_.c_str(),
-               eta.c_str(), status_.c_str());
+  std::fprintf(stderr, "\r%s [%s] %lld/%lld  %.1f %s  ETA %s  %s\033[K", label_.c_str(),
+               bar.c_str(), static_cast<long long>(done_), static_cast<long long>(total_), rate,
+               unit_.c_str(), eta.c_str(), status_.c_str());
   if (final_draw) std::fputc('\n', stderr);
   std::fflush(stderr);
 }

@@ -68,17 +68,20 @@ AttributeTable ParseAttributeCsv(const std::string& text, const std::string& nam
       continue;
     }
     if (f.size() != header.size()) {
-      Fail(name, line_no, "malformed row: " + std::to_string(f.size()) + " fields, header has " +
-                              std::to_string(header.size()));
+      Fail(name, line_no,
+           "malformed row: " + std::to_string(f.size()) + " fields, header has " +
+               std::to_string(header.size()));
     }
     const auto frame = ParseInt(f[c_frame]);
     const auto id = ParseInt(f[c_id]);
-    if (!frame || *frame < 1) Fail(name, line_no, "frame '" + f[c_frame] + "' is not an integer >= 1");
+    if (!frame || *frame < 1)
+      Fail(name, line_no, "frame '" + f[c_frame] + "' is not an integer >= 1");
     if (!id) Fail(name, line_no, "id '" + f[c_id] + "' is not an integer");
     GtAttributes a;
     const auto number = [&](int c, const char* what) {
       const auto v = ParseDouble(f[c]);
-      if (!v || !std::isfinite(*v)) Fail(name, line_no, std::string(what) + " '" + f[c] + "' is not a finite number");
+      if (!v || !std::isfinite(*v))
+        Fail(name, line_no, std::string(what) + " '" + f[c] + "' is not a finite number");
       return *v;
     };
     if (c_vis >= 0) a.visibility = number(c_vis, "visibility");
@@ -86,11 +89,13 @@ AttributeTable ParseAttributeCsv(const std::string& text, const std::string& nam
     if (c_occ >= 0) {
       a.occluder = f[c_occ];
       if (IndexOf(kOccluders, a.occluder) < 0)
-        Fail(name, line_no, "occluder '" + a.occluder + "' is not one of " + Join(kOccluders, ", "));
+        Fail(name, line_no,
+             "occluder '" + a.occluder + "' is not one of " + Join(kOccluders, ", "));
     }
     if (c_pose >= 0) {
       a.pose = f[c_pose];
-      if (IndexOf(kPoses, a.pose) < 0) Fail(name, line_no, "pose '" + a.pose + "' is not one of " + Join(kPoses, ", "));
+      if (IndexOf(kPoses, a.pose) < 0)
+        Fail(name, line_no, "pose '" + a.pose + "' is not one of " + Join(kPoses, ", "));
     }
     if (!table.emplace(std::make_pair(static_cast<int>(*frame), *id), a).second)
       Fail(name, line_no, "duplicate row for frame " + f[c_frame] + " id " + f[c_id]);

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "metrics/clear_mot.h"
-#include "motchallenge/mot_file.h"
 #include "metrics/preprocessing.h"
+#include "motchallenge/mot_file.h"
 
 namespace ldt::metrics {
 

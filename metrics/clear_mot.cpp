@@ -42,8 +42,10 @@ ClearResult EvaluateClear(const SequenceData& data, ClearDetail* detail) {
   }
 
   const int num_gt_ids = data.num_gt_ids;
-  std::vector<double> gt_id_count(num_gt_ids, 0), gt_matched_count(num_gt_ids, 0), gt_frag_count(num_gt_ids, 0);
-  // -1 plays numpy's NaN: last matched tracker id (for IDSW) and the previous timestep's (for matching)
+  std::vector<double> gt_id_count(num_gt_ids, 0), gt_matched_count(num_gt_ids, 0),
+      gt_frag_count(num_gt_ids, 0);
+  // -1 plays numpy's NaN: last matched tracker id (for IDSW) and the previous timestep's (for
+  // matching)
   std::vector<int> prev_tracker_id(num_gt_ids, -1), prev_timestep_tracker_id(num_gt_ids, -1);
   std::vector<char> not_previously_tracked(num_gt_ids);
 
@@ -93,7 +95,8 @@ ClearResult EvaluateClear(const SequenceData& data, ClearDetail* detail) {
     // counters for MT/PT/ML/Frag and the ids for the next timestep
     for (int g : gt_ids) gt_id_count[g] += 1;
     for (const auto& m : matches) gt_matched_count[gt_ids[m.first]] += 1;
-    for (int g = 0; g < num_gt_ids; ++g) not_previously_tracked[g] = prev_timestep_tracker_id[g] == -1;
+    for (int g = 0; g < num_gt_ids; ++g)
+      not_previously_tracked[g] = prev_timestep_tracker_id[g] == -1;
     for (const auto& [i, j] : matches) prev_tracker_id[gt_ids[i]] = tr_ids[j];
     std::fill(prev_timestep_tracker_id.begin(), prev_timestep_tracker_id.end(), -1);
     for (const auto& [i, j] : matches) prev_timestep_tracker_id[gt_ids[i]] = tr_ids[j];
@@ -147,6 +150,8 @@ void ComputeClearFinalFields(ClearResult& r) {
   r.MOTAL = (r.CLR_TP - r.CLR_FP - safe_log_idsw) / std::max(1.0, r.CLR_TP + r.CLR_FN);
 }
 
-double MotpStar(const ClearResult& res) { return res.MOTP_sum / std::max(1.0, res.CLR_TP + res.CLR_FN); }
+double MotpStar(const ClearResult& res) {
+  return res.MOTP_sum / std::max(1.0, res.CLR_TP + res.CLR_FN);
+}
 
 }  // namespace ldt::metrics

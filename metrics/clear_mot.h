@@ -22,9 +22,9 @@ struct ClearResult {
 /// Per ground-truth detection outcome of the CLEAR matching (for breakdowns and timelines):
 /// [timestep][gt det] in SequenceData order.
 struct ClearDetail {
-  std::vector<std::vector<int>> matched_tracker;   // tracker index, -1 when missed
-  std::vector<std::vector<double>> matched_iou;    // IoU of the match, 0 when missed
-  std::vector<std::vector<char>> is_switch;        // 1 when the match is an ID switch
+  std::vector<std::vector<int>> matched_tracker;  // tracker index, -1 when missed
+  std::vector<std::vector<double>> matched_iou;   // IoU of the match, 0 when missed
+  std::vector<std::vector<char>> is_switch;       // 1 when the match is an ID switch
 };
 
 /// CLEAR MOT of one preprocessed sequence; fills `detail` when given.

@@ -1,6 +1,7 @@
 #pragma once
 // TrackEval's combine_sequences for each metric: sums of the count fields with recomputed ratios
-// (CLEAR, Identity, Count); for HOTA summed TP/FN/FP, AssA/AssRe/AssPr and LocA weighted by HOTA_TP.
+// (CLEAR, Identity, Count); for HOTA summed TP/FN/FP, AssA/AssRe/AssPr and LocA weighted by
+// HOTA_TP.
 #include <string>
 #include <vector>
 

@@ -19,8 +19,8 @@ void FindGtSequences(const fs::path& dir, int depth, std::map<std::string, fs::p
   if (fs::is_regular_file(gt)) {
     const std::string name = dir.filename().string();
     if (out.count(name))
-      throw InputError("ground truth: sequence '" + name + "' found twice: " + out[name].string() + " and " +
-                       gt.string());
+      throw InputError("ground truth: sequence '" + name + "' found twice: " + out[name].string() +
+                       " and " + gt.string());
     out[name] = gt;
   }
   if (depth == 0) return;
@@ -42,8 +42,8 @@ std::string NameOfGtFile(const fs::path& file) {
 }
 
 // the folder that holds <seq>.txt for the results
-fs::path ResultDataFolder(const fs::path& res, const std::vector<std::string>& seqs, const std::string& tracker,
-                          std::string* tracker_name) {
+fs::path ResultDataFolder(const fs::path& res, const std::vector<std::string>& seqs,
+                          const std::string& tracker, std::string* tracker_name) {
   const auto holds_sequences = [&](const fs::path& d) {
     for (const auto& s : seqs)
       if (fs::is_regular_file(d / (s + ".txt"))) return true;
@@ -57,7 +57,8 @@ fs::path ResultDataFolder(const fs::path& res, const std::vector<std::string>& s
   fs::path base = fs::is_directory(res / "trackers") ? res / "trackers" : res;
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(base))
-    if (e.is_directory() && fs::is_directory(e.path() / "data")) names.push_back(e.path().filename().string());
+    if (e.is_directory() && fs::is_directory(e.path() / "data"))
+      names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   if (!tracker.empty()) {
     if (std::find(names.begin(), names.end(), tracker) == names.end())
@@ -66,10 +67,12 @@ fs::path ResultDataFolder(const fs::path& res, const std::vector<std::string>& s
     return base / tracker / "data";
   }
   if (names.empty())
-    throw InputError("results: " + res.string() + " holds no <seq>.txt, data/ or <tracker>/data/ folder");
+    throw InputError("results: " + res.string() +
+                     " holds no <seq>.txt, data/ or <tracker>/data/ folder");
   if (names.size() > 1) {
     const std::string list = Join(names, ", ");
-    throw InputError("results: " + base.string() + " holds several trackers (" + list + "); pick one with --tracker");
+    throw InputError("results: " + base.string() + " holds several trackers (" + list +
+                     "); pick one with --tracker");
   }
   if (tracker_name) *tracker_name = names[0];
   return base / names[0] / "data";
@@ -77,8 +80,8 @@ fs::path ResultDataFolder(const fs::path& res, const std::vector<std::string>& s
 
 }  // namespace
 
-std::vector<SequenceInput> ResolveSequences(const fs::path& gt, const fs::path& res, const std::string& tracker,
-                                            std::string* tracker_name) {
+std::vector<SequenceInput> ResolveSequences(const fs::path& gt, const fs::path& res,
+                                            const std::string& tracker, std::string* tracker_name) {
   if (!fs::exists(gt)) throw InputError("ground truth: " + gt.string() + " does not exist");
   if (!fs::exists(res)) throw InputError("results: " + res.string() + " does not exist");
   std::map<std::string, fs::path> gt_files;
@@ -110,7 +113,8 @@ std::vector<SequenceInput> ResolveSequences(const fs::path& gt, const fs::path& 
       s.gt_file = gt_files[n];
       s.result_file = data / (n + ".txt");
       if (!fs::is_regular_file(s.result_file))
-        throw InputError("results: tracker file not found for sequence '" + n + "': " + s.result_file.string());
+        throw InputError("results: tracker file not found for sequence '" + n +
+                         "': " + s.result_file.string());
       out.push_back(s);
     }
   }

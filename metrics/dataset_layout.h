@@ -1,7 +1,9 @@
 #pragma once
 // Finding sequences in MOTChallenge / TrackEval folder layouts.
-//   ground truth: a gt file (named after its <seq>/gt/ or <seq>/ folder, or <seq>.txt), a sequence folder (<seq>/gt/gt.txt), or a folder holding such
-//                 sequence folders at any depth up to 3 (gt/<seq>/gt/gt.txt, MOT17-train/<seq>/...);
+//   ground truth: a gt file (named after its <seq>/gt/ or <seq>/ folder, or <seq>.txt), a sequence
+//   folder (<seq>/gt/gt.txt), or a folder holding such
+//                 sequence folders at any depth up to 3 (gt/<seq>/gt/gt.txt,
+//                 MOT17-train/<seq>/...);
 //   results:      a <seq>.txt file (one sequence), a folder of <seq>.txt, a folder with data/,
 //                 a tracker folder <name>/data/<seq>.txt or trackers/<name>/data/<seq>.txt.
 #include <filesystem>
@@ -23,7 +25,9 @@ struct SequenceInput {
 /// Resolves the gt and result paths into sequences (sorted by name). `tracker` picks a tracker
 /// folder when the results hold several (empty: the only one). Throws ldt::InputError naming the
 /// path when nothing is found, a result file is missing, or the tracker choice is ambiguous.
-std::vector<SequenceInput> ResolveSequences(const std::filesystem::path& gt, const std::filesystem::path& res,
-                                            const std::string& tracker, std::string* tracker_name = nullptr);
+std::vector<SequenceInput> ResolveSequences(const std::filesystem::path& gt,
+                                            const std::filesystem::path& res,
+                                            const std::string& tracker,
+                                            std::string* tracker_name = nullptr);
 
 }  // namespace ldt::metrics

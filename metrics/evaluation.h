@@ -20,9 +20,9 @@ struct EvalOptions {
 /// Results of one sequence.
 struct SequenceEvaluation {
   SequenceMetrics metrics;
-  std::vector<BinStats> bins;  // with breakdown only
-  Timeline timeline;           // with breakdown only
-  bool has_attributes = false; // extra.csv was read
+  std::vector<BinStats> bins;   // with breakdown only
+  Timeline timeline;            // with breakdown only
+  bool has_attributes = false;  // extra.csv was read
 };
 
 /// Results of all sequences and their combination.

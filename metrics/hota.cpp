@@ -40,9 +40,9 @@ double PairwiseSum(const double* a, size_t n, size_t stride) {
 
 // state of one (gt id, tracker id) pair that ever overlapped
 struct PairState {
-  long long key = 0;                    // gt * num_tracker_ids + tracker
-  double potential = 0.0;               // sum of normalised similarities
-  double alignment = 0.0;               // global alignment score
+  long long key = 0;                      // gt * num_tracker_ids + tracker
+  double potential = 0.0;                 // sum of normalised similarities
+  double alignment = 0.0;                 // global alignment score
   std::array<int, kNumAlphas> matches{};  // matched timesteps per alpha
 };
 
@@ -58,7 +58,9 @@ const AlphaArray& HotaAlphas() {
   return alphas;
 }
 
-double AlphaMean(const AlphaArray& v) { return PairwiseSum(v.data(), v.size(), 1) / kNumAlphas; }
+double AlphaMean(const AlphaArray& v) {
+  return PairwiseSum(v.data(), v.size(), 1) / kNumAlphas;
+}
 
 HotaResult EvaluateHota(const SequenceData& data) {
   HotaResult res;
@@ -168,7 +170,8 @@ HotaResult EvaluateHota(const SequenceData& data) {
   }
 
   // association scores per alpha, summed over id pairs in row-major (gt, tracker) order
-  std::sort(pairs.begin(), pairs.end(), [](const PairState& x, const PairState& y) { return x.key < y.key; });
+  std::sort(pairs.begin(), pairs.end(),
+            [](const PairState& x, const PairState& y) { return x.key < y.key; });
   for (int a = 0; a < kNumAlphas; ++a) {
     double ass_a = 0, ass_re = 0, ass_pr = 0;
     for (const PairState& p : pairs) {

@@ -22,7 +22,8 @@ IdentityResult EvaluateIdentity(const SequenceData& data) {
     return res;
   }
 
-  // potential matches of the (gt id, tracker id) pairs that co-occur with IoU >= 0.5, and dets per id
+  // potential matches of the (gt id, tracker id) pairs that co-occur with IoU >= 0.5, and dets per
+  // id
   const long long T = data.num_tracker_ids;
   std::unordered_map<long long, double> potential;  // key gt * T + tracker
   std::vector<double> gt_id_count(data.num_gt_ids, 0.0), tracker_id_count(T, 0.0);
@@ -37,10 +38,10 @@ IdentityResult EvaluateIdentity(const SequenceData& data) {
     for (int k : tr_ids) tracker_id_count[k] += 1;
   }
 
-  // TrackEval minimises IDFN + IDFP over a (G+T)^2 assignment with dummy rows and columns. A matched
-  // pair (g, k) costs gt_count(g) + tracker_count(k) - 2 potential(g, k) and an unmatched id its
-  // count, so the optimum is sum(counts) - 2 max_matching(sum of potentials): the same IDTP as any
-  // optimal dense assignment, found on the sparse graph of co-occurring pairs.
+  // TrackEval minimises IDFN + IDFP over a (G+T)^2 assignment with dummy rows and columns. A
+  // matched pair (g, k) costs gt_count(g) + tracker_count(k) - 2 potential(g, k) and an unmatched
+  // id its count, so the optimum is sum(counts) - 2 max_matching(sum of potentials): the same IDTP
+  // as any optimal dense assignment, found on the sparse graph of co-occurring pairs.
   std::vector<WeightedEdge> edges;
   edges.reserve(potential.size());
   for (const auto& [key, count] : potential)

@@ -39,7 +39,8 @@ FrameGroups GroupByFrame(const mot::MotFile& file, int num_timesteps) {
   for (int t = 0; t < num_timesteps; ++t) out.begin[t + 1] += out.begin[t];
   out.rows.resize(file.rows.size());
   std::vector<int> next(out.begin.begin(), out.begin.end() - 1);
-  for (size_t k = 0; k < file.rows.size(); ++k) out.rows[next[file.rows[k].frame - 1]++] = static_cast<int>(k);
+  for (size_t k = 0; k < file.rows.size(); ++k)
+    out.rows[next[file.rows[k].frame - 1]++] = static_cast<int>(k);
   return out;
 }
 
@@ -67,10 +68,14 @@ Benchmark ParseBenchmark(const std::string& name) {
 
 std::string BenchmarkName(Benchmark benchmark) {
   switch (benchmark) {
-    case Benchmark::kMOT15: return "MOT15";
-    case Benchmark::kMOT16: return "MOT16";
-    case Benchmark::kMOT17: return "MOT17";
-    case Benchmark::kMOT20: return "MOT20";
+    case Benchmark::kMOT15:
+      return "MOT15";
+    case Benchmark::kMOT16:
+      return "MOT16";
+    case Benchmark::kMOT17:
+      return "MOT17";
+    case Benchmark::kMOT20:
+      return "MOT20";
   }
   return "MOT17";
 }
@@ -84,14 +89,15 @@ void DenseSimilarity(const SequenceData& data, int t, std::vector<double>* dense
   }
 }
 
-SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& result, int num_timesteps,
-                                Benchmark benchmark, const std::string& name) {
+SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& result,
+                                int num_timesteps, Benchmark benchmark, const std::string& name) {
   LDT_CHECK(num_timesteps >= 0, "negative sequence length");
   const bool remove_distractors = benchmark != Benchmark::kMOT15;
   std::vector<int> distractor_classes = {2, 7, 8, 12};
   if (benchmark == Benchmark::kMOT20) distractor_classes.push_back(6);
   const auto is_distractor = [&](int c) {
-    return std::find(distractor_classes.begin(), distractor_classes.end(), c) != distractor_classes.end();
+    return std::find(distractor_classes.begin(), distractor_classes.end(), c) !=
+           distractor_classes.end();
   };
   constexpr int kPedestrian = 1;
 
@@ -143,7 +149,8 @@ SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& resu
         const mot::MotRow& row = gt.rows[g[i]];
         if (row.object_class < 1 || row.object_class > 13) {
           throw InputError(gt.path + ":" + std::to_string(row.line) + ": gt class " +
-                           std::to_string(row.object_class) + " is not a MOTChallenge class (1..13); " +
+                           std::to_string(row.object_class) +
+                           " is not a MOTChallenge class (1..13); " +
                            "use --benchmark MOT15 for data without classes");
         }
       }
@@ -153,7 +160,8 @@ SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& resu
         neg[k] = -s;
       }
       for (const auto& [i, j] : AssignGainfulPairs(neg, ng, nr)) {
-        if (-neg[static_cast<size_t>(i) * nr + j] > 0.0 + kEps && is_distractor(gt.rows[g[i]].object_class))
+        if (-neg[static_cast<size_t>(i) * nr + j] > 0.0 + kEps &&
+            is_distractor(gt.rows[g[i]].object_class))
           remove_tracker[j] = 1;
       }
     }
@@ -165,7 +173,8 @@ SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& resu
     for (int i = 0; i < ng; ++i) {
       const mot::MotRow& row = gt.rows[g[i]];
       const bool zero_marked = static_cast<long long>(row.conf) == 0;
-      const bool keep = remove_distractors ? (!zero_marked && row.object_class == kPedestrian) : !zero_marked;
+      const bool keep =
+          remove_distractors ? (!zero_marked && row.object_class == kPedestrian) : !zero_marked;
       if (keep) keep_gt.push_back(i);
     }
     for (int j = 0; j < nr; ++j)

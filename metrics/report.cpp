@@ -9,9 +9,9 @@ namespace ldt::metrics {
 namespace {
 
 // fields written as integers (TrackEval's integer fields; Frag is a float there)
-const std::set<std::string> kIntegerFields = {"CLR_TP", "CLR_FN", "CLR_FP", "IDSW", "MT",   "PT",     "ML",
-                                              "CLR_Frames", "IDTP", "IDFN", "IDFP", "Dets", "GT_Dets", "IDs",
-                                              "GT_IDs"};
+const std::set<std::string> kIntegerFields = {"CLR_TP", "CLR_FN", "CLR_FP",     "IDSW", "MT",
+                                              "PT",     "ML",     "CLR_Frames", "IDTP", "IDFN",
+                                              "IDFP",   "Dets",   "GT_Dets",    "IDs",  "GT_IDs"};
 
 std::string Full(double v) {
   char buf[64];
@@ -48,30 +48,53 @@ std::vector<std::pair<std::string, double>> ScalarFields(const SequenceMetrics& 
   const IdentityResult& i = m.identity;
   const HotaResult& h = m.hota;
   return {
-      {"MOTA", c.MOTA},       {"MOTP", c.MOTP},
-      {"MODA", c.MODA},       {"CLR_Re", c.CLR_Re},
-      {"CLR_Pr", c.CLR_Pr},   {"MTR", c.MTR},
-      {"PTR", c.PTR},         {"MLR", c.MLR},
-      {"sMOTA", c.sMOTA},     {"CLR_F1", c.CLR_F1},
-      {"FP_per_frame", c.FP_per_frame}, {"MOTAL", c.MOTAL},
-      {"MOTP_sum", c.MOTP_sum}, {"CLR_TP", c.CLR_TP},
-      {"CLR_FN", c.CLR_FN},   {"CLR_FP", c.CLR_FP},
-      {"IDSW", c.IDSW},       {"MT", c.MT},
-      {"PT", c.PT},           {"ML", c.ML},
-      {"Frag", c.Frag},       {"CLR_Frames", c.CLR_Frames},
-      {"MOTP_dist", 1.0 - c.MOTP}, {"MOTP*", MotpStar(c)},
-      {"IDF1", i.IDF1},       {"IDR", i.IDR},
-      {"IDP", i.IDP},         {"IDTP", i.IDTP},
-      {"IDFN", i.IDFN},       {"IDFP", i.IDFP},
-      {"HOTA", AlphaMean(h.HOTA)}, {"DetA", AlphaMean(h.DetA)},
-      {"AssA", AlphaMean(h.AssA)}, {"DetRe", AlphaMean(h.DetRe)},
-      {"DetPr", AlphaMean(h.DetPr)}, {"AssRe", AlphaMean(h.AssRe)},
-      {"AssPr", AlphaMean(h.AssPr)}, {"LocA", AlphaMean(h.LocA)},
-      {"OWTA", AlphaMean(h.OWTA)}, {"HOTA(0)", h.HOTA0},
-      {"LocA(0)", h.LocA0},   {"HOTALocA(0)", h.HOTALocA0},
+      {"MOTA", c.MOTA},
+      {"MOTP", c.MOTP},
+      {"MODA", c.MODA},
+      {"CLR_Re", c.CLR_Re},
+      {"CLR_Pr", c.CLR_Pr},
+      {"MTR", c.MTR},
+      {"PTR", c.PTR},
+      {"MLR", c.MLR},
+      {"sMOTA", c.sMOTA},
+      {"CLR_F1", c.CLR_F1},
+      {"FP_per_frame", c.FP_per_frame},
+      {"MOTAL", c.MOTAL},
+      {"MOTP_sum", c.MOTP_sum},
+      {"CLR_TP", c.CLR_TP},
+      {"CLR_FN", c.CLR_FN},
+      {"CLR_FP", c.CLR_FP},
+      {"IDSW", c.IDSW},
+      {"MT", c.MT},
+      {"PT", c.PT},
+      {"ML", c.ML},
+      {"Frag", c.Frag},
+      {"CLR_Frames", c.CLR_Frames},
+      {"MOTP_dist", 1.0 - c.MOTP},
+      {"MOTP*", MotpStar(c)},
+      {"IDF1", i.IDF1},
+      {"IDR", i.IDR},
+      {"IDP", i.IDP},
+      {"IDTP", i.IDTP},
+      {"IDFN", i.IDFN},
+      {"IDFP", i.IDFP},
+      {"HOTA", AlphaMean(h.HOTA)},
+      {"DetA", AlphaMean(h.DetA)},
+      {"AssA", AlphaMean(h.AssA)},
+      {"DetRe", AlphaMean(h.DetRe)},
+      {"DetPr", AlphaMean(h.DetPr)},
+      {"AssRe", AlphaMean(h.AssRe)},
+      {"AssPr", AlphaMean(h.AssPr)},
+      {"LocA", AlphaMean(h.LocA)},
+      {"OWTA", AlphaMean(h.OWTA)},
+      {"HOTA(0)", h.HOTA0},
+      {"LocA(0)", h.LocA0},
+      {"HOTALocA(0)", h.HOTALocA0},
       {"HOTA_alpha0.5", h.HOTA[9]},
-      {"Dets", m.count.Dets}, {"GT_Dets", m.count.GT_Dets},
-      {"IDs", m.count.IDs},   {"GT_IDs", m.count.GT_IDs},
+      {"Dets", m.count.Dets},
+      {"GT_Dets", m.count.GT_Dets},
+      {"IDs", m.count.IDs},
+      {"GT_IDs", m.count.GT_IDs},
   };
 }
 
@@ -143,8 +166,9 @@ std::string BreakdownToCsv(const EvaluationReport& r) {
   out << "seq,group,bin,gt_rows,TP,FN,IDSW,recall,MOTP,MOTP*\n";
   const auto rows = [&](const std::string& seq, const std::vector<BinStats>& bins) {
     for (const auto& b : bins)
-      out << seq << "," << b.group << "," << b.bin << "," << b.gt_rows << "," << b.TP << "," << b.FN << ","
-          << b.IDSW << "," << Full(b.Recall()) << "," << Full(b.Motp()) << "," << Full(b.MotpStar()) << "\n";
+      out << seq << "," << b.group << "," << b.bin << "," << b.gt_rows << "," << b.TP << "," << b.FN
+          << "," << b.IDSW << "," << Full(b.Recall()) << "," << Full(b.Motp()) << ","
+          << Full(b.MotpStar()) << "\n";
   };
   for (const auto& s : r.sequences) rows(s.metrics.name, s.bins);
   rows(kCombinedName, r.combined_bins);
@@ -155,11 +179,12 @@ std::string FormatReportTable(const EvaluationReport& r) {
   std::ostringstream out;
   size_t name_w = 12;
   for (const auto& s : r.sequences) name_w = std::max(name_w, s.metrics.name.size() + 1);
-  const std::vector<std::string> pct = {"HOTA", "DetA", "AssA", "LocA", "MOTA", "MOTP", "MOTP*", "IDF1", "IDP",
-                                        "IDR",  "CLR_Re", "CLR_Pr"};
-  const std::vector<std::string> cnt = {"CLR_TP", "CLR_FN", "CLR_FP", "IDSW", "Frag", "MT", "PT", "ML", "GT_IDs", "IDs"};
-  out << "benchmark " << BenchmarkName(r.benchmark) << (r.tracker.empty() ? "" : ", tracker " + r.tracker)
-      << " (ratios in %)\n";
+  const std::vector<std::string> pct = {"HOTA",  "DetA", "AssA", "LocA", "MOTA",   "MOTP",
+                                        "MOTP*", "IDF1", "IDP",  "IDR",  "CLR_Re", "CLR_Pr"};
+  const std::vector<std::string> cnt = {"CLR_TP", "CLR_FN", "CLR_FP", "IDSW",   "Frag",
+                                        "MT",     "PT",     "ML",     "GT_IDs", "IDs"};
+  out << "benchmark " << BenchmarkName(r.benchmark)
+      << (r.tracker.empty() ? "" : ", tracker " + r.tracker) << " (ratios in %)\n";
   out << std::string(name_w, ' ').replace(0, 3, "seq");
   for (const auto& f : pct) out << std::string(f.size() < 7 ? 7 - f.size() : 0, ' ') << f << " ";
   for (const auto& f : cnt) out << std::string(f.size() < 7 ? 7 - f.size() : 0, ' ') << f << " ";
@@ -187,8 +212,9 @@ std::string FormatReportTable(const EvaluationReport& r) {
       std::string g = b.group, n = b.bin;
       g.resize(std::max<size_t>(g.size() + 1, 12), ' ');
       n.resize(std::max<size_t>(n.size() + 1, 11), ' ');
-      out << g << n << Cell(b.gt_rows, 9, 0) << Cell(b.TP, 8, 0) << Cell(b.FN, 8, 0) << Cell(b.IDSW, 8, 0)
-          << Cell(100 * b.Recall(), 9, 2) << Cell(100 * b.Motp(), 8, 2) << Cell(100 * b.MotpStar(), 8, 2) << "\n";
+      out << g << n << Cell(b.gt_rows, 9, 0) << Cell(b.TP, 8, 0) << Cell(b.FN, 8, 0)
+          << Cell(b.IDSW, 8, 0) << Cell(100 * b.Recall(), 9, 2) << Cell(100 * b.Motp(), 8, 2)
+          << Cell(100 * b.MotpStar(), 8, 2) << "\n";
     }
   }
   return out.str();

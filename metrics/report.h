@@ -22,7 +22,8 @@ nlohmann::json SequenceToJson(const SequenceMetrics& m, Benchmark benchmark);
 /// "breakdown": {<seq>|"COMBINED_SEQ": [bins]} (with breakdown only)}.
 nlohmann::json ReportToJson(const EvaluationReport& report);
 
-/// CSV: header "seq,<fields>" and one row per sequence, then COMBINED_SEQ; values at full precision.
+/// CSV: header "seq,<fields>" and one row per sequence, then COMBINED_SEQ; values at full
+/// precision.
 std::string ReportToCsv(const EvaluationReport& report);
 
 /// CSV of the breakdown bins: seq,group,bin,gt_rows,TP,FN,IDSW,recall,MOTP,MOTP*.

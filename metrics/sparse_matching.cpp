@@ -144,7 +144,8 @@ class AugmentingPaths {
 
 }  // namespace
 
-SparseMatching MaxWeightMatching(int num_left, int num_right, const std::vector<WeightedEdge>& edges) {
+SparseMatching MaxWeightMatching(int num_left, int num_right,
+                                 const std::vector<WeightedEdge>& edges) {
   LDT_CHECK(num_left >= 0 && num_right >= 0, "negative node count");
   const CostGraph g = BuildCostGraph(num_left, num_right, edges);
   AugmentingPaths paths(g);

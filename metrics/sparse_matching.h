@@ -26,6 +26,7 @@ struct SparseMatching {
 /// left node also owning a private "stay unmatched" edge, so every left node is placed once and
 /// each search only visits the part of the graph its alternating paths reach. Integer weights
 /// (Identity's co-occurrence counts) give an exact total.
-SparseMatching MaxWeightMatching(int num_left, int num_right, const std::vector<WeightedEdge>& edges);
+SparseMatching MaxWeightMatching(int num_left, int num_right,
+                                 const std::vector<WeightedEdge>& edges);
 
 }  // namespace ldt::metrics

@@ -13,7 +13,8 @@ namespace ldt::metrics {
 /// State of one gt id in one frame.
 enum class TimelineState : unsigned char { kAbsent = 0, kTracked = 1, kSwitched = 2, kMissed = 3 };
 
-/// states[gt index][timestep]; gt_ids[gt index] is the id in the file (rows in increasing id order).
+/// states[gt index][timestep]; gt_ids[gt index] is the id in the file (rows in increasing id
+/// order).
 struct Timeline {
   std::vector<long long> gt_ids;
   std::vector<std::vector<TimelineState>> states;
@@ -23,11 +24,13 @@ struct Timeline {
 Timeline BuildTimeline(const SequenceData& data, const ClearDetail& detail);
 
 /// Draws the timeline as PNG bytes: `title` on top, a legend, id labels on the left; at most
-/// `max_width_px` frame columns (frames are merged, worst state shown: switched > missed > tracked).
+/// `max_width_px` frame columns (frames are merged, worst state shown: switched > missed >
+/// tracked).
 std::vector<unsigned char> RenderTimelinePng(const Timeline& timeline, const std::string& title,
                                              int max_width_px = 1600);
 
 /// Renders and writes the PNG atomically to `path`.
-void WriteTimelinePng(const std::filesystem::path& path, const Timeline& timeline, const std::string& title);
+void WriteTimelinePng(const std::filesystem::path& path, const Timeline& timeline,
+                      const std::string& title);
 
 }  // namespace ldt::metrics

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <string_view>
 
@@ -14,10 +14,12 @@ namespace ldt::mot {
 namespace {
 
 constexpr size_t kMaxColumns = 10;
-const char* const kColumnNames[] = {"frame", "id",     "left",  "top",        "width",
+const char* const kColumnNames[] = {"frame",  "id",   "left",  "top",        "width",
                                     "height", "conf", "class", "visibility", "z"};
 
-bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+bool IsSpace(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
 
 std::string_view TrimView(std::string_view v) {
   while (!v.empty() && IsSpace(v.front())) v.remove_prefix(1);
@@ -38,12 +40,15 @@ size_t SplitRow(std::string_view line, std::string_view* fields) {
     size_t begin = 0;
     while (true) {
       const size_t comma = line.find(',', begin);
-      add(TrimView(line.substr(begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin)));
+      add(TrimView(line.substr(
+          begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin)));
       if (comma == std::string_view::npos) break;
       begin = comma + 1;
     }
-    if (n > 0 && n <= kMaxColumns && fields[n - 1].empty()) --n;
-    else if (n > kMaxColumns && line.back() == ',') --n;
+    if (n > 0 && n <= kMaxColumns && fields[n - 1].empty())
+      --n;
+    else if (n > kMaxColumns && line.back() == ',')
+      --n;
   } else {
     size_t k = 0;
     while (k < line.size()) {
@@ -60,7 +65,7 @@ size_t SplitRow(std::string_view line, std::string_view* fields) {
 // as an exact integer divided by an exact power of ten, one correctly rounded division, so the
 // value equals strtod's. False for anything else (the caller falls back to from_chars).
 bool ParsePlainDecimal(std::string_view f, double* out) {
-  static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7,
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                       1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
   size_t k = 0;
   const bool negative = k < f.size() && f[k] == '-';
@@ -103,7 +108,8 @@ std::optional<double> ToDouble(std::string_view f) {
 }
 
 // a value that must be a whole number (written as "3" or "3.0"); `value` is its double
-long long ToWhole(std::string_view text, double value, const char* what, const std::string& name, int line) {
+long long ToWhole(std::string_view text, double value, const char* what, const std::string& name,
+                  int line) {
   long long i = 0;
   std::string_view t = !text.empty() && text.front() == '+' ? text.substr(1) : text;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), i);
@@ -120,8 +126,8 @@ void CheckUniqueIds(const MotFile& file) {
   // in frame order (as written by every tool), a counting sort otherwise
   std::vector<int> order;
   std::vector<int> start;
-  const bool sorted = std::is_sorted(rows.begin(), rows.end(),
-                                     [](const MotRow& a, const MotRow& b) { return a.frame < b.frame; });
+  const bool sorted = std::is_sorted(
+      rows.begin(), rows.end(), [](const MotRow& a, const MotRow& b) { return a.frame < b.frame; });
   if (!sorted) {
     start.assign(static_cast<size_t>(file.max_frame) + 2, 0);
     for (const MotRow& r : rows) ++start[r.frame + 1];
@@ -178,7 +184,11 @@ MotFile ParseMotText(const std::string& text, const std::string& name, MotFileKi
   file.path = name;
   {  // one row per line at most: reserve once (memchr counts far faster than a byte loop)
     size_t lines = 1;
-    for (const char* p = text.data(); (p = static_cast<const char*>(std::memchr(p, '\n', text.data() + text.size() - p))) != nullptr; ++p) ++lines;
+    for (const char* p = text.data();
+         (p = static_cast<const char*>(std::memchr(p, '\n', text.data() + text.size() - p))) !=
+         nullptr;
+         ++p)
+      ++lines;
     file.rows.reserve(lines);
   }
   std::string_view f[kMaxColumns];
@@ -187,31 +197,37 @@ MotFile ParseMotText(const std::string& text, const std::string& name, MotFileKi
   int line_no = 0;
   for (size_t pos = 0; pos < all.size();) {
     const size_t nl = all.find('\n', pos);
-    const std::string_view line = TrimView(all.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos));
+    const std::string_view line =
+        TrimView(all.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos));
     pos = nl == std::string_view::npos ? all.size() : nl + 1;
     ++line_no;
     if (line.empty()) continue;
     const size_t n = SplitRow(line, f);
     if (n < min_cols || n > kMaxColumns) {
       Fail(name, line_no,
-           "malformed row: " + std::to_string(n) + " columns, expected " + std::to_string(min_cols) +
-               " to " + std::to_string(kMaxColumns) +
+           "malformed row: " + std::to_string(n) + " columns, expected " +
+               std::to_string(min_cols) + " to " + std::to_string(kMaxColumns) +
                (is_gt    ? " (frame,id,left,top,width,height,conf,class[,visibility[,z]])"
-            : is_det ? " (frame,id,left,top,width,height,score[,x,y,z])"
-                     : " (frame,id,left,top,width,height[,conf[,x,y,z]])"));
+                : is_det ? " (frame,id,left,top,width,height,score[,x,y,z])"
+                         : " (frame,id,left,top,width,height[,conf[,x,y,z]])"));
     }
     // every column must be a finite number (TrackEval converts the whole row to float)
     for (size_t c = 0; c < n; ++c) {
       const auto d = ToDouble(f[c]);
-      if (!d) Fail(name, line_no, std::string("malformed row: ") + kColumnNames[c] + " '" + std::string(f[c]) + "' is not a number");
+      if (!d)
+        Fail(name, line_no,
+             std::string("malformed row: ") + kColumnNames[c] + " '" + std::string(f[c]) +
+                 "' is not a number");
       if (!std::isfinite(*d)) Fail(name, line_no, std::string(kColumnNames[c]) + " is NaN or inf");
       v[c] = *d;
     }
     MotRow row;
     row.line = line_no;
     const long long frame = ToWhole(f[0], v[0], "frame", name, line_no);
-    if (frame < 1) Fail(name, line_no, "frame " + std::to_string(frame) + " is below 1 (frames are 1-based)");
-    if (frame > 100000000) Fail(name, line_no, "frame " + std::to_string(frame) + " is implausibly large");
+    if (frame < 1)
+      Fail(name, line_no, "frame " + std::to_string(frame) + " is below 1 (frames are 1-based)");
+    if (frame > 100000000)
+      Fail(name, line_no, "frame " + std::to_string(frame) + " is implausibly large");
     row.frame = static_cast<int>(frame);
     row.id = ToWhole(f[1], v[1], "id", name, line_no);
     row.box = tracker::Box{v[2], v[3], v[4], v[5]};

@@ -1,6 +1,7 @@
 #pragma once
-// MOTChallenge text files (ground truth gt.txt and tracker results <seq>.txt), read with validation.
-// Row: frame, id, left, top, width, height, conf, class|x, visibility|y, z  (px, 1-based frames).
+// MOTChallenge text files (ground truth gt.txt and tracker results <seq>.txt), read with
+// validation. Row: frame, id, left, top, width, height, conf, class|x, visibility|y, z  (px,
+// 1-based frames).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,20 +17,21 @@ enum class MotFileKind { kGroundTruth, kResult, kDetections };
 
 /// One row of a MOTChallenge file, as TrackEval reads it.
 struct MotRow {
-  long long id = 0;            // object / track id as written
-  tracker::Box box;            // px
-  double conf = 1.0;           // column 7 (gt: 0 = ignore); results with 6 columns get 1
-  double visibility = -1.0;    // column 9 when present (gt visibility ratio), else -1
-  int frame = 0;               // 1-based timestep
-  int object_class = 1;        // column 8 truncated to int (TrackEval's class); results with < 8 columns get 1
-  int line = 0;                // 1-based line number in the file
+  long long id = 0;          // object / track id as written
+  tracker::Box box;          // px
+  double conf = 1.0;         // column 7 (gt: 0 = ignore); results with 6 columns get 1
+  double visibility = -1.0;  // column 9 when present (gt visibility ratio), else -1
+  int frame = 0;             // 1-based timestep
+  int object_class =
+      1;         // column 8 truncated to int (TrackEval's class); results with < 8 columns get 1
+  int line = 0;  // 1-based line number in the file
 };
 
 /// All rows of one file, in file order.
 struct MotFile {
-  std::string path;            // for messages
+  std::string path;  // for messages
   std::vector<MotRow> rows;
-  int max_frame = 0;           // largest frame seen (0 when empty)
+  int max_frame = 0;  // largest frame seen (0 when empty)
 };
 
 /// Parses MOTChallenge text. `name` is used in messages ("<name>:<line>: ..."). Comma-separated

@@ -20,7 +20,8 @@ inline int GroundTruthClass(double visibility, double min_visibility) {
 
 /// Appends a tracker result / detection row "frame,id,left,top,width,height,score,-1,-1,-1\n"
 /// (frame 1-based, box in px).
-void AppendResultRow(std::string* out, int frame, long long id, const tracker::Box& box, double score);
+void AppendResultRow(std::string* out, int frame, long long id, const tracker::Box& box,
+                     double score);
 
 /// Appends a ground-truth row "frame,id,left,top,width,height,conf,class,visibility\n" with conf 0
 /// for distractors and 1 otherwise.

@@ -61,7 +61,8 @@ SeqInfo ParseSeqInfo(const std::string& text, const std::string& name) {
 }
 
 SeqInfo ReadSeqInfo(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path.string() + ": seqinfo.ini missing");
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError(path.string() + ": seqinfo.ini missing");
   return ParseSeqInfo(ReadFile(path), path.string());
 }
 
@@ -82,7 +83,8 @@ std::string FormatSeqInfo(const SeqInfo& info) {
   char fps[32];
   std::snprintf(fps, sizeof(fps), "%g", info.frame_rate);
   return "[Sequence]\nname=" + info.name + "\nimDir=" + info.image_dir + "\nframeRate=" + fps +
-         "\nseqLength=" + std::to_string(info.seq_length) + "\nimWidth=" + std::to_string(info.image_width) +
+         "\nseqLength=" + std::to_string(info.seq_length) +
+         "\nimWidth=" + std::to_string(info.image_width) +
          "\nimHeight=" + std::to_string(info.image_height) + "\nimExt=" + info.image_ext + "\n";
 }
 

@@ -7,15 +7,23 @@
 namespace ldt::mot {
 namespace fs = std::filesystem;
 
-fs::path GroundTruthPath(const fs::path& sequence) { return sequence / "gt" / "gt.txt"; }
-fs::path SeqInfoPath(const fs::path& sequence) { return sequence / "seqinfo.ini"; }
-fs::path DetectionsPath(const fs::path& sequence) { return sequence / "det" / "det.txt"; }
+fs::path GroundTruthPath(const fs::path& sequence) {
+  return sequence / "gt" / "gt.txt";
+}
+fs::path SeqInfoPath(const fs::path& sequence) {
+  return sequence / "seqinfo.ini";
+}
+fs::path DetectionsPath(const fs::path& sequence) {
+  return sequence / "det" / "det.txt";
+}
 
-std::vector<fs::path> FindSequenceFolders(const fs::path& root, const std::vector<std::string>& markers) {
+std::vector<fs::path> FindSequenceFolders(const fs::path& root,
+                                          const std::vector<std::string>& markers) {
   LDT_CHECK(!markers.empty(), "no sequence marker");
   if (!fs::is_directory(root)) throw InputError(root.string() + ": no such data folder");
   const auto is_sequence = [&](const fs::path& dir) {
-    return std::any_of(markers.begin(), markers.end(), [&](const std::string& m) { return fs::exists(dir / m); });
+    return std::any_of(markers.begin(), markers.end(),
+                       [&](const std::string& m) { return fs::exists(dir / m); });
   };
   if (is_sequence(root)) return {root};
   std::vector<fs::path> found;

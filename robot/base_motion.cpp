@@ -173,7 +173,9 @@ struct MotionState {
   BaseVelocity2D velocity;
 };
 
-MotionState Evaluate(const StillMotion& m, double) { return {m.pose, {}}; }
+MotionState Evaluate(const StillMotion& m, double) {
+  return {m.pose, {}};
+}
 
 MotionState Evaluate(const TranslationMotion& m, double t) {
   MotionState state;
@@ -344,7 +346,9 @@ void BaseMotionSpec::ValidateOrThrow(const std::string& path_prefix) const {
   throw InputError(text);
 }
 
-BasePose2D BasePoseAt(const BaseMotionSpec& spec, double t) { return EvaluateSpec(spec, t).pose; }
+BasePose2D BasePoseAt(const BaseMotionSpec& spec, double t) {
+  return EvaluateSpec(spec, t).pose;
+}
 
 BaseVelocity2D BaseVelocityAt(const BaseMotionSpec& spec, double t) {
   return EvaluateSpec(spec, t).velocity;

@@ -8,18 +8,14 @@ namespace ldt::robot {
 Eigen::Matrix3d RotationCameraToOptical() {
   // x_O = right = -y_C, y_O = down = -z_C, z_O = forward = x_C
   Eigen::Matrix3d R_CO;
-  R_CO << 0, 0, 1,
-         -1, 0, 0,
-          0, -1, 0;
+  R_CO << 0, 0, 1, -1, 0, 0, 0, -1, 0;
   return R_CO;
 }
 
 Eigen::Matrix3d RotationCameraToMujoco() {
   // x_M = right = -y_C, y_M = up = z_C, z_M = back = -x_C
   Eigen::Matrix3d R_CM;
-  R_CM << 0, 0, -1,
-         -1, 0, 0,
-          0, 1, 0;
+  R_CM << 0, 0, -1, -1, 0, 0, 0, 1, 0;
   return R_CM;
 }
 
@@ -31,9 +27,7 @@ Eigen::Isometry3d CameraSpec::X_BO() const {
 
 Eigen::Matrix3d CameraSpec::IntrinsicMatrix() const {
   Eigen::Matrix3d K;
-  K << fx, 0, cx,
-       0, fy, cy,
-       0, 0, 1;
+  K << fx, 0, cx, 0, fy, cy, 0, 0, 1;
   return K;
 }
 

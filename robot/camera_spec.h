@@ -24,23 +24,23 @@ Eigen::Matrix3d RotationCameraToMujoco();
 
 /// A camera of the robot, as loaded from a urdfdom <sensor> element.
 struct CameraSpec {
-  std::string name;      ///< sensor name ("front", "left", "back", "right" on the default robot)
-  std::string link;      ///< the link the sensor is attached to (parent_link_name)
-  int width = 640;       ///< image width (px)
-  int height = 480;      ///< image height (px)
+  std::string name;  ///< sensor name ("front", "left", "back", "right" on the default robot)
+  std::string link;  ///< the link the sensor is attached to (parent_link_name)
+  int width = 640;   ///< image width (px)
+  int height = 480;  ///< image height (px)
   double hfov = 1.5707963267948966;  ///< horizontal field of view (rad), in (0, pi)
-  double near = 0.05;    ///< near clip distance (m)
-  double far = 30.0;     ///< far clip distance (m)
-  double rate_hz = 30.0; ///< frame rate (Hz)
+  double near = 0.05;                ///< near clip distance (m)
+  double far = 30.0;                 ///< far clip distance (m)
+  double rate_hz = 30.0;             ///< frame rate (Hz)
   /// Pose of the camera frame C (REP-103: x forward) in the robot base frame B (the root link),
   /// composed through the kinematic tree with every joint at zero.
   Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
   /// Pose of the camera frame C in its link frame L (from the sensor <origin>).
   Eigen::Isometry3d X_LC = Eigen::Isometry3d::Identity();
-  double fx = 320.0;     ///< focal length along u (px)
-  double fy = 320.0;     ///< focal length along v (px), equal to fx (square pixels)
-  double cx = 320.0;     ///< principal point u (px) = width / 2
-  double cy = 240.0;     ///< principal point v (px) = height / 2
+  double fx = 320.0;                    ///< focal length along u (px)
+  double fy = 320.0;                    ///< focal length along v (px), equal to fx (square pixels)
+  double cx = 320.0;                    ///< principal point u (px) = width / 2
+  double cy = 240.0;                    ///< principal point v (px) = height / 2
   double fovy_deg = 73.73979529168804;  ///< vertical field of view (deg), MuJoCo's camera fovy
 
   /// Pose of the optical frame O (z forward, x right, y down) in the base frame.

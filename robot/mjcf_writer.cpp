@@ -38,7 +38,9 @@ std::string Channel(double value) {
 }
 
 // a pose coordinate, with rounding noise of trigonometry (|v| < 1e-15) written as 0
-std::string Coord(double value) { return Num(std::abs(value) < 1e-15 ? 0.0 : value); }
+std::string Coord(double value) {
+  return Num(std::abs(value) < 1e-15 ? 0.0 : value);
+}
 
 std::string Vec(const Eigen::Vector3d& v) {
   return Coord(v.x()) + " " + Coord(v.y()) + " " + Coord(v.z());
@@ -156,7 +158,9 @@ void WriteBody(const RobotModel& robot, const LinkSpec& link, const LinkSpec* pa
 
 }  // namespace
 
-std::string RobotRootBodyName(const std::string& prefix) { return prefix + "base"; }
+std::string RobotRootBodyName(const std::string& prefix) {
+  return prefix + "base";
+}
 
 std::string RobotBodyMjcf(const RobotModel& robot, const std::string& prefix) {
   LDT_CHECK(!robot.links.empty(), "robot " << robot.name << " has no links");

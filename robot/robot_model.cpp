@@ -63,7 +63,9 @@ class Problems {
   std::vector<std::string> lines_;
 };
 
-std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
+std::string Quoted(const std::string& s) {
+  return "\"" + s + "\"";
+}
 
 std::string Attribute(const TiXmlElement* element, const char* name) {
   const char* value = element->Attribute(name);
@@ -79,20 +81,29 @@ std::string NumberText(double value) {
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
-                                  pose.rotation.z).normalized().toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
   return X;
 }
 
 std::string JointTypeName(int type) {
   switch (type) {
-    case urdf::Joint::REVOLUTE: return "revolute";
-    case urdf::Joint::CONTINUOUS: return "continuous";
-    case urdf::Joint::PRISMATIC: return "prismatic";
-    case urdf::Joint::FLOATING: return "floating";
-    case urdf::Joint::PLANAR: return "planar";
-    case urdf::Joint::FIXED: return "fixed";
-    default: return "unknown";
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    default:
+      return "unknown";
   }
 }
 
@@ -180,9 +191,10 @@ bool ParseCameraSensor(const TiXmlElement* element, const std::string& robot_nam
   const std::string urdfdom_says = log->Take();
   const auto urdf_camera = std::dynamic_pointer_cast<urdf::Camera>(sensor.sensor);
   if (!parsed || urdf_camera == nullptr) {
-    problems->Add(element, what + ": not a valid camera sensor (expected <camera><image width= "
-                  "height= format= hfov= near= far=/></camera>)" +
-                  (urdfdom_says.empty() ? "" : ": urdfdom: " + urdfdom_says));
+    problems->Add(element, what +
+                               ": not a valid camera sensor (expected <camera><image width= "
+                               "height= format= hfov= near= far=/></camera>)" +
+                               (urdfdom_says.empty() ? "" : ": urdfdom: " + urdfdom_says));
     return false;
   }
   bool ok = true;
@@ -205,8 +217,8 @@ bool ParseCameraSensor(const TiXmlElement* element, const std::string& robot_nam
     }
   }
   if (!(urdf_camera->hfov > 0.0 && urdf_camera->hfov < M_PI)) {
-    problems->Add(image, what + ": hfov must be in (0, pi) rad, got " +
-                             NumberText(urdf_camera->hfov));
+    problems->Add(image,
+                  what + ": hfov must be in (0, pi) rad, got " + NumberText(urdf_camera->hfov));
     ok = false;
   }
   if (!(urdf_camera->near > 0.0)) {
@@ -318,8 +330,8 @@ RobotModel LoadRobotModel(const std::string& urdf_xml, const std::string& source
   document.Parse(urdf_xml.c_str());
   if (document.Error()) {
     throw InputError(source_name + ":" + std::to_string(document.ErrorRow()) + ":" +
-                     std::to_string(document.ErrorCol()) + ": malformed XML: " +
-                     document.ErrorDesc());
+                     std::to_string(document.ErrorCol()) +
+                     ": malformed XML: " + document.ErrorDesc());
   }
   const TiXmlElement* robot = document.RootElement();
   if (robot == nullptr || std::string(robot->Value()) != "robot") {

@@ -18,9 +18,9 @@ struct Geometry {
   enum class Type { kBox, kCylinder, kSphere, kMesh };
   Type type = Type::kBox;
   Eigen::Vector3d box_size = Eigen::Vector3d::Zero();  ///< full box extents x, y, z (m)
-  double radius = 0.0;         ///< cylinder / sphere radius (m)
-  double length = 0.0;         ///< cylinder length along z (m)
-  std::string mesh_filename;   ///< mesh file name as written in the URDF
+  double radius = 0.0;                                 ///< cylinder / sphere radius (m)
+  double length = 0.0;                                 ///< cylinder length along z (m)
+  std::string mesh_filename;                           ///< mesh file name as written in the URDF
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
 };
 
@@ -28,7 +28,7 @@ struct Geometry {
 struct VisualSpec {
   Eigen::Isometry3d X_LG = Eigen::Isometry3d::Identity();  ///< geometry pose in the link frame
   Geometry geometry;
-  std::string material;  ///< material name ("" when none)
+  std::string material;                                        ///< material name ("" when none)
   Eigen::Vector4d rgba = Eigen::Vector4d(0.7, 0.7, 0.7, 1.0);  ///< colour (grey when none given)
 };
 
@@ -53,12 +53,12 @@ struct JointSpec {
 
 /// The loaded robot.
 struct RobotModel {
-  std::string name;                ///< <robot name=...>
-  std::string source_name;         ///< file name (or "<default>") the URDF came from
-  std::string root_link;           ///< the base frame B
-  std::vector<LinkSpec> links;     ///< parents before children (depth-first from the root)
-  std::vector<JointSpec> joints;   ///< in the same order as their child links
-  std::vector<CameraSpec> cameras; ///< in the order of the <sensor> elements
+  std::string name;                 ///< <robot name=...>
+  std::string source_name;          ///< file name (or "<default>") the URDF came from
+  std::string root_link;            ///< the base frame B
+  std::vector<LinkSpec> links;      ///< parents before children (depth-first from the root)
+  std::vector<JointSpec> joints;    ///< in the same order as their child links
+  std::vector<CameraSpec> cameras;  ///< in the order of the <sensor> elements
 
   /// The link called name; throws ldt::InputError naming the robot when there is none.
   const LinkSpec& Link(const std::string& name) const;

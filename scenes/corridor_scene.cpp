@@ -19,9 +19,9 @@ SceneDescription BuildHallway(const std::string& name, const SceneOptions& optio
   SceneBuilder b(name, options);
   b.AddStandardMaterials();
   const std::string wall = dark ? material::kWallDark : material::kWallGrey;
-  const double c = kHalfWidth + kThickness / 2;   // wall centre line
-  const double e = kHalfLength + kThickness;      // wall ends overlap the end walls
-  const double back = c + kAlcoveDepth;           // alcove back wall centre line
+  const double c = kHalfWidth + kThickness / 2;  // wall centre line
+  const double e = kHalfLength + kThickness;     // wall ends overlap the end walls
+  const double back = c + kAlcoveDepth;          // alcove back wall centre line
 
   // long walls with one alcove each: north alcove x in [-3, -1], south alcove x in [3, 5]
   b.AddWall(-e, c, -3.0, c, kThickness, kWallHeight, wall);
@@ -41,7 +41,8 @@ SceneDescription BuildHallway(const std::string& name, const SceneOptions& optio
             kWallHeight, wall);
 
   const double min_y = -kHalfWidth - kAlcoveDepth, max_y = kHalfWidth + kAlcoveDepth;
-  b.AddFloor(-kHalfLength, min_y, kHalfLength, max_y, dark ? material::kCarpet : material::kFloorTile);
+  b.AddFloor(-kHalfLength, min_y, kHalfLength, max_y,
+             dark ? material::kCarpet : material::kFloorTile);
   b.AddCeiling(-kHalfLength, min_y, kHalfLength, max_y, kWallHeight, material::kCeiling);
 
   // doors on the wall faces (visual: the walls are the obstacles)

@@ -51,7 +51,8 @@ int AddRoundTable(SceneBuilder& b, double x, double y, double radius, double hei
                   const std::string& material) {
   const std::string name = b.NextName("table");
   b.AddCylinder(name + "_top", x, y, height - 0.025, radius, 0.025, material);
-  b.AddCylinder(name + "_post", x, y, (height - 0.05) / 2, 0.06, (height - 0.05) / 2, material::kMetal);
+  b.AddCylinder(name + "_post", x, y, (height - 0.05) / 2, 0.06, (height - 0.05) / 2,
+                material::kMetal);
   // a round top's footprint: the square inscribed between the circle and its bounding box
   const double half = radius * 0.9;
   return b.AddObstacle(MakeFootprint(x, y, 0.0, half, half, height, "table"));
@@ -84,8 +85,8 @@ void AddBench(SceneBuilder& b, double x, double y, double yaw, double length, in
   b.AddBox(name + "_seat", x, y, seat_h - 0.03, length / 2, 0.22, 0.03, yaw, material::kWood);
   for (int k = 0; k < 2; ++k) {
     const double lx = (k == 0 ? -1 : 1) * (length / 2 - 0.1);
-    b.AddBox(name + "_leg" + std::to_string(k), frame.Wx(lx, 0), frame.Wy(lx, 0), (seat_h - 0.06) / 2,
-             0.03, 0.2, (seat_h - 0.06) / 2, yaw, material::kMetal);
+    b.AddBox(name + "_leg" + std::to_string(k), frame.Wx(lx, 0), frame.Wy(lx, 0),
+             (seat_h - 0.06) / 2, 0.03, 0.2, (seat_h - 0.06) / 2, yaw, material::kMetal);
   }
   const int obstacle = b.AddObstacle(MakeFootprint(x, y, yaw, length / 2, 0.22, seat_h, "bench"));
   for (int k = 0; k < seats; ++k) {
@@ -135,8 +136,9 @@ int AddDesk(SceneBuilder& b, double x, double y, double yaw, double length, doub
   b.AddBox(name + "_top", x, y, height - 0.02, length / 2, depth / 2, 0.02, yaw, material::kWood);
   for (int k = 0; k < 2; ++k) {
     const double lx = (k == 0 ? -1 : 1) * (length / 2 - 0.02);
-    b.AddBox(name + "_side" + std::to_string(k), frame.Wx(lx, 0), frame.Wy(lx, 0), (height - 0.04) / 2,
-             0.02, depth / 2 - 0.02, (height - 0.04) / 2, yaw, material::kWood);
+    b.AddBox(name + "_side" + std::to_string(k), frame.Wx(lx, 0), frame.Wy(lx, 0),
+             (height - 0.04) / 2, 0.02, depth / 2 - 0.02, (height - 0.04) / 2, yaw,
+             material::kWood);
   }
   return b.AddObstacle(MakeFootprint(x, y, yaw, length / 2, depth / 2, height, "desk"));
 }

@@ -18,7 +18,8 @@ void AddMeetingTable(SceneBuilder& b, double x, double y) {
   AddTable(b, x, y, 0.0, 1.8, 0.9, 0.74, material::kWood);
   for (double side : {-1.0, 1.0}) {
     for (double dx : {-0.45, 0.45}) {
-      const double jx = b.Uniform(-0.06, 0.06), jy = b.Uniform(0.0, 0.12), jyaw = b.Uniform(-0.2, 0.2);
+      const double jx = b.Uniform(-0.06, 0.06), jy = b.Uniform(0.0, 0.12),
+                   jyaw = b.Uniform(-0.2, 0.2);
       AddChair(b, x + dx + jx, y + side * (0.72 + jy), -side * kPi / 2 + jyaw,
                side > 0 ? material::kFabricBlue : material::kFabricRed);
     }
@@ -49,7 +50,8 @@ SceneDescription BuildFurnitureRoomScene(const SceneOptions& options) {
   // a window in the north wall (an emissive pane) with a daylight source
   b.AddBox(b.NextName("window"), -0.5, kHalfY - 0.01, 1.7, 1.5, 0.01, 0.7, 0.0, material::kWindow);
   // daylight is slightly blue
-  b.AddDaylight("scene_light_window", {-0.5, kHalfY - 0.3, 2.4}, {0.0, -0.6, -0.8}, 0.25, 0.3, 0.05);
+  b.AddDaylight("scene_light_window", {-0.5, kHalfY - 0.3, 2.4}, {0.0, -0.6, -0.8}, 0.25, 0.3,
+                0.05);
 
   // ceiling lights on a 3 x 2 grid
   for (double x : {-3.0, 0.0, 3.0}) {

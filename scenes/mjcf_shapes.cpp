@@ -23,7 +23,9 @@ std::string MjcfRgb(const Rgba& c) {
   return MjcfNumber(c.r) + " " + MjcfNumber(c.g) + " " + MjcfNumber(c.b);
 }
 
-std::string MjcfRgba(const Rgba& c) { return MjcfRgb(c) + " " + MjcfNumber(c.a); }
+std::string MjcfRgba(const Rgba& c) {
+  return MjcfRgb(c) + " " + MjcfNumber(c.a);
+}
 
 std::string MjcfYawQuat(double yaw) {
   return MjcfNumber(std::cos(yaw / 2)) + " 0 0 " + MjcfNumber(std::sin(yaw / 2));
@@ -37,8 +39,8 @@ std::string TextureXml(const std::string& name, const std::string& type, const s
      << "\" rgb1=\"" << MjcfRgb(rgb1) << "\" rgb2=\"" << MjcfRgb(rgb2) << "\" width=\"" << size_px
      << "\" height=\"" << size_px << "\"";
   if (random_marks > 0) {
-    os << " mark=\"random\" random=\"" << MjcfNumber(random_marks) << "\" markrgb=\"" << MjcfRgb(mark)
-       << "\"";
+    os << " mark=\"random\" random=\"" << MjcfNumber(random_marks) << "\" markrgb=\""
+       << MjcfRgb(mark) << "\"";
   }
   os << "/>\n";
   return os.str();
@@ -49,20 +51,21 @@ std::string MaterialXml(const std::string& name, const MaterialOptions& o) {
   os << "<material name=\"" << name << "\"";
   if (!o.texture.empty()) {
     os << " texture=\"" << o.texture << "\" texrepeat=\"" << MjcfNumber(o.texrepeat_x) << " "
-       << MjcfNumber(o.texrepeat_y) << "\" texuniform=\"" << (o.texuniform ? "true" : "false") << "\"";
+       << MjcfNumber(o.texrepeat_y) << "\" texuniform=\"" << (o.texuniform ? "true" : "false")
+       << "\"";
   }
   os << " rgba=\"" << MjcfRgba(o.rgba) << "\" specular=\"" << MjcfNumber(o.specular)
-     << "\" shininess=\"" << MjcfNumber(o.shininess) << "\" reflectance=\"" << MjcfNumber(o.reflectance)
-     << "\" emission=\"" << MjcfNumber(o.emission) << "\"/>\n";
+     << "\" shininess=\"" << MjcfNumber(o.shininess) << "\" reflectance=\""
+     << MjcfNumber(o.reflectance) << "\" emission=\"" << MjcfNumber(o.emission) << "\"/>\n";
   return os.str();
 }
 
-std::string BoxGeomXml(const std::string& name, double cx, double cy, double cz, double hx, double hy,
-                       double hz, double yaw, const std::string& material) {
+std::string BoxGeomXml(const std::string& name, double cx, double cy, double cz, double hx,
+                       double hy, double hz, double yaw, const std::string& material) {
   std::ostringstream os;
-  os << "<geom name=\"" << name << "\" type=\"box\" pos=\"" << MjcfNumber(cx) << " " << MjcfNumber(cy)
-     << " " << MjcfNumber(cz) << "\" size=\"" << MjcfNumber(hx) << " " << MjcfNumber(hy) << " "
-     << MjcfNumber(hz) << "\"";
+  os << "<geom name=\"" << name << "\" type=\"box\" pos=\"" << MjcfNumber(cx) << " "
+     << MjcfNumber(cy) << " " << MjcfNumber(cz) << "\" size=\"" << MjcfNumber(hx) << " "
+     << MjcfNumber(hy) << " " << MjcfNumber(hz) << "\"";
   if (yaw != 0.0) os << " quat=\"" << MjcfYawQuat(yaw) << "\"";
   os << " material=\"" << material << "\" contype=\"0\" conaffinity=\"0\"/>\n";
   return os.str();
@@ -78,8 +81,8 @@ std::string CylinderGeomXml(const std::string& name, double x, double y, double 
   return os.str();
 }
 
-std::string PlaneGeomXml(const std::string& name, double cx, double cy, double z, double hx, double hy,
-                         const std::string& material, bool facing_down) {
+std::string PlaneGeomXml(const std::string& name, double cx, double cy, double z, double hx,
+                         double hy, const std::string& material, bool facing_down) {
   std::ostringstream os;
   os << "<geom name=\"" << name << "\" type=\"plane\" pos=\"" << MjcfNumber(cx) << " "
      << MjcfNumber(cy) << " " << MjcfNumber(z) << "\" size=\"" << MjcfNumber(hx) << " "
@@ -93,8 +96,8 @@ std::string OccluderKindFromGeomName(const std::string& geom_name) {
   const std::string prefix = "scene_";
   if (geom_name.compare(0, prefix.size(), prefix) != 0) return "";
   const size_t end = geom_name.find('_', prefix.size());
-  return geom_name.substr(prefix.size(), end == std::string::npos ? std::string::npos
-                                                                   : end - prefix.size());
+  return geom_name.substr(prefix.size(),
+                          end == std::string::npos ? std::string::npos : end - prefix.size());
 }
 
 SceneBuilder::SceneBuilder(const std::string& scene_name, const SceneOptions& options)
@@ -106,22 +109,26 @@ double SceneBuilder::Uniform(double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng_);
 }
 
-void SceneBuilder::AddAssetXml(const std::string& xml) { assets_ += xml; }
+void SceneBuilder::AddAssetXml(const std::string& xml) {
+  assets_ += xml;
+}
 
-void SceneBuilder::AddWorldbodyXml(const std::string& xml) { worldbody_ += xml; }
+void SceneBuilder::AddWorldbodyXml(const std::string& xml) {
+  worldbody_ += xml;
+}
 
 void SceneBuilder::AddStandardMaterials() {
   // textures: floor tiles (checker), carpet (speckled flat), ceiling tiles, wood grain (gradient)
   AddAssetXml(TextureXml("scene_tex_floor_tile", "2d", "checker", {0.78, 0.77, 0.74, 1},
                          {0.62, 0.61, 0.58, 1}, 256));
-  AddAssetXml(TextureXml("scene_tex_carpet", "2d", "flat", {0.27, 0.30, 0.38, 1}, {0.27, 0.30, 0.38, 1},
-                         256, 0.25, {0.18, 0.20, 0.26, 1}));
+  AddAssetXml(TextureXml("scene_tex_carpet", "2d", "flat", {0.27, 0.30, 0.38, 1},
+                         {0.27, 0.30, 0.38, 1}, 256, 0.25, {0.18, 0.20, 0.26, 1}));
   AddAssetXml(TextureXml("scene_tex_ceiling", "2d", "checker", {0.93, 0.93, 0.92, 1},
                          {0.86, 0.86, 0.85, 1}, 128));
-  AddAssetXml(TextureXml("scene_tex_wood", "cube", "flat", {0.56, 0.39, 0.22, 1}, {0.56, 0.39, 0.22, 1},
-                         128, 0.12, {0.45, 0.30, 0.16, 1}));
-  AddAssetXml(TextureXml("scene_tex_wall", "cube", "flat", {0.74, 0.74, 0.72, 1}, {0.74, 0.74, 0.72, 1},
-                         128, 0.04, {0.66, 0.66, 0.64, 1}));
+  AddAssetXml(TextureXml("scene_tex_wood", "cube", "flat", {0.56, 0.39, 0.22, 1},
+                         {0.56, 0.39, 0.22, 1}, 128, 0.12, {0.45, 0.30, 0.16, 1}));
+  AddAssetXml(TextureXml("scene_tex_wall", "cube", "flat", {0.74, 0.74, 0.72, 1},
+                         {0.74, 0.74, 0.72, 1}, 128, 0.04, {0.66, 0.66, 0.64, 1}));
 
   auto textured = [](const char* texture, double repeat) {
     MaterialOptions o;
@@ -168,8 +175,8 @@ std::string SceneBuilder::NextName(const std::string& kind) {
   return "scene_" + kind + "_" + std::to_string(index);
 }
 
-void SceneBuilder::AddBox(const std::string& name, double cx, double cy, double cz, double hx, double hy,
-                          double hz, double yaw, const std::string& material) {
+void SceneBuilder::AddBox(const std::string& name, double cx, double cy, double cz, double hx,
+                          double hy, double hz, double yaw, const std::string& material) {
   worldbody_ += BoxGeomXml(name, cx, cy, cz, hx, hy, hz, yaw, material);
   ++geom_count_;
 }
@@ -196,16 +203,19 @@ void SceneBuilder::AddRegion(const std::string& name, double min_x, double min_y
   scene_.regions.push_back(Region{name, min_x, min_y, max_x, max_y});
 }
 
-void SceneBuilder::AddLight(const SceneLight& light) { scene_.lights.push_back(light); }
+void SceneBuilder::AddLight(const SceneLight& light) {
+  scene_.lights.push_back(light);
+}
 
-void SceneBuilder::AddWall(double x0, double y0, double x1, double y1, double thickness, double height,
-                           const std::string& material) {
+void SceneBuilder::AddWall(double x0, double y0, double x1, double y1, double thickness,
+                           double height, const std::string& material) {
   const double dx = x1 - x0, dy = y1 - y0;
   const double length = std::hypot(dx, dy);
   LDT_CHECK(length > 1e-6, "zero-length wall");
   const double yaw = std::atan2(dy, dx);
   const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
-  AddBox(NextName("wall"), cx, cy, height / 2, length / 2, thickness / 2, height / 2, yaw, material);
+  AddBox(NextName("wall"), cx, cy, height / 2, length / 2, thickness / 2, height / 2, yaw,
+         material);
   Footprint f;
   f.center_x = cx;
   f.center_y = cy;
@@ -220,9 +230,9 @@ void SceneBuilder::AddWall(double x0, double y0, double x1, double y1, double th
 void SceneBuilder::AddFloor(double min_x, double min_y, double max_x, double max_y,
                             const std::string& material) {
   const double margin = 0.5;
-  worldbody_ += PlaneGeomXml(NextName("floor"), 0.5 * (min_x + max_x), 0.5 * (min_y + max_y), 0.0,
-                             0.5 * (max_x - min_x) + margin, 0.5 * (max_y - min_y) + margin, material,
-                             false);
+  worldbody_ +=
+      PlaneGeomXml(NextName("floor"), 0.5 * (min_x + max_x), 0.5 * (min_y + max_y), 0.0,
+                   0.5 * (max_x - min_x) + margin, 0.5 * (max_y - min_y) + margin, material, false);
   ++geom_count_;
   scene_.bounds = Region{"bounds", min_x, min_y, max_x, max_y};
   has_bounds_ = true;

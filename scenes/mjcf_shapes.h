@@ -42,10 +42,10 @@ std::string TextureXml(const std::string& name, const std::string& type, const s
 
 /// Options of a <material> element.
 struct MaterialOptions {
-  std::string texture;             // texture name, empty for none
-  Rgba rgba{1, 1, 1, 1};           // multiplies the texture colour
+  std::string texture;    // texture name, empty for none
+  Rgba rgba{1, 1, 1, 1};  // multiplies the texture colour
   double texrepeat_x = 1, texrepeat_y = 1;
-  bool texuniform = true;          // texrepeat counts repeats per metre
+  bool texuniform = true;  // texrepeat counts repeats per metre
   double specular = 0.2, shininess = 0.2, reflectance = 0.0, emission = 0.0;
 };
 
@@ -53,16 +53,16 @@ struct MaterialOptions {
 std::string MaterialXml(const std::string& name, const MaterialOptions& options);
 
 /// A static box geom centred at (cx, cy, cz) with half sizes (hx, hy, hz), turned by `yaw` about z.
-std::string BoxGeomXml(const std::string& name, double cx, double cy, double cz, double hx, double hy,
-                       double hz, double yaw, const std::string& material);
+std::string BoxGeomXml(const std::string& name, double cx, double cy, double cz, double hx,
+                       double hy, double hz, double yaw, const std::string& material);
 
 /// A static vertical cylinder geom centred at (x, y, z), radius and half height in metres.
 std::string CylinderGeomXml(const std::string& name, double x, double y, double z, double radius,
                             double half_height, const std::string& material);
 
 /// A static plane geom at height z with half extents (hx, hy); `facing_down` flips its normal.
-std::string PlaneGeomXml(const std::string& name, double cx, double cy, double z, double hx, double hy,
-                         const std::string& material, bool facing_down);
+std::string PlaneGeomXml(const std::string& name, double cx, double cy, double z, double hx,
+                         double hy, const std::string& material, bool facing_down);
 
 /// The object kind encoded in a scene geom name ("scene_table_3_leg0" -> "table"); empty when the
 /// name does not start with "scene_".
@@ -114,8 +114,8 @@ class SceneBuilder {
   std::string NextName(const std::string& kind);
 
   /// A box geom (no obstacle recorded).
-  void AddBox(const std::string& name, double cx, double cy, double cz, double hx, double hy, double hz,
-              double yaw, const std::string& material);
+  void AddBox(const std::string& name, double cx, double cy, double cz, double hx, double hy,
+              double hz, double yaw, const std::string& material);
   /// A vertical cylinder geom (no obstacle recorded).
   void AddCylinder(const std::string& name, double x, double y, double z, double radius,
                    double half_height, const std::string& material);
@@ -145,8 +145,10 @@ class SceneBuilder {
                    const std::array<double, 3>& dir, double diffuse, double blue_diffuse,
                    double ambient);
   /// The floor plane over the rectangle (slightly larger than it); sets the scene bounds.
-  void AddFloor(double min_x, double min_y, double max_x, double max_y, const std::string& material);
-  /// A thin ceiling slab at `height` over the rectangle (skipped when SceneOptions::ceiling is off).
+  void AddFloor(double min_x, double min_y, double max_x, double max_y,
+                const std::string& material);
+  /// A thin ceiling slab at `height` over the rectangle (skipped when SceneOptions::ceiling is
+  /// off).
   void AddCeiling(double min_x, double min_y, double max_x, double max_y, double height,
                   const std::string& material);
   /// A ceiling light panel (emissive geom, only with a ceiling) and, when `with_light`, a

@@ -21,12 +21,13 @@ Rgba RandomColour(SceneBuilder& b, double lo, double hi) {
 
 // one poster: a seeded texture on a thin box, a title band and a figure block (3 geoms);
 // (x, y) is the poster centre on the board face, `yaw` the direction the poster faces
-void AddPoster(SceneBuilder& b, double x, double y, double z, double yaw, double width, double height) {
+void AddPoster(SceneBuilder& b, double x, double y, double z, double yaw, double width,
+               double height) {
   const std::string name = b.NextName("poster");
   const std::string texture = name + "_tex", mat = name + "_mat";
   const bool checker = b.Uniform(0, 1) < 0.4;
-  b.AddAssetXml(TextureXml(texture, "cube", checker ? "checker" : "gradient", RandomColour(b, 0.55, 1.0),
-                           RandomColour(b, 0.2, 0.9), 64));
+  b.AddAssetXml(TextureXml(texture, "cube", checker ? "checker" : "gradient",
+                           RandomColour(b, 0.55, 1.0), RandomColour(b, 0.2, 0.9), 64));
   MaterialOptions poster;
   poster.texture = texture;
   poster.texuniform = false;
@@ -94,7 +95,8 @@ SceneDescription BuildPosterRoomScene(const SceneOptions& options) {
   b.AddFloor(-12.0, -6.0, 8.0, 6.0, material::kCarpet);
   b.AddCeiling(-8.0, -6.0, 8.0, 6.0, kHeight, material::kCeiling);
   if (options.ceiling) {
-    b.AddBox(b.NextName("ceiling"), -10.1, 0.0, kHeight + 0.02, 2.2, 1.7, 0.02, 0.0, material::kCeiling);
+    b.AddBox(b.NextName("ceiling"), -10.1, 0.0, kHeight + 0.02, 2.2, 1.7, 0.02, 0.0,
+             material::kCeiling);
   }
 
   // two rows of three boards, x jittered from the seed

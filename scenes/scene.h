@@ -10,33 +10,33 @@ namespace ldt::scenes {
 
 /// An oriented rectangle on the floor (furniture or wall footprint), metres / radians.
 struct Footprint {
-  double center_x = 0, center_y = 0;      // m
-  double half_length = 0, half_width = 0; // m, along the rectangle's own x and y
-  double yaw = 0;                         // rad
-  double height = 0;                      // m (top of the object; walls are tall)
-  std::string kind;                       // "wall", "table", "chair", "board", ...
+  double center_x = 0, center_y = 0;       // m
+  double half_length = 0, half_width = 0;  // m, along the rectangle's own x and y
+  double yaw = 0;                          // rad
+  double height = 0;                       // m (top of the object; walls are tall)
+  std::string kind;                        // "wall", "table", "chair", "board", ...
 };
 
 /// A place where a person can sit: seat centre on the floor plane and the facing direction.
 struct Seat {
-  double x = 0, y = 0;   // m
-  double yaw = 0;        // rad, direction the seated person faces
-  double height = 0.45;  // m, seat surface height
+  double x = 0, y = 0;      // m
+  double yaw = 0;           // rad, direction the seated person faces
+  double height = 0.45;     // m, seat surface height
   int obstacle_index = -1;  // index in SceneDescription::obstacles of the chair/bench, -1 if none
 };
 
 /// A light source of the scene; the lighting schedule scales `diffuse` over time.
 struct SceneLight {
   std::string name;
-  double pos[3] = {0, 0, 2.8};     // m
-  double dir[3] = {0, 0, -1};      // unit vector
+  double pos[3] = {0, 0, 2.8};  // m
+  double dir[3] = {0, 0, -1};   // unit vector
   double diffuse[3] = {0.6, 0.6, 0.6};
   double ambient[3] = {0.1, 0.1, 0.1};
   bool directional = false;
   bool cast_shadow = false;
-  std::string role = "ceiling";    // "ceiling", "window" (daylight), "lamp"
-  double cutoff_deg = 75.0;        // spot cone half angle, degrees (MJCF light cutoff)
-  double exponent = 2.0;           // spot intensity fall-off (MJCF light exponent)
+  std::string role = "ceiling";  // "ceiling", "window" (daylight), "lamp"
+  double cutoff_deg = 75.0;      // spot cone half angle, degrees (MJCF light cutoff)
+  double exponent = 2.0;         // spot intensity fall-off (MJCF light exponent)
 };
 
 /// A named region of the floor (spawn area, goal area, entrance), axis-aligned, metres.
@@ -53,14 +53,14 @@ struct SceneDescription {
   std::vector<SceneLight> lights;
   std::vector<Footprint> obstacles;  // walls and furniture, for crowd repulsion
   std::vector<Seat> seats;
-  std::vector<Region> regions;       // named areas: "spawn_*", "goal_*", "entrance", ...
-  Region bounds;                     // the walkable floor's bounding box
+  std::vector<Region> regions;  // named areas: "spawn_*", "goal_*", "entrance", ...
+  Region bounds;                // the walkable floor's bounding box
 };
 
 /// Options every scene builder accepts.
 struct SceneOptions {
-  uint64_t seed = 0;        // procedural placement (furniture jitter, poster textures)
-  bool ceiling = true;      // a ceiling plane (off for top-down debugging views)
+  uint64_t seed = 0;    // procedural placement (furniture jitter, poster textures)
+  bool ceiling = true;  // a ceiling plane (off for top-down debugging views)
 };
 
 /// Builds a scene by name ("corridor", "furniture_room", ...). Throws ldt::InputError listing the

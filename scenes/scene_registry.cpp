@@ -51,7 +51,8 @@ const Region& FindRegion(const SceneDescription& scene, const std::string& name)
   }
   std::string known;
   for (const Region& region : scene.regions) known += (known.empty() ? "" : ", ") + region.name;
-  throw InputError("scene \"" + scene.name + "\" has no region \"" + name + "\"; its regions: " + known);
+  throw InputError("scene \"" + scene.name + "\" has no region \"" + name +
+                   "\"; its regions: " + known);
 }
 
 }  // namespace ldt::scenes

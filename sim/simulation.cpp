@@ -52,8 +52,9 @@ void Simulation::AdvanceTo(int frame) {
     // auto-exposure: log(gain) follows log(target) with a first-order lag, no pixels needed
     if (camera_model_ && camera_model_->auto_exposure.enabled) {
       const double alpha = 1 - std::exp(-dt / camera_model_->auto_exposure.time_constant);
-      exposure_gain_ = std::exp(std::log(exposure_gain_) +
-                                alpha * (std::log(ExposureTarget(time_s())) - std::log(exposure_gain_)));
+      exposure_gain_ =
+          std::exp(std::log(exposure_gain_) +
+                   alpha * (std::log(ExposureTarget(time_s())) - std::log(exposure_gain_)));
     }
   }
   ApplyState();
@@ -93,14 +94,18 @@ double Simulation::lighting_level() const {
   return lighting_ ? lighting_("ceiling", time_s()) : 1.0;
 }
 
-void Simulation::SetSceneLevel(SceneLevelFunction level) { scene_level_ = std::move(level); }
+void Simulation::SetSceneLevel(SceneLevelFunction level) {
+  scene_level_ = std::move(level);
+}
 
 void Simulation::SetCameraModel(const CameraModelConfig& config) {
   LDT_CHECK(frame_ == 1, "set the camera model before advancing the simulation");
   config.Validate();
   camera_model_ = config;
   const auto& ae = config.auto_exposure;
-  exposure_gain_ = !ae.enabled ? ae.fixed_gain : ae.start_converged ? ExposureTarget(time_s()) : 1.0;
+  exposure_gain_ = !ae.enabled          ? ae.fixed_gain
+                   : ae.start_converged ? ExposureTarget(time_s())
+                                        : 1.0;
 }
 
 double Simulation::ExposureTarget(double t) const {

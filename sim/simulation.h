@@ -38,7 +38,7 @@ using SceneLevelFunction = std::function<double(double t)>;
 
 /// A camera of a frame: images and ground truth.
 struct CameraFrame {
-  std::string camera;                 // robot camera name
+  std::string camera;  // robot camera name
   CameraView view;
   CameraImages images;
   std::vector<PersonTruth> people;

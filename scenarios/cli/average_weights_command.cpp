@@ -13,14 +13,16 @@ void RegisterAverageWeightsCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "average-weights",
       "Average LDTrack weights files element-wise (checkpoint averaging, as SWA does with the\n"
-      "snapshots of a run at a constant low learning rate). All inputs need the same model config;\n"
+      "snapshots of a run at a constant low learning rate). All inputs need the same model "
+      "config;\n"
       "OUT.pt gets the mean and OUT.json the first input's config (thresholds included).");
   auto inputs = std::make_shared<std::vector<std::string>>();
   auto output = std::make_shared<std::string>();
   cmd->add_option("WEIGHTS", *inputs, "Two or more weights files (.pt, each with its .json)")
       ->required()
       ->expected(2, -1);
-  cmd->add_option("-o,--output", *output, "Weights file to write (OUT.pt; OUT.json beside)")->required();
+  cmd->add_option("-o,--output", *output, "Weights file to write (OUT.pt; OUT.json beside)")
+      ->required();
   cmd->callback([=]() {
     std::vector<std::filesystem::path> paths(inputs->begin(), inputs->end());
     tracker::ldtrack::AverageWeights(paths, *output);

@@ -6,9 +6,9 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
-#include "scenarios/cli/commands.h"
 #include "metrics/evaluation.h"
 #include "metrics/report.h"
+#include "scenarios/cli/commands.h"
 
 namespace ldt::cli {
 namespace {
@@ -53,15 +53,18 @@ void RunEval(const EvalArgs& args) {
   if (args.breakdown) {
     // timelines go to --timeline-dir, else beside the JSON or CSV output
     fs::path dir = args.timeline_dir;
-    if (dir.empty() && !args.json_path.empty()) dir = fs::path(args.json_path).parent_path() / "timelines";
-    if (dir.empty() && !args.csv_path.empty()) dir = fs::path(args.csv_path).parent_path() / "timelines";
+    if (dir.empty() && !args.json_path.empty())
+      dir = fs::path(args.json_path).parent_path() / "timelines";
+    if (dir.empty() && !args.csv_path.empty())
+      dir = fs::path(args.csv_path).parent_path() / "timelines";
     if (dir.empty()) {
       std::cout << "timelines not written (give --timeline-dir, --json or --csv)\n";
       return;
     }
     for (const auto& s : report.sequences) {
       const fs::path png = dir / (s.metrics.name + "_timeline.png");
-      metrics::WriteTimelinePng(png, s.timeline, s.metrics.name + (tracker_name.empty() ? "" : " / " + tracker_name));
+      metrics::WriteTimelinePng(
+          png, s.timeline, s.metrics.name + (tracker_name.empty() ? "" : " / " + tracker_name));
       std::cout << "wrote " << png.string() << "\n";
     }
   }
@@ -72,9 +75,11 @@ void RunEval(const EvalArgs& args) {
 void RegisterEvalCommand(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "eval", "Score MOTChallenge results against ground truth (TrackEval's CLEAR, Identity, HOTA, Count)");
-  cmd->add_option("--gt", args->gt,
-                  "ground truth: gt.txt, a <seq> folder, or a folder of <seq>/gt/gt.txt (+ seqinfo.ini)")
+      "eval",
+      "Score MOTChallenge results against ground truth (TrackEval's CLEAR, Identity, HOTA, Count)");
+  cmd->add_option(
+         "--gt", args->gt,
+         "ground truth: gt.txt, a <seq> folder, or a folder of <seq>/gt/gt.txt (+ seqinfo.ini)")
       ->required();
   cmd->add_option("--res", args->res,
                   "results: <seq>.txt, a folder of <seq>.txt, or trackers/<name>/data/<seq>.txt")
@@ -83,10 +88,13 @@ void RegisterEvalCommand(CLI::App& app) {
                   "MOT17 (default; also MOT16, MOT20): distractor preprocessing; MOT15: none")
       ->check(CLI::IsMember({"MOT15", "MOT16", "MOT17", "MOT20"}));
   cmd->add_option("--tracker", args->tracker, "tracker folder name when the results hold several");
-  cmd->add_option("--json", args->json_path, "write metrics as JSON (TrackEval field names, fractions)");
-  cmd->add_option("--csv", args->csv_path, "write metrics as CSV (and <stem>_breakdown.csv with --breakdown)");
-  cmd->add_flag("--breakdown", args->breakdown,
-                "bins by visibility, occluder, lighting, pose (gt/extra.csv) and per-person timeline PNGs");
+  cmd->add_option("--json", args->json_path,
+                  "write metrics as JSON (TrackEval field names, fractions)");
+  cmd->add_option("--csv", args->csv_path,
+                  "write metrics as CSV (and <stem>_breakdown.csv with --breakdown)");
+  cmd->add_flag(
+      "--breakdown", args->breakdown,
+      "bins by visibility, occluder, lighting, pose (gt/extra.csv) and per-person timeline PNGs");
   cmd->add_option("--timeline-dir", args->timeline_dir,
                   "folder for <seq>_timeline.png (default: timelines/ beside --json or --csv)");
   cmd->callback([args] { RunEval(*args); });

@@ -20,7 +20,8 @@ std::vector<uint64_t> SeedItems(const scenarios::ScenarioSpec& base, const std::
     throw InputError("--seed-set " + seed_set + ": expected train, test or all");
   std::vector<uint64_t> seeds;
   if (seed_set != "test") seeds = base.train_seeds;
-  if (seed_set != "train") seeds.insert(seeds.end(), base.test_seeds.begin(), base.test_seeds.end());
+  if (seed_set != "train")
+    seeds.insert(seeds.end(), base.test_seeds.begin(), base.test_seeds.end());
   if (seeds.empty())
     throw InputError("--seed-set " + seed_set + ": scenario " + base.name + " lists no such seeds");
   return seeds;
@@ -54,13 +55,15 @@ void RegisterGenerateCommand(CLI::App& app) {
   cmd->add_option("-o,--out", *out, "Output folder (refused when not empty, see --resume/--force)")
       ->required();
   auto* r = cmd->add_flag("--resume", *resume, "Continue an interrupted run in OUT");
-  auto* f = cmd->add_flag("--force", *force, "Remove this scenario's sequences in OUT and start over");
+  auto* f =
+      cmd->add_flag("--force", *force, "Remove this scenario's sequences in OUT and start over");
   r->excludes(f);
   cmd->add_flag("-q,--quiet", *quiet, "No progress bar");
   auto seed_set = std::make_shared<std::string>();
   auto shard = std::make_shared<std::string>("1/1");
-  cmd->add_option("--seed-set", *seed_set, "Generate every seed of the scenario's train, test or all seed lists, "
-                                           "each into OUT/seed-<seed>/ (the items --shard partitions)");
+  cmd->add_option("--seed-set", *seed_set,
+                  "Generate every seed of the scenario's train, test or all seed lists, "
+                  "each into OUT/seed-<seed>/ (the items --shard partitions)");
   cmd->add_option("--shard", *shard, "Generate shard K of N (K/N) of the scenario x seed items");
   cmd->callback([=]() {
     const scenarios::ShardSpec shard_spec = scenarios::ParseShard(*shard, "--shard");

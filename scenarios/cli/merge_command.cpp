@@ -13,7 +13,8 @@ void RegisterMergeCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "merge",
       "Combine shard outputs (SHARD_OUT folders of `ldtrack tune --shard K/N` or `ldtrack regress\n"
-      "--shard K/N`) into OUT, exactly as the unsharded run writes it. For regress shards the exit\n"
+      "--shard K/N`) into OUT, exactly as the unsharded run writes it. For regress shards the "
+      "exit\n"
       "code is 1 when any case fails.");
   auto shards = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();

@@ -22,8 +22,10 @@ void RegisterPreviewCommand(CLI::App& app) {
   auto options = std::make_shared<scenarios::ContactSheetOptions>();
   AddScenarioArgs(cmd, args.get());
   cmd->add_option("-o,--out", *out, "Output PNG file (written atomically)")->required();
-  cmd->add_option("--times", *times, "Comma-separated times in seconds, one row each (e.g. 0,2.5,5)");
-  cmd->add_option("--rows", options->rows, "Rows spread evenly over the scenario when --times is not given")
+  cmd->add_option("--times", *times,
+                  "Comma-separated times in seconds, one row each (e.g. 0,2.5,5)");
+  cmd->add_option("--rows", options->rows,
+                  "Rows spread evenly over the scenario when --times is not given")
       ->default_val(4);
   cmd->add_option("--cell-width", options->cell_width, "Width of one camera image on the sheet, px")
       ->default_val(320);
@@ -40,8 +42,8 @@ void RegisterPreviewCommand(CLI::App& app) {
     }
     const cv::Mat sheet = scenarios::RenderContactSheet(spec, o);
     scenarios::WriteContactSheet(sheet, *out);
-    std::cout << "contact sheet of " << spec.name << ": " << sheet.cols << "x" << sheet.rows << " px -> " << *out
-              << "\n";
+    std::cout << "contact sheet of " << spec.name << ": " << sheet.cols << "x" << sheet.rows
+              << " px -> " << *out << "\n";
   });
 }
 

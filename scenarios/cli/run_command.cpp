@@ -27,34 +27,44 @@ struct RunArgs {
 
 void AddRunOptions(CLI::App* cmd, RunArgs* a) {
   AddScenarioArgs(cmd, &a->scenario);
-  cmd->add_option("--tracker", a->run.trackers, "Trackers (repeatable or comma-separated): sort, deepsort, bytetrack, ldtrack")
+  cmd->add_option("--tracker", a->run.trackers,
+                  "Trackers (repeatable or comma-separated): sort, deepsort, bytetrack, ldtrack")
       ->delimiter(',')
       ->required();
-  cmd->add_option("--detector", a->run.detector,
-                  "Detections: sim (simulator ground truth + error model), hog, ldtrack, public (each\n"
-                  "sequence's det/det.txt; needs --data)");
-  cmd->add_option("--data", a->data,
-                  "Instead of rendering: a dataset written by `ldtrack generate`, or any MOTChallenge\n"
-                  "folder (sequences with seqinfo.ini; img1/, gt/gt.txt, det/det.txt optional: SORT\n"
-                  "and ByteTrack need no images; a sequence without gt/gt.txt is tracked, not scored)");
-  cmd->add_option("--min-score", a->run.min_score, "Drop detections scoring below S (default 0: keep all)");
+  cmd->add_option(
+      "--detector", a->run.detector,
+      "Detections: sim (simulator ground truth + error model), hog, ldtrack, public (each\n"
+      "sequence's det/det.txt; needs --data)");
+  cmd->add_option(
+      "--data", a->data,
+      "Instead of rendering: a dataset written by `ldtrack generate`, or any MOTChallenge\n"
+      "folder (sequences with seqinfo.ini; img1/, gt/gt.txt, det/det.txt optional: SORT\n"
+      "and ByteTrack need no images; a sequence without gt/gt.txt is tracked, not scored)");
+  cmd->add_option("--min-score", a->run.min_score,
+                  "Drop detections scoring below S (default 0: keep all)");
   cmd->add_option("--benchmark", a->run.benchmark,
                   "Evaluation preprocessing: MOT17 (default; class-8 distractors removed) or MOT15 "
                   "(none; for gt without classes)");
-  cmd->add_option("--config", a->config, "Tracker and detector parameters (YAML: sort, deepsort, bytetrack, ldtrack, "
-                                         "sim_detector, hog sections)");
+  cmd->add_option("--config", a->config,
+                  "Tracker and detector parameters (YAML: sort, deepsort, bytetrack, ldtrack, "
+                  "sim_detector, hog sections)");
   cmd->add_option("--ldtrack-weights", a->weights,
                   "LDTrack tracker and detector weights (.pt with its .json; default: the config's "
                   "ldtrack.weights, else the committed ones)");
-  cmd->add_option("-o,--out", a->out, "Output folder (refused when not empty, see --force)")->required();
-  cmd->add_option("--video-tracker", a->run.video_tracker, "Tracker drawn in the overlay videos (default: the first)");
+  cmd->add_option("-o,--out", a->out, "Output folder (refused when not empty, see --force)")
+      ->required();
+  cmd->add_option("--video-tracker", a->run.video_tracker,
+                  "Tracker drawn in the overlay videos (default: the first)");
   cmd->add_flag("--force", a->run.force, "Replace the contents of a non-empty OUT");
   cmd->add_flag("--no-video", a->no_video, "No overlay videos");
-  cmd->add_flag("--keep-images", a->run.keep_images, "Online: keep the rendered frames in OUT/gt/<seq>/img1");
-  cmd->add_flag("--breakdown", a->run.breakdown, "Also metrics by visibility, occluder, lighting and pose");
-  cmd->add_flag("--save-detections", a->run.save_detections,
-                "Write the detector's boxes to OUT/detections/<seq>.txt (frame,k,l,t,w,h,score,-1,-1,-1;\n"
-                "`ldtrack eval --res` on them scores detection alone: DetRe, DetPr, DetA)");
+  cmd->add_flag("--keep-images", a->run.keep_images,
+                "Online: keep the rendered frames in OUT/gt/<seq>/img1");
+  cmd->add_flag("--breakdown", a->run.breakdown,
+                "Also metrics by visibility, occluder, lighting and pose");
+  cmd->add_flag(
+      "--save-detections", a->run.save_detections,
+      "Write the detector's boxes to OUT/detections/<seq>.txt (frame,k,l,t,w,h,score,-1,-1,-1;\n"
+      "`ldtrack eval --res` on them scores detection alone: DetRe, DetPr, DetA)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
   cmd->add_flag_callback(
          "--print-config",
@@ -79,7 +89,8 @@ scenarios::RunOptions ToRunOptions(const RunArgs& a) {
     o.scenario = LoadScenarioFromArgs(a.scenario);
     return o;
   }
-  if (!a.scenario.scenario.empty()) throw InputError("give either SCENARIO (render online) or --data DIR, not both");
+  if (!a.scenario.scenario.empty())
+    throw InputError("give either SCENARIO (render online) or --data DIR, not both");
   o.data = a.data;
   o.max_frames = a.scenario.frames.value_or(0);
   if (a.scenario.frames && *a.scenario.frames < 1) throw InputError("--frames must be >= 1");
@@ -91,12 +102,14 @@ scenarios::RunOptions ToRunOptions(const RunArgs& a) {
 void PrintRunSummary(const scenarios::RunSummary& s, const std::string& out) {
   std::cout << "\n" << s.table << "\n";
   for (const std::string& note : s.notes) std::cout << "note: " << note << "\n";
-  std::cout << s.sequences.size() << " sequences x " << s.frames << " frames in " << FormatFixed(s.total_seconds, 1)
-            << " s (frames " << FormatFixed(s.source_seconds, 1) << " s, detector "
-            << FormatFixed(s.detector_seconds, 1) << " s";
-  for (const auto& t : s.trackers) std::cout << ", " << t.name << " " << FormatFixed(t.seconds, 2) << " s";
+  std::cout << s.sequences.size() << " sequences x " << s.frames << " frames in "
+            << FormatFixed(s.total_seconds, 1) << " s (frames " << FormatFixed(s.source_seconds, 1)
+            << " s, detector " << FormatFixed(s.detector_seconds, 1) << " s";
+  for (const auto& t : s.trackers)
+    std::cout << ", " << t.name << " " << FormatFixed(t.seconds, 2) << " s";
   std::cout << ")\n";
-  if (!s.video_codec.empty()) std::cout << "videos: " << out << "/videos (" << s.video_codec << ")\n";
+  if (!s.video_codec.empty())
+    std::cout << "videos: " << out << "/videos (" << s.video_codec << ")\n";
   std::cout << "report: " << s.report_md.string() << "\n";
 }
 
@@ -111,7 +124,8 @@ void RegisterRunCommand(CLI::App& app) {
       "Several --tracker values run on identical frames and detections.");
   auto args = std::make_shared<RunArgs>();
   AddRunOptions(cmd, args.get());
-  cmd->callback([args]() { PrintRunSummary(scenarios::RunTracking(ToRunOptions(*args)), args->out); });
+  cmd->callback(
+      [args]() { PrintRunSummary(scenarios::RunTracking(ToRunOptions(*args)), args->out); });
 }
 
 }  // namespace ldt::cli

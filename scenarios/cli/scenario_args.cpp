@@ -5,16 +5,18 @@
 namespace ldt::cli {
 
 void AddScenarioArgs(CLI::App* cmd, ScenarioArgs* args) {
-  cmd->add_option("scenario", args->scenario, "Scenario YAML file (default: the embedded default scenario)");
+  cmd->add_option("scenario", args->scenario,
+                  "Scenario YAML file (default: the embedded default scenario)");
   cmd->add_option("--frames", args->frames, "Number of frames (overrides the scenario)");
   cmd->add_option("--seed", args->seed, "Random seed (overrides the scenario)");
-  cmd->add_option("--cameras", args->cameras, "Cameras to render, comma-separated (default: the scenario's)")
+  cmd->add_option("--cameras", args->cameras,
+                  "Cameras to render, comma-separated (default: the scenario's)")
       ->delimiter(',');
 }
 
 scenarios::ScenarioSpec LoadScenarioFromArgs(const ScenarioArgs& args) {
-  scenarios::ScenarioSpec spec =
-      args.scenario.empty() ? scenarios::LoadDefaultScenario() : scenarios::LoadScenarioFile(args.scenario);
+  scenarios::ScenarioSpec spec = args.scenario.empty() ? scenarios::LoadDefaultScenario()
+                                                       : scenarios::LoadScenarioFile(args.scenario);
   scenarios::ApplyOverrides(&spec, args.frames, args.seed, args.cameras);
   return spec;
 }

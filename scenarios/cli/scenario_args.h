@@ -12,7 +12,7 @@
 namespace ldt::cli {
 
 struct ScenarioArgs {
-  std::string scenario;              // empty: the embedded default
+  std::string scenario;  // empty: the embedded default
   std::optional<int> frames;
   std::optional<uint64_t> seed;
   std::vector<std::string> cameras;  // empty: the scenario's

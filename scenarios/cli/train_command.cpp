@@ -110,14 +110,15 @@ void AddRecipeOptions(CLI::App* cmd, TrainArgs* args) {
 // the inference and tracking values written into MODEL.json
 void AddInferenceSettingOptions(CLI::App* cmd, TrainArgs* args) {
   cmd->add_flag("--reset-inference", args->reset_inference,
-                              "write the profile's inference/tracking defaults into MODEL.json instead "
-                              "of keeping the existing ones");
+                "write the profile's inference/tracking defaults into MODEL.json instead "
+                "of keeping the existing ones");
   cmd->add_option("--inference-boxes", args->inference_boxes,
                   "model.inference_boxes to write (N_bx at inference, 0: num_boxes)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--sigma-cls", args->sigma_cls, "tracking.sigma_cls to write");
   cmd->add_option("--sigma-iou", args->sigma_iou, "tracking.sigma_iou to write");
-  cmd->add_option("--n-reid", args->n_reid, "tracking.n_reid to write")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--n-reid", args->n_reid, "tracking.n_reid to write")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--detect-nms-iou", args->detect_nms_iou, "tracking.detect_nms_iou to write");
 }
 
@@ -129,7 +130,8 @@ void RegisterTrainCommand(CLI::App& app) {
   cmd->footer(
       "Profiles: small = 320x240, ResNet-18 widths 32-64-128-256, D 128, N_bx 100, 3+3 layers and\n"
       "two feature levels (strides 16 and 32; a departure from the paper for small people at\n"
-      "320x240); paper = the paper's Sec. 5 sizes (640x480, widths 64-128-256-512, D 288, N_bx 500,\n"
+      "320x240); paper = the paper's Sec. 5 sizes (640x480, widths 64-128-256-512, D 288, N_bx "
+      "500,\n"
       "6+6 layers) and one feature level (the last ResNet-18 block, Sec. 3.1.1).\n"
       "\n"
       "MODEL.json holds the whole config, every training option included. Its inference and\n"
@@ -152,22 +154,28 @@ void RegisterTrainCommand(CLI::App& app) {
                   "network profile: small (two feature levels) or paper (one feature level, as in "
                   "the paper); see below")
       ->check(CLI::IsMember({"small", "paper", "tiny"}));
-  cmd->add_option("-o,--output", args->output, "weights file to write (MODEL.pt; MODEL.json beside)")
+  cmd->add_option("-o,--output", args->output,
+                  "weights file to write (MODEL.pt; MODEL.json beside)")
       ->required();
-  cmd->add_option("--steps", args->steps, "optimiser steps (default: the profile's; may change on --resume)");
-  auto* resume = cmd->add_option("--resume", args->resume,
-                                 "checkpoint to resume (MODEL.ckpt); the training options must match "
-                                 "it except those listed below");
-  cmd->add_option("--init-from", args->init_from,
-                  "warm start from weights of another config (tensors with matching name and shape)")
+  cmd->add_option("--steps", args->steps,
+                  "optimiser steps (default: the profile's; may change on --resume)");
+  auto* resume =
+      cmd->add_option("--resume", args->resume,
+                      "checkpoint to resume (MODEL.ckpt); the training options must match "
+                      "it except those listed below");
+  cmd->add_option(
+         "--init-from", args->init_from,
+         "warm start from weights of another config (tensors with matching name and shape)")
       ->excludes(resume);
   cmd->add_option("--threads", args->threads, "CPU threads (default: all cores)");
   cmd->add_option("--batch", args->batch, "frame pairs per step (gradient accumulation)");
   cmd->add_option("--seed", args->seed, "seed of weights, sampling and noise");
-  cmd->add_option("--log-every", args->log_every, "steps between loss CSV / plot rows (may change on --resume)");
+  cmd->add_option("--log-every", args->log_every,
+                  "steps between loss CSV / plot rows (may change on --resume)");
   cmd->add_option("--checkpoint-every", args->checkpoint_every,
                   "steps between checkpoints (may change on --resume)");
-  cmd->add_option("--lr", args->lr, "transformer learning rate (default 1e-4; may change on --resume)");
+  cmd->add_option("--lr", args->lr,
+                  "transformer learning rate (default 1e-4; may change on --resume)");
   cmd->add_option("--lr-backbone", args->lr_backbone,
                   "ResNet learning rate (default 1e-5; may change on --resume)");
   cmd->add_option("--lr-drop", args->lr_drop,

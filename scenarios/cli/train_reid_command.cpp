@@ -43,7 +43,8 @@ struct TrainReidArgs {
 };
 
 // a sequence folder itself (<dir>/gt/gt.txt) or the sequence folders directly inside it
-std::vector<fs::path> SequenceFolders(const std::vector<std::string>& dirs, const std::string& option) {
+std::vector<fs::path> SequenceFolders(const std::vector<std::string>& dirs,
+                                      const std::string& option) {
   std::vector<fs::path> out;
   for (const std::string& d : dirs) {
     try {
@@ -57,8 +58,8 @@ std::vector<fs::path> SequenceFolders(const std::vector<std::string>& dirs, cons
 }
 
 void PrintSeparation(const std::string& name, const tracker::SeparationStats& s) {
-  std::cout << "  " << name << ": mean cosine distance same-id " << FormatFixed(s.same, 4)
-            << " (" << s.same_pairs << " pairs), different-id " << FormatFixed(s.different, 4) << " ("
+  std::cout << "  " << name << ": mean cosine distance same-id " << FormatFixed(s.same, 4) << " ("
+            << s.same_pairs << " pairs), different-id " << FormatFixed(s.different, 4) << " ("
             << s.different_pairs << " pairs), pair AUC " << FormatFixed(s.auc, 4) << "\n";
 }
 
@@ -66,8 +67,9 @@ void PrintSeparation(const std::string& name, const tracker::SeparationStats& s)
 void CheckEmbeddings(tracker::ReidNet& net, const std::vector<fs::path>& sequences,
                      const tracker::ReidDatasetConfig& dataset, uint64_t seed) {
   const tracker::ReidCheckResult r = tracker::CheckReidEmbeddings(net, sequences, dataset, seed);
-  std::cout << "check on " << r.crops << " held-out crops (" << r.identity_cameras << " identity-camera pairs, "
-            << r.sequences << " sequences; pairs within a sequence):\n";
+  std::cout << "check on " << r.crops << " held-out crops (" << r.identity_cameras
+            << " identity-camera pairs, " << r.sequences
+            << " sequences; pairs within a sequence):\n";
   PrintSeparation("reid_net       ", r.reid_net);
   PrintSeparation("color_histogram", r.color_histogram);
 }
@@ -86,17 +88,22 @@ void RunTrainReid(const TrainReidArgs& a) {
   if (!a.weights.empty()) {
     net = tracker::LoadReidNet(a.weights);
   } else {
-    if (a.data.empty()) throw InputError("ldtrack train-reid: give --data DIR (or --weights FILE with --check)");
+    if (a.data.empty())
+      throw InputError("ldtrack train-reid: give --data DIR (or --weights FILE with --check)");
     if (a.output.empty()) throw InputError("ldtrack train-reid: give -o FILE for the weights");
     const std::vector<fs::path> sequences = SequenceFolders(a.data, "--data");
     const auto load_start = std::chrono::steady_clock::now();
-    const std::vector<tracker::ReidSample> samples = tracker::LoadMotReidSamples(sequences, dataset);
+    const std::vector<tracker::ReidSample> samples =
+        tracker::LoadMotReidSamples(sequences, dataset);
     std::set<int> ids;
     for (const auto& s : samples) ids.insert(s.identity);
-    std::cout << "loaded " << samples.size() << " crops of " << ids.size() << " identities from "
-              << sequences.size() << " sequences in "
-              << FormatFixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count(), 1)
-              << " s\n";
+    std::cout
+        << "loaded " << samples.size() << " crops of " << ids.size() << " identities from "
+        << sequences.size() << " sequences in "
+        << FormatFixed(
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count(),
+               1)
+        << " s\n";
     tracker::ReidTrainConfig train;
     train.steps = a.steps;
     train.batch_size = a.batch;
@@ -106,15 +113,18 @@ void RunTrainReid(const TrainReidArgs& a) {
     train.show_progress = !a.quiet;
     const auto start = std::chrono::steady_clock::now();
     tracker::ReidTrainResult result = tracker::TrainReidNet(samples, train);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // the mean loss of the last 100 steps is less noisy than the last step's
     const size_t tail = std::min<size_t>(100, result.losses.size());
     double mean_tail = 0;
-    for (size_t k = result.losses.size() - tail; k < result.losses.size(); ++k) mean_tail += result.losses[k];
+    for (size_t k = result.losses.size() - tail; k < result.losses.size(); ++k)
+      mean_tail += result.losses[k];
     mean_tail /= tail;
     std::cout << "trained " << train.steps << " steps on " << result.identities << " identities in "
-              << FormatFixed(seconds, 1) << " s; loss first " << FormatFixed(result.losses.front(), 4)
-              << ", last " << FormatFixed(result.losses.back(), 4) << ", mean of last " << tail << " "
+              << FormatFixed(seconds, 1) << " s; loss first "
+              << FormatFixed(result.losses.front(), 4) << ", last "
+              << FormatFixed(result.losses.back(), 4) << ", mean of last " << tail << " "
               << FormatFixed(mean_tail, 4) << "; weights " << a.output << " ("
               << fs::file_size(a.output) << " bytes)\n";
     net = result.net;
@@ -137,13 +147,16 @@ void RegisterTrainReidCommand(CLI::App& app) {
   cmd->add_option("--batch", a->batch, "Crops per step")->check(CLI::Range(2, 4096));
   cmd->add_option("--lr", a->lr, "Adam learning rate")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", a->seed, "Seed of initialisation, sampling and augmentation");
-  cmd->add_option("--frame-stride", a->frame_stride, "Use every n-th frame")->check(CLI::PositiveNumber);
+  cmd->add_option("--frame-stride", a->frame_stride, "Use every n-th frame")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--min-visibility", a->min_visibility, "Skip gt rows below this visibility")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--max-per-identity", a->max_per_identity, "Crops kept per identity (0 = all)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--check", a->check, "Held-out sequence folders for the separation check (repeatable)");
-  cmd->add_option("--weights", a->weights, "Check these weights instead of training (with --check)");
+  cmd->add_option("--check", a->check,
+                  "Held-out sequence folders for the separation check (repeatable)");
+  cmd->add_option("--weights", a->weights,
+                  "Check these weights instead of training (with --check)");
   cmd->add_option("--threads", a->threads, "LibTorch threads (default: all cores)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
   cmd->callback([a]() { RunTrainReid(*a); });

@@ -33,26 +33,37 @@ struct TuneArgs {
 void AddTuneOptions(CLI::App* cmd, TuneArgs* a) {
   cmd->add_option("SCENARIO", a->files, "Scenario files (none: the embedded default)");
   cmd->add_option("--tracker", a->tracker, "ldtrack, sort, bytetrack or deepsort")->required();
-  cmd->add_option("--grid", a->grids, "NAME=V1,V2,... or NAME=START:STOP:STEP (repeatable)")->required();
+  cmd->add_option("--grid", a->grids, "NAME=V1,V2,... or NAME=START:STOP:STEP (repeatable)")
+      ->required();
   cmd->add_option("--metric", a->metric, "MOTA (default), IDF1 or HOTA: what best.yaml maximises");
   cmd->add_option("--detector", a->detector,
-                  "Detections for the baselines: sim (default), hog, ldtrack, public (det/det.txt; needs --data)");
-  cmd->add_option("--data", a->data,
-                  "Instead of SCENARIO files: a dataset folder (`ldtrack generate` output or a MOTChallenge\n"
-                  "folder; every sequence needs gt/gt.txt), e.g. with --detector public");
-  cmd->add_option("--min-score", a->min_score, "Drop detections scoring below S (default 0: keep all)");
-  cmd->add_option("--benchmark", a->benchmark, "Evaluation preprocessing: MOT17 (default) or MOT15 (none)");
+                  "Detections for the baselines: sim (default), hog, ldtrack, public (det/det.txt; "
+                  "needs --data)");
+  cmd->add_option(
+      "--data", a->data,
+      "Instead of SCENARIO files: a dataset folder (`ldtrack generate` output or a MOTChallenge\n"
+      "folder; every sequence needs gt/gt.txt), e.g. with --detector public");
+  cmd->add_option("--min-score", a->min_score,
+                  "Drop detections scoring below S (default 0: keep all)");
+  cmd->add_option("--benchmark", a->benchmark,
+                  "Evaluation preprocessing: MOT17 (default) or MOT15 (none)");
   cmd->add_option("--shard", a->shard, "Evaluate shard K of N (K/N) of the grid points");
-  cmd->add_option("--tier", a->tier, "Run the scenarios at a tier (short: their tiers.short), default full");
+  cmd->add_option("--tier", a->tier,
+                  "Run the scenarios at a tier (short: their tiers.short), default full");
   cmd->add_option("--frames", a->frames, "Frames per scenario (after the tier)");
   cmd->add_option("--seed", a->seed, "Scenario seed");
   cmd->add_option("--cameras", a->cameras, "Camera subset (comma-separated)")->delimiter(',');
   cmd->add_option("-o,--out", a->out, "Output folder")->required();
-  cmd->add_flag("--no-cache", a->no_cache, "Render and detect again for every grid point (for timing the cache)");
+  cmd->add_flag("--no-cache", a->no_cache,
+                "Render and detect again for every grid point (for timing the cache)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
-  cmd->add_option("--ldtrack-weights", a->weights, "LDTrack tracker and detector weights (.pt with its .json; default: the committed ones)");
-  cmd->add_option("--study", a->study, "occlusion: the N_reid study on a crossing scenario (see --occlusion)");
-  cmd->add_option("--occlusion", a->occlusion, "--study occlusion: full-occlusion lengths in frames (default 5,10,20,40,60)")
+  cmd->add_option(
+      "--ldtrack-weights", a->weights,
+      "LDTrack tracker and detector weights (.pt with its .json; default: the committed ones)");
+  cmd->add_option("--study", a->study,
+                  "occlusion: the N_reid study on a crossing scenario (see --occlusion)");
+  cmd->add_option("--occlusion", a->occlusion,
+                  "--study occlusion: full-occlusion lengths in frames (default 5,10,20,40,60)")
       ->delimiter(',');
 }
 
@@ -95,16 +106,19 @@ void RunTuneAndReport(const scenarios::TuneOptions& o, const std::string& out) {
   scenarios::WriteTuneOutputs(r, o.out);
   const size_t n = r.rows.size();
   std::cout << n << " of " << r.grid_size << " grid points (shard " << r.shard << ") in "
-            << FormatFixed(r.capture_seconds + r.encode_seconds + r.tracking_seconds, 2) << " s: capture "
-            << FormatFixed(r.capture_seconds, 2) << " s, "
-            << (r.encode_seconds > 0 ? "LDTrack encoder (cached) " + FormatFixed(r.encode_seconds, 2) + " s, " : "")
-            << "tracking+evaluation "
-            << FormatFixed(r.tracking_seconds, 2) << " s ("
-            << FormatFixed(n ? r.tracking_seconds / static_cast<double>(n) : 0.0, 3) << " s per point)\n";
+            << FormatFixed(r.capture_seconds + r.encode_seconds + r.tracking_seconds, 2)
+            << " s: capture " << FormatFixed(r.capture_seconds, 2) << " s, "
+            << (r.encode_seconds > 0
+                    ? "LDTrack encoder (cached) " + FormatFixed(r.encode_seconds, 2) + " s, "
+                    : "")
+            << "tracking+evaluation " << FormatFixed(r.tracking_seconds, 2) << " s ("
+            << FormatFixed(n ? r.tracking_seconds / static_cast<double>(n) : 0.0, 3)
+            << " s per point)\n";
   if (n == r.grid_size && n > 0) {
     const scenarios::TuneRow& b = scenarios::BestRow(r);
-    std::cout << "best: point " << b.point << ", " << r.metric << " " << FormatFixed(b.metrics.at(r.metric), 4)
-              << " -> " << (std::filesystem::path(out) / "best.yaml").string() << "\n";
+    std::cout << "best: point " << b.point << ", " << r.metric << " "
+              << FormatFixed(b.metrics.at(r.metric), 4) << " -> "
+              << (std::filesystem::path(out) / "best.yaml").string() << "\n";
   }
   std::cout << "table: " << (std::filesystem::path(out) / "tune.md").string() << "\n";
 }
@@ -127,11 +141,14 @@ void RegisterTuneCommand(CLI::App& app) {
       RunTuneAndReport(o, args->out);
       return;
     }
-    if (args->study != "occlusion") throw InputError("--study " + args->study + ": expected occlusion");
+    if (args->study != "occlusion")
+      throw InputError("--study " + args->study + ": expected occlusion");
     scenarios::OcclusionStudyOptions so;
     so.tune = o;
-    so.occlusion_frames = args->occlusion.empty() ? std::vector<int>{5, 10, 20, 40, 60} : args->occlusion;
-    std::cout << scenarios::RunOcclusionStudy(so) << "\nstudy: " << (std::filesystem::path(args->out) / "study.md").string() << "\n";
+    so.occlusion_frames =
+        args->occlusion.empty() ? std::vector<int>{5, 10, 20, 40, 60} : args->occlusion;
+    std::cout << scenarios::RunOcclusionStudy(so)
+              << "\nstudy: " << (std::filesystem::path(args->out) / "study.md").string() << "\n";
   });
 }
 

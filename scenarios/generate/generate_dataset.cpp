@@ -17,11 +17,12 @@ namespace {
 // what identifies a run, so --resume refuses to mix two different runs
 nlohmann::json RunIdentity(const ScenarioSpec& spec) {
   return {{"scenario", spec.name}, {"source", spec.source}, {"seed", spec.seed},
-          {"frames", spec.frames}, {"fps", spec.fps}, {"cameras", spec.cameras}};
+          {"frames", spec.frames}, {"fps", spec.fps},       {"cameras", spec.cameras}};
 }
 
 bool IsEmptyFolder(const fs::path& p) {
-  return !fs::exists(p) || (fs::is_directory(p) && fs::directory_iterator(p) == fs::directory_iterator());
+  return !fs::exists(p) ||
+         (fs::is_directory(p) && fs::directory_iterator(p) == fs::directory_iterator());
 }
 
 }  // namespace
@@ -34,16 +35,19 @@ namespace {
 
 // existing output in OUT: refuse, resume a matching run (its generate.json names the same run), or
 // start over (--force removes what a run of this tool writes and keeps anything else)
-void PrepareOutput(const ScenarioSpec& spec, const GenerateOptions& options, const nlohmann::json& identity) {
+void PrepareOutput(const ScenarioSpec& spec, const GenerateOptions& options,
+                   const nlohmann::json& identity) {
   const fs::path out = options.out;
   const fs::path run_file = out / "generate.json";
   if (IsEmptyFolder(out)) return;
   if (options.existing == ExistingOutput::kRefuse)
-    throw InputError(out.string() + ": folder is not empty; use --resume to continue an interrupted run "
+    throw InputError(out.string() +
+                     ": folder is not empty; use --resume to continue an interrupted run "
                      "or --force to start over");
   if (options.existing == ExistingOutput::kResume) {
     if (!fs::exists(run_file))
-      throw InputError(out.string() + ": no generate.json, so nothing to resume (use --force to start over)");
+      throw InputError(out.string() +
+                       ": no generate.json, so nothing to resume (use --force to start over)");
     nlohmann::json previous;
     try {
       previous = nlohmann::json::parse(ReadFile(run_file));
@@ -52,7 +56,8 @@ void PrepareOutput(const ScenarioSpec& spec, const GenerateOptions& options, con
     }
     if (previous.value("run", nlohmann::json()) != identity)
       throw InputError(run_file.string() + ": the folder holds a different run (" +
-                       previous.value("run", nlohmann::json()).dump() + "); use --force to start over");
+                       previous.value("run", nlohmann::json()).dump() +
+                       "); use --force to start over");
     return;
   }
   for (const auto& camera : spec.cameras) fs::remove_all(out / SequenceName(spec, camera));
@@ -64,14 +69,16 @@ void PrepareOutput(const ScenarioSpec& spec, const GenerateOptions& options, con
 // writers when every sequence is finished and the run resumes (nothing left to do)
 std::vector<std::unique_ptr<sim::MotSequenceWriter>> OpenWriters(const ScenarioSpec& spec,
                                                                  const GenerateOptions& options,
-                                                                 GenerateSummary* summary, int* done) {
+                                                                 GenerateSummary* summary,
+                                                                 int* done) {
   const fs::path out = options.out;
   summary->cameras = static_cast<int>(spec.cameras.size());
   std::vector<std::unique_ptr<sim::MotSequenceWriter>> writers;
   *done = spec.frames;
   for (const auto& camera : spec.cameras) {
     const robot::CameraSpec& cam = spec.robot.Camera(camera);
-    sim::SequenceInfo info{SequenceName(spec, camera), spec.fps, spec.frames, cam.width, cam.height};
+    sim::SequenceInfo info{SequenceName(spec, camera), spec.fps, spec.frames, cam.width,
+                           cam.height};
     summary->sequences.push_back(info.name);
     const fs::path dir = out / info.name;
     auto writer = std::make_unique<sim::MotSequenceWriter>(
@@ -80,7 +87,8 @@ std::vector<std::unique_ptr<sim::MotSequenceWriter>> OpenWriters(const ScenarioS
     writers.push_back(std::move(writer));
   }
   bool all_finished = true;
-  for (const auto& s : summary->sequences) all_finished &= sim::MotSequenceWriter::IsFinished(out / s);
+  for (const auto& s : summary->sequences)
+    all_finished &= sim::MotSequenceWriter::IsFinished(out / s);
   if (all_finished && options.existing == ExistingOutput::kResume) return {};
   // every writer restarts from the common frame so the logs stay in step
   for (size_t c = 0; c < writers.size(); ++c) {
@@ -101,12 +109,14 @@ GenerateSummary GenerateDataset(const ScenarioSpec& spec, const GenerateOptions&
   const nlohmann::json identity = RunIdentity(spec);
   PrepareOutput(spec, options, identity);
   fs::create_directories(out);
-  WriteFileAtomic(run_file, nlohmann::json{{"run", identity}, {"tool", "ldtrack generate"}}.dump(2) + "\n");
+  WriteFileAtomic(run_file,
+                  nlohmann::json{{"run", identity}, {"tool", "ldtrack generate"}}.dump(2) + "\n");
   RemoveTemporaryFiles(out);
 
   GenerateSummary summary;
   int done = 0;
-  std::vector<std::unique_ptr<sim::MotSequenceWriter>> writers = OpenWriters(spec, options, &summary, &done);
+  std::vector<std::unique_ptr<sim::MotSequenceWriter>> writers =
+      OpenWriters(spec, options, &summary, &done);
   if (writers.empty()) {  // a resume of a finished run
     summary.frames_resumed = spec.frames;
     return summary;
@@ -121,15 +131,17 @@ GenerateSummary GenerateDataset(const ScenarioSpec& spec, const GenerateOptions&
     if (frame <= done) continue;  // resumed: the crowd still advances, nothing is rendered
     const auto cameras = simulation->RenderCameras(true);
     for (size_t c = 0; c < cameras.size(); ++c) {
-      const sim::FrameRecord record = sim::MakeFrameRecord(
-          frame, simulation->time_s(), simulation->lighting_level(), cameras[c].view, cameras[c].people);
+      const sim::FrameRecord record =
+          sim::MakeFrameRecord(frame, simulation->time_s(), simulation->lighting_level(),
+                               cameras[c].view, cameras[c].people);
       writers[c]->WriteFrame(cameras[c].images.bgr, record);
     }
     ++summary.frames_rendered;
     if (options.progress) bar.Update(frame);
     if (options.stop_after_frames > 0 && summary.frames_rendered >= options.stop_after_frames &&
         frame < spec.frames) {
-      summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      summary.seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return summary;  // interrupted on purpose: no gt.txt, no seqinfo.ini, the log stays
     }
   }

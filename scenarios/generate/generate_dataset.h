@@ -21,10 +21,10 @@ struct GenerateOptions {
 };
 
 struct GenerateSummary {
-  int frames_rendered = 0;   // frames rendered by this call (resumed frames excluded)
-  int frames_resumed = 0;    // frames kept from an interrupted run
+  int frames_rendered = 0;  // frames rendered by this call (resumed frames excluded)
+  int frames_resumed = 0;   // frames kept from an interrupted run
   int cameras = 0;
-  double seconds = 0;        // wall time of the render loop
+  double seconds = 0;                  // wall time of the render loop
   std::vector<std::string> sequences;  // sequence folder names
   double CameraFramesPerSecond() const {
     return seconds > 0 ? frames_rendered * cameras / seconds : 0.0;

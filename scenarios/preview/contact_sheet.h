@@ -14,7 +14,7 @@ namespace ldt::scenarios {
 struct ContactSheetOptions {
   std::vector<double> times_s;  // rows; empty: `rows` times spread evenly over the scenario
   int rows = 4;
-  int cell_width = 320;         // px per camera column (height keeps the camera's aspect)
+  int cell_width = 320;  // px per camera column (height keeps the camera's aspect)
 
   /// Throws ldt::InputError ("--times: ...") for negative or unsorted times, or rows < 1.
   void Validate(const ScenarioSpec& spec) const;

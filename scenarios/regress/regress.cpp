@@ -11,9 +11,9 @@
 #include "common/text.h"
 #include "metrics/evaluation.h"
 #include "metrics/hota.h"
-#include "scenarios/scenario/expectation_parse.h"
 #include "scenarios/regress/junit.h"
 #include "scenarios/run/run_tracking.h"
+#include "scenarios/scenario/expectation_parse.h"
 #include "scenarios/scenario/scenario_loader.h"
 
 namespace ldt::scenarios {
@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 namespace {
 
 bool IsCount(const std::string& metric) {
-  return metric == "IDSW" || metric == "Frag" || metric == "MT" || metric == "ML" || metric == "FP" || metric == "FN";
+  return metric == "IDSW" || metric == "Frag" || metric == "MT" || metric == "ML" ||
+         metric == "FP" || metric == "FN";
 }
 
 // a measured value as the FAIL lines and the table print it
@@ -46,7 +47,8 @@ std::string Negated(const std::string& op) {
 
 // suite scenarios: DIR/*.yaml sorted by file name, or one file
 std::vector<ScenarioSpec> LoadSuite(const fs::path& suite) {
-  if (!fs::exists(suite)) throw InputError("--suite " + suite.string() + ": no such file or folder");
+  if (!fs::exists(suite))
+    throw InputError("--suite " + suite.string() + ": no such file or folder");
   std::vector<fs::path> files;
   if (fs::is_directory(suite)) {
     for (const auto& e : fs::directory_iterator(suite))
@@ -55,7 +57,8 @@ std::vector<ScenarioSpec> LoadSuite(const fs::path& suite) {
     files.push_back(suite);
   }
   std::sort(files.begin(), files.end());
-  if (files.empty()) throw InputError("--suite " + suite.string() + ": holds no *.yaml scenario files");
+  if (files.empty())
+    throw InputError("--suite " + suite.string() + ": holds no *.yaml scenario files");
   std::vector<ScenarioSpec> specs;
   for (const fs::path& f : files) specs.push_back(LoadScenarioFile(f.string()));
   return specs;
@@ -66,7 +69,9 @@ struct WorkItem {
   const ScenarioSpec* spec = nullptr;
   std::string detector;
   std::vector<TrackerExpectation> expectations;
-  std::string Key() const { return spec->name + "|s" + std::to_string(spec->seed) + "|" + detector; }
+  std::string Key() const {
+    return spec->name + "|s" + std::to_string(spec->seed) + "|" + detector;
+  }
 };
 
 }  // namespace
@@ -81,7 +86,8 @@ std::string RegressCase::Key() const {
 }
 
 int RegressResult::Failures() const {
-  return static_cast<int>(std::count_if(cases.begin(), cases.end(), [](const RegressCase& c) { return !c.Passed(); }));
+  return static_cast<int>(
+      std::count_if(cases.begin(), cases.end(), [](const RegressCase& c) { return !c.Passed(); }));
 }
 
 double MetricValue(const metrics::SequenceMetrics& m, const std::string& name) {
@@ -101,19 +107,22 @@ double MetricValue(const metrics::SequenceMetrics& m, const std::string& name) {
   if (name == "ML") return m.clear.ML;
   if (name == "FP") return m.clear.CLR_FP;
   if (name == "FN") return m.clear.CLR_FN;
-  throw InputError("unknown metric '" + name + "' (metrics: " + Join(ExpectationMetricNames(), ", ") + ")");
+  throw InputError("unknown metric '" + name +
+                   "' (metrics: " + Join(ExpectationMetricNames(), ", ") + ")");
 }
 
 namespace {
 
 // work items: scenario (at its tier, from `tiered`) x detector, with the expectations of the
 // chosen trackers
-std::vector<WorkItem> MakeWorkItems(const std::vector<ScenarioSpec>& tiered, const RegressOptions& o) {
+std::vector<WorkItem> MakeWorkItems(const std::vector<ScenarioSpec>& tiered,
+                                    const RegressOptions& o) {
   std::vector<WorkItem> items;
   for (const ScenarioSpec& spec : tiered) {
     std::map<std::string, WorkItem> by_detector;
     for (const TrackerExpectation& e : TierExpectations(spec, o.tier)) {
-      if (!o.trackers.empty() && std::find(o.trackers.begin(), o.trackers.end(), e.tracker) == o.trackers.end())
+      if (!o.trackers.empty() &&
+          std::find(o.trackers.begin(), o.trackers.end(), e.tracker) == o.trackers.end())
         continue;
       WorkItem& item = by_detector[e.detector];
       item.spec = &spec;
@@ -126,8 +135,9 @@ std::vector<WorkItem> MakeWorkItems(const std::vector<ScenarioSpec>& tiered, con
 }
 
 // one case per expectation of `w`, scored from the run in `run_out` (or carrying its error)
-std::vector<RegressCase> ScoreWorkItem(const WorkItem& w, const RegressOptions& o, const fs::path& run_out,
-                                       double seconds, const std::string& error) {
+std::vector<RegressCase> ScoreWorkItem(const WorkItem& w, const RegressOptions& o,
+                                       const fs::path& run_out, double seconds,
+                                       const std::string& error) {
   const ScenarioSpec& spec = *w.spec;
   std::vector<RegressCase> cases;
   for (const TrackerExpectation& e : w.expectations) {
@@ -143,7 +153,8 @@ std::vector<RegressCase> ScoreWorkItem(const WorkItem& w, const RegressOptions& 
     c.error = error;
     if (error.empty()) {
       try {
-        const auto inputs = metrics::ResolveSequences(run_out / "gt", run_out / "trackers", e.tracker);
+        const auto inputs =
+            metrics::ResolveSequences(run_out / "gt", run_out / "trackers", e.tracker);
         metrics::EvalOptions eval;
         eval.benchmark = metrics::Benchmark::kMOT17;
         const metrics::EvaluationReport report = metrics::Evaluate(inputs, eval, e.tracker);
@@ -181,18 +192,21 @@ std::vector<RegressCase> RunWorkItem(const WorkItem& w, const RegressOptions& o)
   } catch (const InputError& e) {
     error = e.what();
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return ScoreWorkItem(w, o, run.out, seconds, error);
 }
 
 }  // namespace
 
 RegressResult RunRegression(const RegressOptions& o) {
-  if (o.tier != "short" && o.tier != "full") throw InputError("--tier " + o.tier + ": expected short or full");
+  if (o.tier != "short" && o.tier != "full")
+    throw InputError("--tier " + o.tier + ": expected short or full");
   const std::vector<std::string> known = ExpectationTrackerNames();
   for (const std::string& t : o.trackers)
     if (std::find(known.begin(), known.end(), t) == known.end())
-      throw InputError("--trackers: unknown tracker '" + t + "' (valid trackers: " + Join(known, ", ") + ")");
+      throw InputError("--trackers: unknown tracker '" + t +
+                       "' (valid trackers: " + Join(known, ", ") + ")");
   if (o.out.empty()) throw InputError("give -o OUT");
   const std::vector<ScenarioSpec> suite = LoadSuite(o.suite);
 
@@ -217,9 +231,9 @@ RegressResult RunRegression(const RegressOptions& o) {
   for (size_t index : mine) {
     const WorkItem& w = items[index];
     if (o.progress)
-      std::cerr << "[" << ++done << "/" << mine.size() << "] " << w.spec->name << " (" << o.tier << " tier, "
-                << w.spec->frames << " frames, " << Join(w.spec->cameras, ",") << "; detector " << w.detector
-                << ")\n";
+      std::cerr << "[" << ++done << "/" << mine.size() << "] " << w.spec->name << " (" << o.tier
+                << " tier, " << w.spec->frames << " frames, " << Join(w.spec->cameras, ",")
+                << "; detector " << w.detector << ")\n";
     for (RegressCase& c : RunWorkItem(w, o)) result.cases.push_back(std::move(c));
   }
   std::stable_sort(result.cases.begin(), result.cases.end(),
@@ -237,8 +251,8 @@ std::vector<std::string> FailureLines(const RegressResult& r) {
     for (const CheckResult& k : c.checks)
       if (!k.pass)
         lines.push_back("FAIL " + c.scenario + " " + c.tracker + " " + k.expectation.metric + " " +
-                        FormatValue(k.expectation.metric, k.value) + " " + Negated(k.expectation.op) + " " +
-                        FormatThreshold(k.expectation.threshold));
+                        FormatValue(k.expectation.metric, k.value) + " " +
+                        Negated(k.expectation.op) + " " + FormatThreshold(k.expectation.threshold));
   }
   return lines;
 }
@@ -254,8 +268,9 @@ std::string RegressTable(const RegressResult& r) {
   for (const RegressCase& c : r.cases) {
     std::string checks;
     for (const CheckResult& k : c.checks)
-      checks += (checks.empty() ? "" : ", ") + k.expectation.metric + " " + FormatValue(k.expectation.metric, k.value) +
-                " " + k.expectation.op + " " + FormatThreshold(k.expectation.threshold) + (k.pass ? "" : " (FAIL)");
+      checks += (checks.empty() ? "" : ", ") + k.expectation.metric + " " +
+                FormatValue(k.expectation.metric, k.value) + " " + k.expectation.op + " " +
+                FormatThreshold(k.expectation.threshold) + (k.pass ? "" : " (FAIL)");
     if (!c.error.empty()) checks = "error: " + c.error;
     t += "| " + c.scenario + " | " + c.tracker + " | " + c.detector + " | " + checks + " | " +
          (c.Passed() ? "pass" : "FAIL") + " |\n";
@@ -268,20 +283,35 @@ nlohmann::json RegressToJson(const RegressResult& r) {
   for (const RegressCase& c : r.cases) {
     nlohmann::json checks = nlohmann::json::array();
     for (const CheckResult& k : c.checks)
-      checks.push_back({{"metric", k.expectation.metric}, {"op", k.expectation.op},
-                        {"threshold", k.expectation.threshold}, {"value", k.value}, {"pass", k.pass}});
-    cases.push_back({{"scenario", c.scenario}, {"tracker", c.tracker}, {"detector", c.detector}, {"tier", c.tier},
-                     {"seed", c.seed}, {"frames", c.frames}, {"cameras", c.cameras}, {"checks", checks},
-                     {"error", c.error}, {"seconds", c.seconds}, {"pass", c.Passed()}});
+      checks.push_back({{"metric", k.expectation.metric},
+                        {"op", k.expectation.op},
+                        {"threshold", k.expectation.threshold},
+                        {"value", k.value},
+                        {"pass", k.pass}});
+    cases.push_back({{"scenario", c.scenario},
+                     {"tracker", c.tracker},
+                     {"detector", c.detector},
+                     {"tier", c.tier},
+                     {"seed", c.seed},
+                     {"frames", c.frames},
+                     {"cameras", c.cameras},
+                     {"checks", checks},
+                     {"error", c.error},
+                     {"seconds", c.seconds},
+                     {"pass", c.Passed()}});
   }
-  return {{"tool", "ldtrack regress"}, {"tier", r.tier}, {"shard", r.shard}, {"items", r.all_items},
+  return {{"tool", "ldtrack regress"},
+          {"tier", r.tier},
+          {"shard", r.shard},
+          {"items", r.all_items},
           {"cases", cases}};
 }
 
 RegressResult RegressFromJson(const nlohmann::json& j, const std::string& file) {
   try {
     RegressResult r;
-    if (j.at("tool").get<std::string>() != "ldtrack regress") throw InputError(file + ": not a regress.json");
+    if (j.at("tool").get<std::string>() != "ldtrack regress")
+      throw InputError(file + ": not a regress.json");
     r.tier = j.at("tier").get<std::string>();
     r.shard = j.at("shard").get<std::string>();
     if (j.contains("items")) r.all_items = j.at("items").get<std::vector<std::string>>();
@@ -315,9 +345,11 @@ RegressResult RegressFromJson(const nlohmann::json& j, const std::string& file) 
 
 void WriteRegressOutputs(const RegressResult& r, const fs::path& out, const fs::path& junit) {
   WriteFileAtomic(out / "regress.json", RegressToJson(r).dump(2) + "\n");
-  std::string md = "# ldtrack regress (tier " + r.tier + ", shard " + r.shard + ")\n\n" + RegressTable(r) + "\n";
+  std::string md =
+      "# ldtrack regress (tier " + r.tier + ", shard " + r.shard + ")\n\n" + RegressTable(r) + "\n";
   const auto lines = FailureLines(r);
-  md += std::to_string(r.cases.size() - r.Failures()) + " of " + std::to_string(r.cases.size()) + " cases pass\n";
+  md += std::to_string(r.cases.size() - r.Failures()) + " of " + std::to_string(r.cases.size()) +
+        " cases pass\n";
   for (const std::string& l : lines) md += "\n    " + l;
   WriteFileAtomic(out / "regress.md", md + "\n");
   if (!junit.empty()) WriteFileAtomic(junit, JUnitXml(r));

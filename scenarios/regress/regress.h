@@ -43,8 +43,8 @@ struct RegressCase {
   int frames = 0;
   std::vector<std::string> cameras;
   std::vector<CheckResult> checks;
-  std::string error;    // non-empty: the run failed (an InputError message)
-  double seconds = 0;   // wall time of the scenario run this case belongs to
+  std::string error;   // non-empty: the run failed (an InputError message)
+  double seconds = 0;  // wall time of the scenario run this case belongs to
   bool Passed() const;
   /// Stable sort key "<scenario>|s<seed>|<detector>|<tracker>".
   std::string Key() const;

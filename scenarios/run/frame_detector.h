@@ -35,10 +35,12 @@ void DropDetectionsBelow(double min_score, std::vector<tracker::Detection>* dete
 
 /// Checks that every sequence has what detector `name` reads (public: det/det.txt and a dataset
 /// source; sim: gt/gt.txt; hog, ldtrack: images). Throws ldt::InputError naming the file or folder.
-void CheckDetectorInputs(const std::string& name, const std::vector<SequenceDesc>& sequences, bool online);
+void CheckDetectorInputs(const std::string& name, const std::vector<SequenceDesc>& sequences,
+                         bool online);
 
 /// Builds detector `name`; `seed` is the scenario seed (SimDetector, LDTrack's noise). Throws
 /// ldt::InputError listing the valid names for an unknown name.
-std::unique_ptr<FrameDetector> MakeFrameDetector(const std::string& name, const RunConfig& config, uint64_t seed);
+std::unique_ptr<FrameDetector> MakeFrameDetector(const std::string& name, const RunConfig& config,
+                                                 uint64_t seed);
 
 }  // namespace ldt::scenarios

@@ -59,8 +59,9 @@ class OnlineSource : public FrameSource {
     LDT_CHECK(cameras.size() == sequences_.size(), "rendered " << cameras.size() << " cameras");
     std::vector<SequenceFrame> out(cameras.size());
     for (size_t c = 0; c < cameras.size(); ++c) {
-      const sim::FrameRecord record = sim::MakeFrameRecord(
-          frame, simulation_->time_s(), simulation_->lighting_level(), cameras[c].view, cameras[c].people);
+      const sim::FrameRecord record =
+          sim::MakeFrameRecord(frame, simulation_->time_s(), simulation_->lighting_level(),
+                               cameras[c].view, cameras[c].people);
       writers_[c]->WriteFrame(cameras[c].images.bgr, record);
       SequenceFrame& f = out[c];
       f.image = cameras[c].images.bgr.clone();
@@ -74,9 +75,12 @@ class OnlineSource : public FrameSource {
         tracker::GroundTruthObject o;
         o.id = p.id;
         o.full_box = {mot::RoundAsWritten(p.full_box.x1, 2), mot::RoundAsWritten(p.full_box.y1, 2),
-                      mot::RoundAsWritten(p.full_box.Width(), 2), mot::RoundAsWritten(p.full_box.Height(), 2)};
-        o.visible_box = {mot::RoundAsWritten(p.visible_box.x1, 0), mot::RoundAsWritten(p.visible_box.y1, 0),
-                         mot::RoundAsWritten(p.visible_box.Width(), 0), mot::RoundAsWritten(p.visible_box.Height(), 0)};
+                      mot::RoundAsWritten(p.full_box.Width(), 2),
+                      mot::RoundAsWritten(p.full_box.Height(), 2)};
+        o.visible_box = {mot::RoundAsWritten(p.visible_box.x1, 0),
+                         mot::RoundAsWritten(p.visible_box.y1, 0),
+                         mot::RoundAsWritten(p.visible_box.Width(), 0),
+                         mot::RoundAsWritten(p.visible_box.Height(), 0)};
         o.visibility = mot::RoundAsWritten(p.visibility, 4);
         o.distance_m = mot::RoundAsWritten(p.distance_m, 3);
         // what the final image shows of the person, as extra.csv holds it (%.2f, noise %.3f)
@@ -134,20 +138,22 @@ struct DatasetSequence {
   fs::path dir;
   std::string image_dir = "img1", image_ext = ".jpg";
   std::string seqinfo_text;
-  std::vector<std::string> gt_lines;      // kept rows, as read
+  std::vector<std::string> gt_lines;  // kept rows, as read
   std::string extra_header;
-  std::vector<std::string> extra_lines;   // kept rows, as read (empty without extra.csv)
+  std::vector<std::string> extra_lines;  // kept rows, as read (empty without extra.csv)
   bool has_extra = false;
-  std::map<int, std::vector<GtRow>> gt;   // frame -> rows
-  std::map<std::pair<int, int>, ExtraRow> extra;  // (frame, id) -> attributes
-  std::map<int, double> lighting;         // frame -> lighting
+  std::map<int, std::vector<GtRow>> gt;                       // frame -> rows
+  std::map<std::pair<int, int>, ExtraRow> extra;              // (frame, id) -> attributes
+  std::map<int, double> lighting;                             // frame -> lighting
   std::map<int, std::vector<tracker::Detection>> detections;  // frame -> det/det.txt rows
 };
 
-double Field(const std::vector<std::string>& f, size_t k, const std::string& name, const std::string& where) {
+double Field(const std::vector<std::string>& f, size_t k, const std::string& name,
+             const std::string& where) {
   const auto v = k < f.size() ? ParseDouble(f[k]) : std::nullopt;
   if (!v || !std::isfinite(*v))
-    throw InputError(where + ": field '" + name + "' is not a number: '" + (k < f.size() ? f[k] : "") + "'");
+    throw InputError(where + ": field '" + name + "' is not a number: '" +
+                     (k < f.size() ? f[k] : "") + "'");
   return *v;
 }
 
@@ -156,7 +162,9 @@ double Field(const std::vector<std::string>& f, size_t k, const std::string& nam
 void ReadSequenceInfo(DatasetSequence* s, int max_frames) {
   const fs::path seqinfo = mot::SeqInfoPath(s->dir);
   if (!fs::is_regular_file(seqinfo))
-    throw InputError(s->dir.string() + ": malformed sequence folder: seqinfo.ini missing (an unfinished `ldtrack generate` run?)");
+    throw InputError(
+        s->dir.string() +
+        ": malformed sequence folder: seqinfo.ini missing (an unfinished `ldtrack generate` run?)");
   mot::SeqInfo info = mot::ReadSeqInfo(seqinfo);
   s->desc.length = info.seq_length;
   s->desc.width = info.RequireWidth();
@@ -192,7 +200,8 @@ void ReadGroundTruthRows(DatasetSequence* s) {
   s->desc.has_ground_truth = fs::is_regular_file(gt_path);
   if (!s->desc.has_ground_truth) return;
   const std::string gt_text = ReadFile(gt_path);
-  const mot::MotFile gt = mot::ParseMotText(gt_text, gt_path.string(), mot::MotFileKind::kGroundTruth);
+  const mot::MotFile gt =
+      mot::ParseMotText(gt_text, gt_path.string(), mot::MotFileKind::kGroundTruth);
   const std::vector<std::string> lines = Split(gt_text, '\n');
   for (const mot::MotRow& row : gt.rows) {
     if (row.frame > s->desc.length) continue;
@@ -208,14 +217,16 @@ void ReadExtraColumns(DatasetSequence* s) {
   if (!fs::is_regular_file(extra_path)) return;
   s->has_extra = true;
   const std::vector<std::string> extra = Split(ReadFile(extra_path), '\n');
-  if (extra.empty() || Trim(extra[0]).empty()) throw InputError(extra_path.string() + ":1: header missing");
+  if (extra.empty() || Trim(extra[0]).empty())
+    throw InputError(extra_path.string() + ":1: header missing");
   s->extra_header = Trim(extra[0]);
   const std::vector<std::string> header = Split(s->extra_header, ',');
   std::map<std::string, size_t> col;
   for (size_t k = 0; k < header.size(); ++k) col[Trim(header[k])] = k;
   for (const char* name : {"frame", "id", "lighting", "distance", "visible_left", "visible_top",
                            "visible_width", "visible_height"})
-    if (!col.count(name)) throw InputError(extra_path.string() + ":1: column '" + name + "' missing");
+    if (!col.count(name))
+      throw InputError(extra_path.string() + ":1: column '" + name + "' missing");
   // the image appearance columns (ldtrack generate writes them since the sim detector's image
   // model); an older dataset lacks them: its people fall back to the frame-lighting model
   bool has_appearance = true;
@@ -224,9 +235,11 @@ void ReadExtraColumns(DatasetSequence* s) {
     has_appearance = false;
     static bool noted = false;
     if (!noted)
-      std::cerr << "note: " << extra_path.string() << " has no column '" << name
-                << "' (written before the image appearance was recorded); the sim detector uses the frame "
-                   "lighting level for its people (generate the dataset again for the image model)\n";
+      std::cerr
+          << "note: " << extra_path.string() << " has no column '" << name
+          << "' (written before the image appearance was recorded); the sim detector uses the "
+             "frame "
+             "lighting level for its people (generate the dataset again for the image model)\n";
     noted = true;
     break;
   }
@@ -247,7 +260,8 @@ void ReadExtraColumns(DatasetSequence* s) {
     if (has_appearance) {
       ExtraRow& row = s->extra[{frame, id}];
       row.luminance = Field(f, col["luminance"], "luminance", where);
-      row.background_luminance = Field(f, col["background_luminance"], "background_luminance", where);
+      row.background_luminance =
+          Field(f, col["background_luminance"], "background_luminance", where);
       row.contrast = Field(f, col["contrast"], "contrast", where);
       row.noise = Field(f, col["noise"], "noise", where);
     }
@@ -267,7 +281,8 @@ class DatasetSource : public FrameSource {
   DatasetSource(const fs::path& dir, int max_frames, const std::vector<std::string>& cameras,
                 std::optional<uint64_t> seed, const fs::path& gt_root)
       : dir_(dir), gt_root_(gt_root) {
-    if (!fs::exists(dir)) throw InputError("--data " + dir.string() + ": dataset folder does not exist");
+    if (!fs::exists(dir))
+      throw InputError("--data " + dir.string() + ": dataset folder does not exist");
     if (!fs::is_directory(dir)) throw InputError("--data " + dir.string() + ": not a folder");
     // the run record of `ldtrack generate` names the scenario and its seed
     std::string scenario;
@@ -288,14 +303,17 @@ class DatasetSource : public FrameSource {
     try {
       dirs = mot::FindSequenceFolders(dir, {"seqinfo.ini", "gt"});
     } catch (const InputError&) {
-      throw InputError("--data " + dir.string() +
-                       ": malformed dataset folder: no sequence (<seq>/seqinfo.ini, with gt/gt.txt, "
-                       "det/det.txt or img1/) in it");
+      throw InputError(
+          "--data " + dir.string() +
+          ": malformed dataset folder: no sequence (<seq>/seqinfo.ini, with gt/gt.txt, "
+          "det/det.txt or img1/) in it");
     }
     scenario_ = scenario.empty() ? dir.filename().string() : scenario;
     seed_ = seed ? *seed : recorded_seed ? *recorded_seed : 1;
     if (!seed && !recorded_seed)
-      std::cerr << "note: " << dir.string() << " has no generate.json; the detector seed is 1 (used by --detector sim and ldtrack; set --seed)\n";
+      std::cerr << "note: " << dir.string()
+                << " has no generate.json; the detector seed is 1 (used by --detector sim and "
+                   "ldtrack; set --seed)\n";
     for (const fs::path& d : dirs) {
       DatasetSequence s;
       s.dir = d;
@@ -303,20 +321,25 @@ class DatasetSource : public FrameSource {
       s.desc.name = d.filename().string();
       const std::string prefix = scenario + "-";
       const size_t dash = s.desc.name.rfind('-');
-      s.desc.camera = !scenario.empty() && s.desc.name.rfind(prefix, 0) == 0 ? s.desc.name.substr(prefix.size())
-                      : dash != std::string::npos                              ? s.desc.name.substr(dash + 1)
-                                                                               : s.desc.name;
-      if (!cameras.empty() && std::find(cameras.begin(), cameras.end(), s.desc.camera) == cameras.end()) continue;
+      s.desc.camera = !scenario.empty() && s.desc.name.rfind(prefix, 0) == 0
+                          ? s.desc.name.substr(prefix.size())
+                      : dash != std::string::npos ? s.desc.name.substr(dash + 1)
+                                                  : s.desc.name;
+      if (!cameras.empty() &&
+          std::find(cameras.begin(), cameras.end(), s.desc.camera) == cameras.end())
+        continue;
       ReadSequence(&s, max_frames);
       sequences_.push_back(std::move(s));
     }
     for (const std::string& camera : cameras) {
-      const bool found = std::any_of(sequences_.begin(), sequences_.end(),
-                                     [&](const DatasetSequence& s) { return s.desc.camera == camera; });
+      const bool found =
+          std::any_of(sequences_.begin(), sequences_.end(),
+                      [&](const DatasetSequence& s) { return s.desc.camera == camera; });
       if (!found) {
         std::string have;
         for (const fs::path& d : dirs) have += (have.empty() ? "" : ", ") + d.filename().string();
-        throw InputError("--data " + dir.string() + ": no sequence of camera '" + camera + "' (sequences: " + have + ")");
+        throw InputError("--data " + dir.string() + ": no sequence of camera '" + camera +
+                         "' (sequences: " + have + ")");
       }
     }
     for (const auto& s : sequences_) descs_.push_back(s.desc);
@@ -338,7 +361,8 @@ class DatasetSource : public FrameSource {
       SequenceFrame& f = out[k];
       if (s.desc.has_images) {
         f.image = cv::imread(image_path.string(), cv::IMREAD_COLOR);
-        if (f.image.empty()) throw InputError(image_path.string() + ": image missing or unreadable");
+        if (f.image.empty())
+          throw InputError(image_path.string() + ": image missing or unreadable");
       }
       const auto dets = s.detections.find(frame);
       if (dets != s.detections.end()) f.public_detections = dets->second;
@@ -397,13 +421,15 @@ class DatasetSource : public FrameSource {
 
 }  // namespace
 
-std::unique_ptr<FrameSource> MakeOnlineSource(const ScenarioSpec& spec, const fs::path& gt_root, bool keep_images) {
+std::unique_ptr<FrameSource> MakeOnlineSource(const ScenarioSpec& spec, const fs::path& gt_root,
+                                              bool keep_images) {
   return std::make_unique<OnlineSource>(spec, gt_root, keep_images);
 }
 
 std::unique_ptr<FrameSource> MakeDatasetSource(const fs::path& dir, int max_frames,
                                                const std::vector<std::string>& cameras,
-                                               std::optional<uint64_t> seed, const fs::path& gt_root) {
+                                               std::optional<uint64_t> seed,
+                                               const fs::path& gt_root) {
   return std::make_unique<DatasetSource>(dir, max_frames, cameras, seed, gt_root);
 }
 

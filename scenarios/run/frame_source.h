@@ -18,9 +18,9 @@ namespace ldt::scenarios {
 
 /// One camera sequence of the run.
 struct SequenceDesc {
-  std::string name;      // "<scenario>-<camera>"
-  std::string camera;    // camera name (part of the SimDetector seed)
-  int length = 0;        // frames
+  std::string name;    // "<scenario>-<camera>"
+  std::string camera;  // camera name (part of the SimDetector seed)
+  int length = 0;      // frames
   double fps = 30;
   int width = 640, height = 480;  // px
   std::filesystem::path dir;      // dataset: the sequence folder (empty online), for messages
@@ -31,9 +31,9 @@ struct SequenceDesc {
 
 /// One sequence at one frame.
 struct SequenceFrame {
-  cv::Mat image;                 // BGR 8-bit
-  tracker::SimFrame truth;       // every person in view (distractors included), rounded as in gt files
-  std::vector<int> gt_class;     // per truth object: 1 = pedestrian, 8 = distractor
+  cv::Mat image;              // BGR 8-bit
+  tracker::SimFrame truth;    // every person in view (distractors included), rounded as in gt files
+  std::vector<int> gt_class;  // per truth object: 1 = pedestrian, 8 = distractor
   std::vector<tracker::Detection> public_detections;  // dataset: this frame's det/det.txt rows (px)
 };
 
@@ -56,7 +56,8 @@ class FrameSource {
 
 /// Renders `spec` (validated) online; ground truth goes to <gt_root>/<seq>/ through the dataset
 /// writer (images there too when keep_images).
-std::unique_ptr<FrameSource> MakeOnlineSource(const ScenarioSpec& spec, const std::filesystem::path& gt_root,
+std::unique_ptr<FrameSource> MakeOnlineSource(const ScenarioSpec& spec,
+                                              const std::filesystem::path& gt_root,
                                               bool keep_images);
 
 /// Reads a dataset folder: one MOTChallenge sequence folder (seqinfo.ini; optional img1/,

@@ -1,7 +1,8 @@
 #pragma once
-// The overlay video of one sequence: each frame with the ground truth (thin white boxes; distractors
-// grey) and the tracks of one tracker (a colour per id, id labels). Written with OpenCV's
-// VideoWriter as MP4 (fourcc avc1, then mp4v); when neither opens, as MJPG .avi with a warning.
+// The overlay video of one sequence: each frame with the ground truth (thin white boxes;
+// distractors grey) and the tracks of one tracker (a colour per id, id labels). Written with
+// OpenCV's VideoWriter as MP4 (fourcc avc1, then mp4v); when neither opens, as MJPG .avi with a
+// warning.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -19,10 +20,12 @@ namespace ldt::scenarios {
 class OverlayVideo {
  public:
   /// Opens <path_without_extension>.mp4 (or .avi) for width x height frames at `fps`.
-  OverlayVideo(const std::filesystem::path& path_without_extension, double fps, int width, int height);
+  OverlayVideo(const std::filesystem::path& path_without_extension, double fps, int width,
+               int height);
   ~OverlayVideo();
   /// Draws and appends one frame.
-  void Write(const SequenceFrame& frame, const std::vector<tracker::Track>& tracks, const std::string& label);
+  void Write(const SequenceFrame& frame, const std::vector<tracker::Track>& tracks,
+             const std::string& label);
   /// Closes the file.
   void Close();
   /// The file written and its codec ("avc1", "mp4v" or "MJPG").

@@ -86,15 +86,17 @@ void RunConfig::Validate() const {
 std::string RunConfigReference() {
   RunConfig defaults;
   std::ostringstream out;
-  out << "# ldtrack run --config FILE.yaml: every section and key with its default value, range and\n"
-         "# meaning (ldtrack: unset keys keep the LDTrack weights' JSON values). Give only what you\n"
+  out << "# ldtrack run --config FILE.yaml: every section and key with its default value, range "
+         "and\n"
+         "# meaning (ldtrack: unset keys keep the LDTrack weights' JSON values). Give only what "
+         "you\n"
          "# change; an unknown section or key is an error.\n";
   ForEachSection(&defaults, [&](const char* name, auto& section) {
     out << name << ":\n";
     for (const FieldDoc& d : FieldDocs(section)) {
       out << "  " << (d.value == "unset" ? "# " : "") << d.name << ": "
-          << (d.value == "unset" ? "" : d.value) << "  # " << (d.range.empty() ? "" : d.range + "; ")
-          << d.doc << "\n";
+          << (d.value == "unset" ? "" : d.value) << "  # "
+          << (d.range.empty() ? "" : d.range + "; ") << d.doc << "\n";
     }
   });
   return out.str();
@@ -109,7 +111,8 @@ RunConfig ParseRunConfig(const std::string& text, const std::string& file) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML (" + e.msg + ")");
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML (" + e.msg +
+                     ")");
   }
   RunConfig config;
   if (!root || root.IsNull()) return config;  // an empty file keeps every default

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "tracker/factory/tracker_factory.h"
 #include "tracker/detection/hog_detector.h"
 #include "tracker/detection/sim_detector.h"
+#include "tracker/factory/tracker_factory.h"
 #include "tracker/ldtrack/config.h"
 
 namespace ldt::scenarios {

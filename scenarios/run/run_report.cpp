@@ -17,10 +17,10 @@ struct Column {
 
 const std::vector<Column>& Columns() {
   static const std::vector<Column> columns = {
-      {"HOTA", "HOTA", true},   {"MOTA", "MOTA", true},     {"MOTP", "MOTP", true},
-      {"MOTP*", "MOTP*", true}, {"IDF1", "IDF1", true},     {"DetA", "DetA", true},
-      {"AssA", "AssA", true},   {"IDSW", "IDSW", false},    {"Frag", "Frag", false},
-      {"MT", "MT", false},      {"ML", "ML", false},        {"FP", "CLR_FP", false},
+      {"HOTA", "HOTA", true},   {"MOTA", "MOTA", true},       {"MOTP", "MOTP", true},
+      {"MOTP*", "MOTP*", true}, {"IDF1", "IDF1", true},       {"DetA", "DetA", true},
+      {"AssA", "AssA", true},   {"IDSW", "IDSW", false},      {"Frag", "Frag", false},
+      {"MT", "MT", false},      {"ML", "ML", false},          {"FP", "CLR_FP", false},
       {"FN", "CLR_FN", false},  {"GT dets", "GT_Dets", false}};
   return columns;
 }
@@ -30,7 +30,8 @@ std::string Cells(const metrics::SequenceMetrics& m) {
   for (const auto& [name, value] : metrics::ScalarFields(m)) v[name] = value;
   std::string row;
   for (const Column& c : Columns())
-    row += " " + (c.percent ? FormatFixed(100.0 * v[c.field], 2) : FormatFixed(v[c.field], 0)) + " |";
+    row +=
+        " " + (c.percent ? FormatFixed(100.0 * v[c.field], 2) : FormatFixed(v[c.field], 0)) + " |";
   return row;
 }
 
@@ -49,7 +50,8 @@ std::string CombinedTable(const std::vector<TrackerResult>& results) {
   std::ostringstream os;
   os << Header("Tracker") << " ---:|\n";
   for (const TrackerResult& r : results)
-    os << "| " << r.name << " |" << Cells(r.report.combined) << " " << FormatFixed(r.frames_per_second, 0) << " |\n";
+    os << "| " << r.name << " |" << Cells(r.report.combined) << " "
+       << FormatFixed(r.frames_per_second, 0) << " |\n";
   std::string text = os.str();
   // the frames/s column joins the header
   const size_t eol = text.find('\n');
@@ -74,7 +76,8 @@ std::string ReportMarkdown(const std::string& title, const std::vector<std::stri
      << CombinedTable(results) << "\n## Per sequence\n";
   for (const TrackerResult& r : results) {
     os << "\n### " << r.name << "\n\n" << Header("Sequence") << "\n";
-    for (const auto& s : r.report.sequences) os << "| " << s.metrics.name << " |" << Cells(s.metrics) << "\n";
+    for (const auto& s : r.report.sequences)
+      os << "| " << s.metrics.name << " |" << Cells(s.metrics) << "\n";
   }
   return os.str();
 }

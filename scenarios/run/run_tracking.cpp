@@ -13,10 +13,10 @@
 #include "common/error.h"
 #include "common/progress_bar.h"
 #include "common/text.h"
-#include "motchallenge/mot_writer.h"
-#include "motchallenge/sequence_folders.h"
 #include "metrics/evaluation.h"
 #include "metrics/report.h"
+#include "motchallenge/mot_writer.h"
+#include "motchallenge/sequence_folders.h"
 #include "scenarios/run/frame_detector.h"
 #include "scenarios/run/frame_source.h"
 #include "scenarios/run/overlay_video.h"
@@ -30,10 +30,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double Since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double Since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 bool IsEmptyFolder(const fs::path& p) {
-  return !fs::exists(p) || (fs::is_directory(p) && fs::directory_iterator(p) == fs::directory_iterator());
+  return !fs::exists(p) ||
+         (fs::is_directory(p) && fs::directory_iterator(p) == fs::directory_iterator());
 }
 
 // one MOTChallenge result row: frame,id,left,top,width,height,score,-1,-1,-1
@@ -74,26 +77,36 @@ class PartialOutput {
 }  // namespace
 
 void CheckRunOptions(const RunOptions& o) {
-  if (o.trackers.empty()) throw InputError("give at least one --tracker (valid trackers: " + Join(tracker::TrackerNames(), ", ") + ")");
+  if (o.trackers.empty())
+    throw InputError("give at least one --tracker (valid trackers: " +
+                     Join(tracker::TrackerNames(), ", ") + ")");
   const std::vector<std::string> valid = tracker::TrackerNames();
   for (size_t k = 0; k < o.trackers.size(); ++k) {
     if (std::find(valid.begin(), valid.end(), o.trackers[k]) == valid.end())
-      throw InputError("unknown tracker '" + o.trackers[k] + "' (valid trackers: " + Join(valid, ", ") + ")");
-    if (std::find(o.trackers.begin(), o.trackers.begin() + k, o.trackers[k]) != o.trackers.begin() + k)
+      throw InputError("unknown tracker '" + o.trackers[k] +
+                       "' (valid trackers: " + Join(valid, ", ") + ")");
+    if (std::find(o.trackers.begin(), o.trackers.begin() + k, o.trackers[k]) !=
+        o.trackers.begin() + k)
       throw InputError("tracker '" + o.trackers[k] + "' given twice");
   }
   const std::vector<std::string> detectors = DetectorNames();
   if (std::find(detectors.begin(), detectors.end(), o.detector) == detectors.end())
-    throw InputError("unknown detector '" + o.detector + "' (valid detectors: " + Join(detectors, ", ") + ")");
+    throw InputError("unknown detector '" + o.detector +
+                     "' (valid detectors: " + Join(detectors, ", ") + ")");
   CheckDetectorOptions(o.detector, o.scenario.has_value(), o.min_score);
   metrics::ParseBenchmark(o.benchmark);
-  if (!o.video_tracker.empty() && std::find(o.trackers.begin(), o.trackers.end(), o.video_tracker) == o.trackers.end())
-    throw InputError("--video-tracker '" + o.video_tracker + "' is not one of the run's trackers (" + Join(o.trackers, ", ") + ")");
-  if (!o.scenario && o.data.empty()) throw InputError("give a SCENARIO (or none for the default) or --data DIR");
+  if (!o.video_tracker.empty() &&
+      std::find(o.trackers.begin(), o.trackers.end(), o.video_tracker) == o.trackers.end())
+    throw InputError("--video-tracker '" + o.video_tracker +
+                     "' is not one of the run's trackers (" + Join(o.trackers, ", ") + ")");
+  if (!o.scenario && o.data.empty())
+    throw InputError("give a SCENARIO (or none for the default) or --data DIR");
   if (o.out.empty()) throw InputError("give -o OUT");
-  if (fs::exists(o.out) && !fs::is_directory(o.out)) throw InputError(o.out.string() + ": exists and is not a folder");
+  if (fs::exists(o.out) && !fs::is_directory(o.out))
+    throw InputError(o.out.string() + ": exists and is not a folder");
   if (!IsEmptyFolder(o.out) && !o.force)
-    throw InputError(o.out.string() + ": output folder is not empty; use --force to replace its contents");
+    throw InputError(o.out.string() +
+                     ": output folder is not empty; use --force to replace its contents");
   o.config.Validate();
 }
 
@@ -106,11 +119,11 @@ struct RunState {
   std::unique_ptr<FrameDetector> detector;
   std::vector<std::vector<std::unique_ptr<tracker::Tracker>>> trackers;  // [tracker][sequence]
   bool video = false;
-  std::string video_tracker;  // the tracker drawn into the videos
-  size_t video_t = 0;         // its index
-  std::vector<std::unique_ptr<OverlayVideo>> videos;          // [sequence]
-  std::vector<std::vector<std::string>> rows;                 // [tracker][sequence] MOT results
-  std::vector<std::string> detection_rows;                    // [sequence] (--save-detections)
+  std::string video_tracker;                          // the tracker drawn into the videos
+  size_t video_t = 0;                                 // its index
+  std::vector<std::unique_ptr<OverlayVideo>> videos;  // [sequence]
+  std::vector<std::vector<std::string>> rows;         // [tracker][sequence] MOT results
+  std::vector<std::string> detection_rows;            // [sequence] (--save-detections)
 };
 
 // the frame source, detector, trackers and videos, after checking the inputs they need
@@ -125,10 +138,12 @@ RunState OpenRun(const RunOptions& o, const fs::path& work, RunSummary* summary)
     if (d.has_images) continue;
     for (const std::string& t : o.trackers)
       if (tracker::TrackerNeedsImages(t))
-        throw InputError(d.dir.string() + ": no image folder (img1/): tracker " + t + " reads the images");
+        throw InputError(d.dir.string() + ": no image folder (img1/): tracker " + t +
+                         " reads the images");
     if (r.video) {
       r.video = false;
-      summary->notes.push_back("no overlay videos: " + d.dir.string() + " has no image folder (img1/)");
+      summary->notes.push_back("no overlay videos: " + d.dir.string() +
+                               " has no image folder (img1/)");
     }
   }
   r.detector = MakeFrameDetector(o.detector, o.config, r.source->Seed());
@@ -138,13 +153,15 @@ RunState OpenRun(const RunOptions& o, const fs::path& work, RunSummary* summary)
   configs.ldtrack = o.config.ldtrack;
   configs.ldtrack_seed = r.source->Seed();
   for (size_t t = 0; t < nt; ++t)
-    for (size_t s = 0; s < ns; ++s) r.trackers[t].push_back(tracker::MakeTracker(o.trackers[t], configs));
+    for (size_t s = 0; s < ns; ++s)
+      r.trackers[t].push_back(tracker::MakeTracker(o.trackers[t], configs));
   r.video_tracker = o.video_tracker.empty() ? o.trackers.front() : o.video_tracker;
   r.video_t = std::find(o.trackers.begin(), o.trackers.end(), r.video_tracker) - o.trackers.begin();
   if (r.video) {
     fs::create_directories(work / "videos");
     for (const SequenceDesc& d : sequences)
-      r.videos.push_back(std::make_unique<OverlayVideo>(work / "videos" / d.name, d.fps, d.width, d.height));
+      r.videos.push_back(
+          std::make_unique<OverlayVideo>(work / "videos" / d.name, d.fps, d.width, d.height));
   }
   r.rows.assign(nt, std::vector<std::string>(ns));
   r.detection_rows.assign(ns, "");
@@ -158,15 +175,16 @@ RunState OpenRun(const RunOptions& o, const fs::path& work, RunSummary* summary)
 }
 
 // one frame of one sequence: the detector once, each tracker on the same detections
-void TrackOneFrame(const RunOptions& o, int frame, size_t s, const SequenceFrame& image, RunState* r,
-                   RunSummary* summary) {
+void TrackOneFrame(const RunOptions& o, int frame, size_t s, const SequenceFrame& image,
+                   RunState* r, RunSummary* summary) {
   auto start = Clock::now();
   std::vector<tracker::Detection> detections = r->detector->Detect(image);
   DropDetectionsBelow(o.min_score, &detections);
   summary->detector_seconds += Since(start);
   if (o.save_detections)
     for (size_t k = 0; k < detections.size(); ++k)
-      mot::AppendResultRow(&r->detection_rows[s], frame, static_cast<int>(k) + 1, detections[k].box, detections[k].score);
+      mot::AppendResultRow(&r->detection_rows[s], frame, static_cast<int>(k) + 1, detections[k].box,
+                           detections[k].score);
   tracker::FrameInput input;
   input.image = image.image.empty() ? nullptr : &image.image;
   input.detections = std::move(detections);
@@ -176,17 +194,20 @@ void TrackOneFrame(const RunOptions& o, int frame, size_t s, const SequenceFrame
     const std::vector<tracker::Track> tracks = r->trackers[t][s]->Update(input);
     summary->trackers[t].seconds += Since(start);
     ++summary->trackers[t].frames;
-    for (const tracker::Track& track : tracks) mot::AppendResultRow(&r->rows[t][s], frame, track.id, track.box, track.score);
+    for (const tracker::Track& track : tracks)
+      mot::AppendResultRow(&r->rows[t][s], frame, track.id, track.box, track.score);
     if (r->video && t == r->video_t)
-      r->videos[s]->Write(image, tracks, o.trackers[t] + " / " + o.detector + "  frame " + std::to_string(frame));
+      r->videos[s]->Write(image, tracks,
+                          o.trackers[t] + " / " + o.detector + "  frame " + std::to_string(frame));
   }
 }
 
 // every frame of every sequence, with a progress bar
 void TrackAllFrames(const RunOptions& o, RunState* r, RunSummary* summary) {
   const std::vector<SequenceDesc>& sequences = r->source->Sequences();
-  ProgressBar bar("run " + r->source->ScenarioName() + " (" + std::to_string(sequences.size()) + " cameras)",
-                  summary->frames, "frames/s");
+  ProgressBar bar(
+      "run " + r->source->ScenarioName() + " (" + std::to_string(sequences.size()) + " cameras)",
+      summary->frames, "frames/s");
   for (int frame = 1; frame <= summary->frames; ++frame) {
     const auto start = Clock::now();
     const std::vector<SequenceFrame> frames = r->source->Frame(frame);
@@ -212,7 +233,8 @@ void WriteTrackerFiles(const RunOptions& o, const fs::path& work, RunState* r) {
   r->source->FinishGroundTruth();
   for (size_t t = 0; t < o.trackers.size(); ++t)
     for (size_t s = 0; s < sequences.size(); ++s)
-      WriteFileAtomic(work / "trackers" / o.trackers[t] / "data" / (sequences[s].name + ".txt"), r->rows[t][s]);
+      WriteFileAtomic(work / "trackers" / o.trackers[t] / "data" / (sequences[s].name + ".txt"),
+                      r->rows[t][s]);
   if (o.save_detections)
     for (size_t s = 0; s < sequences.size(); ++s)
       WriteFileAtomic(work / "detections" / (sequences[s].name + ".txt"), r->detection_rows[s]);
@@ -220,7 +242,8 @@ void WriteTrackerFiles(const RunOptions& o, const fs::path& work, RunState* r) {
 
 // scores: the project's evaluator (MOT17 preprocessing unless --benchmark says otherwise), on the
 // sequences that have ground truth; each tracker's report also goes into *tracker_json
-std::vector<TrackerResult> ScoreTrackers(const RunOptions& o, const std::vector<SequenceDesc>& sequences,
+std::vector<TrackerResult> ScoreTrackers(const RunOptions& o,
+                                         const std::vector<SequenceDesc>& sequences,
                                          const fs::path& work, RunSummary* summary,
                                          nlohmann::json* tracker_json) {
   for (const SequenceDesc& d : sequences)
@@ -241,7 +264,8 @@ std::vector<TrackerResult> ScoreTrackers(const RunOptions& o, const std::vector<
       in.gt_file = mot::GroundTruthPath(work / "gt" / d.name);
       in.result_file = work / "trackers" / o.trackers[t] / "data" / (d.name + ".txt");
       in.seqinfo = mot::SeqInfoPath(work / "gt" / d.name);
-      if (fs::exists(work / "gt" / d.name / "gt" / "extra.csv")) in.extra_csv = work / "gt" / d.name / "gt" / "extra.csv";
+      if (fs::exists(work / "gt" / d.name / "gt" / "extra.csv"))
+        in.extra_csv = work / "gt" / d.name / "gt" / "extra.csv";
       inputs.push_back(in);
     }
     if (inputs.empty()) continue;
@@ -265,8 +289,10 @@ void WriteReports(const RunOptions& o, const RunState& r, const fs::path& work,
                            {"source_s", summary->source_seconds},
                            {"detector_s", summary->detector_seconds}};
   for (const TrackerTiming& t : summary->trackers)
-    timing["trackers"][t.name] = {{"update_s", t.seconds}, {"camera_frames", t.frames},
-                                  {"frames_per_second", t.seconds > 0 ? t.frames / t.seconds : 0.0}};
+    timing["trackers"][t.name] = {
+        {"update_s", t.seconds},
+        {"camera_frames", t.frames},
+        {"frames_per_second", t.seconds > 0 ? t.frames / t.seconds : 0.0}};
   const nlohmann::json report = {{"tool", "ldtrack run"},
                                  {"scenario", source.ScenarioName()},
                                  {"source", source.Description()},
@@ -289,16 +315,21 @@ void WriteReports(const RunOptions& o, const RunState& r, const fs::path& work,
           std::to_string(source.Seed()) + ", " + std::to_string(summary->frames) + " frames",
       "- sequences: " + Join(summary->sequences, ", "),
       "- detector: `" + o.detector + "`" +
-          (o.min_score > 0.0 ? " (detections below score " + FormatFixed(o.min_score, 2) + " dropped)" : "") +
+          (o.min_score > 0.0
+               ? " (detections below score " + FormatFixed(o.min_score, 2) + " dropped)"
+               : "") +
           "; trackers: " + Join(o.trackers, ", "),
       "- evaluation: the project's TrackEval-exact evaluator, " +
           (o.benchmark == "MOT15" ? std::string("MOT15 (no preprocessing)")
                                   : std::string("MOT17 preprocessing (distractors removed)")),
-      "- wall time " + FormatFixed(summary->total_seconds, 1) + " s (frames " + FormatFixed(summary->source_seconds, 1) +
-          " s, detector " + FormatFixed(summary->detector_seconds, 1) + " s)"};
+      "- wall time " + FormatFixed(summary->total_seconds, 1) + " s (frames " +
+          FormatFixed(summary->source_seconds, 1) + " s, detector " +
+          FormatFixed(summary->detector_seconds, 1) + " s)"};
   for (const std::string& note : summary->notes) header.push_back("- note: " + note);
-  summary->table = results.empty() ? "(no sequence has ground truth: nothing scored)\n" : CombinedTable(results);
-  WriteFileAtomic(work / "report.md", ReportMarkdown("ldtrack run: " + source.ScenarioName(), header, results));
+  summary->table =
+      results.empty() ? "(no sequence has ground truth: nothing scored)\n" : CombinedTable(results);
+  WriteFileAtomic(work / "report.md",
+                  ReportMarkdown("ldtrack run: " + source.ScenarioName(), header, results));
 }
 
 }  // namespace

@@ -10,9 +10,11 @@ namespace ldt::scenarios {
 namespace {
 
 // expectations: {<tracker>: {detector: sim, <METRIC>: "<op> <value>", ...}, ...}
-std::vector<TrackerExpectation> ParseExpectationMap(const YamlFields& parent, const std::string& key) {
+std::vector<TrackerExpectation> ParseExpectationMap(const YamlFields& parent,
+                                                    const std::string& key) {
   std::vector<TrackerExpectation> out;
-  const YamlFields trackers(parent.Node(key), parent.file(), parent.PathOf(key), ExpectationTrackerNames());
+  const YamlFields trackers(parent.Node(key), parent.file(), parent.PathOf(key),
+                            ExpectationTrackerNames());
   for (const auto& entry : parent.Node(key)) {
     const std::string name = entry.first.as<std::string>();
     std::vector<std::string> keys = ExpectationMetricNames();
@@ -34,11 +36,13 @@ std::vector<TrackerExpectation> ParseExpectationMap(const YamlFields& parent, co
 }  // namespace
 
 std::vector<std::string> ExpectationMetricNames() {
-  return {"HOTA", "DetA", "AssA", "LocA", "MOTA", "MOTP", "MODA", "IDF1", "IDP", "IDR",
-          "IDSW", "Frag", "MT", "ML", "FP", "FN"};
+  return {"HOTA", "DetA", "AssA", "LocA", "MOTA", "MOTP", "MODA", "IDF1",
+          "IDP",  "IDR",  "IDSW", "Frag", "MT",   "ML",   "FP",   "FN"};
 }
 
-std::vector<std::string> ExpectationTrackerNames() { return {"sort", "deepsort", "bytetrack", "ldtrack"}; }
+std::vector<std::string> ExpectationTrackerNames() {
+  return {"sort", "deepsort", "bytetrack", "ldtrack"};
+}
 
 bool MetricExpectation::Holds(double value) const {
   if (op == ">=") return value >= threshold;
@@ -58,7 +62,8 @@ MetricExpectation ParseThreshold(const YamlFields& fields, const std::string& ke
       break;
     }
   }
-  if (e.op.empty()) fields.Fail(key, "expected \"<op> <number>\" with op >=, <=, >, < or ==, got \"" + text + "\"");
+  if (e.op.empty())
+    fields.Fail(key, "expected \"<op> <number>\" with op >=, <=, >, < or ==, got \"" + text + "\"");
   const std::optional<double> v = ParseDouble(Trim(text.substr(e.op.size())));
   if (!v) fields.Fail(key, "expected a number after \"" + e.op + "\", got \"" + text + "\"");
   e.threshold = *v;
@@ -71,7 +76,8 @@ void ParseRegressionKeys(const YamlFields& root, ScenarioSpec* spec) {
   const YamlFields tiers(root.Node("tiers"), root.file(), root.PathOf("tiers"), {"short", "full"});
   for (const auto& entry : root.Node("tiers")) {
     const std::string name = entry.first.as<std::string>();
-    const YamlFields f = tiers.Child(name, {"frames", "cameras", "width", "height", "expectations"});
+    const YamlFields f =
+        tiers.Child(name, {"frames", "cameras", "width", "height", "expectations"});
     TierSpec t;
     if (f.Has("frames")) {
       t.frames = f.Integer("frames", 0);
@@ -85,7 +91,8 @@ void ParseRegressionKeys(const YamlFields& root, ScenarioSpec* spec) {
     if (f.Has("width")) t.width = f.Integer("width", 0);
     if (f.Has("height")) t.height = f.Integer("height", 0);
     if (t.width && (*t.width < 16 || *t.width > 4096)) f.Fail("width", "must be in [16, 4096] px");
-    if (t.height && (*t.height < 16 || *t.height > 4096)) f.Fail("height", "must be in [16, 4096] px");
+    if (t.height && (*t.height < 16 || *t.height > 4096))
+      f.Fail("height", "must be in [16, 4096] px");
     if (f.Has("expectations")) t.expectations = ParseExpectationMap(f, "expectations");
     spec->tiers[name] = std::move(t);
   }
@@ -95,8 +102,8 @@ ScenarioSpec ApplyTier(const ScenarioSpec& spec, const std::string& tier) {
   if (tier == "full" && spec.tiers.count("full") == 0) return spec;
   const auto it = spec.tiers.find(tier);
   if (it == spec.tiers.end())
-    throw InputError(spec.source + ": scenario " + spec.name + " has no tier \"" + tier + "\" (add tiers: {" + tier +
-                     ": {...}})");
+    throw InputError(spec.source + ": scenario " + spec.name + " has no tier \"" + tier +
+                     "\" (add tiers: {" + tier + ": {...}})");
   const TierSpec& t = it->second;
   ScenarioSpec s = spec;
   if (t.frames) s.frames = *t.frames;
@@ -111,7 +118,8 @@ ScenarioSpec ApplyTier(const ScenarioSpec& spec, const std::string& tier) {
   return s;
 }
 
-const std::vector<TrackerExpectation>& TierExpectations(const ScenarioSpec& spec, const std::string& tier) {
+const std::vector<TrackerExpectation>& TierExpectations(const ScenarioSpec& spec,
+                                                        const std::string& tier) {
   const auto it = spec.tiers.find(tier);
   if (it != spec.tiers.end()) return it->second.expectations;
   static const std::vector<TrackerExpectation> kNone;

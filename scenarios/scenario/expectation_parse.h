@@ -24,6 +24,7 @@ void ParseRegressionKeys(const YamlFields& root, ScenarioSpec* spec);
 ScenarioSpec ApplyTier(const ScenarioSpec& spec, const std::string& tier);
 
 /// The expectations of tier `tier` ("full": the top-level ones; empty when none).
-const std::vector<TrackerExpectation>& TierExpectations(const ScenarioSpec& spec, const std::string& tier);
+const std::vector<TrackerExpectation>& TierExpectations(const ScenarioSpec& spec,
+                                                        const std::string& tier);
 
 }  // namespace ldt::scenarios

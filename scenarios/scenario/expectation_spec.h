@@ -34,16 +34,16 @@ struct MetricExpectation {
 
 /// What one tracker must reach on one scenario (and tier).
 struct TrackerExpectation {
-  std::string tracker;             // sort, deepsort, bytetrack, ldtrack
-  std::string detector = "sim";    // the detection source of the run
+  std::string tracker;                    // sort, deepsort, bytetrack, ldtrack
+  std::string detector = "sim";           // the detection source of the run
   std::vector<MetricExpectation> checks;  // in file order
 };
 
 /// A reduced run of the scenario for one tier (unset fields keep the scenario's values).
 struct TierSpec {
   std::optional<int> frames;
-  std::vector<std::string> cameras;        // empty: the scenario's
-  std::optional<int> width, height;        // px, every rendered camera
+  std::vector<std::string> cameras;  // empty: the scenario's
+  std::optional<int> width, height;  // px, every rendered camera
   std::vector<TrackerExpectation> expectations;
 };
 

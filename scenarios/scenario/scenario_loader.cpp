@@ -7,8 +7,8 @@
 #include "common/error.h"
 #include "common/text.h"
 #include "robot/camera_spec.h"
-#include "scenarios/scenario/expectation_parse.h"
 #include "scenarios/scenario/default_scenario.h"
+#include "scenarios/scenario/expectation_parse.h"
 #include "scenarios/scenario/yaml_fields.h"
 
 namespace ldt::scenarios {
@@ -44,7 +44,8 @@ robot::BaseMotionSpec ParseMotion(const YamlFields& robot_fields) {
     if (f.Has("pose")) m.pose = PoseFrom(f, "pose");
     spec.pattern = m;
   } else if (type == "translation") {
-    const YamlFields f(node, file, path, {"type", "start", "velocity", "back_and_forth", "distance"});
+    const YamlFields f(node, file, path,
+                       {"type", "start", "velocity", "back_and_forth", "distance"});
     robot::TranslationMotion m;
     if (f.Has("start")) m.start = PoseFrom(f, "start");
     if (f.Has("velocity")) m.velocity_mps = Vec2From(f, "velocity");
@@ -58,7 +59,8 @@ robot::BaseMotionSpec ParseMotion(const YamlFields& robot_fields) {
     m.yaw_rate_radps = f.Number("yaw_rate", m.yaw_rate_radps);
     spec.pattern = m;
   } else if (type == "arc") {
-    const YamlFields f(node, file, path, {"type", "centre", "radius", "angular_speed", "start_angle"});
+    const YamlFields f(node, file, path,
+                       {"type", "centre", "radius", "angular_speed", "start_angle"});
     robot::ArcMotion m;
     if (f.Has("centre")) m.centre = Vec2From(f, "centre");
     m.radius_m = f.Number("radius", m.radius_m);
@@ -73,7 +75,8 @@ robot::BaseMotionSpec ParseMotion(const YamlFields& robot_fields) {
     m.speed_mps = f.Number("speed", m.speed_mps);
     if (f.Has("segment_speeds")) {
       const YAML::Node s = f.Node("segment_speeds");
-      if (!s.IsSequence()) f.Fail("segment_speeds", "expected a list of numbers, got " + Describe(s));
+      if (!s.IsSequence())
+        f.Fail("segment_speeds", "expected a list of numbers, got " + Describe(s));
       m.segment_speeds_mps = f.NumberList("segment_speeds", s.size());
     }
     m.loop = f.Bool("loop", m.loop);
@@ -111,7 +114,8 @@ sim::CrowdSpec ParsePeople(const YamlFields& root) {
                         "loop", "action_duration", "clothing"});
     sim::PeopleGroupSpec g;
     g.count = f.Integer("count", 1);
-    if (g.count < 1 || g.count > 500) f.Fail("count", "must be in [1, 500], got " + std::to_string(g.count));
+    if (g.count < 1 || g.count > 500)
+      f.Fail("count", "must be in [1, 500], got " + std::to_string(g.count));
     g.spawn_region = f.OptionalString("spawn_region");
     if (f.Has("spawn")) {
       const auto p = f.NumberList("spawn", 2);
@@ -145,9 +149,9 @@ sim::RenderQuality ParseRender(const YamlFields& root, std::optional<int>* width
                                std::optional<int>* height) {
   sim::RenderQuality q;
   if (!root.Has("render")) return q;
-  const YamlFields f = root.Child(
-      "render", {"width", "height", "offsamples", "shadowsize", "shadows", "numslices", "numstacks",
-                 "numquads", "quality"});
+  const YamlFields f =
+      root.Child("render", {"width", "height", "offsamples", "shadowsize", "shadows", "numslices",
+                            "numstacks", "numquads", "quality"});
   if (f.Has("quality")) {
     if (f.Choice("quality", {"fast", "mujoco_default"}, "fast") == "mujoco_default")
       q = sim::RenderQuality::MujocoDefaults();
@@ -177,8 +181,7 @@ sim::RenderQuality ParseRender(const YamlFields& root, std::optional<int>* width
 OutputOptions ParseOutput(const YamlFields& root) {
   OutputOptions o;
   if (!root.Has("output")) return o;
-  const YamlFields f =
-      root.Child("output", {"min_visibility", "jpeg_quality", "depth", "ids"});
+  const YamlFields f = root.Child("output", {"min_visibility", "jpeg_quality", "depth", "ids"});
   o.min_visibility = f.Number("min_visibility", o.min_visibility);
   if (o.min_visibility < 0 || o.min_visibility > 1) f.Fail("min_visibility", "must be in [0, 1]");
   o.jpeg_quality = f.Integer("jpeg_quality", o.jpeg_quality);
@@ -195,7 +198,8 @@ std::vector<uint64_t> SeedList(const YamlFields& f, const std::string& key) {
   if (!n.IsSequence()) f.Fail(key, "expected a list of seeds, got " + Describe(n));
   for (size_t i = 0; i < n.size(); ++i) {
     const auto v = n[i].IsScalar() ? ParseInt(n[i].Scalar()) : std::nullopt;
-    if (!v || *v < 0) f.Fail(key, "element " + std::to_string(i) + ": expected a seed >= 0, got " + Describe(n[i]));
+    if (!v || *v < 0)
+      f.Fail(key, "element " + std::to_string(i) + ": expected a seed >= 0, got " + Describe(n[i]));
     out.push_back(static_cast<uint64_t>(*v));
   }
   return out;
@@ -217,9 +221,9 @@ sim::LightingScheduleSpec ParseLighting(const YamlFields& root) {
     const YAML::Node list = f.Node("events");
     if (!list.IsSequence()) f.Fail("events", "expected a list of events, got " + Describe(list));
     for (size_t i = 0; i < list.size(); ++i) {
-      const YamlFields e(list[i], f.file(), "lighting.events[" + std::to_string(i) + "]",
-                         {"type", "role", "time", "end_time", "level", "frequency", "depth",
-                          "square"});
+      const YamlFields e(
+          list[i], f.file(), "lighting.events[" + std::to_string(i) + "]",
+          {"type", "role", "time", "end_time", "level", "frequency", "depth", "square"});
       sim::LightingEvent ev;
       const std::string type = e.Choice("type", {"step", "ramp", "flicker"}, "step");
       ev.kind = type == "ramp"      ? sim::LightingEventKind::kRamp
@@ -227,8 +231,10 @@ sim::LightingScheduleSpec ParseLighting(const YamlFields& root) {
                                     : sim::LightingEventKind::kStep;
       ev.role = e.Choice("role", {"all", "ceiling", "window", "lamp"}, "all");
       ev.time = e.RequiredNumber("time");
-      if (ev.kind != sim::LightingEventKind::kStep) ev.end_time = e.RequiredNumber("end_time");
-      else if (e.Has("end_time")) e.Fail("end_time", "a step has no end_time");
+      if (ev.kind != sim::LightingEventKind::kStep)
+        ev.end_time = e.RequiredNumber("end_time");
+      else if (e.Has("end_time"))
+        e.Fail("end_time", "a step has no end_time");
       if (ev.kind != sim::LightingEventKind::kFlicker) ev.level = e.RequiredNumber("level");
       ev.frequency = e.Number("frequency", ev.frequency);
       ev.depth = e.Number("depth", ev.depth);
@@ -256,9 +262,9 @@ std::optional<sim::CameraModelConfig> ParseCameraModel(const YamlFields& root, u
   if (own_seed && *own_seed < 0) f.Fail("seed", "must be >= 0");
   c.seed = own_seed ? static_cast<uint64_t>(*own_seed) : seed;
   if (f.Has("auto_exposure")) {
-    const YamlFields a = f.Child("auto_exposure", {"enabled", "target_mean", "time_constant",
-                                                   "min_gain", "max_gain", "fixed_gain",
-                                                   "start_converged"});
+    const YamlFields a =
+        f.Child("auto_exposure", {"enabled", "target_mean", "time_constant", "min_gain", "max_gain",
+                                  "fixed_gain", "start_converged"});
     auto& ae = c.auto_exposure;
     ae.enabled = a.Bool("enabled", ae.enabled);
     ae.target_mean = a.Number("target_mean", ae.target_mean);
@@ -299,7 +305,8 @@ void ParseTiming(const YamlFields& root, ScenarioSpec* out) {
   ScenarioSpec& s = *out;
   s.fps = root.Number("fps", 30.0);
   if (s.fps <= 0 || s.fps > 240) root.Fail("fps", "must be in (0, 240]");
-  if (root.Has("frames") && root.Has("duration")) root.Fail("duration", "give frames or duration, not both");
+  if (root.Has("frames") && root.Has("duration"))
+    root.Fail("duration", "give frames or duration, not both");
   s.frames = root.Integer("frames", 150);
   if (root.Has("duration")) {
     const double d = root.Number("duration", 5.0);
@@ -352,7 +359,8 @@ ScenarioSpec ParseScenario(const std::string& text, const std::string& source_na
   try {
     doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(source_name + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+    throw InputError(source_name + ":" + std::to_string(e.mark.line + 1) +
+                     ": invalid YAML: " + e.msg);
   }
   const YamlFields root(doc, source_name, "",
                         {"name", "description", "scene", "frames", "duration", "fps", "seed",
@@ -398,7 +406,9 @@ ScenarioSpec LoadScenarioFile(const std::string& path) {
   return ParseScenario(text, path, p.has_parent_path() ? p.parent_path().string() : ".");
 }
 
-ScenarioSpec LoadDefaultScenario() { return ParseScenario(DefaultScenarioYaml(), "<default scenario>"); }
+ScenarioSpec LoadDefaultScenario() {
+  return ParseScenario(DefaultScenarioYaml(), "<default scenario>");
+}
 
 void ApplyOverrides(ScenarioSpec* spec, std::optional<int> frames, std::optional<uint64_t> seed,
                     const std::vector<std::string>& cameras) {
@@ -425,5 +435,7 @@ void ApplyOverrides(ScenarioSpec* spec, std::optional<int> frames, std::optional
 }  // namespace ldt::scenarios
 
 namespace ldt::scenarios {
-const std::string& DefaultScenarioYaml() { return EmbeddedDefaultScenarioYaml(); }
+const std::string& DefaultScenarioYaml() {
+  return EmbeddedDefaultScenarioYaml();
+}
 }  // namespace ldt::scenarios

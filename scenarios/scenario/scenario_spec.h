@@ -27,9 +27,9 @@ struct OutputOptions {
 
 /// A whole scenario.
 struct ScenarioSpec {
-  std::string name;          // [a-z0-9_-]+, used in sequence names "<name>-<camera>"
+  std::string name;  // [a-z0-9_-]+, used in sequence names "<name>-<camera>"
   std::string description;
-  std::string source;        // file it came from ("<default>" for the embedded default)
+  std::string source;  // file it came from ("<default>" for the embedded default)
   std::string scene;
   scenes::SceneOptions scene_options;
   int frames = 150;
@@ -39,14 +39,14 @@ struct ScenarioSpec {
   std::string robot_urdf = "default";  // "default" or a path (relative to the scenario file)
   robot::RobotModel robot;             // loaded, with render.width/height applied
   robot::BaseMotionSpec motion;
-  std::vector<std::string> cameras;    // robot camera names to render
+  std::vector<std::string> cameras;  // robot camera names to render
   sim::CrowdSpec crowd;
   sim::RenderQuality quality;
   OutputOptions output;
-  sim::LightingScheduleSpec lighting;               // `lighting:` (default: normal, no events)
+  sim::LightingScheduleSpec lighting;                  // `lighting:` (default: normal, no events)
   std::optional<sim::CameraModelConfig> camera_model;  // `camera_model:`; absent: clean renders
-  std::vector<TrackerExpectation> expectations;     // `expectations:` (full tier), see regress/
-  std::map<std::string, TierSpec> tiers;            // `tiers:` by name ("short")
+  std::vector<TrackerExpectation> expectations;        // `expectations:` (full tier), see regress/
+  std::map<std::string, TierSpec> tiers;               // `tiers:` by name ("short")
 };
 
 }  // namespace ldt::scenarios

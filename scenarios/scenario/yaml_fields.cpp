@@ -20,8 +20,9 @@ YamlFields::YamlFields(const YAML::Node& node, std::string file, std::string pat
     : node_(node), file_(std::move(file)), path_(std::move(path)) {
   if (!node_.IsMap()) {
     const int line = node_.Mark().line >= 0 ? node_.Mark().line + 1 : 0;
-    throw InputError(file_ + ":" + std::to_string(line) + ": " + (path_.empty() ? "document" : path_) +
-                     ": expected a mapping of keys, got " + Describe(node_));
+    throw InputError(file_ + ":" + std::to_string(line) + ": " +
+                     (path_.empty() ? "document" : path_) + ": expected a mapping of keys, got " +
+                     Describe(node_));
   }
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
@@ -55,7 +56,9 @@ void YamlFields::Fail(const std::string& key, const std::string& message) const 
   throw InputError(Where(key) + ": " + message);
 }
 
-YAML::Node YamlFields::Node(const std::string& key) const { return node_[key]; }
+YAML::Node YamlFields::Node(const std::string& key) const {
+  return node_[key];
+}
 
 std::optional<double> YamlFields::OptionalNumber(const std::string& key) const {
   if (!Has(key)) return std::nullopt;

@@ -14,7 +14,9 @@ struct ShardSpec {
   int count = 1;  // N
   bool Whole() const { return count == 1; }
   /// True when item `i` (0-based position in the sorted item list) belongs to this shard.
-  bool Owns(size_t i) const { return static_cast<int>(i % static_cast<size_t>(count)) == index - 1; }
+  bool Owns(size_t i) const {
+    return static_cast<int>(i % static_cast<size_t>(count)) == index - 1;
+  }
   /// "K/N".
   std::string Text() const { return std::to_string(index) + "/" + std::to_string(count); }
 };

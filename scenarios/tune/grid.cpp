@@ -33,7 +33,9 @@ RunConfig ParsePoint(const RunConfig& base, const std::string& yaml) {
 
 }  // namespace
 
-std::vector<std::string> TunableTrackers() { return {"ldtrack", "sort", "bytetrack", "deepsort"}; }
+std::vector<std::string> TunableTrackers() {
+  return {"ldtrack", "sort", "bytetrack", "deepsort"};
+}
 
 GridAxis ParseGridArg(const std::string& argument) {
   GridAxis axis;
@@ -59,9 +61,11 @@ GridAxis ParseGridArg(const std::string& argument) {
     if (step <= 0) Fail(argument, "STEP must be > 0, got " + Trim(p[2]));
     if (stop < start) Fail(argument, "STOP must be >= START, got " + Trim(p[0]) + ":" + Trim(p[1]));
     const double span = (stop - start) / step;
-    if (span + 1 > kMaxAxisValues) Fail(argument, "more than " + std::to_string(kMaxAxisValues) + " values");
+    if (span + 1 > kMaxAxisValues)
+      Fail(argument, "more than " + std::to_string(kMaxAxisValues) + " values");
     const long long n = static_cast<long long>(std::floor(span + 1e-9)) + 1;
-    for (long long i = 0; i < n; ++i) axis.values.push_back(FormatFixed(start + static_cast<double>(i) * step, decimals));
+    for (long long i = 0; i < n; ++i)
+      axis.values.push_back(FormatFixed(start + static_cast<double>(i) * step, decimals));
   } else {
     for (const std::string& v : Split(rhs, ',')) {
       const std::string t = Trim(v);
@@ -69,15 +73,18 @@ GridAxis ParseGridArg(const std::string& argument) {
       if (!ParseDouble(t)) Fail(argument, "\"" + t + "\" is not a number");
       axis.values.push_back(t);
     }
-    if (axis.values.size() > kMaxAxisValues) Fail(argument, "more than " + std::to_string(kMaxAxisValues) + " values");
+    if (axis.values.size() > kMaxAxisValues)
+      Fail(argument, "more than " + std::to_string(kMaxAxisValues) + " values");
   }
   for (size_t i = 0; i < axis.values.size(); ++i)
     for (size_t j = 0; j < i; ++j)
-      if (*ParseDouble(axis.values[i]) == *ParseDouble(axis.values[j])) Fail(argument, "value " + axis.values[i] + " is given twice");
+      if (*ParseDouble(axis.values[i]) == *ParseDouble(axis.values[j]))
+        Fail(argument, "value " + axis.values[i] + " is given twice");
   return axis;
 }
 
-void CheckGrid(const std::string& tracker, const std::vector<GridAxis>& axes, const RunConfig& base) {
+void CheckGrid(const std::string& tracker, const std::vector<GridAxis>& axes,
+               const RunConfig& base) {
   const auto trackers = TunableTrackers();
   if (std::find(trackers.begin(), trackers.end(), tracker) == trackers.end()) {
     const std::string list = Join(trackers, ", ");
@@ -86,7 +93,8 @@ void CheckGrid(const std::string& tracker, const std::vector<GridAxis>& axes, co
   if (axes.empty()) throw InputError("give at least one --grid NAME=VALUES");
   for (size_t i = 0; i < axes.size(); ++i) {
     for (size_t j = 0; j < i; ++j)
-      if (axes[j].name == axes[i].name) Fail(axes[i].argument, "parameter " + axes[i].name + " is already on the grid");
+      if (axes[j].name == axes[i].name)
+        Fail(axes[i].argument, "parameter " + axes[i].name + " is already on the grid");
     for (const std::string& v : axes[i].values) {
       const std::string yaml = tracker + ":\n  " + axes[i].name + ": " + v + "\n";
       try {
@@ -127,7 +135,8 @@ std::string GridPointYaml(const std::string& tracker, const std::vector<GridAxis
   return yaml;
 }
 
-RunConfig ApplyGridPoint(const RunConfig& base, const std::string& tracker, const std::vector<GridAxis>& axes,
+RunConfig ApplyGridPoint(const RunConfig& base, const std::string& tracker,
+                         const std::vector<GridAxis>& axes,
                          const std::vector<std::string>& values) {
   RunConfig c = ParsePoint(base, GridPointYaml(tracker, axes, values));
   c.Validate();

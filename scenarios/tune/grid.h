@@ -28,7 +28,8 @@ GridAxis ParseGridArg(const std::string& argument);
 
 /// Checks every axis against `tracker`'s config section: known key, every value accepted by the
 /// run config reader and Validate(); a parameter given twice. Throws "--grid <arg>: <reason>".
-void CheckGrid(const std::string& tracker, const std::vector<GridAxis>& axes, const RunConfig& base);
+void CheckGrid(const std::string& tracker, const std::vector<GridAxis>& axes,
+               const RunConfig& base);
 
 /// Number of grid points (product of the axis sizes).
 size_t GridSize(const std::vector<GridAxis>& axes);
@@ -43,7 +44,7 @@ std::string GridPointYaml(const std::string& tracker, const std::vector<GridAxis
 
 /// `base` with grid point `values` applied (through the run config reader, so checks and
 /// messages are the same as `ldtrack run --config`).
-RunConfig ApplyGridPoint(const RunConfig& base, const std::string& tracker, const std::vector<GridAxis>& axes,
-                         const std::vector<std::string>& values);
+RunConfig ApplyGridPoint(const RunConfig& base, const std::string& tracker,
+                         const std::vector<GridAxis>& axes, const std::vector<std::string>& values);
 
 }  // namespace ldt::scenarios

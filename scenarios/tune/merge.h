@@ -25,11 +25,12 @@ struct MergeSummary {
 TuneResult MergeTune(const std::vector<TuneResult>& shards, const std::vector<std::string>& names);
 
 /// Merges regress shards (cases by key; each case once). Throws ldt::InputError.
-RegressResult MergeRegress(const std::vector<RegressResult>& shards, const std::vector<std::string>& names);
+RegressResult MergeRegress(const std::vector<RegressResult>& shards,
+                           const std::vector<std::string>& names);
 
 /// Reads the shard folders, merges them and writes OUT (and `junit` for regress shards when
 /// non-empty).
-MergeSummary MergeOutputs(const std::vector<std::filesystem::path>& shards, const std::filesystem::path& out,
-                          const std::filesystem::path& junit);
+MergeSummary MergeOutputs(const std::vector<std::filesystem::path>& shards,
+                          const std::filesystem::path& out, const std::filesystem::path& junit);
 
 }  // namespace ldt::scenarios

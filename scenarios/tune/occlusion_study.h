@@ -18,8 +18,8 @@
 namespace ldt::scenarios {
 
 struct OcclusionStudyOptions {
-  TuneOptions tune;                  // one scenario (the crossing), one grid axis
-  std::vector<int> occlusion_frames; // e.g. 5, 10, 20, 40, 60
+  TuneOptions tune;                   // one scenario (the crossing), one grid axis
+  std::vector<int> occlusion_frames;  // e.g. 5, 10, 20, 40, 60
 };
 
 /// Longest run of consecutive frames (in view, visibility < 0.1) of any one person in a gt.txt.

@@ -12,7 +12,9 @@
 namespace ldt::scenarios {
 namespace {
 using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double Since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // every frame of `source` through the detector (and the embedder), kept for the grid points
 CachedScenario CaptureSource(FrameSource* source, const RunConfig& config, const CaptureOptions& o,
@@ -60,23 +62,26 @@ CachedScenario CaptureSource(FrameSource* source, const RunConfig& config, const
 
 }  // namespace
 
-CachedScenario CaptureScenario(const ScenarioSpec& spec, const RunConfig& config, const CaptureOptions& o,
-                               const std::filesystem::path& gt_root) {
+CachedScenario CaptureScenario(const ScenarioSpec& spec, const RunConfig& config,
+                               const CaptureOptions& o, const std::filesystem::path& gt_root) {
   std::unique_ptr<FrameSource> source = MakeOnlineSource(spec, gt_root, false);
   CheckDetectorInputs(o.detector, source->Sequences(), true);
   return CaptureSource(source.get(), config, o, gt_root);
 }
 
-CachedScenario CaptureDataset(const std::filesystem::path& dir, int max_frames, const std::vector<std::string>& cameras,
-                              const RunConfig& config, const CaptureOptions& o,
-                              const std::filesystem::path& gt_root) {
-  std::unique_ptr<FrameSource> source = MakeDatasetSource(dir, max_frames, cameras, std::nullopt, gt_root);
+CachedScenario CaptureDataset(const std::filesystem::path& dir, int max_frames,
+                              const std::vector<std::string>& cameras, const RunConfig& config,
+                              const CaptureOptions& o, const std::filesystem::path& gt_root) {
+  std::unique_ptr<FrameSource> source =
+      MakeDatasetSource(dir, max_frames, cameras, std::nullopt, gt_root);
   CheckDetectorInputs(o.detector, source->Sequences(), false);
   for (const SequenceDesc& d : source->Sequences()) {
     if (!d.has_ground_truth)
-      throw InputError(mot::GroundTruthPath(d.dir).string() + ": missing (tune scores every sequence)");
+      throw InputError(mot::GroundTruthPath(d.dir).string() +
+                       ": missing (tune scores every sequence)");
     if ((o.keep_images || o.embed) && !d.has_images)
-      throw InputError(d.dir.string() + ": no image folder (img1/): the tuned tracker reads the images");
+      throw InputError(d.dir.string() +
+                       ": no image folder (img1/): the tuned tracker reads the images");
   }
   return CaptureSource(source.get(), config, o, gt_root);
 }

@@ -31,32 +31,32 @@ struct CachedSequence {
 struct CachedScenario {
   std::string name;
   uint64_t seed = 0;
-  std::filesystem::path gt_root;      // <gt_root>/<seq>/gt/gt.txt, seqinfo.ini
+  std::filesystem::path gt_root;  // <gt_root>/<seq>/gt/gt.txt, seqinfo.ini
   std::vector<CachedSequence> sequences;
-  double source_seconds = 0;          // rendering
-  double detector_seconds = 0;        // detector (+ embeddings)
+  double source_seconds = 0;    // rendering
+  double detector_seconds = 0;  // detector (+ embeddings)
 };
 
 /// What to capture.
 struct CaptureOptions {
   std::string detector = "sim";  // see DetectorNames()
   bool keep_images = false;      // the tracker reads images (ldtrack)
-  bool embed = false;            // attach DeepSORT embeddings (config.trackers.deepsort.reid_weights)
+  bool embed = false;  // attach DeepSORT embeddings (config.trackers.deepsort.reid_weights)
   bool progress = false;
-  double min_score = 0.0;        // detections scoring below this are dropped
+  double min_score = 0.0;  // detections scoring below this are dropped
 };
 
 /// Renders `spec` online, runs the detector on every camera-frame and keeps the results; ground
 /// truth goes to `gt_root`. Throws ldt::InputError for a bad detector name or config.
-CachedScenario CaptureScenario(const ScenarioSpec& spec, const RunConfig& config, const CaptureOptions& options,
-                               const std::filesystem::path& gt_root);
+CachedScenario CaptureScenario(const ScenarioSpec& spec, const RunConfig& config,
+                               const CaptureOptions& options, const std::filesystem::path& gt_root);
 
 /// The same for a dataset folder (MakeDatasetSource: `ldtrack generate` output or a MOTChallenge
 /// folder, e.g. with det/det.txt for the `public` detector). Every sequence needs gt/gt.txt (the
 /// grid is scored) and images where the detector or tracker reads them; throws ldt::InputError
 /// naming the file or folder otherwise.
-CachedScenario CaptureDataset(const std::filesystem::path& dir, int max_frames, const std::vector<std::string>& cameras,
-                              const RunConfig& config, const CaptureOptions& options,
-                              const std::filesystem::path& gt_root);
+CachedScenario CaptureDataset(const std::filesystem::path& dir, int max_frames,
+                              const std::vector<std::string>& cameras, const RunConfig& config,
+                              const CaptureOptions& options, const std::filesystem::path& gt_root);
 
 }  // namespace ldt::scenarios

@@ -16,7 +16,9 @@ namespace ldt::scenarios {
 namespace fs = std::filesystem;
 namespace {
 
-bool IsCount(const std::string& c) { return c == "IDSW" || c == "FP" || c == "FN"; }
+bool IsCount(const std::string& c) {
+  return c == "IDSW" || c == "FP" || c == "FN";
+}
 
 std::string Cell(const std::string& column, double v) {
   return IsCount(column) ? std::to_string(static_cast<long long>(v)) : FormatFixed(v, 6);
@@ -28,7 +30,8 @@ void WritePng(const fs::path& path, const cv::Mat& image) {
   WriteFileAtomic(path, bytes);
 }
 
-void Text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.45, cv::Scalar colour = {0, 0, 0}) {
+void Text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.45,
+          cv::Scalar colour = {0, 0, 0}) {
   cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
 }
 
@@ -42,24 +45,32 @@ cv::Mat Heatmap(const TuneResult& r) {
     const size_t cell = row.point / rest;  // (y, x) of the first two axes
     best[cell] = std::max(best[cell], row.metrics.at(r.metric));
   }
-  const double lo = *std::min_element(best.begin(), best.end()), hi = *std::max_element(best.begin(), best.end());
+  const double lo = *std::min_element(best.begin(), best.end()),
+               hi = *std::max_element(best.begin(), best.end());
   const int cw = 70, ch = 34, left = 90, top = 50;
-  cv::Mat img(top + ch * static_cast<int>(ny) + 50, left + cw * static_cast<int>(nx) + 20, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::Mat img(top + ch * static_cast<int>(ny) + 50, left + cw * static_cast<int>(nx) + 20, CV_8UC3,
+              cv::Scalar(255, 255, 255));
   cv::Mat level(1, 1, CV_8UC1), colour;
   for (size_t y = 0; y < ny; ++y)
     for (size_t x = 0; x < nx; ++x) {
       const double v = best[y * nx + x];
-      level.at<uint8_t>(0, 0) = static_cast<uint8_t>(hi > lo ? std::lround(255 * (v - lo) / (hi - lo)) : 128);
+      level.at<uint8_t>(0, 0) =
+          static_cast<uint8_t>(hi > lo ? std::lround(255 * (v - lo) / (hi - lo)) : 128);
       cv::applyColorMap(level, colour, cv::COLORMAP_VIRIDIS);
       const cv::Vec3b c = colour.at<cv::Vec3b>(0, 0);
       const cv::Rect cellr(left + cw * static_cast<int>(x), top + ch * static_cast<int>(y), cw, ch);
       cv::rectangle(img, cellr, cv::Scalar(c[0], c[1], c[2]), cv::FILLED);
       const bool dark = level.at<uint8_t>(0, 0) < 128;
-      Text(img, FormatFixed(v, 3), {cellr.x + 10, cellr.y + 22}, 0.45, dark ? cv::Scalar(255, 255, 255) : cv::Scalar(0, 0, 0));
+      Text(img, FormatFixed(v, 3), {cellr.x + 10, cellr.y + 22}, 0.45,
+           dark ? cv::Scalar(255, 255, 255) : cv::Scalar(0, 0, 0));
     }
-  for (size_t x = 0; x < nx; ++x) Text(img, r.axes[1].values[x], {left + cw * static_cast<int>(x) + 10, top - 8});
-  for (size_t y = 0; y < ny; ++y) Text(img, r.axes[0].values[y], {10, top + ch * static_cast<int>(y) + 22});
-  Text(img, r.metric + " (" + r.tracker + "): rows " + r.axes[0].name + ", columns " + r.axes[1].name, {10, 20}, 0.5);
+  for (size_t x = 0; x < nx; ++x)
+    Text(img, r.axes[1].values[x], {left + cw * static_cast<int>(x) + 10, top - 8});
+  for (size_t y = 0; y < ny; ++y)
+    Text(img, r.axes[0].values[y], {10, top + ch * static_cast<int>(y) + 22});
+  Text(img,
+       r.metric + " (" + r.tracker + "): rows " + r.axes[0].name + ", columns " + r.axes[1].name,
+       {10, 20}, 0.5);
   Text(img, "best over the other parameters", {10, img.rows - 15}, 0.4);
   return img;
 }
@@ -69,7 +80,8 @@ cv::Mat LinePlot(const TuneResult& r, size_t axis) {
   LineSeries line{r.metric, {}, BestAlongAxis(r, axis)};
   for (size_t i = 0; i < line.y.size(); ++i) line.x.push_back(static_cast<double>(i));
   LineChartSpec spec;
-  spec.title = r.metric + " vs " + r.axes[axis].name + " (" + r.tracker + ", best over the other parameters)";
+  spec.title = r.metric + " vs " + r.axes[axis].name + " (" + r.tracker +
+               ", best over the other parameters)";
   spec.x_label = r.axes[axis].name;
   spec.x_categories = r.axes[axis].values;
   spec.width = 560;
@@ -82,8 +94,9 @@ cv::Mat LinePlot(const TuneResult& r, size_t axis) {
 std::vector<double> BestAlongAxis(const TuneResult& r, size_t axis) {
   std::vector<double> best(r.axes[axis].values.size(), -std::numeric_limits<double>::infinity());
   for (const TuneRow& row : r.rows) {
-    const size_t i = std::find(r.axes[axis].values.begin(), r.axes[axis].values.end(), row.values[axis]) -
-                     r.axes[axis].values.begin();
+    const size_t i =
+        std::find(r.axes[axis].values.begin(), r.axes[axis].values.end(), row.values[axis]) -
+        r.axes[axis].values.begin();
     best[i] = std::max(best[i], row.metrics.at(r.metric));
   }
   return best;
@@ -107,13 +120,16 @@ std::string TuneMarkdown(const TuneResult& r) {
   std::string md = "# ldtrack tune: " + r.tracker + " (detector " + r.detector + ")\n\n";
   std::string scen;
   for (const auto& s : r.scenarios) scen += (scen.empty() ? "" : ", ") + s;
-  md += "- scenarios: " + scen + "\n- metric: " + r.metric + " (higher is better); grid points: " +
-        std::to_string(r.rows.size()) + " of " + std::to_string(r.grid_size) + " (shard " + r.shard + ")\n";
+  md += "- scenarios: " + scen + "\n- metric: " + r.metric +
+        " (higher is better); grid points: " + std::to_string(r.rows.size()) + " of " +
+        std::to_string(r.grid_size) + " (shard " + r.shard + ")\n";
   if (!r.rows.empty()) {
     const TuneRow& b = BestRow(r);
     std::string p;
-    for (size_t k = 0; k < r.axes.size(); ++k) p += (p.empty() ? "" : ", ") + r.axes[k].name + " = " + b.values[k];
-    md += "- best: point " + std::to_string(b.point) + " (" + p + "): " + r.metric + " " + FormatFixed(b.metrics.at(r.metric), 4) + "\n";
+    for (size_t k = 0; k < r.axes.size(); ++k)
+      p += (p.empty() ? "" : ", ") + r.axes[k].name + " = " + b.values[k];
+    md += "- best: point " + std::to_string(b.point) + " (" + p + "): " + r.metric + " " +
+          FormatFixed(b.metrics.at(r.metric), 4) + "\n";
   }
   md += "\n| point |";
   for (const GridAxis& a : r.axes) md += " " + a.name + " |";
@@ -125,7 +141,10 @@ std::string TuneMarkdown(const TuneResult& r) {
     md += "| " + std::to_string(row.point) + " |";
     for (const std::string& v : row.values) md += " " + v + " |";
     for (const std::string& c : TuneColumns())
-      md += " " + (IsCount(c) ? std::to_string(static_cast<long long>(row.metrics.at(c))) : FormatFixed(row.metrics.at(c), 4)) + " |";
+      md += " " +
+            (IsCount(c) ? std::to_string(static_cast<long long>(row.metrics.at(c)))
+                        : FormatFixed(row.metrics.at(c), 4)) +
+            " |";
     md += "\n";
   }
   return md;
@@ -135,8 +154,9 @@ std::string BestYaml(const TuneResult& r) {
   const TuneRow& b = BestRow(r);
   std::string scen;
   for (const auto& s : r.scenarios) scen += (scen.empty() ? "" : ", ") + s;
-  std::string y = "# best grid point of `ldtrack tune` (" + r.metric + " " + FormatFixed(b.metrics.at(r.metric), 4) +
-                  ", point " + std::to_string(b.point) + " of " + std::to_string(r.grid_size) + ")\n";
+  std::string y = "# best grid point of `ldtrack tune` (" + r.metric + " " +
+                  FormatFixed(b.metrics.at(r.metric), 4) + ", point " + std::to_string(b.point) +
+                  " of " + std::to_string(r.grid_size) + ")\n";
   y += "# scenarios: " + scen + "; detector " + r.detector + "\n";
   y += "# use: ldtrack run SCENARIO --tracker " + r.tracker + " --config best.yaml\n";
   return y + GridPointYaml(r.tracker, r.axes, b.values);
@@ -144,26 +164,31 @@ std::string BestYaml(const TuneResult& r) {
 
 void WriteTuneOutputs(const TuneResult& r, const fs::path& out) {
   nlohmann::json axes = nlohmann::json::array();
-  for (const GridAxis& a : r.axes) axes.push_back({{"argument", a.argument}, {"name", a.name}, {"values", a.values}});
-  const nlohmann::json meta = {{"tool", "ldtrack tune"}, {"tracker", r.tracker}, {"detector", r.detector},
-                               {"metric", r.metric}, {"axes", axes}, {"scenarios", r.scenarios},
-                               {"shard", r.shard}, {"grid_size", r.grid_size}};
+  for (const GridAxis& a : r.axes)
+    axes.push_back({{"argument", a.argument}, {"name", a.name}, {"values", a.values}});
+  const nlohmann::json meta = {{"tool", "ldtrack tune"}, {"tracker", r.tracker},
+                               {"detector", r.detector}, {"metric", r.metric},
+                               {"axes", axes},           {"scenarios", r.scenarios},
+                               {"shard", r.shard},       {"grid_size", r.grid_size}};
   WriteFileAtomic(out / "tune.json", meta.dump(2) + "\n");
   WriteFileAtomic(out / "tune.csv", TuneCsv(r));
   WriteFileAtomic(out / "tune.md", TuneMarkdown(r));
   if (r.rows.size() != r.grid_size || r.rows.empty()) return;
   WriteFileAtomic(out / "best.yaml", BestYaml(r));
   if (r.axes.size() >= 2) WritePng(out / "heatmap.png", Heatmap(r));
-  for (size_t k = 0; k < r.axes.size(); ++k) WritePng(out / ("line_" + r.axes[k].name + ".png"), LinePlot(r, k));
+  for (size_t k = 0; k < r.axes.size(); ++k)
+    WritePng(out / ("line_" + r.axes[k].name + ".png"), LinePlot(r, k));
 }
 
 TuneResult ReadTuneOutputs(const fs::path& dir) {
   const fs::path json_file = dir / "tune.json", csv_file = dir / "tune.csv";
-  if (!fs::is_regular_file(json_file)) throw InputError(json_file.string() + ": not found (not a tune output folder?)");
+  if (!fs::is_regular_file(json_file))
+    throw InputError(json_file.string() + ": not found (not a tune output folder?)");
   TuneResult r;
   try {
     const nlohmann::json j = nlohmann::json::parse(ReadFile(json_file));
-    if (j.at("tool").get<std::string>() != "ldtrack tune") throw InputError(json_file.string() + ": not a tune.json");
+    if (j.at("tool").get<std::string>() != "ldtrack tune")
+      throw InputError(json_file.string() + ": not a tune.json");
     r.tracker = j.at("tracker").get<std::string>();
     r.detector = j.at("detector").get<std::string>();
     r.metric = j.at("metric").get<std::string>();
@@ -182,10 +207,12 @@ TuneResult ReadTuneOutputs(const fs::path& dir) {
     if (Trim(lines[i]).empty()) continue;
     const std::vector<std::string> cells = Split(lines[i], ',');
     const std::string where = csv_file.string() + ":" + std::to_string(i + 1) + ": ";
-    if (cells.size() != columns) throw InputError(where + "expected " + std::to_string(columns) + " columns");
+    if (cells.size() != columns)
+      throw InputError(where + "expected " + std::to_string(columns) + " columns");
     TuneRow row;
     const auto point = ParseInt(cells[0]);
-    if (!point || *point < 0 || static_cast<size_t>(*point) >= r.grid_size) throw InputError(where + "bad point index");
+    if (!point || *point < 0 || static_cast<size_t>(*point) >= r.grid_size)
+      throw InputError(where + "bad point index");
     row.point = static_cast<size_t>(*point);
     row.values.assign(cells.begin() + 1, cells.begin() + 1 + static_cast<long>(r.axes.size()));
     for (size_t c = 0; c < TuneColumns().size(); ++c) {

@@ -8,9 +8,9 @@
 #include "common/error.h"
 #include "common/progress_bar.h"
 #include "common/text.h"
+#include "metrics/evaluation.h"
 #include "motchallenge/mot_writer.h"
 #include "motchallenge/sequence_folders.h"
-#include "metrics/evaluation.h"
 #include "scenarios/regress/regress.h"
 #include "scenarios/run/frame_detector.h"
 #include "scenarios/tune/tune_cache.h"
@@ -24,7 +24,9 @@ namespace ldt::scenarios {
 namespace fs = std::filesystem;
 namespace {
 using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double Since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // LDTrack's network, loaded once per tune run (empty for the baselines)
 struct LdModel {
@@ -32,12 +34,13 @@ struct LdModel {
   tracker::ldtrack::LdTrackNet net{nullptr};
 };
 
-std::unique_ptr<tracker::Tracker> BuildTracker(const std::string& name, const RunConfig& config, uint64_t seed,
-                                               const LdModel& model) {
+std::unique_ptr<tracker::Tracker> BuildTracker(const std::string& name, const RunConfig& config,
+                                               uint64_t seed, const LdModel& model) {
   if (name == "ldtrack") {
     tracker::ldtrack::LdTrackConfig c = model.config;
     c.tracking = config.ldtrack.ApplyTo(model.config.tracking);
-    return std::make_unique<tracker::ldtrack::LdTracker>(model.net, c, tracker::ComputeDevice(), seed);
+    return std::make_unique<tracker::ldtrack::LdTracker>(model.net, c, tracker::ComputeDevice(),
+                                                         seed);
   }
   return tracker::MakeTracker(name, config.trackers);
 }
@@ -78,17 +81,24 @@ std::vector<metrics::SequenceInput> TrackScenario(const CachedScenario& c, const
 
 }  // namespace
 
-std::vector<std::string> TuneMetricNames() { return {"MOTA", "IDF1", "HOTA"}; }
-std::vector<std::string> TuneColumns() { return {"HOTA", "MOTA", "IDF1", "MOTP", "IDSW", "FP", "FN"}; }
+std::vector<std::string> TuneMetricNames() {
+  return {"MOTA", "IDF1", "HOTA"};
+}
+std::vector<std::string> TuneColumns() {
+  return {"HOTA", "MOTA", "IDF1", "MOTP", "IDSW", "FP", "FN"};
+}
 
 double RoundMetric(const std::string& column, double value) {
-  if (column == "IDSW" || column == "FP" || column == "FN") return static_cast<double>(std::llround(value));
+  if (column == "IDSW" || column == "FP" || column == "FN")
+    return static_cast<double>(std::llround(value));
   return std::stod(FormatFixed(value, 6));
 }
 
 void CheckTuneOptions(const TuneOptions& o) {
-  if (o.scenarios.empty() && o.data.empty()) throw InputError("give at least one SCENARIO or --data DIR");
-  if (!o.scenarios.empty() && !o.data.empty()) throw InputError("give either SCENARIO files or --data DIR, not both");
+  if (o.scenarios.empty() && o.data.empty())
+    throw InputError("give at least one SCENARIO or --data DIR");
+  if (!o.scenarios.empty() && !o.data.empty())
+    throw InputError("give either SCENARIO files or --data DIR, not both");
   CheckDetectorOptions(o.detector, o.data.empty(), o.min_score);
   metrics::ParseBenchmark(o.benchmark);
   const auto metrics = TuneMetricNames();
@@ -99,7 +109,8 @@ void CheckTuneOptions(const TuneOptions& o) {
   for (size_t i = 0; i < o.scenarios.size(); ++i)
     for (size_t j = 0; j < i; ++j)
       if (o.scenarios[i].name == o.scenarios[j].name)
-        throw InputError("scenario " + o.scenarios[i].name + " is given twice (sequence names would collide)");
+        throw InputError("scenario " + o.scenarios[i].name +
+                         " is given twice (sequence names would collide)");
 }
 
 namespace {
@@ -113,7 +124,8 @@ TuneResult DescribeTune(const TuneOptions& o) {
   r.axes = o.axes;
   r.shard = o.shard.Text();
   r.grid_size = GridSize(o.axes);
-  for (const ScenarioSpec& s : o.scenarios) r.scenarios.push_back(s.name + "@" + std::to_string(s.seed));
+  for (const ScenarioSpec& s : o.scenarios)
+    r.scenarios.push_back(s.name + "@" + std::to_string(s.seed));
   if (!o.data.empty()) r.scenarios.push_back("data:" + o.data.string());
   return r;
 }
@@ -126,9 +138,11 @@ std::vector<CachedScenario> CaptureAll(const TuneOptions& o, const RunConfig& de
   const fs::path cache = o.out / "cache";
   std::vector<CachedScenario> cached;
   for (const ScenarioSpec& s : o.scenarios)
-    cached.push_back(CaptureScenario(s, defaults, capture, cache / (s.name + "-s" + std::to_string(s.seed)) / "gt"));
+    cached.push_back(CaptureScenario(s, defaults, capture,
+                                     cache / (s.name + "-s" + std::to_string(s.seed)) / "gt"));
   if (!o.data.empty())
-    cached.push_back(CaptureDataset(o.data, o.max_frames, o.cameras, defaults, capture, cache / "data" / "gt"));
+    cached.push_back(
+        CaptureDataset(o.data, o.max_frames, o.cameras, defaults, capture, cache / "data" / "gt"));
   *seconds += Since(start);
   return cached;
 }
@@ -172,7 +186,8 @@ TuneRow EvaluatePoint(const TuneOptions& o, size_t point, const RunConfig& defau
   metrics::EvalOptions eval;
   eval.benchmark = metrics::ParseBenchmark(o.benchmark);
   const metrics::EvaluationReport report = metrics::Evaluate(inputs, eval, o.tracker);
-  for (const std::string& col : TuneColumns()) row.metrics[col] = RoundMetric(col, MetricValue(report.combined, col));
+  for (const std::string& col : TuneColumns())
+    row.metrics[col] = RoundMetric(col, MetricValue(report.combined, col));
   return row;
 }
 
@@ -211,7 +226,9 @@ TuneResult RunTune(const TuneOptions& o) {
     const auto start = Clock::now();
     r.rows.push_back(EvaluatePoint(o, points[n], defaults, cached, model));
     r.tracking_seconds += Since(start);
-    if (o.progress) bar.Update(static_cast<int64_t>(n + 1), o.metric + " " + FormatFixed(r.rows.back().metrics[o.metric], 3));
+    if (o.progress)
+      bar.Update(static_cast<int64_t>(n + 1),
+                 o.metric + " " + FormatFixed(r.rows.back().metrics[o.metric], 3));
   }
   if (o.progress) bar.Finish();
   fs::remove_all(o.out / ".work");

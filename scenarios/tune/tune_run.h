@@ -27,32 +27,33 @@ struct TuneOptions {
   std::string tracker = "bytetrack";    // TunableTrackers()
   std::string detector = "sim";         // detections of the baselines
   std::vector<GridAxis> axes;
-  std::string metric = "MOTA";          // TuneMetricNames(); higher is better
+  std::string metric = "MOTA";  // TuneMetricNames(); higher is better
   ShardSpec shard;
   bool cache = true;
-  std::filesystem::path out;            // OUT/cache/ (ground truth), OUT/.work/ (scratch)
+  std::filesystem::path out;  // OUT/cache/ (ground truth), OUT/.work/ (scratch)
   bool progress = true;
-  std::filesystem::path ldtrack_weights;  // LDTrack tracker and detector weights; empty: the committed ones
+  std::filesystem::path
+      ldtrack_weights;  // LDTrack tracker and detector weights; empty: the committed ones
 };
 
 /// One evaluated grid point.
 struct TuneRow {
-  size_t point = 0;                      // index in the whole grid
-  std::vector<std::string> values;       // per axis
-  std::map<std::string, double> metrics; // TuneColumns(), rounded as tune.csv writes them
+  size_t point = 0;                       // index in the whole grid
+  std::vector<std::string> values;        // per axis
+  std::map<std::string, double> metrics;  // TuneColumns(), rounded as tune.csv writes them
 };
 
 struct TuneResult {
   std::string tracker, detector, metric;
   std::vector<GridAxis> axes;
-  std::vector<std::string> scenarios;    // names with seeds "name@seed", in order
+  std::vector<std::string> scenarios;  // names with seeds "name@seed", in order
   std::string shard = "1/1";
   size_t grid_size = 0;
-  std::vector<TuneRow> rows;             // by point
+  std::vector<TuneRow> rows;  // by point
   // timings of this process (not part of the merged result)
-  double capture_seconds = 0;            // rendering + detection
-  double tracking_seconds = 0;           // tracker + evaluation over all points
-  double encode_seconds = 0;             // LDTrack: SFEN on every cached frame (once)
+  double capture_seconds = 0;   // rendering + detection
+  double tracking_seconds = 0;  // tracker + evaluation over all points
+  double encode_seconds = 0;    // LDTrack: SFEN on every cached frame (once)
 };
 
 /// Metrics --metric accepts.

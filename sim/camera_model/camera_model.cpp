@@ -47,18 +47,21 @@ cv::Mat LineKernel(double length, double dx, double dy) {
 
 void CameraModelConfig::Validate() const {
   const AutoExposure& ae = auto_exposure;
-  Require(ae.target_mean > 0 && ae.target_mean < 255, "auto_exposure.target_mean", "must be in (0, 255)",
-          ae.target_mean);
+  Require(ae.target_mean > 0 && ae.target_mean < 255, "auto_exposure.target_mean",
+          "must be in (0, 255)", ae.target_mean);
   Require(ae.time_constant > 0, "auto_exposure.time_constant", "must be > 0 s", ae.time_constant);
   Require(ae.min_gain > 0, "auto_exposure.min_gain", "must be > 0", ae.min_gain);
   Require(ae.max_gain >= ae.min_gain, "auto_exposure.max_gain", "must be >= min_gain", ae.max_gain);
   Require(ae.fixed_gain > 0, "auto_exposure.fixed_gain", "must be > 0", ae.fixed_gain);
   Require(noise.sigma_per_gain >= 0, "noise.sigma_per_gain", "must be >= 0", noise.sigma_per_gain);
-  Require(motion_blur.exposure_time > 0, "motion_blur.exposure_time", "must be > 0 s", motion_blur.exposure_time);
-  Require(motion_blur.min_length >= 0, "motion_blur.min_length", "must be >= 0 px", motion_blur.min_length);
-  Require(motion_blur.max_length >= motion_blur.min_length, "motion_blur.max_length", "must be >= min_length",
-          motion_blur.max_length);
-  Require(jpeg.quality >= 1 && jpeg.quality <= 100, "jpeg.quality", "must be in [1, 100]", jpeg.quality);
+  Require(motion_blur.exposure_time > 0, "motion_blur.exposure_time", "must be > 0 s",
+          motion_blur.exposure_time);
+  Require(motion_blur.min_length >= 0, "motion_blur.min_length", "must be >= 0 px",
+          motion_blur.min_length);
+  Require(motion_blur.max_length >= motion_blur.min_length, "motion_blur.max_length",
+          "must be >= min_length", motion_blur.max_length);
+  Require(jpeg.quality >= 1 && jpeg.quality <= 100, "jpeg.quality", "must be in [1, 100]",
+          jpeg.quality);
 }
 
 ImageMotion ImageMotionFromCameraMotion(const double w[3], const double v[3], double fx, double fy,
@@ -87,17 +90,19 @@ double CameraModel::NoiseSigma() const {
   return config_.noise.enabled ? config_.noise.sigma_per_gain * gain_ : 0.0;
 }
 
-cv::Mat CameraModel::Apply(const cv::Mat& bgr, int64_t frame_index, double dt, const ImageMotion& motion) {
+cv::Mat CameraModel::Apply(const cv::Mat& bgr, int64_t frame_index, double dt,
+                           const ImageMotion& motion) {
   LDT_CHECK(bgr.type() == CV_8UC3, "camera model expects an 8-bit BGR image");
   cv::Mat image = bgr.clone();
 
   // motion blur: the scene moves (vx, vy) px/s during the exposure
   if (config_.motion_blur.enabled) {
     const double speed = std::hypot(motion.vx, motion.vy);
-    const double length = std::min(speed * config_.motion_blur.exposure_time, config_.motion_blur.max_length);
+    const double length =
+        std::min(speed * config_.motion_blur.exposure_time, config_.motion_blur.max_length);
     if (length >= config_.motion_blur.min_length && length > 0) {
-      cv::filter2D(image, image, -1, LineKernel(length, motion.vx / speed, motion.vy / speed), cv::Point(-1, -1),
-                   0, cv::BORDER_REFLECT);
+      cv::filter2D(image, image, -1, LineKernel(length, motion.vx / speed, motion.vy / speed),
+                   cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
     }
   }
 
@@ -122,7 +127,8 @@ cv::Mat CameraModel::Apply(const cv::Mat& bgr, int64_t frame_index, double dt, c
     cv::Mat value;
     image.convertTo(value, CV_32FC3, gain_);
     if (sigma > 0) {
-      const uint64_t key = config_.seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(camera_index_) * 0xBF58476D1CE4E5B9ULL +
+      const uint64_t key = config_.seed * 0x9E3779B97F4A7C15ULL +
+                           static_cast<uint64_t>(camera_index_) * 0xBF58476D1CE4E5B9ULL +
                            static_cast<uint64_t>(frame_index) * 0x94D049BB133111EBULL;
       cv::RNG rng(key ^ (key >> 31));
       cv::Mat noise(value.size(), CV_32FC3);

@@ -15,16 +15,16 @@ namespace ldt::sim {
 struct CameraModelConfig {
   struct AutoExposure {
     bool enabled = true;
-    double target_mean = 110.0;    // mean grey level (0-255) the controller aims for
-    double time_constant = 0.5;    // s, first-order lag of log(gain) toward its target
+    double target_mean = 110.0;  // mean grey level (0-255) the controller aims for
+    double time_constant = 0.5;  // s, first-order lag of log(gain) toward its target
     double min_gain = 0.5;
     double max_gain = 8.0;
-    double fixed_gain = 1.0;       // gain when disabled
-    bool start_converged = true;   // the first frame starts at its target gain
+    double fixed_gain = 1.0;      // gain when disabled
+    bool start_converged = true;  // the first frame starts at its target gain
   } auto_exposure;
   struct Noise {
     bool enabled = true;
-    double sigma_per_gain = 1.2;   // grey levels of Gaussian noise per unit of gain (sigma = k g)
+    double sigma_per_gain = 1.2;  // grey levels of Gaussian noise per unit of gain (sigma = k g)
   } noise;
   struct MotionBlur {
     bool enabled = true;
@@ -34,7 +34,7 @@ struct CameraModelConfig {
   } motion_blur;
   struct Jpeg {
     bool enabled = true;
-    int quality = 80;              // 1..100
+    int quality = 80;  // 1..100
   } jpeg;
   uint64_t seed = 0;
 
@@ -50,8 +50,9 @@ struct ImageMotion {
 /// Image motion at the image centre caused by camera motion, in the camera optical frame (x right,
 /// y down, z forward): angular velocity (rad/s) and linear velocity (m/s), focal lengths in px,
 /// `depth` the typical scene distance (m) for the translation part.
-ImageMotion ImageMotionFromCameraMotion(const double angular_velocity[3], const double linear_velocity[3],
-                                        double fx, double fy, double depth);
+ImageMotion ImageMotionFromCameraMotion(const double angular_velocity[3],
+                                        const double linear_velocity[3], double fx, double fy,
+                                        double depth);
 
 class CameraModel {
  public:

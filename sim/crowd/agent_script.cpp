@@ -48,7 +48,8 @@ void SocialForceModel::SteerAlongPath(int index, const FloorPoint& target, bool 
     if (d > nav_.CellSize()) {
       // the sight line from one cell ahead: an agent close to a wall stands in a blocked cell
       const double t = nav_.CellSize() / d;
-      lost = !nav_.LineOfSight(FloorPoint{s.x + t * (corner.x - s.x), s.y + t * (corner.y - s.y)}, corner, zone);
+      lost = !nav_.LineOfSight(FloorPoint{s.x + t * (corner.x - s.x), s.y + t * (corner.y - s.y)},
+                               corner, zone);
     }
   }
   if (new_target || (lost && time_ - a.last_plan_time >= config_.replan_interval)) {
@@ -69,7 +70,8 @@ void SocialForceModel::SteerAlongPath(int index, const FloorPoint& target, bool 
     const FloorPoint& next = a.path[a.path_index + 1];
     const double d = std::hypot(next.x - s.x, next.y - s.y);
     const double t = d > nav_.CellSize() ? nav_.CellSize() / d : 0.0;
-    if (nav_.LineOfSight(FloorPoint{s.x + t * (next.x - s.x), s.y + t * (next.y - s.y)}, next, zone)) {
+    if (nav_.LineOfSight(FloorPoint{s.x + t * (next.x - s.x), s.y + t * (next.y - s.y)}, next,
+                         zone)) {
       ++a.path_index;
       continue;
     }
@@ -116,7 +118,9 @@ void SocialForceModel::DesiredVelocity(int index, const RobotFloorState& robot, 
         SteerAlongPath(index, FloorPoint{seat.x, seat.y}, true, vx, vy);
       } else if (a.stage == ActionStage::kStepOff && a.seat >= 0) {
         const scenes::Seat& seat = scene_.seats[a.seat];
-        SteerAlongPath(index, FloorPoint{seat.x - kSeatStepOff * std::cos(seat.yaw), seat.y - kSeatStepOff * std::sin(seat.yaw)},
+        SteerAlongPath(index,
+                       FloorPoint{seat.x - kSeatStepOff * std::cos(seat.yaw),
+                                  seat.y - kSeatStepOff * std::sin(seat.yaw)},
                        true, vx, vy);
       }
       break;
@@ -136,9 +140,10 @@ void SocialForceModel::DesiredVelocity(int index, const RobotFloorState& robot, 
       const double dx = target.x - s.x, dy = target.y - s.y;
       const double d = std::hypot(dx, dy);
       if (d > 0.05) {
-        const double speed = std::min(config_.max_speed_factor * a.desired_speed,
-                                      a.desired_speed * std::min(1.0, d / config_.arrival_slowdown) +
-                                          std::hypot(robot.vx, robot.vy));
+        const double speed =
+            std::min(config_.max_speed_factor * a.desired_speed,
+                     a.desired_speed * std::min(1.0, d / config_.arrival_slowdown) +
+                         std::hypot(robot.vx, robot.vy));
         *vx = speed * dx / d;
         *vy = speed * dy / d;
       }
@@ -164,7 +169,8 @@ int SocialForceModel::NearestFreeSeat(double x, double y) const {
   return best;
 }
 
-double SocialForceModel::FacingNearestObstacle(double x, double y, double fallback, bool toward) const {
+double SocialForceModel::FacingNearestObstacle(double x, double y, double fallback,
+                                               bool toward) const {
   double best_d = kFacingRange;
   double yaw = fallback;
   for (const scenes::Footprint& f : scene_.obstacles) {
@@ -221,7 +227,8 @@ void SocialForceModel::UpdateTasks(double dt) {
       ++a.task;
       a.task_time = 0;
       a.stage = ActionStage::kApproach;
-      if (a.task < a.tasks.size() && a.tasks[a.task].here) a.tasks[a.task].point = FloorPoint{s.x, s.y};
+      if (a.task < a.tasks.size() && a.tasks[a.task].here)
+        a.tasks[a.task].point = FloorPoint{s.x, s.y};
     }
   }
 }
@@ -231,7 +238,8 @@ bool SocialForceModel::GoToDone(const Agent& a, const AgentState& s, const Task&
   const bool last = a.task + 1 < a.tasks.size() && a.tasks[a.task + 1].kind == Task::Kind::kLeave;
   const double tolerance = (t.stop || last) ? config_.goal_tolerance : config_.waypoint_tolerance;
   const double group_slack = (a.spec.walk_together && !t.stop) ? kGroupWaypointSlack : 0.0;
-  return d < tolerance + group_slack || (t.stop && d < 2 * config_.goal_tolerance && a.task_time > kStopTimeout);
+  return d < tolerance + group_slack ||
+         (t.stop && d < 2 * config_.goal_tolerance && a.task_time > kStopTimeout);
 }
 
 bool SocialForceModel::AdvanceSit(int index, const Task& t) {
@@ -280,8 +288,10 @@ bool SocialForceModel::AdvanceSit(int index, const Task& t) {
       return false;
     case ActionStage::kStepOff: {
       const scenes::Seat& seat = scene_.seats[a.seat];
-      const FloorPoint off{seat.x - kSeatStepOff * std::cos(seat.yaw), seat.y - kSeatStepOff * std::sin(seat.yaw)};
-      if (std::hypot(off.x - s.x, off.y - s.y) < config_.goal_tolerance + 0.1 || a.task_time > kStepOffTimeout) {
+      const FloorPoint off{seat.x - kSeatStepOff * std::cos(seat.yaw),
+                           seat.y - kSeatStepOff * std::sin(seat.yaw)};
+      if (std::hypot(off.x - s.x, off.y - s.y) < config_.goal_tolerance + 0.1 ||
+          a.task_time > kStepOffTimeout) {
         seat_owner_[a.seat] = -1;
         a.zone.reset();
         a.seat = -1;
@@ -342,10 +352,11 @@ void SocialForceModel::UpdatePose(int index, double dt) {
   s.yaw = WrapAngle(s.yaw + turn);
 
   // gait phase from the distance walked, cycle length from the speed
-  const double cycle = std::clamp(config_.gait_cycle_nominal * std::sqrt(speed / kNominalWalkSpeed), config_.gait_cycle_min,
-                                  config_.gait_cycle_max);
+  const double cycle = std::clamp(config_.gait_cycle_nominal * std::sqrt(speed / kNominalWalkSpeed),
+                                  config_.gait_cycle_min, config_.gait_cycle_max);
   s.gait_cycle_length = cycle;
-  if (!a.immovable) s.gait_phase = std::fmod(s.gait_phase + 2 * kPi * a.walk_distance / cycle, 2 * kPi);
+  if (!a.immovable)
+    s.gait_phase = std::fmod(s.gait_phase + 2 * kPi * a.walk_distance / cycle, 2 * kPi);
 }
 
 // the posture and heading that task `t` asks of agent `index` (moving at `speed`), over the ones
@@ -378,7 +389,8 @@ void SocialForceModel::ScriptedPose(int index, const Task& t, double speed, Pose
         // conversation: members take turns speaking with a gesture
         const Group& group = groups_[a.group];
         const int n = static_cast<int>(group.members.size());
-        const int speaker = static_cast<int>(std::floor(time_ / config_.converse_turn_time)) % std::max(1, n);
+        const int speaker =
+            static_cast<int>(std::floor(time_ / config_.converse_turn_time)) % std::max(1, n);
         if (n > 1 && speaker == a.member && *pose != PoseState::kWalk) *pose = PoseState::kGesture;
       }
       break;

@@ -16,10 +16,10 @@ namespace crowd_constants {
 constexpr double kObstacleCell = 1.0;  // m, cell of the obstacle lookup grid
 
 // spawning and sampling
-constexpr int kSampleAttempts = 40;     // random points tried for a free spot in a region
-constexpr double kSpawnClearance = 0.1; // m added to a body diameter: a sampled spot is free
-constexpr int kSpawnRingSlots = 13;     // the spawn point and two rings of six around it
-constexpr double kGoalSpread = 0.7;     // m, ring spacing of a group's members around a shared goal
+constexpr int kSampleAttempts = 40;      // random points tried for a free spot in a region
+constexpr double kSpawnClearance = 0.1;  // m added to a body diameter: a sampled spot is free
+constexpr int kSpawnRingSlots = 13;      // the spawn point and two rings of six around it
+constexpr double kGoalSpread = 0.7;  // m, ring spacing of a group's members around a shared goal
 
 // conversations: a ring of 0.8 m of circumference per member, at least 0.6 m in radius
 constexpr double kConverseMinRadius = 0.6;     // m
@@ -28,11 +28,11 @@ constexpr double kConverseArcPerMember = 0.8;  // m
 // seats: reached within 0.35 m; the chair and the table touching a seat (within 0.45 m of it)
 // do not push its sitter, who owns a free zone of 0.6 m around the seat; standing up, the sitter
 // steps 0.65 m out in front of the seat (a chair's depth and half a body), or gives up after 5 s
-constexpr double kSeatReach = 0.35;        // m
+constexpr double kSeatReach = 0.35;           // m
 constexpr double kSeatFurnitureReach = 0.45;  // m
-constexpr double kSeatZoneRadius = 0.6;    // m
-constexpr double kSeatStepOff = 0.65;      // m
-constexpr double kStepOffTimeout = 5.0;    // s
+constexpr double kSeatZoneRadius = 0.6;       // m
+constexpr double kSeatStepOff = 0.65;         // m
+constexpr double kStepOffTimeout = 5.0;       // s
 
 // goals: a walking group counts a waypoint as passed 0.3 m further out; a stop that a crowd keeps
 // an agent from reaching counts as reached within twice the goal tolerance after 30 s
@@ -40,9 +40,9 @@ constexpr double kGroupWaypointSlack = 0.3;  // m
 constexpr double kStopTimeout = 30.0;        // s
 
 // holding a spot: walk back at up to 0.6 m/s (1 m/s per metre off) when more than 0.1 m away
-constexpr double kHoldDeadband = 0.1;   // m
-constexpr double kHoldMaxSpeed = 0.6;   // m/s
-constexpr double kHoldGain = 1.0;       // 1/s
+constexpr double kHoldDeadband = 0.1;  // m
+constexpr double kHoldMaxSpeed = 0.6;  // m/s
+constexpr double kHoldGain = 1.0;      // 1/s
 
 // bending faces the nearest furniture within 1.5 m
 constexpr double kFacingRange = 1.5;  // m
@@ -104,7 +104,7 @@ struct SocialForceModel::Task {
 struct SocialForceModel::Group {
   std::vector<int> members;  // agent indices
   bool together = false;
-  std::optional<FloorPoint> shared_goal;   // sampled once for the group
+  std::optional<FloorPoint> shared_goal;  // sampled once for the group
   std::optional<FloorPoint> converse_centre;
   double converse_radius = crowd_constants::kConverseMinRadius;
   double converse_phase = 0;  // rad, ring rotation
@@ -125,7 +125,7 @@ struct SocialForceModel::Agent {
 
   std::vector<Task> tasks;
   size_t task = 0;
-  double task_time = 0;  // s in the current task
+  double task_time = 0;                        // s in the current task
   ActionStage stage = ActionStage::kApproach;  // of kSit / kBend
 
   // route to the current target
@@ -140,7 +140,7 @@ struct SocialForceModel::Agent {
   std::optional<FreeZone> zone;  // the seat's surroundings, free for this agent
   FloorPoint act_from;           // position when the action began
   double act_from_yaw = 0;
-  bool immovable = false;        // sitting / bending: others cannot push it
+  bool immovable = false;  // sitting / bending: others cannot push it
 
   // dynamics of the current substep
   double ax = 0, ay = 0;

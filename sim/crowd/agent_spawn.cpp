@@ -16,7 +16,8 @@ using namespace crowd_constants;
 
 // people[g] checked against the scene; throws ldt::InputError naming "people[g].field"
 void SocialForceModel::CheckGroupSpec(size_t g, const PeopleGroupSpec& p) const {
-  if (p.count < 1) throw InputError(PeopleField(g, "count") + ": must be >= 1, got " + std::to_string(p.count));
+  if (p.count < 1)
+    throw InputError(PeopleField(g, "count") + ": must be >= 1, got " + std::to_string(p.count));
   if (!p.spawn_region && !p.spawn_point) {
     throw InputError(PeopleField(g, "spawn") + ": needs spawn_region or spawn_point");
   }
@@ -86,7 +87,8 @@ void SocialForceModel::BuildAgents(const CrowdSpec& spec) {
       ++total;
     }
     if (p.behaviour == Behaviour::kConverse) {
-      group.converse_radius = std::max(kConverseMinRadius, p.count * kConverseArcPerMember / (2 * kPi));
+      group.converse_radius =
+          std::max(kConverseMinRadius, p.count * kConverseArcPerMember / (2 * kPi));
       group.converse_phase = std::uniform_real_distribution<double>(0, 2 * kPi)(group.rng);
     }
     groups_.push_back(std::move(group));
@@ -161,12 +163,16 @@ std::optional<FloorPoint> SocialForceModel::GroupTargets(int index) {
   Group& group = groups_[a.group];
   const PeopleGroupSpec& p = a.spec;
   if (p.goal_region && group.together && !group.shared_goal) {
-    group.shared_goal = SampleInRegion(scenes::FindRegion(scene_, *p.goal_region), group.rng, false);
+    group.shared_goal =
+        SampleInRegion(scenes::FindRegion(scene_, *p.goal_region), group.rng, false);
   }
   if (p.behaviour == Behaviour::kConverse && !group.converse_centre) {
-    if (group.shared_goal) group.converse_centre = group.shared_goal;
-    else if (!p.waypoints.empty()) group.converse_centre = p.waypoints.back();
-    else if (p.spawn_point) group.converse_centre = p.spawn_point;
+    if (group.shared_goal)
+      group.converse_centre = group.shared_goal;
+    else if (!p.waypoints.empty())
+      group.converse_centre = p.waypoints.back();
+    else if (p.spawn_point)
+      group.converse_centre = p.spawn_point;
     else {
       const scenes::Region& r = scenes::FindRegion(scene_, *p.spawn_region);
       group.converse_centre = FloorPoint{0.5 * (r.min_x + r.max_x), 0.5 * (r.min_y + r.max_y)};
@@ -210,15 +216,16 @@ FloorPoint SocialForceModel::StartPoint(int index) {
 }
 
 // agent `index`'s task list: waypoints, then the goal, then the behaviour's terminal tasks
-void SocialForceModel::BuildScript(int index, const FloorPoint& start, const std::optional<FloorPoint>& slot,
-                                   bool converse_in_place) {
+void SocialForceModel::BuildScript(int index, const FloorPoint& start,
+                                   const std::optional<FloorPoint>& slot, bool converse_in_place) {
   Agent& a = agents_[index];
   const Group& group = groups_[a.group];
   const PeopleGroupSpec& p = a.spec;
   for (const FloorPoint& w : p.waypoints) a.tasks.push_back(Task::GoTo(w, false));
   if (p.goal_region && !p.loop) {
     FloorPoint goal = group.shared_goal ? *group.shared_goal
-                                        : SampleInRegion(scenes::FindRegion(scene_, *p.goal_region), a.rng, false);
+                                        : SampleInRegion(scenes::FindRegion(scene_, *p.goal_region),
+                                                         a.rng, false);
     if (group.shared_goal && p.behaviour != Behaviour::kConverse) {
       // members of a group spread around the shared goal
       const FloorPoint off = RingOffset(a.member, kGoalSpread);
@@ -235,8 +242,10 @@ void SocialForceModel::BuildScript(int index, const FloorPoint& start, const std
 }
 
 // the behaviour's last tasks for agent `index`, whose earlier tasks end at `last`
-void SocialForceModel::AppendTerminalTasks(int index, const FloorPoint& start, const FloorPoint& last,
-                                           const std::optional<FloorPoint>& slot, bool converse_in_place) {
+void SocialForceModel::AppendTerminalTasks(int index, const FloorPoint& start,
+                                           const FloorPoint& last,
+                                           const std::optional<FloorPoint>& slot,
+                                           bool converse_in_place) {
   Agent& a = agents_[index];
   const Group& group = groups_[a.group];
   const PeopleGroupSpec& p = a.spec;

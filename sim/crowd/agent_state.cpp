@@ -4,11 +4,16 @@ namespace ldt::sim {
 
 const char* PoseStateName(PoseState state) {
   switch (state) {
-    case PoseState::kWalk: return "walk";
-    case PoseState::kStand: return "stand";
-    case PoseState::kSit: return "sit";
-    case PoseState::kBend: return "bend";
-    case PoseState::kGesture: return "gesture";
+    case PoseState::kWalk:
+      return "walk";
+    case PoseState::kStand:
+      return "stand";
+    case PoseState::kSit:
+      return "sit";
+    case PoseState::kBend:
+      return "bend";
+    case PoseState::kGesture:
+      return "gesture";
   }
   return "stand";
 }

@@ -47,15 +47,18 @@ double SignedDistanceToFootprint(const scenes::Footprint& f, double x, double y)
   return std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
 }
 
-void FootprintOutwardNormal(const scenes::Footprint& f, double x, double y, double* nx, double* ny) {
+void FootprintOutwardNormal(const scenes::Footprint& f, double x, double y, double* nx,
+                            double* ny) {
   double lx, ly;
   ToLocal(f, x, y, &lx, &ly);
   const double dx = std::abs(lx) - f.half_length, dy = std::abs(ly) - f.half_width;
   double local_nx = 0, local_ny = 0;
   if (dx <= 0 && dy <= 0) {
     // inside: leave through the nearest edge
-    if (dx > dy) local_nx = lx >= 0 ? 1 : -1;
-    else local_ny = ly >= 0 ? 1 : -1;
+    if (dx > dy)
+      local_nx = lx >= 0 ? 1 : -1;
+    else
+      local_ny = ly >= 0 ? 1 : -1;
   } else {
     local_nx = dx > 0 ? (lx >= 0 ? dx : -dx) : 0.0;
     local_ny = dy > 0 ? (ly >= 0 ? dy : -dy) : 0.0;

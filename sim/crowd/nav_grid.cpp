@@ -20,10 +20,14 @@ NavGrid::NavGrid(const scenes::SceneDescription& scene, double cell_size, double
   // mark cells near each obstacle, visiting only the cells of its inflated bounding box
   for (const scenes::Footprint& f : scene.obstacles) {
     const double reach = std::hypot(f.half_length, f.half_width) + clearance;
-    const int x0 = std::max(0, static_cast<int>(std::floor((f.center_x - reach - min_x_) / cell_size)));
-    const int x1 = std::min(width_ - 1, static_cast<int>(std::floor((f.center_x + reach - min_x_) / cell_size)));
-    const int y0 = std::max(0, static_cast<int>(std::floor((f.center_y - reach - min_y_) / cell_size)));
-    const int y1 = std::min(height_ - 1, static_cast<int>(std::floor((f.center_y + reach - min_y_) / cell_size)));
+    const int x0 =
+        std::max(0, static_cast<int>(std::floor((f.center_x - reach - min_x_) / cell_size)));
+    const int x1 = std::min(
+        width_ - 1, static_cast<int>(std::floor((f.center_x + reach - min_x_) / cell_size)));
+    const int y0 =
+        std::max(0, static_cast<int>(std::floor((f.center_y - reach - min_y_) / cell_size)));
+    const int y1 = std::min(
+        height_ - 1, static_cast<int>(std::floor((f.center_y + reach - min_y_) / cell_size)));
     for (int cy = y0; cy <= y1; ++cy) {
       for (int cx = x0; cx <= x1; ++cx) {
         const FloorPoint c = CellCentre(cx, cy);
@@ -132,7 +136,8 @@ std::vector<FloorPoint> NavGrid::FindPath(const FloorPoint& start, const FloorPo
         const int nx = cx + dx, ny = cy + dy;
         if (!CellFree(nx, ny, zone)) continue;
         // no corner cutting past a blocked cell
-        if (dx != 0 && dy != 0 && (!CellFree(cx + dx, cy, zone) || !CellFree(cx, cy + dy, zone))) continue;
+        if (dx != 0 && dy != 0 && (!CellFree(cx + dx, cy, zone) || !CellFree(cx, cy + dy, zone)))
+          continue;
         const int next = CellIndex(nx, ny);
         const double step = (dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0) * cell_size_;
         if (cost[current] + step < cost[next]) {
@@ -147,7 +152,8 @@ std::vector<FloorPoint> NavGrid::FindPath(const FloorPoint& start, const FloorPo
 
   // the cell chain from start to goal, then keep only the corners needed for line of sight
   std::vector<FloorPoint> cells;
-  for (int c = goal_index; c != -1; c = parent[c]) cells.push_back(CellCentre(c % width_, c / width_));
+  for (int c = goal_index; c != -1; c = parent[c])
+    cells.push_back(CellCentre(c % width_, c / width_));
   std::reverse(cells.begin(), cells.end());
   cells.back() = goal;
   std::vector<FloorPoint> path;

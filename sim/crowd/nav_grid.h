@@ -35,7 +35,8 @@ class NavGrid {
                                    const std::optional<FreeZone>& zone = std::nullopt) const;
 
   /// The centre of the free cell nearest to (x, y) (breadth-first search); (x, y) if none.
-  FloorPoint NearestFree(double x, double y, const std::optional<FreeZone>& zone = std::nullopt) const;
+  FloorPoint NearestFree(double x, double y,
+                         const std::optional<FreeZone>& zone = std::nullopt) const;
 
   double CellSize() const { return cell_size_; }
 

@@ -7,7 +7,8 @@
 
 namespace ldt::sim {
 
-NeighbourGrid::NeighbourGrid(double min_x, double min_y, double max_x, double max_y, double cell_size)
+NeighbourGrid::NeighbourGrid(double min_x, double min_y, double max_x, double max_y,
+                             double cell_size)
     : min_x_(min_x), min_y_(min_y), cell_size_(cell_size) {
   LDT_CHECK(cell_size > 0 && max_x >= min_x && max_y >= min_y, "bad neighbour grid");
   width_ = std::max(1, static_cast<int>(std::ceil((max_x - min_x) / cell_size)));

@@ -13,7 +13,8 @@ class NeighbourGrid {
   NeighbourGrid(double min_x, double min_y, double max_x, double max_y, double cell_size);
 
   /// Rebuilds the buckets from points (xs[i], ys[i]) for the indices in `active`.
-  void Build(const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<int>& active);
+  void Build(const std::vector<double>& xs, const std::vector<double>& ys,
+             const std::vector<int>& active);
 
   /// Calls visit(j) for every built index j in the 3 x 3 cells around (x, y) (this includes
   /// indices farther than the cell size: callers test the distance).

@@ -51,31 +51,33 @@ FrameRecord MakeFrameRecord(int frame, double time_s, double lighting, const Cam
 nlohmann::json ToJson(const FrameRecord& r) {
   nlohmann::json people = nlohmann::json::array();
   for (const auto& p : r.people) {
-    people.push_back({{"id", p.id},
-                      {"full", {p.full_box.x1, p.full_box.y1, p.full_box.x2, p.full_box.y2}},
-                      {"visible", {p.visible_box.x1, p.visible_box.y1, p.visible_box.x2, p.visible_box.y2}},
-                      {"visible_pixels", p.visible_pixels},
-                      {"visibility", p.visibility},
-                      {"occluder", OccluderName(p.occluder)},
-                      {"occluder_id", p.occluder_person},
-                      {"occ_person", p.occluded_by_person},
-                      {"occ_scene", p.occluded_by_scene},
-                      {"truncated", p.truncated},
-                      {"distance", p.distance_m},
-                      {"pose", PoseStateName(p.pose)},
-                      {"appearance",
-                       {{"measured", p.appearance.measured},
-                        {"luminance", p.appearance.luminance},
-                        {"background_luminance", p.appearance.background_luminance},
-                        {"contrast", p.appearance.contrast},
-                        {"noise", p.appearance.noise}}}});
+    people.push_back(
+        {{"id", p.id},
+         {"full", {p.full_box.x1, p.full_box.y1, p.full_box.x2, p.full_box.y2}},
+         {"visible", {p.visible_box.x1, p.visible_box.y1, p.visible_box.x2, p.visible_box.y2}},
+         {"visible_pixels", p.visible_pixels},
+         {"visibility", p.visibility},
+         {"occluder", OccluderName(p.occluder)},
+         {"occluder_id", p.occluder_person},
+         {"occ_person", p.occluded_by_person},
+         {"occ_scene", p.occluded_by_scene},
+         {"truncated", p.truncated},
+         {"distance", p.distance_m},
+         {"pose", PoseStateName(p.pose)},
+         {"appearance",
+          {{"measured", p.appearance.measured},
+           {"luminance", p.appearance.luminance},
+           {"background_luminance", p.appearance.background_luminance},
+           {"contrast", p.appearance.contrast},
+           {"noise", p.appearance.noise}}}});
   }
   return {{"frame", r.frame},
           {"time", r.time_s},
           {"lighting", r.lighting},
           {"K", {r.fx, r.fy, r.cx, r.cy}},
           {"cam_pos", {r.cam_pos[0], r.cam_pos[1], r.cam_pos[2]}},
-          {"cam_quat", {r.cam_quat_wxyz[0], r.cam_quat_wxyz[1], r.cam_quat_wxyz[2], r.cam_quat_wxyz[3]}},
+          {"cam_quat",
+           {r.cam_quat_wxyz[0], r.cam_quat_wxyz[1], r.cam_quat_wxyz[2], r.cam_quat_wxyz[3]}},
           {"people", people}};
 }
 

@@ -11,12 +11,13 @@
 namespace ldt::sim {
 
 struct FrameRecord {
-  int frame = 1;               // MOTChallenge frame number (from 1)
-  double time_s = 0;           // simulated time
-  double lighting = 1;         // ceiling light scale at this frame
+  int frame = 1;                          // MOTChallenge frame number (from 1)
+  double time_s = 0;                      // simulated time
+  double lighting = 1;                    // ceiling light scale at this frame
   double fx = 0, fy = 0, cx = 0, cy = 0;  // px
   double cam_pos[3] = {0, 0, 0};          // camera centre in the world, m
-  double cam_quat_wxyz[4] = {1, 0, 0, 0}; // optical frame (z forward, x right, y down) in the world
+  double cam_quat_wxyz[4] = {1, 0, 0,
+                             0};  // optical frame (z forward, x right, y down) in the world
   std::vector<PersonTruth> people;
 };
 

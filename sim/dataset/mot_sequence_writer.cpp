@@ -32,8 +32,8 @@ std::string Fmt(const char* format, double v) {
 
 std::string AppearanceColumns(const ImageAppearance& a) {
   // grey levels; zeros when the person has no visible pixels
-  return Fmt("%.2f", a.luminance) + "," + Fmt("%.2f", a.background_luminance) + "," + Fmt("%.2f", a.contrast) +
-         "," + Fmt("%.3f", a.noise);
+  return Fmt("%.2f", a.luminance) + "," + Fmt("%.2f", a.background_luminance) + "," +
+         Fmt("%.2f", a.contrast) + "," + Fmt("%.3f", a.noise);
 }
 
 namespace {
@@ -50,7 +50,9 @@ MotSequenceWriter::MotSequenceWriter(fs::path dir, SequenceInfo info, GtRules ru
   fs::create_directories(dir_ / "gt");
 }
 
-bool MotSequenceWriter::IsFinished(const fs::path& dir) { return fs::exists(mot::SeqInfoPath(dir)); }
+bool MotSequenceWriter::IsFinished(const fs::path& dir) {
+  return fs::exists(mot::SeqInfoPath(dir));
+}
 
 int MotSequenceWriter::Resume(int max_frames) {
   records_.clear();
@@ -76,7 +78,8 @@ int MotSequenceWriter::Resume(int max_frames) {
 
 void MotSequenceWriter::WriteFrame(const cv::Mat& bgr, const FrameRecord& record) {
   LDT_CHECK(record.frame == static_cast<int>(records_.size()) + 1,
-            "frames must be written in order; expected " << records_.size() + 1 << ", got " << record.frame);
+            "frames must be written in order; expected " << records_.size() + 1 << ", got "
+                                                         << record.frame);
   std::vector<unsigned char> jpeg;
   cv::imencode(".jpg", bgr, jpeg, {cv::IMWRITE_JPEG_QUALITY, rules_.jpeg_quality});
   WriteFileAtomic(dir_ / "img1" / FrameName(record.frame), jpeg);
@@ -88,13 +91,15 @@ void MotSequenceWriter::WriteFrame(const cv::Mat& bgr, const FrameRecord& record
   records_.push_back(record);
 }
 
-std::string MotSequenceWriter::GtText(const std::vector<FrameRecord>& records, const GtRules& rules) {
+std::string MotSequenceWriter::GtText(const std::vector<FrameRecord>& records,
+                                      const GtRules& rules) {
   std::string gt;
   for (const auto& r : records) {
     for (const auto& p : r.people) {
-      mot::AppendGroundTruthRow(&gt, r.frame, p.id,
-                                tracker::Box{p.full_box.x1, p.full_box.y1, p.full_box.Width(), p.full_box.Height()},
-                                mot::GroundTruthClass(p.visibility, rules.min_visibility), p.visibility);
+      mot::AppendGroundTruthRow(
+          &gt, r.frame, p.id,
+          tracker::Box{p.full_box.x1, p.full_box.y1, p.full_box.Width(), p.full_box.Height()},
+          mot::GroundTruthClass(p.visibility, rules.min_visibility), p.visibility);
     }
   }
   return gt;
@@ -102,7 +107,8 @@ std::string MotSequenceWriter::GtText(const std::vector<FrameRecord>& records, c
 
 void MotSequenceWriter::Finish() {
   LDT_CHECK(static_cast<int>(records_.size()) == info_.length,
-            "sequence " << info_.name << " has " << records_.size() << " of " << info_.length << " frames");
+            "sequence " << info_.name << " has " << records_.size() << " of " << info_.length
+                        << " frames");
   WriteFileAtomic(mot::GroundTruthPath(dir_), GtText(records_, rules_));
 
   // breakdown attributes (first columns as the evaluator reads them)
@@ -120,25 +126,35 @@ void MotSequenceWriter::Finish() {
     for (double v : r.cam_pos) camera << "," << Fmt("%.6f", v);
     for (double v : r.cam_quat_wxyz) camera << "," << Fmt("%.6f", v);
     camera << "\n";
-    images.push_back({{"id", r.frame}, {"file_name", "img1/" + FrameName(r.frame)}, {"frame_id", r.frame},
-                      {"width", info_.width}, {"height", info_.height}, {"lighting", r.lighting}});
+    images.push_back({{"id", r.frame},
+                      {"file_name", "img1/" + FrameName(r.frame)},
+                      {"frame_id", r.frame},
+                      {"width", info_.width},
+                      {"height", info_.height},
+                      {"lighting", r.lighting}});
     for (const auto& p : r.people) {
       const bool distractor = IsDistractor(p, rules_);
       extra << r.frame << "," << p.id << "," << Fmt("%.4f", p.visibility) << ","
             << OccluderName(p.occluder) << "," << Fmt("%.4f", r.lighting) << ","
             << PoseStateName(p.pose) << "," << Fmt("%.3f", p.distance_m) << ","
             << Fmt("%.0f", p.visible_box.x1) << "," << Fmt("%.0f", p.visible_box.y1) << ","
-            << Fmt("%.0f", p.visible_box.Width()) << "," << Fmt("%.0f", p.visible_box.Height()) << ","
-            << p.visible_pixels << "," << p.occluder_person << ","
+            << Fmt("%.0f", p.visible_box.Width()) << "," << Fmt("%.0f", p.visible_box.Height())
+            << "," << p.visible_pixels << "," << p.occluder_person << ","
             << Fmt("%.4f", p.occluded_by_person) << "," << Fmt("%.4f", p.occluded_by_scene) << ","
-            << Fmt("%.4f", p.truncated) << "," << (distractor ? 8 : 1) << "," << AppearanceColumns(p.appearance)
-            << "\n";
+            << Fmt("%.4f", p.truncated) << "," << (distractor ? 8 : 1) << ","
+            << AppearanceColumns(p.appearance) << "\n";
       annotations.push_back(
-          {{"id", annotation_id++}, {"image_id", r.frame}, {"category_id", 1}, {"track_id", p.id},
+          {{"id", annotation_id++},
+           {"image_id", r.frame},
+           {"category_id", 1},
+           {"track_id", p.id},
            {"bbox", {p.full_box.x1, p.full_box.y1, p.full_box.Width(), p.full_box.Height()}},
-           {"visible_bbox", {p.visible_box.x1, p.visible_box.y1, p.visible_box.Width(), p.visible_box.Height()}},
-           {"area", p.full_box.Width() * p.full_box.Height()}, {"iscrowd", 0},
-           {"ignore", distractor ? 1 : 0}, {"visibility", p.visibility}});
+           {"visible_bbox",
+            {p.visible_box.x1, p.visible_box.y1, p.visible_box.Width(), p.visible_box.Height()}},
+           {"area", p.full_box.Width() * p.full_box.Height()},
+           {"iscrowd", 0},
+           {"ignore", distractor ? 1 : 0},
+           {"visibility", p.visibility}});
     }
   }
   WriteFileAtomic(dir_ / "gt" / "extra.csv", extra.str());

@@ -23,9 +23,9 @@
 namespace ldt::sim {
 
 struct SequenceInfo {
-  std::string name;           // "<scenario>-<camera>"
+  std::string name;  // "<scenario>-<camera>"
   double frame_rate = 30;
-  int length = 0;             // frames the finished sequence will have
+  int length = 0;  // frames the finished sequence will have
   int width = 640, height = 480;
 };
 

@@ -23,7 +23,8 @@ CameraView MakeCameraView(const mjModel* model, const mjData* data, int camera_i
   v.near = spec.near;
   v.position_W = Eigen::Map<const Eigen::Vector3d>(data->cam_xpos + 3 * camera_id);
   // cam_xmat is row-major
-  v.R_WM = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data->cam_xmat + 9 * camera_id);
+  v.R_WM = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data->cam_xmat +
+                                                                          9 * camera_id);
   return v;
 }
 

@@ -11,12 +11,12 @@
 namespace ldt::sim {
 
 struct CameraView {
-  int camera_id = -1;           // MuJoCo camera id
-  int width = 0, height = 0;    // px
+  int camera_id = -1;                     // MuJoCo camera id
+  int width = 0, height = 0;              // px
   double fx = 0, fy = 0, cx = 0, cy = 0;  // px
-  double near = 0.05;           // m
-  Eigen::Vector3d position_W;   // camera centre in the world, m
-  Eigen::Matrix3d R_WM;         // MuJoCo camera axes (x right, y up, z back) in the world
+  double near = 0.05;                     // m
+  Eigen::Vector3d position_W;             // camera centre in the world, m
+  Eigen::Matrix3d R_WM;                   // MuJoCo camera axes (x right, y up, z back) in the world
 
   /// Pixel (u, v) of world point p_W and its depth along the viewing direction (m, > 0 in front).
   Eigen::Vector2d Project(const Eigen::Vector3d& p_W, double* depth) const;

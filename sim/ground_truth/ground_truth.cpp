@@ -13,8 +13,8 @@ using Vec3 = Eigen::Vector3d;
 // fourteen unit directions: six axes and eight diagonals
 const std::vector<Vec3>& SphereDirections() {
   static const std::vector<Vec3> dirs = [] {
-    std::vector<Vec3> d = {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0),
-                           Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)};
+    std::vector<Vec3> d = {Vec3(1, 0, 0),  Vec3(-1, 0, 0), Vec3(0, 1, 0),
+                           Vec3(0, -1, 0), Vec3(0, 0, 1),  Vec3(0, 0, -1)};
     for (int sx : {-1, 1})
       for (int sy : {-1, 1})
         for (int sz : {-1, 1}) d.push_back(Vec3(sx, sy, sz).normalized());
@@ -32,7 +32,8 @@ std::vector<Vec3> LocalSamples(const mjModel* m, int g) {
       for (const Vec3& d : SphereDirections()) pts.push_back(s[0] * d);
       break;
     case mjGEOM_ELLIPSOID:
-      for (const Vec3& d : SphereDirections()) pts.push_back(Vec3(s[0] * d.x(), s[1] * d.y(), s[2] * d.z()));
+      for (const Vec3& d : SphereDirections())
+        pts.push_back(Vec3(s[0] * d.x(), s[1] * d.y(), s[2] * d.z()));
       break;
     case mjGEOM_CAPSULE:
     case mjGEOM_CYLINDER: {
@@ -153,11 +154,16 @@ PixelBox Clip(const PixelBox& b, int width, int height) {
 
 const char* OccluderName(Occluder o) {
   switch (o) {
-    case Occluder::kNone: return "none";
-    case Occluder::kPerson: return "person";
-    case Occluder::kScene: return "scene";
-    case Occluder::kRobot: return "robot";
-    case Occluder::kBorder: return "border";
+    case Occluder::kNone:
+      return "none";
+    case Occluder::kPerson:
+      return "person";
+    case Occluder::kScene:
+      return "scene";
+    case Occluder::kRobot:
+      return "robot";
+    case Occluder::kBorder:
+      return "border";
   }
   return "none";
 }
@@ -233,8 +239,12 @@ SampleCounts CountSurfaceSamples(const mjModel* m, const mjData* d, const World&
           ++n.by_person;
           ++n.occluding_people[world.geom_person[seen]];
           break;
-        case GeomOwner::kRobot: ++n.by_robot; break;
-        case GeomOwner::kScene: ++n.by_scene; break;
+        case GeomOwner::kRobot:
+          ++n.by_robot;
+          break;
+        case GeomOwner::kScene:
+          ++n.by_scene;
+          break;
       }
     }
   }
@@ -298,8 +308,8 @@ std::vector<PersonTruth> ComputeGroundTruth(const mjModel* m, const mjData* d, c
     t.full_box = clipped;
     const auto px = pixels.find(person.id);
     if (px != pixels.end()) {
-      t.visible_box = PixelBox{double(px->second.x1), double(px->second.y1), double(px->second.x2 + 1),
-                               double(px->second.y2 + 1)};
+      t.visible_box = PixelBox{double(px->second.x1), double(px->second.y1),
+                               double(px->second.x2 + 1), double(px->second.y2 + 1)};
       t.visible_pixels = px->second.count;
     }
     SetVisibility(CountSurfaceSamples(m, d, world, view, images, person, config), &t);
@@ -320,7 +330,9 @@ void MeasurePeopleInImage(const World& world, const cv::Mat& bgr, const cv::Mat&
     const int* g = geom_id.ptr<int>(r);
     int* out = person_id.ptr<int>(r);
     for (int c = 0; c < geom_id.cols; ++c)
-      out[c] = g[c] >= 0 && g[c] < static_cast<int>(world.geom_person.size()) ? world.geom_person[g[c]] : 0;
+      out[c] = g[c] >= 0 && g[c] < static_cast<int>(world.geom_person.size())
+                   ? world.geom_person[g[c]]
+                   : 0;
   }
   const double noise = EstimateImageNoise(bgr, config);
   for (PersonTruth& p : *people) {
@@ -329,7 +341,8 @@ void MeasurePeopleInImage(const World& world, const cv::Mat& bgr, const cv::Mat&
       continue;
     }
     const cv::Rect box(static_cast<int>(p.visible_box.x1), static_cast<int>(p.visible_box.y1),
-                       static_cast<int>(p.visible_box.Width()), static_cast<int>(p.visible_box.Height()));
+                       static_cast<int>(p.visible_box.Width()),
+                       static_cast<int>(p.visible_box.Height()));
     p.appearance = MeasureImageAppearance(bgr, person_id, p.id, box, noise, config);
   }
 }

@@ -32,23 +32,24 @@ const char* OccluderName(Occluder occluder);
 /// Ground truth of one person in one camera at one frame.
 struct PersonTruth {
   int id = 0;
-  PixelBox full_box;       // amodal, clipped to the image
-  PixelBox visible_box;    // bounding box of the person's pixels (empty when none)
+  PixelBox full_box;     // amodal, clipped to the image
+  PixelBox visible_box;  // bounding box of the person's pixels (empty when none)
   int visible_pixels = 0;
-  double visibility = 0;   // fraction of surface samples in the image and unoccluded, [0, 1]
+  double visibility = 0;  // fraction of surface samples in the image and unoccluded, [0, 1]
   Occluder occluder = Occluder::kNone;  // majority cause among the hidden samples
   int occluder_person = 0;              // id of the occluding person when occluder == kPerson
   double occluded_by_person = 0, occluded_by_scene = 0, truncated = 0;  // fractions of samples
-  double distance_m = 0;   // camera centre to the person's pelvis
+  double distance_m = 0;  // camera centre to the person's pelvis
   PoseState pose = PoseState::kStand;
   ImageAppearance appearance;  // what the final (sensor) image shows of the person; filled by
                                // Simulation::RenderCameras after the camera model
 };
 
 struct GroundTruthConfig {
-  double depth_tolerance_m = 0.04;  // a sample is hidden when the rendered depth is this much nearer
-  double min_person_depth_m = 0.25; // a person whose pelvis is nearer than this (along the viewing
-                                    // direction) is beside or behind the camera: absent for it
+  double depth_tolerance_m =
+      0.04;  // a sample is hidden when the rendered depth is this much nearer
+  double min_person_depth_m = 0.25;  // a person whose pelvis is nearer than this (along the viewing
+                                     // direction) is beside or behind the camera: absent for it
 };
 
 /// Number of surface sample points used for a person (all geoms together).
@@ -57,7 +58,8 @@ int SurfaceSampleCount(const mjModel* model, const PersonBinding& person);
 /// Fills each person's `appearance` from the final image `bgr` and the id render `geom_id` of the
 /// same state (geom ids mapped to people through `world.geom_person`). No-op without ids.
 void MeasurePeopleInImage(const World& world, const cv::Mat& bgr, const cv::Mat& geom_id,
-                          std::vector<PersonTruth>* people, const ImageAppearanceConfig& config = {});
+                          std::vector<PersonTruth>* people,
+                          const ImageAppearanceConfig& config = {});
 
 /// Ground truth for every present person that projects into the camera (people behind it or
 /// outside its view are left out). `images.geom_id` and `depth_m` must come from the same state.

@@ -30,8 +30,9 @@ double EstimateImageNoise(const cv::Mat& bgr, const ImageAppearanceConfig& confi
   if (half.cols < 3 || half.rows < 3) return 0.0;
   // robust (median) absolute Laplacian response, strided to about max_noise_samples pixels
   const long interior = static_cast<long>(half.cols - 2) * (half.rows - 2);
-  const int stride = std::max(
-      1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(interior) / std::max(1, config.max_noise_samples)))));
+  const int stride =
+      std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(interior) /
+                                                       std::max(1, config.max_noise_samples)))));
   std::vector<float> response;
   response.reserve(static_cast<size_t>(interior / (stride * stride) + half.cols + half.rows));
   for (int r = 1; r + 1 < half.rows; r += stride) {
@@ -39,8 +40,8 @@ double EstimateImageNoise(const cv::Mat& bgr, const ImageAppearanceConfig& confi
     const float* mid = half.ptr<float>(r);
     const float* down = half.ptr<float>(r + 1);
     for (int c = 1; c + 1 < half.cols; c += stride) {
-      const float v = up[c - 1] - 2 * up[c] + up[c + 1] - 2 * mid[c - 1] + 4 * mid[c] - 2 * mid[c + 1] +
-                      down[c - 1] - 2 * down[c] + down[c + 1];
+      const float v = up[c - 1] - 2 * up[c] + up[c + 1] - 2 * mid[c - 1] + 4 * mid[c] -
+                      2 * mid[c + 1] + down[c - 1] - 2 * down[c] + down[c + 1];
       response.push_back(std::abs(v));
     }
   }
@@ -50,8 +51,9 @@ double EstimateImageNoise(const cv::Mat& bgr, const ImageAppearanceConfig& confi
   return 2.0 * *median / (0.6745 * 6.0);
 }
 
-ImageAppearance MeasureImageAppearance(const cv::Mat& bgr, const cv::Mat& person_id, int id, const cv::Rect& box,
-                                       double noise, const ImageAppearanceConfig& config) {
+ImageAppearance MeasureImageAppearance(const cv::Mat& bgr, const cv::Mat& person_id, int id,
+                                       const cv::Rect& box, double noise,
+                                       const ImageAppearanceConfig& config) {
   LDT_CHECK(bgr.type() == CV_8UC3, "image appearance expects an 8-bit BGR image");
   LDT_CHECK(person_id.type() == CV_32S && person_id.size() == bgr.size(),
             "image appearance expects a CV_32S person-id image of the image's size");
@@ -59,9 +61,13 @@ ImageAppearance MeasureImageAppearance(const cv::Mat& bgr, const cv::Mat& person
   const cv::Rect image(0, 0, bgr.cols, bgr.rows);
   const cv::Rect visible = box & image;
   if (visible.area() <= 0) return a;
-  const int gx = std::max(config.min_ring_px, static_cast<int>(std::lround(config.ring_fraction * visible.width)));
-  const int gy = std::max(config.min_ring_px, static_cast<int>(std::lround(config.ring_fraction * visible.height)));
-  const cv::Rect grown = cv::Rect(visible.x - gx, visible.y - gy, visible.width + 2 * gx, visible.height + 2 * gy) & image;
+  const int gx = std::max(config.min_ring_px,
+                          static_cast<int>(std::lround(config.ring_fraction * visible.width)));
+  const int gy = std::max(config.min_ring_px,
+                          static_cast<int>(std::lround(config.ring_fraction * visible.height)));
+  const cv::Rect grown =
+      cv::Rect(visible.x - gx, visible.y - gy, visible.width + 2 * gx, visible.height + 2 * gy) &
+      image;
 
   // luma of the grown box
   cv::Mat y(grown.size(), CV_32F);
@@ -80,7 +86,8 @@ ImageAppearance MeasureImageAppearance(const cv::Mat& bgr, const cv::Mat& person
     const float* row = y.ptr<float>(r);
     const bool in_rows = grown.y + r >= visible.y && grown.y + r < visible.y + visible.height;
     for (int c = 0; c < grown.width; ++c) {
-      const bool in_box = in_rows && grown.x + c >= visible.x && grown.x + c < visible.x + visible.width;
+      const bool in_box =
+          in_rows && grown.x + c >= visible.x && grown.x + c < visible.x + visible.width;
       if (in_box && ids[c] == id) {
         person_sum += row[c];
         ++person_n;

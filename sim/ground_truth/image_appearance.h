@@ -38,9 +38,9 @@ struct ImageAppearance {
 };
 
 struct ImageAppearanceConfig {
-  double ring_fraction = 0.25;  // ring width, fraction of the visible box's width / height
-  int min_ring_px = 4;          // at least this many pixels of ring on each side
-  int max_noise_samples = 16384; // the noise median uses at most about this many pixels (strided)
+  double ring_fraction = 0.25;    // ring width, fraction of the visible box's width / height
+  int min_ring_px = 4;            // at least this many pixels of ring on each side
+  int max_noise_samples = 16384;  // the noise median uses at most about this many pixels (strided)
 };
 
 /// The noise sigma (grey levels) of `bgr` (CV_8UC3, the final image), as described above.
@@ -50,7 +50,8 @@ double EstimateImageNoise(const cv::Mat& bgr, const ImageAppearanceConfig& confi
 /// per pixel the id of the person drawn there, 0 for none), the person's visible box `box` (the
 /// bounding box of its pixels in `person_id`; clipped to the image here) and the image's noise
 /// sigma `noise` (EstimateImageNoise).
-ImageAppearance MeasureImageAppearance(const cv::Mat& bgr, const cv::Mat& person_id, int id, const cv::Rect& box,
-                                       double noise, const ImageAppearanceConfig& config = {});
+ImageAppearance MeasureImageAppearance(const cv::Mat& bgr, const cv::Mat& person_id, int id,
+                                       const cv::Rect& box, double noise,
+                                       const ImageAppearanceConfig& config = {});
 
 }  // namespace ldt::sim

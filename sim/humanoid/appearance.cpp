@@ -21,20 +21,28 @@ Rgba Jitter(const Rgba& c, std::mt19937_64& rng, float amount) {
 
 const char* ClothingPatternName(ClothingPattern pattern) {
   switch (pattern) {
-    case ClothingPattern::kPlain: return "plain";
-    case ClothingPattern::kStripes: return "stripes";
-    case ClothingPattern::kChecker: return "checker";
-    case ClothingPattern::kSpeckle: return "speckle";
+    case ClothingPattern::kPlain:
+      return "plain";
+    case ClothingPattern::kStripes:
+      return "stripes";
+    case ClothingPattern::kChecker:
+      return "checker";
+    case ClothingPattern::kSpeckle:
+      return "speckle";
   }
   return "plain";
 }
 
 const char* HairStyleName(HairStyle style) {
   switch (style) {
-    case HairStyle::kShort: return "short";
-    case HairStyle::kLong: return "long";
-    case HairStyle::kBun: return "bun";
-    case HairStyle::kBald: return "bald";
+    case HairStyle::kShort:
+      return "short";
+    case HairStyle::kLong:
+      return "long";
+    case HairStyle::kBun:
+      return "bun";
+    case HairStyle::kBald:
+      return "bald";
   }
   return "short";
 }
@@ -44,16 +52,20 @@ Appearance RandomAppearance(std::mt19937_64& rng) {
                                           {0.87f, 0.67f, 0.53f, 1}, {0.78f, 0.60f, 0.44f, 1},
                                           {0.66f, 0.48f, 0.35f, 1}, {0.52f, 0.36f, 0.25f, 1},
                                           {0.36f, 0.24f, 0.16f, 1}};
-  static const std::vector<Rgba> kHair = {{0.08f, 0.06f, 0.05f, 1}, {0.30f, 0.20f, 0.12f, 1},
-                                          {0.60f, 0.45f, 0.25f, 1}, {0.55f, 0.55f, 0.55f, 1},
+  static const std::vector<Rgba> kHair = {{0.08f, 0.06f, 0.05f, 1},
+                                          {0.30f, 0.20f, 0.12f, 1},
+                                          {0.60f, 0.45f, 0.25f, 1},
+                                          {0.55f, 0.55f, 0.55f, 1},
                                           {0.45f, 0.18f, 0.08f, 1}};
-  static const std::vector<Rgba> kShirt = {
-      {0.80f, 0.10f, 0.10f, 1}, {0.10f, 0.30f, 0.75f, 1}, {0.10f, 0.55f, 0.25f, 1},
-      {0.90f, 0.90f, 0.90f, 1}, {0.15f, 0.15f, 0.15f, 1}, {0.95f, 0.75f, 0.10f, 1},
-      {0.50f, 0.20f, 0.60f, 1}, {0.95f, 0.50f, 0.10f, 1}, {0.40f, 0.70f, 0.90f, 1},
-      {0.60f, 0.40f, 0.30f, 1}};
-  static const std::vector<Rgba> kTrousers = {{0.10f, 0.12f, 0.25f, 1}, {0.15f, 0.15f, 0.15f, 1},
-                                              {0.45f, 0.40f, 0.30f, 1}, {0.30f, 0.35f, 0.55f, 1},
+  static const std::vector<Rgba> kShirt = {{0.80f, 0.10f, 0.10f, 1}, {0.10f, 0.30f, 0.75f, 1},
+                                           {0.10f, 0.55f, 0.25f, 1}, {0.90f, 0.90f, 0.90f, 1},
+                                           {0.15f, 0.15f, 0.15f, 1}, {0.95f, 0.75f, 0.10f, 1},
+                                           {0.50f, 0.20f, 0.60f, 1}, {0.95f, 0.50f, 0.10f, 1},
+                                           {0.40f, 0.70f, 0.90f, 1}, {0.60f, 0.40f, 0.30f, 1}};
+  static const std::vector<Rgba> kTrousers = {{0.10f, 0.12f, 0.25f, 1},
+                                              {0.15f, 0.15f, 0.15f, 1},
+                                              {0.45f, 0.40f, 0.30f, 1},
+                                              {0.30f, 0.35f, 0.55f, 1},
                                               {0.55f, 0.55f, 0.55f, 1}};
   Appearance a;
   std::normal_distribution<double> height(1.72, 0.09);
@@ -77,7 +89,7 @@ Appearance RandomAppearance(std::mt19937_64& rng) {
                                      : ClothingPattern::kSpeckle;
   a.shirt_pattern_colour = Jitter(Pick(rng, kShirt), rng, 0.05f);
   const double hair = u(rng);
-  a.hair_style = hair < 0.5 ? HairStyle::kShort
+  a.hair_style = hair < 0.5    ? HairStyle::kShort
                  : hair < 0.75 ? HairStyle::kLong
                  : hair < 0.9  ? HairStyle::kBun
                                : HairStyle::kBald;

@@ -4,11 +4,10 @@
 
 namespace ldt::sim {
 
-const char* const kHumanoidJoints[] = {"spine",       "neck",        "shoulder_l_flex",
-                                       "shoulder_l_abd", "elbow_l",  "shoulder_r_flex",
-                                       "shoulder_r_abd", "elbow_r",  "hip_l",
-                                       "knee_l",      "ankle_l",     "hip_r",
-                                       "knee_r",      "ankle_r"};
+const char* const kHumanoidJoints[] = {
+    "spine",           "neck",           "shoulder_l_flex", "shoulder_l_abd", "elbow_l",
+    "shoulder_r_flex", "shoulder_r_abd", "elbow_r",         "hip_l",          "knee_l",
+    "ankle_l",         "hip_r",          "knee_r",          "ankle_r"};
 const int kHumanoidJointCount = sizeof(kHumanoidJoints) / sizeof(kHumanoidJoints[0]);
 
 BodyDimensions DimensionsFor(const Appearance& a) {
@@ -19,8 +18,8 @@ BodyDimensions DimensionsFor(const Appearance& a) {
   d.thigh = 0.245 * h;
   d.hip_height = d.ankle_height + d.shin + d.thigh;  // 0.53 h
   d.foot_length = 0.152 * h;
-  d.torso = 0.288 * h;                               // hip joint to shoulder line
-  d.neck_to_head = 0.118 * h;                        // shoulder line to head centre
+  d.torso = 0.288 * h;         // hip joint to shoulder line
+  d.neck_to_head = 0.118 * h;  // shoulder line to head centre
   d.head_radius = 0.064 * h;
   d.shoulder_offset = 0.115 * h * (0.85 + 0.15 * b);
   d.hip_offset = 0.052 * h * b;
@@ -93,8 +92,8 @@ void WriteLeg(std::ostringstream& os, const std::string& p, const BodyDimensions
      << -d.thigh << "\" size=\"" << d.thigh_radius << "\" rgba=\"" << Rgba4(a.trousers) << "\"/>"
      << "<body name=\"" << p << "shin_" << s << "\" pos=\"0 0 " << -d.thigh << "\">"
      << "<joint name=\"" << p << "knee_" << s << "\" type=\"hinge\" axis=\"0 1 0\"/>"
-     << "<geom name=\"" << p << "shin_" << s << "\" type=\"capsule\" fromto=\"0 0 0 0 0 "
-     << -d.shin << "\" size=\"" << d.shin_radius << "\" rgba=\"" << Rgba4(a.trousers) << "\"/>"
+     << "<geom name=\"" << p << "shin_" << s << "\" type=\"capsule\" fromto=\"0 0 0 0 0 " << -d.shin
+     << "\" size=\"" << d.shin_radius << "\" rgba=\"" << Rgba4(a.trousers) << "\"/>"
      << "<body name=\"" << p << "foot_" << s << "\" pos=\"0 0 " << -d.shin << "\">"
      << "<joint name=\"" << p << "ankle_" << s << "\" type=\"hinge\" axis=\"0 1 0\"/>"
      << "<geom name=\"" << p << "foot_" << s << "\" type=\"box\" pos=\"" << 0.3 * d.foot_length
@@ -188,12 +187,11 @@ std::string HumanoidBodyMjcf(const Appearance& a, const std::string& p) {
        << "\"/>";
   }
   if (a.shoulder_bag) {
-    os << "<geom name=\"" << p << "bag\" type=\"box\" pos=\"0 " << -(d.torso_radius + 0.06)
-       << " " << 0.15 * d.torso << "\" size=\"0.12 0.05 0.1\" rgba=\"" << Rgba4(a.accessory)
-       << "\"/>"
+    os << "<geom name=\"" << p << "bag\" type=\"box\" pos=\"0 " << -(d.torso_radius + 0.06) << " "
+       << 0.15 * d.torso << "\" size=\"0.12 0.05 0.1\" rgba=\"" << Rgba4(a.accessory) << "\"/>"
        << "<geom name=\"" << p << "bag_strap\" type=\"capsule\" fromto=\"" << 0.9 * d.torso_radius
-       << " " << -0.8 * d.torso_radius << " " << 0.2 * d.torso << " " << 0.9 * d.torso_radius
-       << " " << 0.7 * d.torso_radius << " " << 0.95 * d.torso << "\" size=\"0.012\" rgba=\""
+       << " " << -0.8 * d.torso_radius << " " << 0.2 * d.torso << " " << 0.9 * d.torso_radius << " "
+       << 0.7 * d.torso_radius << " " << 0.95 * d.torso << "\" size=\"0.012\" rgba=\""
        << Rgba4(a.accessory) << "\"/>";
   }
   os << "<body name=\"" << p << "head\" pos=\"0 0 " << d.torso << "\">"

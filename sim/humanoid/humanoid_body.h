@@ -30,7 +30,8 @@ std::string HumanoidAssetsMjcf(const Appearance& appearance, const std::string& 
 
 /// MJCF text of one person: a body "<prefix>root" (free joint) holding the whole tree; every geom
 /// is named "<prefix><part>". Goes inside <worldbody>; patterned clothes use the materials of
-/// HumanoidAssetsMjcf(appearance, prefix), which must be in the same document. `prefix` is e.g. "p7_".
+/// HumanoidAssetsMjcf(appearance, prefix), which must be in the same document. `prefix` is e.g.
+/// "p7_".
 std::string HumanoidBodyMjcf(const Appearance& appearance, const std::string& prefix);
 
 }  // namespace ldt::sim

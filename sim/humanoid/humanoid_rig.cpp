@@ -8,8 +8,22 @@
 namespace ldt::sim {
 namespace {
 
-enum J { kSpine, kNeck, kShLFlex, kShLAbd, kElbowL, kShRFlex, kShRAbd, kElbowR,
-         kHipL, kKneeL, kAnkleL, kHipR, kKneeR, kAnkleR };
+enum J {
+  kSpine,
+  kNeck,
+  kShLFlex,
+  kShLAbd,
+  kElbowL,
+  kShRFlex,
+  kShRAbd,
+  kElbowR,
+  kHipL,
+  kKneeL,
+  kAnkleL,
+  kHipR,
+  kKneeR,
+  kAnkleR
+};
 
 double SmoothStep(double x) {
   x = std::clamp(x, 0.0, 1.0);
@@ -172,11 +186,16 @@ JointPose Blend(const JointPose& a, const JointPose& b, double w) {
 JointPose PoseOf(PoseState pose, const AgentState& s, const BodyDimensions& d, double t) {
   const double personal_t = t + 1.7 * s.id;  // people do not sway in unison
   switch (pose) {
-    case PoseState::kWalk: return WalkPose(d, s.gait_phase, s.gait_cycle_length);
-    case PoseState::kStand: return StandPose(d, personal_t);
-    case PoseState::kSit: return SitPose(d, s.seat_height);
-    case PoseState::kBend: return BendPose(d, personal_t);
-    case PoseState::kGesture: return GesturePose(d, personal_t);
+    case PoseState::kWalk:
+      return WalkPose(d, s.gait_phase, s.gait_cycle_length);
+    case PoseState::kStand:
+      return StandPose(d, personal_t);
+    case PoseState::kSit:
+      return SitPose(d, s.seat_height);
+    case PoseState::kBend:
+      return BendPose(d, personal_t);
+    case PoseState::kGesture:
+      return GesturePose(d, personal_t);
   }
   return StandPose(d, personal_t);
 }

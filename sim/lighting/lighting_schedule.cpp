@@ -14,7 +14,9 @@ std::string EventField(size_t index, const char* field) {
   return "lighting.events[" + std::to_string(index) + "]." + field;
 }
 
-bool Affects(const LightingEvent& e, const std::string& role) { return e.role == "all" || e.role == role; }
+bool Affects(const LightingEvent& e, const std::string& role) {
+  return e.role == "all" || e.role == role;
+}
 
 std::string Number(double v) {
   std::ostringstream os;
@@ -46,21 +48,24 @@ void LightingScheduleSpec::Validate() const {
   for (size_t i = 0; i < events.size(); ++i) {
     const LightingEvent& e = events[i];
     if (e.role != "all" && std::find(roles.begin(), roles.end(), e.role) == roles.end()) {
-      throw InputError(EventField(i, "role") + ": expected ceiling, window, lamp or all, got \"" + e.role + "\"");
+      throw InputError(EventField(i, "role") + ": expected ceiling, window, lamp or all, got \"" +
+                       e.role + "\"");
     }
     if (!(e.time >= 0) || !std::isfinite(e.time)) {
-      throw InputError(EventField(i, "time") + ": must be a finite time >= 0, got " + Number(e.time));
+      throw InputError(EventField(i, "time") + ": must be a finite time >= 0, got " +
+                       Number(e.time));
     }
     if (e.kind != LightingEventKind::kStep && !(e.end_time > e.time)) {
-      throw InputError(EventField(i, "end_time") + ": must be after time (" + Number(e.time) + "), got " +
-                       Number(e.end_time));
+      throw InputError(EventField(i, "end_time") + ": must be after time (" + Number(e.time) +
+                       "), got " + Number(e.end_time));
     }
     if (e.kind != LightingEventKind::kFlicker && !(e.level >= 0 && e.level <= 1)) {
       throw InputError(EventField(i, "level") + ": must be in [0, 1], got " + Number(e.level));
     }
     if (e.kind == LightingEventKind::kFlicker) {
       if (!(e.frequency > 0)) {
-        throw InputError(EventField(i, "frequency") + ": must be > 0 Hz, got " + Number(e.frequency));
+        throw InputError(EventField(i, "frequency") + ": must be > 0 Hz, got " +
+                         Number(e.frequency));
       }
       if (!(e.depth >= 0 && e.depth <= 1)) {
         throw InputError(EventField(i, "depth") + ": must be in [0, 1], got " + Number(e.depth));
@@ -79,10 +84,12 @@ void LightingScheduleSpec::Validate() const {
       if (!shared_role) continue;
       const double b_end = b.kind == LightingEventKind::kRamp ? b.end_time : b.time;
       const bool overlap = b.time < a.end_time && b_end > a.time;
-      const bool step_inside = b.kind == LightingEventKind::kStep && b.time > a.time && b.time < a.end_time;
+      const bool step_inside =
+          b.kind == LightingEventKind::kStep && b.time > a.time && b.time < a.end_time;
       if ((b.kind == LightingEventKind::kRamp && overlap && j > i) || step_inside) {
-        throw InputError("lighting.events[" + std::to_string(j) + "]: overlaps the ramp of events[" +
-                         std::to_string(i) + "] (" + Number(a.time) + " s to " + Number(a.end_time) + " s)");
+        throw InputError("lighting.events[" + std::to_string(j) +
+                         "]: overlaps the ramp of events[" + std::to_string(i) + "] (" +
+                         Number(a.time) + " s to " + Number(a.end_time) + " s)");
       }
     }
   }
@@ -96,8 +103,9 @@ LightingSchedule::LightingSchedule(LightingScheduleSpec spec) : spec_(std::move(
 
 double LightingSchedule::LevelAt(const std::string& role_name, double t) const {
   const auto& roles = Roles();
-  const std::string role =
-      std::find(roles.begin(), roles.end(), role_name) == roles.end() ? std::string("ceiling") : role_name;
+  const std::string role = std::find(roles.begin(), roles.end(), role_name) == roles.end()
+                               ? std::string("ceiling")
+                               : role_name;
   // base level: steps and ramps in time order
   double level = PresetLevel(spec_.preset, role);
   for (const LightingEvent& e : spec_.events) {
@@ -110,9 +118,11 @@ double LightingSchedule::LevelAt(const std::string& role_name, double t) const {
   }
   // flicker multiplies the base level while it lasts
   for (const LightingEvent& e : spec_.events) {
-    if (!Affects(e, role) || e.kind != LightingEventKind::kFlicker || t < e.time || t > e.end_time) continue;
+    if (!Affects(e, role) || e.kind != LightingEventKind::kFlicker || t < e.time || t > e.end_time)
+      continue;
     const double s = std::sin(2 * kPi * e.frequency * (t - e.time));
-    const double w = e.square ? (s < 0 ? 1.0 : 0.0) : 0.5 * (1 - std::cos(2 * kPi * e.frequency * (t - e.time)));
+    const double w =
+        e.square ? (s < 0 ? 1.0 : 0.0) : 0.5 * (1 - std::cos(2 * kPi * e.frequency * (t - e.time)));
     level *= 1 - e.depth * w;
   }
   return std::clamp(level, 0.0, 1.0);

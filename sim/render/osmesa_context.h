@@ -19,7 +19,7 @@ class OsMesaContext {
   void MakeCurrent();
 
  private:
-  void* context_ = nullptr;          // OSMesaContext
+  void* context_ = nullptr;            // OSMesaContext
   std::vector<unsigned char> buffer_;  // default framebuffer storage (RGBA)
   int width_, height_;
 };

@@ -14,9 +14,10 @@ namespace ldt::sim {
 
 /// One camera's render outputs at one instant.
 struct CameraImages {
-  cv::Mat bgr;       // CV_8UC3, height x width
-  cv::Mat depth_m;   // CV_32F, metres along the camera's optical axis (0 where nothing is drawn far away)
-  cv::Mat geom_id;   // CV_32S, model geom id drawn at each pixel, -1 for none (when requested)
+  cv::Mat bgr;      // CV_8UC3, height x width
+  cv::Mat depth_m;  // CV_32F, metres along the camera's optical axis (0 where nothing is drawn far
+                    // away)
+  cv::Mat geom_id;  // CV_32S, model geom id drawn at each pixel, -1 for none (when requested)
 };
 
 class Renderer {

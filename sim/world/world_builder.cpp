@@ -36,13 +36,15 @@ std::string WorldMjcf(const WorldSpec& spec) {
      << "<visual>\n"
      << "  <global offwidth=\"" << width << "\" offheight=\"" << height << "\"/>\n"
      << "  <quality shadowsize=\"" << q.shadow_size << "\" offsamples=\"" << q.offscreen_samples
-     << "\" numslices=\"" << q.num_slices << "\" numstacks=\"" << q.num_stacks
-     << "\" numquads=\"" << q.num_quads << "\"/>\n"
+     << "\" numslices=\"" << q.num_slices << "\" numstacks=\"" << q.num_stacks << "\" numquads=\""
+     << q.num_quads
+     << "\"/>\n"
      // no headlight: only the scene's lights (and their schedule) light the world
      << "  <headlight active=\"0\" ambient=\"0 0 0\" diffuse=\"0 0 0\" specular=\"0 0 0\"/>\n"
      << "  <map znear=\"0.005\" zfar=\"6\"/>\n"
      << "</visual>\n"
-     << "<asset>\n" << spec.scene.assets_mjcf << "\n";
+     << "<asset>\n"
+     << spec.scene.assets_mjcf << "\n";
   for (const auto& person : spec.people)
     os << HumanoidAssetsMjcf(person.appearance, "p" + std::to_string(person.id) + "_") << "\n";
   os << "</asset>\n"
@@ -55,8 +57,7 @@ std::string WorldMjcf(const WorldSpec& spec) {
        << (light.cast_shadow || q.shadows ? "true" : "false") << "\" cutoff=\"" << light.cutoff_deg
        << "\" exponent=\"" << light.exponent << "\"/>\n";
   }
-  os << spec.scene.worldbody_mjcf << "\n"
-     << robot::RobotBodyMjcf(spec.robot, kRobotPrefix) << "\n";
+  os << spec.scene.worldbody_mjcf << "\n" << robot::RobotBodyMjcf(spec.robot, kRobotPrefix) << "\n";
   for (const auto& person : spec.people) {
     os << HumanoidBodyMjcf(person.appearance, "p" + std::to_string(person.id) + "_") << "\n";
   }
@@ -68,7 +69,8 @@ World BuildWorld(const WorldSpec& spec) {
   for (size_t i = 0; i < spec.people.size(); ++i) {
     LDT_CHECK(spec.people[i].id >= 1, "person ids start at 1");
     for (size_t j = 0; j < i; ++j)
-      LDT_CHECK(spec.people[j].id != spec.people[i].id, "duplicate person id " << spec.people[i].id);
+      LDT_CHECK(spec.people[j].id != spec.people[i].id,
+                "duplicate person id " << spec.people[i].id);
   }
   World world;
   world.model = LoadModelFromString(WorldMjcf(spec), "world of scene '" + spec.scene.name + "'");

@@ -34,9 +34,9 @@ enum class GeomOwner { kScene, kRobot, kPerson };
 /// A person bound to the compiled model.
 struct PersonBinding {
   int id = 0;
-  std::string prefix;             // "p<id>_"
-  int root_body = -1;             // body id of "<prefix>root"
-  std::vector<int> geoms;         // geom ids of the person
+  std::string prefix;      // "p<id>_"
+  int root_body = -1;      // body id of "<prefix>root"
+  std::vector<int> geoms;  // geom ids of the person
   std::unique_ptr<HumanoidRig> rig;
 };
 
@@ -44,12 +44,12 @@ struct PersonBinding {
 struct World {
   ModelPtr model;
   DataPtr data;
-  int robot_mocap = -1;                 // mocap index of the robot's root body
-  std::vector<PersonBinding> people;    // same order as WorldSpec::people
-  std::vector<GeomOwner> geom_owner;    // per model geom
-  std::vector<int> geom_person;         // per model geom: person id, 0 if not a person
-  std::vector<std::string> light_roles; // per model light: the scene light's role
-  int max_width = 0, max_height = 0;    // largest camera image
+  int robot_mocap = -1;                  // mocap index of the robot's root body
+  std::vector<PersonBinding> people;     // same order as WorldSpec::people
+  std::vector<GeomOwner> geom_owner;     // per model geom
+  std::vector<int> geom_person;          // per model geom: person id, 0 if not a person
+  std::vector<std::string> light_roles;  // per model light: the scene light's role
+  int max_width = 0, max_height = 0;     // largest camera image
 };
 
 /// The MJCF document of the world (exposed for debugging and tests).

@@ -1,4 +1,5 @@
-// The field visitor: ranges and their text, one validation message style, docs in declaration order.
+// The field visitor: ranges and their text, one validation message style, docs in declaration
+// order.
 #include "common/config_fields.h"
 
 #include <gtest/gtest.h>

@@ -15,20 +15,24 @@ namespace {
 using testing::GtRow;
 using testing::ResRow;
 
-const BinStats& Bin(const std::vector<BinStats>& bins, const std::string& group, const std::string& bin) {
+const BinStats& Bin(const std::vector<BinStats>& bins, const std::string& group,
+                    const std::string& bin) {
   for (const auto& b : bins)
     if (b.group == group && b.bin == bin) return b;
   throw std::runtime_error("no bin " + group + "/" + bin);
 }
 
-// gt 1 in frames 1..4 (visibility 0.9, 0.5, 0.2, 0.9), tracked by 10 in 1-2, missed in 3, by 20 in 4
+// gt 1 in frames 1..4 (visibility 0.9, 0.5, 0.2, 0.9), tracked by 10 in 1-2, missed in 3, by 20 in
+// 4
 struct Fixture {
-  mot::MotFile gt = mot::ParseMotText(GtRow(1, 1, 0, 0, 50, 100, 1, 1, 0.9) + GtRow(2, 1, 0, 0, 50, 100, 1, 1, 0.5) +
-                                GtRow(3, 1, 0, 0, 50, 100, 1, 1, 0.2) + GtRow(4, 1, 0, 0, 50, 100, 1, 1, 0.9) +
-                                GtRow(3, 2, 300, 0),
-                            "gt.txt", mot::MotFileKind::kGroundTruth);
-  mot::MotFile res = mot::ParseMotText(ResRow(1, 10, 0, 0) + ResRow(2, 10, 5, 0) + ResRow(3, 30, 300, 0) + ResRow(4, 20, 0, 0),
-                             "res.txt", mot::MotFileKind::kResult);
+  mot::MotFile gt = mot::ParseMotText(
+      GtRow(1, 1, 0, 0, 50, 100, 1, 1, 0.9) + GtRow(2, 1, 0, 0, 50, 100, 1, 1, 0.5) +
+          GtRow(3, 1, 0, 0, 50, 100, 1, 1, 0.2) + GtRow(4, 1, 0, 0, 50, 100, 1, 1, 0.9) +
+          GtRow(3, 2, 300, 0),
+      "gt.txt", mot::MotFileKind::kGroundTruth);
+  mot::MotFile res = mot::ParseMotText(
+      ResRow(1, 10, 0, 0) + ResRow(2, 10, 5, 0) + ResRow(3, 30, 300, 0) + ResRow(4, 20, 0, 0),
+      "res.txt", mot::MotFileKind::kResult);
   SequenceData data = PreprocessSequence(gt, res, 4, Benchmark::kMOT17, "seq");
   ClearDetail detail;
   Fixture() { EvaluateClear(data, &detail); }
@@ -40,7 +44,7 @@ TEST(Breakdown, VisibilityBinsFromTheGtColumnUseTheFullMatching) {
   const BinStats& high = Bin(bins, "visibility", "[0.7,1.0]");
   EXPECT_EQ(high.gt_rows, 3);  // gt 1 frames 1 and 4, gt 2 frame 3
   EXPECT_EQ(high.TP, 3);
-  EXPECT_EQ(high.IDSW, 1);     // frame 4: 10 -> 20
+  EXPECT_EQ(high.IDSW, 1);  // frame 4: 10 -> 20
   EXPECT_DOUBLE_EQ(high.Recall(), 1.0);
   const BinStats& mid = Bin(bins, "visibility", "[0.4,0.7)");
   EXPECT_EQ(mid.gt_rows, 1);
@@ -85,14 +89,18 @@ TEST(Breakdown, AttributeCsvErrors) {
     }
     return std::string();
   };
-  EXPECT_EQ(error("frame,visibility\n1,0.5\n"), "extra.csv:1: header needs the columns frame and id");
-  EXPECT_EQ(error("frame,id,pose\n1,1,run\n"), "extra.csv:2: pose 'run' is not one of walk, stand, sit, bend, gesture");
+  EXPECT_EQ(error("frame,visibility\n1,0.5\n"),
+            "extra.csv:1: header needs the columns frame and id");
+  EXPECT_EQ(error("frame,id,pose\n1,1,run\n"),
+            "extra.csv:2: pose 'run' is not one of walk, stand, sit, bend, gesture");
   EXPECT_EQ(error("frame,id,occluder\n1,1,wall\n"),
             "extra.csv:2: occluder 'wall' is not one of none, person, scene, robot, border");
   // every value the dataset writer produces is accepted
   EXPECT_EQ(error("frame,id,occluder,pose\n1,1,robot,gesture\n"), "");
-  EXPECT_EQ(error("frame,id,lighting\n1,1\n"), "extra.csv:2: malformed row: 2 fields, header has 3");
-  EXPECT_EQ(error("frame,id,lighting\n1,1,x\n"), "extra.csv:2: lighting 'x' is not a finite number");
+  EXPECT_EQ(error("frame,id,lighting\n1,1\n"),
+            "extra.csv:2: malformed row: 2 fields, header has 3");
+  EXPECT_EQ(error("frame,id,lighting\n1,1,x\n"),
+            "extra.csv:2: lighting 'x' is not a finite number");
 }
 
 TEST(Timeline, StatesAndPng) {

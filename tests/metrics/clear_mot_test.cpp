@@ -16,7 +16,8 @@ TEST(ClearMot, IdSwitchAfterAGapIsCounted) {
   // gt 1 in frames 1..5; tracker 10 covers frames 1-2, nothing in frame 3, tracker 20 in frames 4-5
   std::string gt, res;
   for (int f = 1; f <= 5; ++f) gt += GtRow(f, 1, 100, 100);
-  res += ResRow(1, 10, 100, 100) + ResRow(2, 10, 100, 100) + ResRow(4, 20, 100, 100) + ResRow(5, 20, 100, 100);
+  res += ResRow(1, 10, 100, 100) + ResRow(2, 10, 100, 100) + ResRow(4, 20, 100, 100) +
+         ResRow(5, 20, 100, 100);
   const SequenceMetrics m = EvaluateText(gt, res);
   EXPECT_EQ(m.clear.IDSW, 1);
   EXPECT_EQ(m.clear.CLR_TP, 4);

@@ -1,12 +1,12 @@
 // `ldtrack eval` end to end: TrackEval folder layouts, JSON/CSV output, exit codes and messages.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
-#include <sys/wait.h>
 
 #include "common/atomic_file.h"
 #include "tests/common/run_ldtrack.h"
@@ -37,16 +37,18 @@ TEST_F(CliEval, TrackEvalLayoutWithTwoSequences) {
       if (seq == "seqB" && f > 5) res += ResRow(f, 6, 400, 100);
     }
     ldt::WriteFileAtomic(root_ / "gt" / seq / "gt" / "gt.txt", gt);
-    ldt::WriteFileAtomic(root_ / "gt" / seq / "seqinfo.ini", "[Sequence]\nname=" + seq + "\nseqLength=12\n");
+    ldt::WriteFileAtomic(root_ / "gt" / seq / "seqinfo.ini",
+                         "[Sequence]\nname=" + seq + "\nseqLength=12\n");
     ldt::WriteFileAtomic(root_ / "trackers" / "mine" / "data" / (seq + ".txt"), res);
-    ldt::WriteFileAtomic(root_ / "gt" / seq / "gt" / "extra.csv",
-                         "frame,id,visibility,occluder,lighting,pose,distance\n1,1,0.9,none,0.8,walk,2\n");
+    ldt::WriteFileAtomic(
+        root_ / "gt" / seq / "gt" / "extra.csv",
+        "frame,id,visibility,occluder,lighting,pose,distance\n1,1,0.9,none,0.8,walk,2\n");
   }
   const fs::path json = root_ / "out" / "metrics.json";
   const fs::path csv = root_ / "out" / "metrics.csv";
-  const RunResult r = RunLdtrack("eval --gt " + (root_ / "gt").string() + " --res " + root_.string() +
-                                 " --benchmark MOT17 --json " + json.string() + " --csv " + csv.string() +
-                                 " --breakdown");
+  const RunResult r = RunLdtrack("eval --gt " + (root_ / "gt").string() + " --res " +
+                                 root_.string() + " --benchmark MOT17 --json " + json.string() +
+                                 " --csv " + csv.string() + " --breakdown");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("COMBINED_SEQ"), std::string::npos) << r.output;
   const auto j = nlohmann::json::parse(ldt::ReadFile(json));
@@ -63,7 +65,8 @@ TEST_F(CliEval, TrackEvalLayoutWithTwoSequences) {
   EXPECT_EQ(c["CLR_TP"], 25);
   EXPECT_EQ(c["GT_IDs"], 4);
   EXPECT_DOUBLE_EQ(c["MOTA"].get<double>(), 25.0 / 40.0);
-  EXPECT_EQ(j["breakdown"]["COMBINED_SEQ"].size(), 17u);  // visibility 4, occluder 5, lighting 3, pose 5
+  EXPECT_EQ(j["breakdown"]["COMBINED_SEQ"].size(),
+            17u);  // visibility 4, occluder 5, lighting 3, pose 5
   EXPECT_TRUE(fs::exists(csv));
   EXPECT_TRUE(fs::exists(root_ / "out" / "metrics_breakdown.csv"));
   EXPECT_TRUE(fs::exists(root_ / "out" / "timelines" / "seqA_timeline.png"));
@@ -74,8 +77,8 @@ TEST_F(CliEval, TrackEvalLayoutWithTwoSequences) {
 TEST_F(CliEval, TudCampusFilesWithMot15) {
   const std::string dir = std::string(LDTRACK_TEST_DATA_DIR) + "/oracle/TUD-Campus/";
   const fs::path json = root_ / "m.json";
-  const RunResult r =
-      RunLdtrack("eval --gt " + dir + "gt.txt --res " + dir + "test.txt --benchmark MOT15 --json " + json.string());
+  const RunResult r = RunLdtrack("eval --gt " + dir + "gt.txt --res " + dir +
+                                 "test.txt --benchmark MOT15 --json " + json.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(ldt::ReadFile(json));
   const auto expected = nlohmann::json::parse(ldt::ReadFile(dir + "expected-trackeval.json"));
@@ -90,16 +93,20 @@ TEST_F(CliEval, TudCampusFilesWithMot15) {
 TEST_F(CliEval, BadInputExitsWithTwoAndNamesFileAndLine) {
   ldt::WriteFileAtomic(root_ / "gt.txt", "1,1,0,0,50,100,1,1,1\n");
   ldt::WriteFileAtomic(root_ / "res.txt", "1,1,0,0,50,100,1\n1,1,3,0,50,100,1\n");
-  RunResult r = RunLdtrack("eval --gt " + (root_ / "gt.txt").string() + " --res " + (root_ / "res.txt").string());
+  RunResult r = RunLdtrack("eval --gt " + (root_ / "gt.txt").string() + " --res " +
+                           (root_ / "res.txt").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find((root_ / "res.txt").string() + ":2: duplicate id 1 in frame 1 (first at line 1)"),
+  EXPECT_NE(r.output.find((root_ / "res.txt").string() +
+                          ":2: duplicate id 1 in frame 1 (first at line 1)"),
             std::string::npos)
       << r.output;
   ldt::WriteFileAtomic(root_ / "res.txt", "1,1,0,0,50,nan,1\n");
-  r = RunLdtrack("eval --gt " + (root_ / "gt.txt").string() + " --res " + (root_ / "res.txt").string());
+  r = RunLdtrack("eval --gt " + (root_ / "gt.txt").string() + " --res " +
+                 (root_ / "res.txt").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("res.txt:1: height is NaN or inf"), std::string::npos) << r.output;
-  r = RunLdtrack("eval --gt " + (root_ / "missing").string() + " --res " + (root_ / "res.txt").string());
+  r = RunLdtrack("eval --gt " + (root_ / "missing").string() + " --res " +
+                 (root_ / "res.txt").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
 }

@@ -29,7 +29,8 @@ TEST(FrameAssignment, EqualsTheSolversGainfulPairsOnRandomFrames) {
     const bool coarse = trial % 3 == 0;  // few distinct values: ties between pairs
     std::vector<double> cost(static_cast<size_t>(rows) * cols, trial % 2 ? -0.0 : 0.0);
     for (double& c : cost)
-      if (unit(rng) < density) c = coarse ? -std::uniform_int_distribution<int>(1, 2)(rng) : -unit(rng) - 1e-9;
+      if (unit(rng) < density)
+        c = coarse ? -std::uniform_int_distribution<int>(1, 2)(rng) : -unit(rng) - 1e-9;
     SCOPED_TRACE("trial " + std::to_string(trial));
     const tracker::Assignment fast = AssignGainfulPairs(cost, rows, cols);
     EXPECT_EQ(fast, SolverGainfulPairs(cost, rows, cols));
@@ -55,9 +56,9 @@ TEST(FrameAssignment, CompetingGainsGoToTheSolver) {
 }
 
 TEST(FrameAssignment, NonMatchingGainsAreSortedByRowAndZeroGainPairsDropped) {
-  const std::vector<double> cost = {0.0, 0.0, -0.5,  //
-                                    -0.6, 0.0, 0.0,  //
-                                    0.0, 0.0, 0.0};
+  const std::vector<double> cost = {0.0,  0.0, -0.5,  //
+                                    -0.6, 0.0, 0.0,   //
+                                    0.0,  0.0, 0.0};
   EXPECT_EQ(AssignGainfulPairs(cost, 3, 3), (tracker::Assignment{{0, 2}, {1, 0}}));
 }
 

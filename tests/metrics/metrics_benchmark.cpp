@@ -12,16 +12,16 @@
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
-#include <cstdlib>
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
 
-#include "motchallenge/mot_file.h"
 #include "metrics/preprocessing.h"
 #include "metrics/sequence_metrics.h"
+#include "motchallenge/mot_file.h"
 
 namespace {
 
@@ -48,11 +48,12 @@ void MakeTexts(std::string* gt, std::string* res) {
     for (int p = 0; p < kObjects; ++p) {
       x[p] += vx[p];
       if (x[p] < 0 || x[p] > 1850) vx[p] = -vx[p];
-      g << f << "," << p + 1 << "," << x[p] << "," << y[p] << "," << w[p] << "," << 2.5 * w[p] << ",1,1,1\n";
+      g << f << "," << p + 1 << "," << x[p] << "," << y[p] << "," << w[p] << "," << 2.5 * w[p]
+        << ",1,1,1\n";
       if (unit(rng) < 0.05) continue;
       const int track = p + 1 + 1000 * ((f + 37 * p) / 500);
-      r << f << "," << track << "," << x[p] + jitter(rng) << "," << y[p] + jitter(rng) << "," << w[p] << ","
-        << 2.5 * w[p] << ",1,-1,-1,-1\n";
+      r << f << "," << track << "," << x[p] + jitter(rng) << "," << y[p] + jitter(rng) << ","
+        << w[p] << "," << 2.5 * w[p] << ",1,-1,-1,-1\n";
     }
     r << f << "," << 999999 << "," << 1000 * unit(rng) << ",800,50,120,1,-1,-1,-1\n";
   }
@@ -98,7 +99,8 @@ void MakeManyIdTexts(int frames, std::string* gt, std::string* res) {
       if (f < p.first || f > p.last) continue;
       p.x = std::clamp(p.x + p.vx, 0.0, 1880.0);
       p.y = std::clamp(p.y + p.vy, 0.0, 900.0);
-      g << f << "," << i + 1 << "," << p.x << "," << p.y << "," << p.w << "," << 2.5 * p.w << ",1,1,1\n";
+      g << f << "," << i + 1 << "," << p.x << "," << p.y << "," << p.w << "," << 2.5 * p.w
+        << ",1,1,1\n";
       if (unit(rng) < 1.0 / 70) p.track = next_track++;
       if (unit(rng) < 0.05) continue;
       r << f << "," << p.track << "," << p.x + jitter(rng) << "," << p.y + jitter(rng) << "," << p.w
@@ -134,8 +136,12 @@ const Texts& SequenceTexts() {
   static const Texts texts;
   return texts;
 }
-const std::string& GtText() { return SequenceTexts().gt; }
-const std::string& ResText() { return SequenceTexts().res; }
+const std::string& GtText() {
+  return SequenceTexts().gt;
+}
+const std::string& ResText() {
+  return SequenceTexts().res;
+}
 
 // parse + preprocess + all metrics, as `ldtrack eval` does for one sequence
 void BM_ParseAndEvaluateAll(benchmark::State& state) {
@@ -143,8 +149,10 @@ void BM_ParseAndEvaluateAll(benchmark::State& state) {
   const std::string& res_text = ResText();
   for (auto _ : state) {
     using namespace ldt::metrics;
-    const ldt::mot::MotFile gt = ldt::mot::ParseMotText(gt_text, "gt.txt", ldt::mot::MotFileKind::kGroundTruth);
-    const ldt::mot::MotFile res = ldt::mot::ParseMotText(res_text, "res.txt", ldt::mot::MotFileKind::kResult);
+    const ldt::mot::MotFile gt =
+        ldt::mot::ParseMotText(gt_text, "gt.txt", ldt::mot::MotFileKind::kGroundTruth);
+    const ldt::mot::MotFile res =
+        ldt::mot::ParseMotText(res_text, "res.txt", ldt::mot::MotFileKind::kResult);
     const SequenceData data = PreprocessSequence(gt, res, kFrames, Benchmark::kMOT17, "bench");
     ClearDetail detail;
     const SequenceMetrics m = EvaluateSequence(data, &detail);
@@ -163,8 +171,10 @@ void BM_ManyIds(benchmark::State& state) {
   MakeManyIdTexts(frames, &gt_text, &res_text);
   ResetPeakRss();
   for (auto _ : state) {
-    const ldt::mot::MotFile gt = ldt::mot::ParseMotText(gt_text, "gt.txt", ldt::mot::MotFileKind::kGroundTruth);
-    const ldt::mot::MotFile res = ldt::mot::ParseMotText(res_text, "res.txt", ldt::mot::MotFileKind::kResult);
+    const ldt::mot::MotFile gt =
+        ldt::mot::ParseMotText(gt_text, "gt.txt", ldt::mot::MotFileKind::kGroundTruth);
+    const ldt::mot::MotFile res =
+        ldt::mot::ParseMotText(res_text, "res.txt", ldt::mot::MotFileKind::kResult);
     const SequenceData data = PreprocessSequence(gt, res, frames, Benchmark::kMOT15, "many-ids");
     const SequenceMetrics m = EvaluateSequence(data);
     benchmark::DoNotOptimize(m.clear.MOTA);
@@ -187,8 +197,10 @@ BENCHMARK(BM_ManyIds)->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond)->It
 // the metrics alone on preprocessed data
 void BM_MetricsOnly(benchmark::State& state) {
   using namespace ldt::metrics;
-  const ldt::mot::MotFile gt = ldt::mot::ParseMotText(GtText(), "gt.txt", ldt::mot::MotFileKind::kGroundTruth);
-  const ldt::mot::MotFile res = ldt::mot::ParseMotText(ResText(), "res.txt", ldt::mot::MotFileKind::kResult);
+  const ldt::mot::MotFile gt =
+      ldt::mot::ParseMotText(GtText(), "gt.txt", ldt::mot::MotFileKind::kGroundTruth);
+  const ldt::mot::MotFile res =
+      ldt::mot::ParseMotText(ResText(), "res.txt", ldt::mot::MotFileKind::kResult);
   const SequenceData data = PreprocessSequence(gt, res, kFrames, Benchmark::kMOT17, "bench");
   for (auto _ : state) {
     const SequenceMetrics m = EvaluateSequence(data);

@@ -2,9 +2,9 @@
 // Helpers for the metrics tests: evaluate MOTChallenge text held in strings.
 #include <string>
 
-#include "motchallenge/mot_file.h"
 #include "metrics/preprocessing.h"
 #include "metrics/sequence_metrics.h"
+#include "motchallenge/mot_file.h"
 
 namespace ldt::metrics::testing {
 
@@ -12,7 +12,8 @@ namespace ldt::metrics::testing {
 /// `num_timesteps` 0 means the largest frame in either text.
 inline SequenceMetrics EvaluateText(const std::string& gt_text, const std::string& res_text,
                                     Benchmark benchmark = Benchmark::kMOT15, int num_timesteps = 0,
-                                    ClearDetail* detail = nullptr, SequenceData* data_out = nullptr) {
+                                    ClearDetail* detail = nullptr,
+                                    SequenceData* data_out = nullptr) {
   const mot::MotFile gt = mot::ParseMotText(gt_text, "gt.txt", mot::MotFileKind::kGroundTruth);
   const mot::MotFile res = mot::ParseMotText(res_text, "res.txt", mot::MotFileKind::kResult);
   const int n = num_timesteps > 0 ? num_timesteps : std::max(gt.max_frame, res.max_frame);
@@ -25,12 +26,13 @@ inline SequenceMetrics EvaluateText(const std::string& gt_text, const std::strin
 inline std::string GtRow(int frame, int id, double left, double top, double w = 50, double h = 100,
                          int conf = 1, int cls = 1, double visibility = 1.0) {
   return std::to_string(frame) + "," + std::to_string(id) + "," + std::to_string(left) + "," +
-         std::to_string(top) + "," + std::to_string(w) + "," + std::to_string(h) + "," + std::to_string(conf) +
-         "," + std::to_string(cls) + "," + std::to_string(visibility) + "\n";
+         std::to_string(top) + "," + std::to_string(w) + "," + std::to_string(h) + "," +
+         std::to_string(conf) + "," + std::to_string(cls) + "," + std::to_string(visibility) + "\n";
 }
 
 /// A result row "frame,id,left,top,width,height,1,-1,-1,-1".
-inline std::string ResRow(int frame, int id, double left, double top, double w = 50, double h = 100) {
+inline std::string ResRow(int frame, int id, double left, double top, double w = 50,
+                          double h = 100) {
   return std::to_string(frame) + "," + std::to_string(id) + "," + std::to_string(left) + "," +
          std::to_string(top) + "," + std::to_string(w) + "," + std::to_string(h) + ",1,-1,-1,-1\n";
 }

@@ -15,14 +15,16 @@ using testing::ResRow;
 
 // gt: pedestrian 1, distractor (class 8, conf 0) 2, static person (class 7) 3, ignored pedestrian
 // (class 1, conf 0) 4; the tracker has a box on each of them
-const std::string kGt = GtRow(1, 1, 0, 0) + GtRow(1, 2, 200, 0, 50, 100, 0, 8) + GtRow(1, 3, 400, 0, 50, 100, 1, 7) +
-                        GtRow(1, 4, 600, 0, 50, 100, 0, 1);
-const std::string kRes = ResRow(1, 11, 0, 0) + ResRow(1, 12, 200, 0) + ResRow(1, 13, 400, 0) + ResRow(1, 14, 600, 0);
+const std::string kGt = GtRow(1, 1, 0, 0) + GtRow(1, 2, 200, 0, 50, 100, 0, 8) +
+                        GtRow(1, 3, 400, 0, 50, 100, 1, 7) + GtRow(1, 4, 600, 0, 50, 100, 0, 1);
+const std::string kRes =
+    ResRow(1, 11, 0, 0) + ResRow(1, 12, 200, 0) + ResRow(1, 13, 400, 0) + ResRow(1, 14, 600, 0);
 
 TEST(Preprocessing, Mot17RemovesTrackerBoxesOnDistractors) {
   SequenceData data;
   const SequenceMetrics m = EvaluateText(kGt, kRes, Benchmark::kMOT17, 0, nullptr, &data);
-  // boxes on classes 8 and 7 are removed; the box on the conf-0 pedestrian stays and is a false positive
+  // boxes on classes 8 and 7 are removed; the box on the conf-0 pedestrian stays and is a false
+  // positive
   EXPECT_EQ(m.count.Dets, 2);
   EXPECT_EQ(m.count.GT_Dets, 1);
   EXPECT_EQ(m.clear.CLR_TP, 1);
@@ -68,21 +70,26 @@ TEST(Preprocessing, IdsAreRelabelledContiguouslyInIdOrder) {
 }
 
 TEST(Preprocessing, RejectsFramesBeyondTheSequenceAndNonPedestrianResults) {
-  const mot::MotFile gt = mot::ParseMotText(GtRow(1, 1, 0, 0), "gt.txt", mot::MotFileKind::kGroundTruth);
-  const mot::MotFile res = mot::ParseMotText("1,1,0,0,50,100,1,-1,-1,-1\n6,1,0,0,50,100,1,-1,-1,-1\n", "res.txt",
-                                   mot::MotFileKind::kResult);
+  const mot::MotFile gt =
+      mot::ParseMotText(GtRow(1, 1, 0, 0), "gt.txt", mot::MotFileKind::kGroundTruth);
+  const mot::MotFile res =
+      mot::ParseMotText("1,1,0,0,50,100,1,-1,-1,-1\n6,1,0,0,50,100,1,-1,-1,-1\n", "res.txt",
+                        mot::MotFileKind::kResult);
   try {
     PreprocessSequence(gt, res, 5, Benchmark::kMOT17, "s");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "res.txt:2: frame 6 is beyond the sequence length 5");
   }
-  const mot::MotFile car = mot::ParseMotText("1,1,0,0,50,100,1,3\n", "car.txt", mot::MotFileKind::kResult);
+  const mot::MotFile car =
+      mot::ParseMotText("1,1,0,0,50,100,1,3\n", "car.txt", mot::MotFileKind::kResult);
   try {
     PreprocessSequence(gt, car, 5, Benchmark::kMOT17, "s");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "car.txt:1: class 3 in column 8: only pedestrians (class 1 or -1) can be evaluated");
+    EXPECT_STREQ(
+        e.what(),
+        "car.txt:1: class 3 in column 8: only pedestrians (class 1 or -1) can be evaluated");
   }
 }
 

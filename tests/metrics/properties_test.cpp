@@ -16,7 +16,8 @@ using testing::EvaluateText;
 // people walking in separate horizontal lanes (250 px apart, boxes at most 240 px tall, so two
 // people never overlap); returns gt text and the same boxes as results, shifted right by
 // `shift_fraction` of the box width, with ids offset by 100
-void RandomSequence(uint64_t seed, int frames, int people, double shift_fraction, std::string* gt, std::string* res) {
+void RandomSequence(uint64_t seed, int frames, int people, double shift_fraction, std::string* gt,
+                    std::string* res) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> pos(0, 1800), vel(-3, 3), size(40, 120);
   std::ostringstream g, r;
@@ -29,7 +30,8 @@ void RandomSequence(uint64_t seed, int frames, int people, double shift_fraction
     for (int f = start; f <= end; ++f) {
       const double x = x0 + vx * f, y = y0 + vy * f;
       g << f << "," << p + 1 << "," << x << "," << y << "," << w << "," << 2 * w << ",1,1,1\n";
-      r << f << "," << p + 101 << "," << x + shift_fraction * w << "," << y << "," << w << "," << 2 * w << ",1,-1,-1,-1\n";
+      r << f << "," << p + 101 << "," << x + shift_fraction * w << "," << y << "," << w << ","
+        << 2 * w << ",1,-1,-1,-1\n";
     }
   }
   *gt = g.str();
@@ -73,11 +75,14 @@ TEST(Properties, CombinationSumsCountsAndWeightsAssociationByTruePositives) {
   EXPECT_EQ(c.clear.CLR_TP, a.clear.CLR_TP + b.clear.CLR_TP);
   EXPECT_EQ(c.clear.CLR_Frames, a.clear.CLR_Frames + b.clear.CLR_Frames);
   EXPECT_EQ(c.identity.IDTP, a.identity.IDTP + b.identity.IDTP);
-  EXPECT_DOUBLE_EQ(c.clear.MOTA, (c.clear.CLR_TP - c.clear.CLR_FP - c.clear.IDSW) / (c.clear.CLR_TP + c.clear.CLR_FN));
+  EXPECT_DOUBLE_EQ(c.clear.MOTA, (c.clear.CLR_TP - c.clear.CLR_FP - c.clear.IDSW) /
+                                     (c.clear.CLR_TP + c.clear.CLR_FN));
   for (int k = 0; k < kNumAlphas; ++k) {
     const double tp = a.hota.HOTA_TP[k] + b.hota.HOTA_TP[k];
     EXPECT_DOUBLE_EQ(c.hota.HOTA_TP[k], tp);
-    EXPECT_NEAR(c.hota.AssA[k], (a.hota.AssA[k] * a.hota.HOTA_TP[k] + b.hota.AssA[k] * b.hota.HOTA_TP[k]) / std::max(1.0, tp),
+    EXPECT_NEAR(c.hota.AssA[k],
+                (a.hota.AssA[k] * a.hota.HOTA_TP[k] + b.hota.AssA[k] * b.hota.HOTA_TP[k]) /
+                    std::max(1.0, tp),
                 1e-15);
   }
   EXPECT_EQ(c.count.GT_IDs, a.count.GT_IDs + b.count.GT_IDs);

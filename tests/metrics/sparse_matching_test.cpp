@@ -18,7 +18,8 @@ double DenseMaxWeight(int L, int R, const std::vector<WeightedEdge>& edges) {
   const int N = L + R;
   std::vector<double> cost(static_cast<size_t>(N) * N, 0.0);
   for (int l = 0; l < L; ++l)
-    for (int r = 0; r < R; ++r) cost[static_cast<size_t>(l) * N + r] = -w[static_cast<size_t>(l) * R + r];
+    for (int r = 0; r < R; ++r)
+      cost[static_cast<size_t>(l) * N + r] = -w[static_cast<size_t>(l) * R + r];
   double total = 0.0;
   for (const auto& [r, c] : tracker::SolveAssignment(cost, N, N))
     if (r < L && c < R) total += w[static_cast<size_t>(r) * R + c];
@@ -35,7 +36,8 @@ TEST(SparseMatching, EqualsTheDenseOptimumOnRandomSparseGraphs) {
     for (int l = 0; l < L; ++l)
       for (int r = 0; r < R; ++r)
         if (std::uniform_real_distribution<double>(0, 1)(rng) < density)
-          edges.push_back({l, r, static_cast<double>(std::uniform_int_distribution<int>(1, 60)(rng))});
+          edges.push_back(
+              {l, r, static_cast<double>(std::uniform_int_distribution<int>(1, 60)(rng))});
     SCOPED_TRACE("trial " + std::to_string(trial));
     const SparseMatching m = MaxWeightMatching(L, R, edges);
     EXPECT_EQ(m.total_weight, DenseMaxWeight(L, R, edges));

@@ -20,7 +20,8 @@ SequenceMetrics EvaluateTudCampus(Benchmark benchmark) {
   return EvaluateSequence(data);
 }
 
-void ExpectMatchesReference(const nlohmann::json& ours, const nlohmann::json& expected, double tol) {
+void ExpectMatchesReference(const nlohmann::json& ours, const nlohmann::json& expected,
+                            double tol) {
   for (const auto& [key, value] : expected.items()) {
     ASSERT_TRUE(ours.contains(key)) << "missing field " << key;
     if (value.is_number()) {
@@ -54,7 +55,8 @@ TEST(TudCampus, Mot17RulesRejectGroundTruthWithoutClasses) {
     EvaluateTudCampus(Benchmark::kMOT17);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("gt.txt:1: gt class -1 is not a MOTChallenge class"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("gt.txt:1: gt class -1 is not a MOTChallenge class"),
+              std::string::npos)
         << e.what();
   }
 }

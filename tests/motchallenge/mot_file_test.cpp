@@ -34,9 +34,11 @@ TEST(MotFile, ReadsGroundTruthAndResultLayouts) {
   EXPECT_EQ(gt9.rows[1].object_class, 8);
   EXPECT_DOUBLE_EQ(gt9.rows[1].conf, 0.0);
   EXPECT_DOUBLE_EQ(gt9.rows[0].visibility, 0.75);
-  const MotFile gt10 = ParseMotText("1,1,399,182,121,229,1,-1,-1,-1\n", "gt.txt", MotFileKind::kGroundTruth);
+  const MotFile gt10 =
+      ParseMotText("1,1,399,182,121,229,1,-1,-1,-1\n", "gt.txt", MotFileKind::kGroundTruth);
   EXPECT_EQ(gt10.rows[0].object_class, -1);
-  const MotFile res6 = ParseMotText("3, 4, 1.5, 2.5, 10, 20\n\n2,4,1,1,1,1,\n", "r.txt", MotFileKind::kResult);
+  const MotFile res6 =
+      ParseMotText("3, 4, 1.5, 2.5, 10, 20\n\n2,4,1,1,1,1,\n", "r.txt", MotFileKind::kResult);
   ASSERT_EQ(res6.rows.size(), 2u);
   EXPECT_EQ(res6.rows[0].frame, 3);
   EXPECT_EQ(res6.rows[0].object_class, 1);
@@ -54,12 +56,14 @@ TEST(MotFile, EmptyFileIsValid) {
 
 TEST(MotFile, ErrorsNameFileLineAndReason) {
   EXPECT_EQ(ErrorOf("1,1,0,0,5,5,1\n1,2,0,0,5\n"),
-            "res.txt:2: malformed row: 5 columns, expected 6 to 10 (frame,id,left,top,width,height[,conf[,x,y,z]])");
+            "res.txt:2: malformed row: 5 columns, expected 6 to 10 "
+            "(frame,id,left,top,width,height[,conf[,x,y,z]])");
   EXPECT_EQ(ErrorOf("1,1,0,0,5,5,1\n", MotFileKind::kGroundTruth),
             "res.txt:1: malformed row: 7 columns, expected 8 to 10 "
             "(frame,id,left,top,width,height,conf,class[,visibility[,z]])");
   EXPECT_EQ(ErrorOf("1,1,0,abc,5,5\n"), "res.txt:1: malformed row: top 'abc' is not a number");
-  EXPECT_EQ(ErrorOf("1,1,0,0,5,5\n2,3,0,0,5,5\n2,3,9,9,5,5\n"), "res.txt:3: duplicate id 3 in frame 2 (first at line 2)");
+  EXPECT_EQ(ErrorOf("1,1,0,0,5,5\n2,3,0,0,5,5\n2,3,9,9,5,5\n"),
+            "res.txt:3: duplicate id 3 in frame 2 (first at line 2)");
   EXPECT_EQ(ErrorOf("0,1,0,0,5,5\n"), "res.txt:1: frame 0 is below 1 (frames are 1-based)");
   EXPECT_EQ(ErrorOf("-3,1,0,0,5,5\n"), "res.txt:1: frame -3 is below 1 (frames are 1-based)");
   EXPECT_EQ(ErrorOf("1,1,0,0,-5,5\n"), "res.txt:1: negative width -5");
@@ -82,7 +86,9 @@ TEST(MotFile, ReadFileNamesThePath) {
 
 TEST(SeqInfo, ParsesSequenceSection) {
   const SeqInfo info = ParseSeqInfo(
-      "[Sequence]\nname=MOT17-02\nimDir=img1\nframeRate=30\nseqLength=600\nimWidth=1920\nimHeight=1080\n", "s.ini");
+      "[Sequence]\nname=MOT17-02\nimDir=img1\nframeRate=30\nseqLength=600\nimWidth=1920\nimHeight="
+      "1080\n",
+      "s.ini");
   EXPECT_EQ(info.name, "MOT17-02");
   EXPECT_EQ(info.seq_length, 600);
   EXPECT_DOUBLE_EQ(info.frame_rate, 30);
@@ -101,7 +107,6 @@ TEST(SeqInfo, ParsesSequenceSection) {
   }
 }
 
-
 std::string SeqInfoError(const std::string& text) {
   try {
     ParseSeqInfo(text, "s.ini");
@@ -112,9 +117,12 @@ std::string SeqInfoError(const std::string& text) {
 }
 
 TEST(SeqInfo, EveryPresentValueMustBeValidAndErrorsNameFileLineAndKey) {
-  EXPECT_EQ(SeqInfoError("[Sequence]\nseqLength=5\nimWidth=0\n"), "s.ini:3: imWidth '0' is not a positive integer");
-  EXPECT_EQ(SeqInfoError("[Sequence]\nseqLength=5\nimHeight=tall\n"), "s.ini:3: imHeight 'tall' is not a positive integer");
-  EXPECT_EQ(SeqInfoError("[Sequence]\nframeRate=-30\nseqLength=5\n"), "s.ini:2: frameRate '-30' is not a positive number");
+  EXPECT_EQ(SeqInfoError("[Sequence]\nseqLength=5\nimWidth=0\n"),
+            "s.ini:3: imWidth '0' is not a positive integer");
+  EXPECT_EQ(SeqInfoError("[Sequence]\nseqLength=5\nimHeight=tall\n"),
+            "s.ini:3: imHeight 'tall' is not a positive integer");
+  EXPECT_EQ(SeqInfoError("[Sequence]\nframeRate=-30\nseqLength=5\n"),
+            "s.ini:2: frameRate '-30' is not a positive number");
   EXPECT_EQ(SeqInfoError("[Sequence]\nseqLength=5\nimDir=\n"), "s.ini:3: imDir is empty");
   // absent optional keys: defaults, and the Require accessors name the key a command needs
   const SeqInfo info = ParseSeqInfo("[Sequence]\nseqLength=5\n", "s.ini");
@@ -138,8 +146,9 @@ TEST(SeqInfo, FormatReadsBackTheSameValues) {
   info.image_width = 640;
   info.image_height = 480;
   const std::string text = FormatSeqInfo(info);
-  EXPECT_EQ(text, "[Sequence]\nname=corridor-front\nimDir=img1\nframeRate=12.5\nseqLength=150\n"
-                  "imWidth=640\nimHeight=480\nimExt=.jpg\n");
+  EXPECT_EQ(text,
+            "[Sequence]\nname=corridor-front\nimDir=img1\nframeRate=12.5\nseqLength=150\n"
+            "imWidth=640\nimHeight=480\nimExt=.jpg\n");
   const SeqInfo back = ParseSeqInfo(text, "s.ini");
   EXPECT_EQ(back.name, info.name);
   EXPECT_EQ(back.seq_length, 150);
@@ -159,7 +168,8 @@ TEST(SequenceFolders, OneSequenceOrAFolderOfSequencesSorted) {
   const auto found = FindSequenceFolders(root, {"gt/gt.txt"});
   ASSERT_EQ(found.size(), 2u);
   EXPECT_EQ(found[0].filename(), "a-seq");
-  EXPECT_EQ(FindSequenceFolders(root / "b-seq", {"gt/gt.txt"}), std::vector<fs::path>{root / "b-seq"});
+  EXPECT_EQ(FindSequenceFolders(root / "b-seq", {"gt/gt.txt"}),
+            std::vector<fs::path>{root / "b-seq"});
   EXPECT_EQ(FindSequenceFolders(root, {"seqinfo.ini", "gt"}).size(), 2u);
   try {
     FindSequenceFolders(root / "not-a-sequence", {"gt/gt.txt"});
@@ -188,8 +198,8 @@ TEST(MotWriter, RowsUseThePrintPrecisionAndReadBack) {
 
 TEST(MotFile, FastNumbersEqualStrtod) {
   // plain decimals take the exact fast path; exponents and long mantissas take from_chars
-  for (const char* text : {"0.1", "-12.375", "1920.00", "0.000001", "123456789012345", "1e3", "2.5E-2",
-                           "+4.5", "1234567890.1234567", "-0", ".5", "5."}) {
+  for (const char* text : {"0.1", "-12.375", "1920.00", "0.000001", "123456789012345", "1e3",
+                           "2.5E-2", "+4.5", "1234567890.1234567", "-0", ".5", "5."}) {
     const std::string row = std::string("1,1,") + text + ",0,1,1\n";
     const MotFile f = ParseMotText(row, "r.txt", MotFileKind::kResult);
     EXPECT_EQ(f.rows[0].box.left, std::strtod(text, nullptr)) << text;

@@ -138,7 +138,8 @@ TEST(BaseMotionTest, WaypointYawIsContinuousAndFollowsTravel) {
     // the yaw rate is the derivative of the yaw
     const double rate = BaseVelocityAt(spec, t).yaw_rate;
     ASSERT_NEAR((BasePoseAt(spec, t + 1e-6).yaw - BasePoseAt(spec, t - 1e-6).yaw) / 2e-6, rate,
-                1e-3) << "t = " << t;
+                1e-3)
+        << "t = " << t;
     previous = pose.yaw;
   }
   EXPECT_NEAR(BasePoseAt(spec, 2.0 * lap + 1.0).yaw, 4.0 * M_PI, 1e-9);

@@ -35,8 +35,9 @@ TEST(RobotModelTest, DefaultRobotHasFourCamerasOnePerSide) {
     EXPECT_NEAR(yaw, yaw_deg[i], 1e-9);
     EXPECT_NEAR(camera.X_BC.linear().col(2).z(), 1.0, 1e-12);
     // the camera sits on its forward axis from the mast, so it looks away from the robot
-    EXPECT_NEAR(camera.X_BC.translation().head<2>().normalized().dot(
-                    camera.X_BC.linear().col(0).head<2>()), 1.0, 1e-12);
+    EXPECT_NEAR(
+        camera.X_BC.translation().head<2>().normalized().dot(camera.X_BC.linear().col(0).head<2>()),
+        1.0, 1e-12);
     EXPECT_EQ(camera.width, 640);
     EXPECT_EQ(camera.height, 480);
     EXPECT_DOUBLE_EQ(camera.rate_hz, 30.0);
@@ -87,19 +88,26 @@ TEST(RobotModelTest, EmbeddedUrdfIsTheSourceFile) {
 
 // a one-camera robot with the sensor element's parts replaceable
 std::string TestUrdf(const std::string& parent_link = "cam_link",
-                     const std::string& image = "width=\"640\" height=\"480\" format=\"R8G8B8\" "
-                                                "hfov=\"1.5708\" near=\"0.05\" far=\"30\"",
+                     const std::string& image =
+                         "width=\"640\" height=\"480\" format=\"R8G8B8\" "
+                         "hfov=\"1.5708\" near=\"0.05\" far=\"30\"",
                      const std::string& joint_parent = "base") {
   return "<robot name=\"tiny\">\n"
          "  <link name=\"base\"/>\n"
          "  <link name=\"cam_link\"/>\n"
          "  <joint name=\"cam_joint\" type=\"fixed\">\n"
-         "    <parent link=\"" + joint_parent + "\"/><child link=\"cam_link\"/>\n"
+         "    <parent link=\"" +
+         joint_parent +
+         "\"/><child link=\"cam_link\"/>\n"
          "    <origin xyz=\"0.1 0 1\" rpy=\"0 0 0\"/>\n"
          "  </joint>\n"
-         "  <sensor name=\"cam_x\" parent_link_name=\"" + parent_link + "\">\n"
+         "  <sensor name=\"cam_x\" parent_link_name=\"" +
+         parent_link +
+         "\">\n"
          "    <origin xyz=\"0 0 0\" rpy=\"-1.5707963267948966 0 -1.5707963267948966\"/>\n"
-         "    <camera><image " + image + "/></camera>\n"
+         "    <camera><image " +
+         image +
+         "/></camera>\n"
          "  </sensor>\n"
          "</robot>\n";
 }
@@ -128,33 +136,39 @@ TEST(RobotModelTest, SensorOnAMissingLinkNamesTheSensor) {
 }
 
 TEST(RobotModelTest, ZeroImageSizeIsRejected) {
-  EXPECT_EQ(LoadError(TestUrdf("cam_link", "width=\"0\" height=\"480\" format=\"R8G8B8\" "
-                                           "hfov=\"1.5708\" near=\"0.05\" far=\"30\"")),
+  EXPECT_EQ(LoadError(TestUrdf("cam_link",
+                               "width=\"0\" height=\"480\" format=\"R8G8B8\" "
+                               "hfov=\"1.5708\" near=\"0.05\" far=\"30\"")),
             "tiny.urdf:10: sensor \"cam_x\": image width must be a positive integer (px), got "
             "\"0\"");
-  EXPECT_NE(LoadError(TestUrdf("cam_link", "width=\"640\" height=\"-5\" format=\"R8G8B8\" "
-                                           "hfov=\"1.5708\" near=\"0.05\" far=\"30\""))
+  EXPECT_NE(LoadError(TestUrdf("cam_link",
+                               "width=\"640\" height=\"-5\" format=\"R8G8B8\" "
+                               "hfov=\"1.5708\" near=\"0.05\" far=\"30\""))
                 .find("image height must be a positive integer (px), got \"-5\""),
             std::string::npos);
 }
 
 TEST(RobotModelTest, FieldOfViewOutsideZeroToPiIsRejected) {
-  EXPECT_EQ(LoadError(TestUrdf("cam_link", "width=\"640\" height=\"480\" format=\"R8G8B8\" "
-                                           "hfov=\"0\" near=\"0.05\" far=\"30\"")),
+  EXPECT_EQ(LoadError(TestUrdf("cam_link",
+                               "width=\"640\" height=\"480\" format=\"R8G8B8\" "
+                               "hfov=\"0\" near=\"0.05\" far=\"30\"")),
             "tiny.urdf:10: sensor \"cam_x\": hfov must be in (0, pi) rad, got 0");
-  EXPECT_NE(LoadError(TestUrdf("cam_link", "width=\"640\" height=\"480\" format=\"R8G8B8\" "
-                                           "hfov=\"-1\" near=\"0.05\" far=\"30\""))
+  EXPECT_NE(LoadError(TestUrdf("cam_link",
+                               "width=\"640\" height=\"480\" format=\"R8G8B8\" "
+                               "hfov=\"-1\" near=\"0.05\" far=\"30\""))
                 .find("hfov must be in (0, pi) rad, got -1"),
             std::string::npos);
-  EXPECT_NE(LoadError(TestUrdf("cam_link", "width=\"640\" height=\"480\" format=\"R8G8B8\" "
-                                           "hfov=\"3.2\" near=\"0.05\" far=\"30\""))
+  EXPECT_NE(LoadError(TestUrdf("cam_link",
+                               "width=\"640\" height=\"480\" format=\"R8G8B8\" "
+                               "hfov=\"3.2\" near=\"0.05\" far=\"30\""))
                 .find("hfov must be in (0, pi) rad, got 3.2"),
             std::string::npos);
 }
 
 TEST(RobotModelTest, NearBeyondFarIsRejected) {
-  EXPECT_NE(LoadError(TestUrdf("cam_link", "width=\"640\" height=\"480\" format=\"R8G8B8\" "
-                                           "hfov=\"1.5\" near=\"30\" far=\"0.05\""))
+  EXPECT_NE(LoadError(TestUrdf("cam_link",
+                               "width=\"640\" height=\"480\" format=\"R8G8B8\" "
+                               "hfov=\"1.5\" near=\"30\" far=\"0.05\""))
                 .find("sensor \"cam_x\": near (30 m) must be less than far (0.05 m)"),
             std::string::npos);
 }
@@ -163,9 +177,10 @@ TEST(RobotModelTest, MissingCameraAttributesAreReportedWithUrdfdomsReason) {
   const std::string message =
       LoadError(TestUrdf("cam_link", "width=\"640\" height=\"480\" format=\"R8G8B8\""));
   EXPECT_NE(message.find("tiny.urdf:8: sensor \"cam_x\": not a valid camera sensor"),
-            std::string::npos) << message;
-  EXPECT_NE(message.find("urdfdom: Camera sensor needs an image hfov attribute"),
-            std::string::npos) << message;
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("urdfdom: Camera sensor needs an image hfov attribute"), std::string::npos)
+      << message;
 }
 
 TEST(RobotModelTest, JointWithUnknownParentNamesTheJoint) {

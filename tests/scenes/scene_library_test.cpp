@@ -24,9 +24,11 @@ using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 // wraps a scene in a minimal MJCF document and loads it; fails the test on a MuJoCo error
 ModelPtr LoadScene(const SceneDescription& scene) {
   const std::string xml = "<mujoco model=\"t\"><asset>\n" + scene.assets_mjcf +
-                          "</asset><worldbody>\n" + scene.worldbody_mjcf + "</worldbody></mujoco>\n";
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("ldtrack_scene_test_" + scene.name + "_" + std::to_string(::getpid()) + ".xml");
+                          "</asset><worldbody>\n" + scene.worldbody_mjcf +
+                          "</worldbody></mujoco>\n";
+  const auto path =
+      std::filesystem::temp_directory_path() /
+      ("ldtrack_scene_test_" + scene.name + "_" + std::to_string(::getpid()) + ".xml");
   std::ofstream(path) << xml;
   char error[1000] = "";
   mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
@@ -47,7 +49,8 @@ double DistanceToFootprint(const Footprint& f, double x, double y) {
 
 TEST(SceneLibrary, KnowsAllScenesSorted) {
   const std::vector<std::string> expected = {"conference_floor", "corridor", "dark_hallway",
-                                             "furniture_room", "lobby", "office", "poster_room"};
+                                             "furniture_room",   "lobby",    "office",
+                                             "poster_room"};
   EXPECT_EQ(SceneNames(), expected);
 }
 
@@ -70,7 +73,9 @@ TEST(SceneLibrary, FindRegionNamesSceneAndRegion) {
     FAIL() << "no exception";
   } catch (const InputError& e) {
     const std::string message = e.what();
-    EXPECT_EQ(message.rfind("scene \"corridor\" has no region \"roof\"; its regions: spawn_west, ", 0), 0u)
+    EXPECT_EQ(
+        message.rfind("scene \"corridor\" has no region \"roof\"; its regions: spawn_west, ", 0),
+        0u)
         << message;
   }
 }
@@ -125,8 +130,8 @@ TEST(SceneLibrary, RegionsLieInsideBoundsAndClearOfObstacles) {
       // a person (radius 0.3 m) fits at the region's centre
       const double cx = 0.5 * (r.min_x + r.max_x), cy = 0.5 * (r.min_y + r.max_y);
       for (const Footprint& f : scene.obstacles) {
-        EXPECT_GE(DistanceToFootprint(f, cx, cy), 0.3) << f.kind << " at " << f.center_x << ","
-                                                       << f.center_y;
+        EXPECT_GE(DistanceToFootprint(f, cx, cy), 0.3)
+            << f.kind << " at " << f.center_x << "," << f.center_y;
       }
     }
   }

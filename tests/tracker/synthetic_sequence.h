@@ -29,7 +29,8 @@ inline Box PersonBox(const LinearPerson& p, int frame) {
 inline std::vector<Detection> PeopleDetections(const std::vector<LinearPerson>& people, int frame,
                                                double score = 0.9) {
   std::vector<Detection> out;
-  for (const LinearPerson& p : people) out.push_back(Detection{PersonBox(p, frame), score, 1, p.embedding});
+  for (const LinearPerson& p : people)
+    out.push_back(Detection{PersonBox(p, frame), score, 1, p.embedding});
   return out;
 }
 

@@ -25,8 +25,11 @@ std::vector<std::vector<Detection>> MakeSequence(bool with_embeddings) {
   std::normal_distribution<float> normal(0.0f, 1.0f);
   std::vector<testing::LinearPerson> people;
   for (int k = 0; k < kPeople; ++k) {
-    testing::LinearPerson p{k + 1, Box{60.0 + 300.0 * (k % 5), 60.0 + 250.0 * (k / 5), 50, 120},
-                            speed(rng), speed(rng) * 0.3, {}};
+    testing::LinearPerson p{k + 1,
+                            Box{60.0 + 300.0 * (k % 5), 60.0 + 250.0 * (k / 5), 50, 120},
+                            speed(rng),
+                            speed(rng) * 0.3,
+                            {}};
     if (with_embeddings)
       for (int d = 0; d < 128; ++d) p.embedding.push_back(normal(rng));
     people.push_back(p);
@@ -57,12 +60,16 @@ void RunTracker(benchmark::State& state, const std::string& name, bool embedding
     in.frame_index = static_cast<int>(f++);
     benchmark::DoNotOptimize(tracker->Update(in));
   }
-  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                  benchmark::Counter::kIsRate);
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void BM_SortUpdate20(benchmark::State& state) { RunTracker(state, "sort", false); }
-void BM_ByteTrackUpdate20(benchmark::State& state) { RunTracker(state, "bytetrack", false); }
+void BM_SortUpdate20(benchmark::State& state) {
+  RunTracker(state, "sort", false);
+}
+void BM_ByteTrackUpdate20(benchmark::State& state) {
+  RunTracker(state, "bytetrack", false);
+}
 void BM_DeepSortUpdate20PrecomputedEmbeddings(benchmark::State& state) {
   RunTracker(state, "deepsort", true);
 }

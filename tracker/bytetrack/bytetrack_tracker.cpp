@@ -16,7 +16,9 @@ void ByteTrackConfig::Validate() const {
   }
 }
 
-ByteTracker::ByteTracker(const ByteTrackConfig& config) : config_(config) { config_.Validate(); }
+ByteTracker::ByteTracker(const ByteTrackConfig& config) : config_(config) {
+  config_.Validate();
+}
 
 void ByteTracker::Reset() {
   tracked_.clear();
@@ -142,8 +144,10 @@ void ByteTracker::SplitByScore(const std::vector<Detection>& detections, std::ve
     STrack s;
     s.box = d.box;
     s.score = d.score;
-    if (d.score > config_.track_thresh) high->push_back(s);
-    else if (d.score > config_.low_thresh && d.score < config_.track_thresh) low->push_back(s);
+    if (d.score > config_.track_thresh)
+      high->push_back(s);
+    else if (d.score > config_.low_thresh && d.score < config_.track_thresh)
+      low->push_back(s);
   }
 }
 
@@ -154,7 +158,8 @@ void ByteTracker::CollectPool(FrameWork* w, size_t num_high) {
   for (STrack& t : tracked_) w->all.push_back(t);
   for (STrack& t : lost_) w->all.push_back(t);
   w->n_tracked = static_cast<int>(tracked_.size());
-  for (int k = 0; k < w->n_tracked; ++k) (w->all[k].is_activated ? w->pool : w->unconfirmed).push_back(&w->all[k]);
+  for (int k = 0; k < w->n_tracked; ++k)
+    (w->all[k].is_activated ? w->pool : w->unconfirmed).push_back(&w->all[k]);
   std::set<int> pool_ids;
   for (STrack* t : w->pool) pool_ids.insert(t->id);
   for (size_t k = w->n_tracked; k < w->all.size(); ++k)
@@ -284,8 +289,10 @@ void ByteTracker::RemoveDuplicates(std::vector<STrack> tracked, std::vector<STra
         continue;
       const int time_p = tracked[p].frame_id - tracked[p].start_frame;
       const int time_q = lost[q].frame_id - lost[q].start_frame;
-      if (time_p > time_q) dup_lost.insert(q);
-      else dup_tracked.insert(p);
+      if (time_p > time_q)
+        dup_lost.insert(q);
+      else
+        dup_tracked.insert(p);
     }
   tracked_.clear();
   lost_.clear();

@@ -43,7 +43,7 @@ class ByteTracker : public Tracker {
     bool is_activated = false;
     TrackState state = TrackState::kNew;
     int id = 0;
-    int frame_id = 0;     // last frame it was updated
+    int frame_id = 0;  // last frame it was updated
     int start_frame = 0;
     int tracklet_len = 0;
   };
@@ -71,8 +71,9 @@ class ByteTracker : public Tracker {
   void SplitByScore(const std::vector<Detection>& detections, std::vector<STrack>* high,
                     std::vector<STrack>* low) const;
   void CollectPool(FrameWork* w, size_t num_high);
-  void ApplyMatches(const std::vector<std::pair<int, int>>& matches, const std::vector<STrack*>& tracks,
-                    const std::vector<STrack>& dets, FrameWork* w);
+  void ApplyMatches(const std::vector<std::pair<int, int>>& matches,
+                    const std::vector<STrack*>& tracks, const std::vector<STrack>& dets,
+                    FrameWork* w);
   std::vector<int> AssociateTracked(const std::vector<STrack>& high, const std::vector<STrack>& low,
                                     FrameWork* w);
   void AssociateUnconfirmed(const std::vector<STrack>& left, FrameWork* w);

@@ -70,7 +70,8 @@ Assignment SolveAssignment(const std::vector<double>& cost_in, int rows, int col
   if (transpose) {
     cost.resize(cost_in.size());
     for (int i = 0; i < rows; ++i)
-      for (int j = 0; j < cols; ++j) cost[static_cast<size_t>(j) * rows + i] = cost_in[i * cols + j];
+      for (int j = 0; j < cols; ++j)
+        cost[static_cast<size_t>(j) * rows + i] = cost_in[i * cols + j];
     std::swap(nr, nc);
   } else {
     cost = cost_in;
@@ -81,8 +82,8 @@ Assignment SolveAssignment(const std::vector<double>& cost_in, int rows, int col
   std::vector<char> sr(nr), sc(nc);
   for (int cur_row = 0; cur_row < nr; ++cur_row) {
     double min_val = 0.0;
-    const int sink =
-        AugmentingPath(nc, cost, u, v, path, row4col, shortest, cur_row, sr, sc, remaining, &min_val);
+    const int sink = AugmentingPath(nc, cost, u, v, path, row4col, shortest, cur_row, sr, sc,
+                                    remaining, &min_val);
     if (sink < 0) {
       if (feasible) *feasible = false;
       return {};

@@ -27,9 +27,9 @@ struct Track {
 
 /// Everything a tracker receives for one frame.
 struct FrameInput {
-  const cv::Mat* image = nullptr;    // BGR 8-bit image of the frame (not owned); may be null
-  std::vector<Detection> detections; // this frame's detections (may be empty)
-  int frame_index = 0;               // 0-based frame number within the sequence
+  const cv::Mat* image = nullptr;     // BGR 8-bit image of the frame (not owned); may be null
+  std::vector<Detection> detections;  // this frame's detections (may be empty)
+  int frame_index = 0;                // 0-based frame number within the sequence
 };
 
 }  // namespace ldt::tracker

@@ -24,10 +24,12 @@ struct DeepSortConfig {
   void VisitFields(Visitor& v) {
     v("max_cosine_distance", &max_cosine_distance, Closed(0, 2),
       "appearance gate: max cosine distance to a track's gallery");
-    v("gallery_budget", &gallery_budget, AtLeast(1), "appearance vectors kept per track (nn_budget)");
+    v("gallery_budget", &gallery_budget, AtLeast(1),
+      "appearance vectors kept per track (nn_budget)");
     v("max_iou_distance", &max_iou_distance, Closed(0, 1),
       "second stage: max 1 - IoU for unconfirmed / age-1 tracks");
-    v("max_age", &max_age, AtLeast(1), "frames a confirmed track survives unmatched (cascade depth)");
+    v("max_age", &max_age, AtLeast(1),
+      "frames a confirmed track survives unmatched (cascade depth)");
     v("n_init", &n_init, AtLeast(1), "consecutive hits before a tentative track is confirmed");
     v("gate_only_position", &gate_only_position, AnyValue(),
       "Mahalanobis gate on (x, y) only (chi2, 2 dof) instead of (x, y, a, h)");

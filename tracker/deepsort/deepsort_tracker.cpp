@@ -63,7 +63,9 @@ std::vector<size_t> NonMaxSuppression(const std::vector<const Detection*>& dets,
 
 }  // namespace
 
-void DeepSortConfig::Validate() const { ValidateFields(*this, "deepsort"); }
+void DeepSortConfig::Validate() const {
+  ValidateFields(*this, "deepsort");
+}
 
 DeepSortTracker::DeepSortTracker(const DeepSortConfig& config, std::unique_ptr<Embedder> embedder)
     : config_(config), embedder_(std::move(embedder)) {
@@ -129,8 +131,8 @@ std::vector<double> DeepSortTracker::GatedAppearanceCost(
     // nearest-neighbour cosine distance to the track's gallery: 1 - max_k <g_k, f>
     const auto it = gallery_.find(t.id);
     if (it != gallery_.end() && it->second.cols() > 0) {
-      LDT_CHECK(it->second.rows() == dim, "embedding size changed: " << it->second.rows()
-                                                                     << " vs " << dim);
+      LDT_CHECK(it->second.rows() == dim,
+                "embedding size changed: " << it->second.rows() << " vs " << dim);
       const Eigen::RowVectorXf best = (it->second.transpose() * features).colwise().maxCoeff();
       for (size_t c = 0; c < nc; ++c)
         cost[r * nc + c] = 1.0 - static_cast<double>(best(static_cast<Eigen::Index>(c)));
@@ -153,7 +155,8 @@ std::vector<double> DeepSortTracker::IoUCost(const std::vector<Candidate>& dets,
     const KalmanTrack& t = tracks_[track_indices[r]];
     if (t.time_since_update > 1) continue;
     const Box box = XyahToBox(t.gaussian.mean);
-    for (size_t c = 0; c < nc; ++c) cost[r * nc + c] = 1.0 - IoU(box, dets[detection_indices[c]].box);
+    for (size_t c = 0; c < nc; ++c)
+      cost[r * nc + c] = 1.0 - IoU(box, dets[detection_indices[c]].box);
   }
   return cost;
 }
@@ -258,7 +261,8 @@ void DeepSortTracker::Associate(const std::vector<Candidate>& dets, std::vector<
 // matched tracks are updated, missed ones marked (deleted when tentative or too old), and a new
 // track starts per free candidate
 void DeepSortTracker::ApplyMatches(const std::vector<Candidate>& dets, const Matches& matches,
-                                   const std::vector<int>& unmatched_tracks, const std::vector<int>& free_dets) {
+                                   const std::vector<int>& unmatched_tracks,
+                                   const std::vector<int>& free_dets) {
   for (const auto& [k, d] : matches) {
     KalmanTrack& t = tracks_[k];
     t.gaussian = filter_.Update(t.gaussian, dets[d].xyah);
@@ -282,10 +286,10 @@ void DeepSortTracker::ApplyMatches(const std::vector<Candidate>& dets, const Mat
     t.new_features.push_back(dets[d].feature);
     tracks_.push_back(std::move(t));
   }
-  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                               [](const KalmanTrack& t) { return t.state == TrackState::kDeleted; }),
-                tracks_.end());
-
+  tracks_.erase(
+      std::remove_if(tracks_.begin(), tracks_.end(),
+                     [](const KalmanTrack& t) { return t.state == TrackState::kDeleted; }),
+      tracks_.end());
 }
 
 // gallery update (partial_fit): confirmed tracks hand over their new features
@@ -311,7 +315,6 @@ void DeepSortTracker::UpdateGallery() {
     gallery[t.id] = std::move(g);
   }
   gallery_ = std::move(gallery);
-
 }
 
 }  // namespace ldt::tracker

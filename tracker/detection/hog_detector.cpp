@@ -12,7 +12,9 @@ struct HogDetector::Impl {
   cv::HOGDescriptor hog;
 };
 
-void HogDetectorConfig::Validate() const { ValidateFields(*this, "hog"); }
+void HogDetectorConfig::Validate() const {
+  ValidateFields(*this, "hog");
+}
 
 HogDetector::HogDetector(const HogDetectorConfig& config)
     : config_(config), impl_(std::make_unique<Impl>()) {

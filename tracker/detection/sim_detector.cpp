@@ -9,7 +9,9 @@
 namespace ldt::tracker {
 namespace {
 
-double Logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
+double Logistic(double x) {
+  return 1.0 / (1.0 + std::exp(-x));
+}
 
 uint64_t SplitMix64(uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
@@ -63,7 +65,9 @@ void SimDetectorConfig::Validate() const {
   }
 }
 
-SimDetector::SimDetector(const SimDetectorConfig& config) : config_(config) { config_.Validate(); }
+SimDetector::SimDetector(const SimDetectorConfig& config) : config_(config) {
+  config_.Validate();
+}
 
 double SimDetector::ImageQuality(const GroundTruthObject& object, double lighting) const {
   const SimDetectorConfig& c = config_;
@@ -89,8 +93,9 @@ std::vector<Detection> SimDetector::Detect(const SimFrame& frame) const {
 
   // true detections: miss, box regression toward the visible part, jitter, score
   for (const GroundTruthObject& object : frame.objects) {
-    std::mt19937_64 rng(MixSeed(c.seed, frame.frame_index, camera,
-                                SplitMix64(static_cast<uint64_t>(static_cast<uint32_t>(object.id)))));
+    std::mt19937_64 rng(
+        MixSeed(c.seed, frame.frame_index, camera,
+                SplitMix64(static_cast<uint64_t>(static_cast<uint32_t>(object.id)))));
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
     std::normal_distribution<double> normal(0.0, 1.0);
     const double p = DetectionProbability(object, lighting);
@@ -100,16 +105,17 @@ std::vector<Detection> SimDetector::Detect(const SimFrame& frame) const {
       const double t =
           c.visible_pull_max * (c.visible_pull_start - object.visibility) / c.visible_pull_start;
       const Box& v = object.visible_box;
-      base = Box::FromCorners(base.left + t * (v.left - base.left), base.top + t * (v.top - base.top),
-                              base.Right() + t * (v.Right() - base.Right()),
-                              base.Bottom() + t * (v.Bottom() - base.Bottom()));
+      base =
+          Box::FromCorners(base.left + t * (v.left - base.left), base.top + t * (v.top - base.top),
+                           base.Right() + t * (v.Right() - base.Right()),
+                           base.Bottom() + t * (v.Bottom() - base.Bottom()));
     }
     const double cx = base.CenterX() + c.position_sigma * base.width * normal(rng);
     const double cy = base.CenterY() + c.position_sigma * base.height * normal(rng);
     const double w = base.width * std::max(0.5, 1.0 + c.size_sigma * normal(rng));
     const double h = base.height * std::max(0.5, 1.0 + c.size_sigma * normal(rng));
-    const Box box = ClipToImage(Box{cx - w / 2, cy - h / 2, w, h}, frame.image_width,
-                                frame.image_height);
+    const Box box =
+        ClipToImage(Box{cx - w / 2, cy - h / 2, w, h}, frame.image_width, frame.image_height);
     const double quality = std::clamp(object.visibility, 0.0, 1.0) * ImageQuality(object, lighting);
     const double q = Beta(rng, 1.0 + c.true_score_concentration * quality, c.true_score_beta);
     if (box.width < 1.0 || box.height < 1.0) continue;
@@ -120,8 +126,7 @@ std::vector<Detection> SimDetector::Detect(const SimFrame& frame) const {
   std::mt19937_64 rng(MixSeed(c.seed, frame.frame_index, camera, 0xf00dULL));
   std::poisson_distribution<int> count(c.false_positives_per_frame);
   const int n_fp = c.false_positives_per_frame > 0.0 ? count(rng) : 0;
-  const double max_h =
-      std::max(c.fp_min_height_px, c.fp_max_height_fraction * frame.image_height);
+  const double max_h = std::max(c.fp_min_height_px, c.fp_max_height_fraction * frame.image_height);
   for (int k = 0; k < n_fp; ++k) {
     std::uniform_real_distribution<double> height(c.fp_min_height_px, max_h);
     std::uniform_real_distribution<double> aspect(c.fp_min_aspect, c.fp_max_aspect);

@@ -2,11 +2,14 @@
 // SimDetector: detections made from the simulator's ground truth through a seeded error model that
 // imitates a class-level person detector (a YOLOX / Faster R-CNN trained on MOT17, as the public
 // detections of MOT17 and ByteTrack's inputs) rather than a perfect oracle:
-//  - misses: p(detect) = p_max * S((vis - vis_mid) / vis_scale) * S((h - height_mid) / height_scale)
+//  - misses: p(detect) = p_max * S((vis - vis_mid) / vis_scale) * S((h - height_mid) /
+//  height_scale)
 //            * I, S the logistic function and I the image term: what the final camera image shows
 //            of the person (after exposure, gain noise, motion blur and JPEG; measured by the
-//            simulator over the person's segmented pixels, see sim/ground_truth/image_appearance.h):
-//              I = S((C - contrast_mid) / contrast_scale) * S((C / max(N, noise_floor) - snr_mid) / snr_scale)
+//            simulator over the person's segmented pixels, see
+//            sim/ground_truth/image_appearance.h):
+//              I = S((C - contrast_mid) / contrast_scale) * S((C / max(N, noise_floor) - snr_mid) /
+//              snr_scale)
 //            with C the person's RMS contrast against the surrounding background and N the image
 //            noise sigma (grey levels). The scene's nominal light level plays no part: a dark scene
 //            that the auto-exposure brightens is detected like a lit one, a scene left dark (low
@@ -59,12 +62,12 @@ struct GroundTruthObject {
 /// One camera frame of ground truth.
 struct SimFrame {
   std::vector<GroundTruthObject> objects;
-  double lighting = 1.0;    // nominal scene brightness in [0, 1] (1 = well lit, 0 = dark); used
-                            // only for objects without an image measurement
-  int frame_index = 0;      // 0-based
-  std::string camera;       // camera name; part of the seed
-  int image_width = 640;    // px
-  int image_height = 480;   // px
+  double lighting = 1.0;   // nominal scene brightness in [0, 1] (1 = well lit, 0 = dark); used
+                           // only for objects without an image measurement
+  int frame_index = 0;     // 0-based
+  std::string camera;      // camera name; part of the seed
+  int image_width = 640;   // px
+  int image_height = 480;  // px
 };
 
 struct SimDetectorConfig {
@@ -105,11 +108,13 @@ struct SimDetectorConfig {
     v("height_mid_px", &height_mid_px, AnyValue(), "logistic midpoint in box height (px)");
     v("height_scale_px", &height_scale_px, Above(0), "logistic scale in box height (px)");
     v("lighting_mid", &lighting_mid, AnyValue(),
-      "logistic midpoint in frame lighting (the fallback for objects without an image measurement)");
+      "logistic midpoint in frame lighting (the fallback for objects without an image "
+      "measurement)");
     v("lighting_scale", &lighting_scale, Above(0), "logistic scale in frame lighting");
     v("contrast_mid", &contrast_mid, AtLeast(0),
       "logistic midpoint in the person's image contrast (grey levels, 0-255)");
-    v("contrast_scale", &contrast_scale, Above(0), "logistic scale in image contrast (grey levels)");
+    v("contrast_scale", &contrast_scale, Above(0),
+      "logistic scale in image contrast (grey levels)");
     v("snr_mid", &snr_mid, AtLeast(0), "logistic midpoint in contrast / noise sigma");
     v("snr_scale", &snr_scale, Above(0), "logistic scale in contrast / noise sigma");
     v("noise_floor", &noise_floor, Above(0),

@@ -14,9 +14,13 @@
 
 namespace ldt::tracker {
 
-bool TrackerNeedsImages(const std::string& name) { return name == "deepsort" || name == "ldtrack"; }
+bool TrackerNeedsImages(const std::string& name) {
+  return name == "deepsort" || name == "ldtrack";
+}
 
-std::vector<std::string> TrackerNames() { return {"sort", "deepsort", "bytetrack", "ldtrack"}; }
+std::vector<std::string> TrackerNames() {
+  return {"sort", "deepsort", "bytetrack", "ldtrack"};
+}
 
 std::unique_ptr<Tracker> MakeTracker(const std::string& name, const TrackerConfigs& configs) {
   if (name == "sort") return std::make_unique<SortTracker>(configs.sort);
@@ -29,7 +33,8 @@ std::unique_ptr<Tracker> MakeTracker(const std::string& name, const TrackerConfi
   if (name == "ldtrack") {
     const std::filesystem::path weights = ldtrack::WeightsOrDefault(configs.ldtrack_weights);
     if (!std::filesystem::exists(weights))
-      throw InputError(weights.string() + ": LDTrack weights not found (train them with `ldtrack train`)");
+      throw InputError(weights.string() +
+                       ": LDTrack weights not found (train them with `ldtrack train`)");
     return std::make_unique<ldtrack::LdTracker>(weights, ComputeDevice(), configs.ldtrack_seed,
                                                 &configs.ldtrack);
   }

@@ -2,14 +2,15 @@
 // SORT's constant-velocity Kalman filter (Bewley et al. 2016) on the state
 // (u, v, s, r, du, dv, ds): box centre u, v in px, area s in px^2, aspect ratio r = w / h, and the
 // per-frame rates of u, v, s (r is constant). Noise settings are sort.py's (filterpy):
-// R = diag(1, 1, 10, 10), P0 = diag(10, 10, 10, 10, 1e4, 1e4, 1e4), Q = diag(1, 1, 1, 1, 1e-2, 1e-2, 1e-4).
+// R = diag(1, 1, 10, 10), P0 = diag(10, 10, 10, 10, 1e4, 1e4, 1e4), Q = diag(1, 1, 1, 1, 1e-2,
+// 1e-2, 1e-4).
 #include <Eigen/Core>
 
 #include "tracker/core/box.h"
 
 namespace ldt::tracker {
 
-using SortState = Eigen::Matrix<double, 7, 1>;        // (u, v, s, r, du, dv, ds)
+using SortState = Eigen::Matrix<double, 7, 1>;  // (u, v, s, r, du, dv, ds)
 using SortCovariance = Eigen::Matrix<double, 7, 7>;
 using SortMeasurement = Eigen::Matrix<double, 4, 1>;  // (u, v, s, r)
 

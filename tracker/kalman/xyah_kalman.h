@@ -10,7 +10,7 @@
 
 namespace ldt::tracker {
 
-using XyahMean = Eigen::Matrix<double, 8, 1>;         // (x, y, a, h, vx, vy, va, vh)
+using XyahMean = Eigen::Matrix<double, 8, 1>;  // (x, y, a, h, vx, vy, va, vh)
 using XyahCovariance = Eigen::Matrix<double, 8, 8>;
 using XyahMeasurement = Eigen::Matrix<double, 4, 1>;  // (x, y, a, h)
 using XyahMeasurementCovariance = Eigen::Matrix<double, 4, 4>;

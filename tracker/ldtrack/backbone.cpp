@@ -39,8 +39,9 @@ torch::Tensor BasicBlockImpl::forward(const torch::Tensor& x) {
 
 ResNet18Impl::ResNet18Impl(const std::vector<int>& widths, int levels)
     : widths_(widths), levels_(levels) {
-  stem_conv_ = register_module("stem_conv", torch::nn::Conv2d(torch::nn::Conv2dOptions(
-                                                 3, widths[0], 7).stride(2).padding(3).bias(false)));
+  stem_conv_ = register_module(
+      "stem_conv", torch::nn::Conv2d(
+                       torch::nn::Conv2dOptions(3, widths[0], 7).stride(2).padding(3).bias(false)));
   stem_norm_ = register_module("stem_norm", Norm(widths[0]));
   torch::nn::init::kaiming_normal_(stem_conv_->weight, 0.0, torch::kFanOut, torch::kReLU);
   int in = widths[0];

@@ -42,7 +42,9 @@ torch::Tensor PairwiseGiou(const torch::Tensor& a, const torch::Tensor& b) {
   return Giou(a.unsqueeze(1), b.unsqueeze(0));
 }
 
-torch::Tensor ElementwiseGiou(const torch::Tensor& a, const torch::Tensor& b) { return Giou(a, b); }
+torch::Tensor ElementwiseGiou(const torch::Tensor& a, const torch::Tensor& b) {
+  return Giou(a, b);
+}
 
 torch::Tensor InverseSigmoid(const torch::Tensor& x, double eps) {
   auto y = x.clamp(eps, 1.0 - eps);

@@ -6,7 +6,8 @@
 namespace ldt::tracker::ldtrack {
 
 CentreHeatmapHeadImpl::CentreHeatmapHeadImpl(int dim) {
-  conv1_ = register_module("conv1", torch::nn::Conv2d(torch::nn::Conv2dOptions(dim, 64, 3).padding(1)));
+  conv1_ =
+      register_module("conv1", torch::nn::Conv2d(torch::nn::Conv2dOptions(dim, 64, 3).padding(1)));
   conv2_ = register_module("conv2", torch::nn::Conv2d(torch::nn::Conv2dOptions(64, 1, 1)));
   torch::NoGradGuard no_grad;
   conv2_->bias.fill_(-2.19);  // sigmoid(-2.19) = 0.1
@@ -18,13 +19,15 @@ torch::Tensor CentreHeatmapHeadImpl::forward(const torch::Tensor& features) {
 
 torch::Tensor FinestLevelMap(const Memory& memory) {
   const int64_t h = memory.shapes.front().height, w = memory.shapes.front().width;
-  return memory.tokens.narrow(1, 0, h * w).transpose(1, 2).reshape(
-      {memory.tokens.size(0), memory.tokens.size(2), h, w});
+  return memory.tokens.narrow(1, 0, h * w)
+      .transpose(1, 2)
+      .reshape({memory.tokens.size(0), memory.tokens.size(2), h, w});
 }
 
 int GaussianRadius(double height, double width, double min_overlap) {
   // CenterNet's gaussian_radius (the three cases: one corner inside, both inside, both outside)
-  const double a1 = 1.0, b1 = height + width, c1 = width * height * (1 - min_overlap) / (1 + min_overlap);
+  const double a1 = 1.0, b1 = height + width,
+               c1 = width * height * (1 - min_overlap) / (1 + min_overlap);
   const double r1 = (b1 + std::sqrt(b1 * b1 - 4 * a1 * c1)) / 2;
   const double a2 = 4.0, b2 = 2 * (height + width), c2 = (1 - min_overlap) * width * height;
   const double r2 = (b2 + std::sqrt(b2 * b2 - 4 * a2 * c2)) / 2;

@@ -19,7 +19,9 @@ void Require(bool ok, const std::string& field, const std::string& reason) {
 template <class Section>
 nlohmann::json FieldsToJson(const Section& section) {
   nlohmann::json out = nlohmann::json::object();
-  auto write = [&out](const char* name, const auto* field, const Limits&, const char*) { out[name] = *field; };
+  auto write = [&out](const char* name, const auto* field, const Limits&, const char*) {
+    out[name] = *field;
+  };
   const_cast<Section&>(section).VisitFields(write);  // the writer only reads
   return out;
 }
@@ -40,8 +42,9 @@ void LdTrackConfig::Validate() const {
   ValidateFields(model, "ldtrack config: model");
   const ModelConfig& m = model;
   Require(m.backbone_widths.size() == 4, "model.backbone_widths", "needs 4 stage widths");
-  for (int w : m.backbone_widths) Require(w > 0 && w % 8 == 0, "model.backbone_widths",
-                                          "each width must be a positive multiple of 8");
+  for (int w : m.backbone_widths)
+    Require(w > 0 && w % 8 == 0, "model.backbone_widths",
+            "each width must be a positive multiple of 8");
   Require(m.encoded_levels <= m.feature_levels, "model.encoded_levels",
           "must be 0 (all) .. feature_levels");
   Require(m.hidden_dim % 4 == 0, "model.hidden_dim", "must be a positive multiple of 4");
@@ -93,7 +96,9 @@ using Optional = std::optional<T>;
 
 bool TrackManagementOverrides::Any() const {
   bool any = false;
-  auto visit = [&](const char*, const auto* field, const Limits&, const char*) { any = any || field->has_value(); };
+  auto visit = [&](const char*, const auto* field, const Limits&, const char*) {
+    any = any || field->has_value();
+  };
   const_cast<TrackManagementOverrides&>(*this).VisitFields(visit);  // the walk only reads
   return any;
 }
@@ -156,9 +161,9 @@ nlohmann::json ToJson(const LdTrackConfig& c) {
 }
 
 const std::vector<std::string>& ResumableTrainOptions() {
-  static const std::vector<std::string> names{"steps",        "lr",        "lr_backbone",
-                                              "lr_drop_step", "lr_drop_factor", "log_every",
-                                              "checkpoint_every", "high_noise_fraction"};
+  static const std::vector<std::string> names{
+      "steps",          "lr",        "lr_backbone",      "lr_drop_step",
+      "lr_drop_factor", "log_every", "checkpoint_every", "high_noise_fraction"};
   return names;
 }
 

@@ -8,11 +8,12 @@ namespace ldt::tracker::ldtrack {
 
 namespace F = torch::nn::functional;
 
-torch::Tensor DeformableAttentionCore(const torch::Tensor& value, const std::vector<LevelShape>& shapes,
-                                      const torch::Tensor& locations, const torch::Tensor& weights) {
+torch::Tensor DeformableAttentionCore(const torch::Tensor& value,
+                                      const std::vector<LevelShape>& shapes,
+                                      const torch::Tensor& locations,
+                                      const torch::Tensor& weights) {
   const int64_t batch = value.size(0), heads = value.size(2), head_dim = value.size(3);
-  const int64_t queries = locations.size(1), levels = locations.size(3),
-                points = locations.size(4);
+  const int64_t queries = locations.size(1), levels = locations.size(3), points = locations.size(4);
   LDT_CHECK(levels == static_cast<int64_t>(shapes.size()), "levels " << levels);
   // grid_sample wants [-1, 1] with -1 the left edge of the left pixel (align_corners = false)
   auto grids = 2.0 * locations - 1.0;
@@ -21,8 +22,10 @@ torch::Tensor DeformableAttentionCore(const torch::Tensor& value, const std::vec
   for (int64_t l = 0; l < levels; ++l) {
     const int64_t h = shapes[l].height, w = shapes[l].width;
     // [B, HW, M, Dh] -> [B * M, Dh, H, W]
-    auto level_value = value.narrow(1, start, h * w).flatten(2).transpose(1, 2).reshape(
-        {batch * heads, head_dim, h, w});
+    auto level_value = value.narrow(1, start, h * w)
+                           .flatten(2)
+                           .transpose(1, 2)
+                           .reshape({batch * heads, head_dim, h, w});
     // [B, Lq, M, P, 2] -> [B * M, 1, Lq * P, 2]: one row of sample points per head, so that
     // grid_sample's CPU kernel vectorises over all Lq * P points (a [Lq, P] grid gives it rows of
     // only P points; the values are the same, each point is sampled independently)
@@ -38,7 +41,11 @@ torch::Tensor DeformableAttentionCore(const torch::Tensor& value, const std::vec
   LDT_CHECK(start == value.size(1), "value has " << value.size(1) << " tokens, shapes " << start);
   auto stacked = torch::stack(samples, -2).flatten(-2);  // [B * M, Dh, Lq, L * P]
   auto w = weights.transpose(1, 2).reshape({batch * heads, 1, queries, levels * points});
-  return (stacked * w).sum(-1).view({batch, heads * head_dim, queries}).transpose(1, 2).contiguous();
+  return (stacked * w)
+      .sum(-1)
+      .view({batch, heads * head_dim, queries})
+      .transpose(1, 2)
+      .contiguous();
 }
 
 torch::Tensor TokenReferencePoints(const std::vector<LevelShape>& shapes) {
@@ -54,10 +61,10 @@ torch::Tensor TokenReferencePoints(const std::vector<LevelShape>& shapes) {
 
 DeformableAttentionImpl::DeformableAttentionImpl(int dim, int levels, int heads, int points)
     : dim_(dim), levels_(levels), heads_(heads), points_(points) {
-  sampling_offsets = register_module("sampling_offsets",
-                                     torch::nn::Linear(dim, heads * levels * points * 2));
-  attention_weights = register_module("attention_weights",
-                                      torch::nn::Linear(dim, heads * levels * points));
+  sampling_offsets =
+      register_module("sampling_offsets", torch::nn::Linear(dim, heads * levels * points * 2));
+  attention_weights =
+      register_module("attention_weights", torch::nn::Linear(dim, heads * levels * points));
   value_proj = register_module("value_proj", torch::nn::Linear(dim, dim));
   output_proj = register_module("output_proj", torch::nn::Linear(dim, dim));
   // Deformable DETR's initialisation: offsets start on rays in `heads` directions, point p at
@@ -85,9 +92,9 @@ torch::Tensor DeformableAttentionImpl::forward(const torch::Tensor& query,
   const int64_t batch = query.size(0), queries = query.size(1), tokens = input.size(1);
   auto value = value_proj(input).view({batch, tokens, heads_, dim_ / heads_});
   auto offsets = sampling_offsets(query).view({batch, queries, heads_, levels_, points_, 2});
-  auto weights = torch::softmax(
-      attention_weights(query).view({batch, queries, heads_, levels_ * points_}), -1)
-                     .view({batch, queries, heads_, levels_, points_});
+  auto weights =
+      torch::softmax(attention_weights(query).view({batch, queries, heads_, levels_ * points_}), -1)
+          .view({batch, queries, heads_, levels_, points_});
   torch::Tensor locations;
   if (reference.size(-1) == 2) {
     std::vector<float> norm;

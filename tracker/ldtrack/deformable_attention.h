@@ -19,7 +19,8 @@ struct LevelShape {
 /// locations [B, Lq, M, L, P, 2] as (x, y) in [0, 1] of each level (0 = left/top edge of the map);
 /// weights [B, Lq, M, L, P]. Returns [B, Lq, M * Dh]: sum over levels and points of weight times
 /// the bilinearly interpolated value (zero outside the map).
-torch::Tensor DeformableAttentionCore(const torch::Tensor& value, const std::vector<LevelShape>& shapes,
+torch::Tensor DeformableAttentionCore(const torch::Tensor& value,
+                                      const std::vector<LevelShape>& shapes,
                                       const torch::Tensor& locations, const torch::Tensor& weights);
 
 /// Reference points of every token of every level: [S, 2] (x, y) pixel centres in [0, 1].

@@ -21,7 +21,8 @@ CosineSchedule::CosineSchedule(int steps) {
   }
 }
 
-torch::Tensor CosineSchedule::QSample(const torch::Tensor& x0, int s, const torch::Tensor& noise) const {
+torch::Tensor CosineSchedule::QSample(const torch::Tensor& x0, int s,
+                                      const torch::Tensor& noise) const {
   const double a = AlphaBar(s);
   return std::sqrt(a) * x0 + std::sqrt(1.0 - a) * noise;
 }
@@ -38,8 +39,8 @@ std::vector<std::pair<int, int>> CosineSchedule::SamplingPairs(int sampling_step
   std::vector<int> times;
   const int total = Steps();
   for (int i = sampling_steps; i >= 0; --i) {
-    times.push_back(static_cast<int>(std::floor(-1.0 + (total) * static_cast<double>(i) /
-                                                           sampling_steps)));
+    times.push_back(
+        static_cast<int>(std::floor(-1.0 + (total) * static_cast<double>(i) / sampling_steps)));
   }
   // times[0] == total - 1, times.back() == -1
   std::vector<std::pair<int, int>> pairs;

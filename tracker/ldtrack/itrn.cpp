@@ -18,9 +18,10 @@ torch::Tensor TimestepEmbedding(const torch::Tensor& t, int dim) {
 DecoderLayerImpl::DecoderLayerImpl(const ModelConfig& c) {
   const int d = c.hidden_dim;
   self_attention_ = register_module(
-      "self_attention", torch::nn::MultiheadAttention(torch::nn::MultiheadAttentionOptions(d, c.num_heads)));
-  cross_attention_ = register_module("cross_attention",
-                                     DeformableAttention(d, c.feature_levels, c.num_heads, c.num_points));
+      "self_attention",
+      torch::nn::MultiheadAttention(torch::nn::MultiheadAttentionOptions(d, c.num_heads)));
+  cross_attention_ = register_module(
+      "cross_attention", DeformableAttention(d, c.feature_levels, c.num_heads, c.num_points));
   norm1_ = register_module("norm1", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d})));
   norm2_ = register_module("norm2", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d})));
   norm3_ = register_module("norm3", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d})));
@@ -29,12 +30,14 @@ DecoderLayerImpl::DecoderLayerImpl(const ModelConfig& c) {
   time_scale_shift_ = register_module("time_scale_shift", torch::nn::Linear(4 * d, 2 * d));
 }
 
-torch::Tensor DecoderLayerImpl::forward(const torch::Tensor& queries, const torch::Tensor& query_pos,
+torch::Tensor DecoderLayerImpl::forward(const torch::Tensor& queries,
+                                        const torch::Tensor& query_pos,
                                         const torch::Tensor& reference, const Memory& memory,
                                         const torch::Tensor& time) {
   // self-attention among box and track queries (MultiheadAttention wants [N, B, D])
   auto qk = (queries + query_pos).transpose(0, 1);
-  auto attended = std::get<0>(self_attention_->forward(qk, qk, queries.transpose(0, 1), torch::Tensor(), false));
+  auto attended = std::get<0>(
+      self_attention_->forward(qk, qk, queries.transpose(0, 1), torch::Tensor(), false));
   auto x = norm1_(queries + attended.transpose(0, 1));
   // deformable cross-attention to H_T around each reference box
   x = norm2_(x + cross_attention_(x + query_pos, reference, memory.tokens, memory.shapes));
@@ -70,12 +73,12 @@ ItrnImpl::ItrnImpl(const ModelConfig& c) : dim_(c.hidden_dim) {
     }
     box_heads_->push_back(box_head);
   }
-  time_mlp_ = register_module("time_mlp", torch::nn::Sequential(torch::nn::Linear(d, 4 * d),
-                                                                 torch::nn::GELU(),
-                                                                 torch::nn::Linear(4 * d, 4 * d)));
-  query_pos_mlp_ = register_module("query_pos_mlp",
-                                   torch::nn::Sequential(torch::nn::Linear(d, d), torch::nn::ReLU(),
-                                                         torch::nn::Linear(d, d)));
+  time_mlp_ = register_module("time_mlp",
+                              torch::nn::Sequential(torch::nn::Linear(d, 4 * d), torch::nn::GELU(),
+                                                    torch::nn::Linear(4 * d, 4 * d)));
+  query_pos_mlp_ = register_module(
+      "query_pos_mlp",
+      torch::nn::Sequential(torch::nn::Linear(d, d), torch::nn::ReLU(), torch::nn::Linear(d, d)));
 }
 
 DecoderOutput ItrnImpl::forward(const torch::Tensor& queries, const torch::Tensor& reference,

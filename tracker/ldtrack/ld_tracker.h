@@ -47,7 +47,8 @@ class LdTracker : public Tracker {
   /// the tracks, so a tuning run can compute it once per frame and reuse it for every threshold.
   Memory Encode(const cv::Mat& image);
   /// Infer from an encoded frame of a `width` x `height` px image (identical outputs to Infer).
-  FrameOutputs InferFromMemory(const Memory& memory, int width, int height, const std::vector<TrackQuery>& queries);
+  FrameOutputs InferFromMemory(const Memory& memory, int width, int height,
+                               const std::vector<TrackQuery>& queries);
   /// Update from an encoded frame (identical tracks to Update on the image it came from).
   std::vector<Track> UpdateFromMemory(const Memory& memory, int width, int height);
 

@@ -32,7 +32,8 @@ MotSequence LoadMotSequence(const fs::path& folder) {
   seq.height = info.RequireHeight();
   seq.length = info.seq_length;
   // the persons to learn: class 1 rows with conf != 0 (distractors and ignored rows left out)
-  const mot::MotFile gt = mot::ReadMotFile(mot::GroundTruthPath(folder), mot::MotFileKind::kGroundTruth);
+  const mot::MotFile gt =
+      mot::ReadMotFile(mot::GroundTruthPath(folder), mot::MotFileKind::kGroundTruth);
   for (const mot::MotRow& row : gt.rows) {
     if (row.conf == 0.0 || row.object_class != mot::kPedestrianClass) continue;
     GtPerson p;
@@ -48,7 +49,8 @@ MotSequence LoadMotSequence(const fs::path& folder) {
 std::vector<MotSequence> FindMotSequences(const std::vector<fs::path>& roots) {
   std::vector<MotSequence> out;
   for (const fs::path& root : roots) {
-    for (const fs::path& dir : mot::FindSequenceFolders(root, {"gt/gt.txt"})) out.push_back(LoadMotSequence(dir));
+    for (const fs::path& dir : mot::FindSequenceFolders(root, {"gt/gt.txt"}))
+      out.push_back(LoadMotSequence(dir));
   }
   return out;
 }
@@ -58,13 +60,15 @@ TrainingFrame MakeTrainingFrame(const cv::Mat& bgr, const std::vector<GtPerson>&
                                 double contrast) {
   const ModelConfig& m = config.model;
   TrainingFrame frame;
-  frame.image = ImageToInput(bgr, m.input_width, m.input_height, ImageAugmentation{flip, brightness, contrast});
+  frame.image = ImageToInput(bgr, m.input_width, m.input_height,
+                             ImageAugmentation{flip, brightness, contrast});
   std::vector<float> boxes;
   const double w = bgr.cols, h = bgr.rows;
   for (const GtPerson& p : people) {
     if (p.visibility < config.train.min_visibility) continue;
     double x1 = std::clamp(p.box.left / w, 0.0, 1.0), x2 = std::clamp(p.box.Right() / w, 0.0, 1.0);
-    const double y1 = std::clamp(p.box.top / h, 0.0, 1.0), y2 = std::clamp(p.box.Bottom() / h, 0.0, 1.0);
+    const double y1 = std::clamp(p.box.top / h, 0.0, 1.0),
+                 y2 = std::clamp(p.box.Bottom() / h, 0.0, 1.0);
     if (x2 - x1 < 1e-3 || y2 - y1 < 1e-3) continue;
     if (flip) {
       const double nx1 = 1.0 - x2, nx2 = 1.0 - x1;
@@ -98,7 +102,8 @@ TrainingPair MotPairSource::Sample(std::mt19937_64& rng) {
   const int gap = std::uniform_int_distribution<int>(min_gap, max_gap)(rng);
   const int frame = std::uniform_int_distribution<int>(1 + gap, seq.length)(rng);
   const bool flip = c.horizontal_flip && std::uniform_int_distribution<int>(0, 1)(rng) == 1;
-  std::uniform_real_distribution<double> bright(1.0 - c.brightness_jitter, 1.0 + c.brightness_jitter);
+  std::uniform_real_distribution<double> bright(1.0 - c.brightness_jitter,
+                                                1.0 + c.brightness_jitter);
   std::uniform_real_distribution<double> contrast(1.0 - c.contrast_jitter, 1.0 + c.contrast_jitter);
   auto load = [&](int f) {
     cv::Mat img = cv::imread(seq.ImagePath(f).string(), cv::IMREAD_COLOR);
@@ -106,7 +111,8 @@ TrainingPair MotPairSource::Sample(std::mt19937_64& rng) {
     auto it = seq.frames.find(f);
     static const std::vector<GtPerson> kNone;
     const double b = bright(rng), ct = contrast(rng);
-    return MakeTrainingFrame(img, it == seq.frames.end() ? kNone : it->second, config_, flip, b, ct);
+    return MakeTrainingFrame(img, it == seq.frames.end() ? kNone : it->second, config_, flip, b,
+                             ct);
   };
   TrainingPair pair;
   pair.previous = load(frame - gap);
@@ -127,7 +133,8 @@ TrainingPair SyntheticPairSource::Sample(std::mt19937_64& rng) {
     const double x = u(rng) * (w - bw), y = u(rng) * (h - bh);
     const double dx = (u(rng) - 0.5) * 0.08 * w, dy = (u(rng) - 0.5) * 0.04 * h;
     prev.push_back({i + 1, Box{x, y, bw, bh}, 1.0});
-    cur.push_back({i + 1, Box{std::clamp(x + dx, 0.0, w - bw), std::clamp(y + dy, 0.0, h - bh), bw, bh},
+    cur.push_back({i + 1,
+                   Box{std::clamp(x + dx, 0.0, w - bw), std::clamp(y + dy, 0.0, h - bh), bw, bh},
                    1.0});
   }
   auto render = [&](const std::vector<GtPerson>& people) {
@@ -137,8 +144,9 @@ TrainingPair SyntheticPairSource::Sample(std::mt19937_64& rng) {
     img += noise;
     for (const GtPerson& p : people) {
       const cv::Scalar colour(150 + 100 * u(rng), 150 + 100 * u(rng), 150 + 100 * u(rng));
-      cv::rectangle(img, cv::Rect(static_cast<int>(p.box.left), static_cast<int>(p.box.top),
-                                  static_cast<int>(p.box.width), static_cast<int>(p.box.height)),
+      cv::rectangle(img,
+                    cv::Rect(static_cast<int>(p.box.left), static_cast<int>(p.box.top),
+                             static_cast<int>(p.box.width), static_cast<int>(p.box.height)),
                     colour, cv::FILLED);
     }
     return img;

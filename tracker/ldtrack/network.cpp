@@ -17,7 +17,9 @@ torch::Tensor LdTrackNetImpl::Preprocess(const cv::Mat& bgr, const torch::Device
   return ImageToInput(bgr, config_.input_width, config_.input_height).to(device);
 }
 
-Memory LdTrackNetImpl::Encode(const torch::Tensor& image) { return sfen(image); }
+Memory LdTrackNetImpl::Encode(const torch::Tensor& image) {
+  return sfen(image);
+}
 
 DecoderOutput LdTrackNetImpl::Decode(const Memory& memory, const torch::Tensor& noised_boxes,
                                      const TrackQueries& tracks, const torch::Tensor& t) {

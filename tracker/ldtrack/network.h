@@ -23,12 +23,12 @@ struct TrackQueries {
 /// Result of one frame: the last decoder layer's outputs for the N_bx box queries and the N_tk
 /// track queries.
 struct FramePrediction {
-  torch::Tensor box_scores;       // [N_bx] p(person)
-  torch::Tensor boxes;            // [N_bx, 4]
-  torch::Tensor box_embeddings;   // [N_bx, D]
-  torch::Tensor track_scores;     // [N_tk]
-  torch::Tensor track_boxes;      // [N_tk, 4]
-  torch::Tensor track_embeddings; // [N_tk, D]
+  torch::Tensor box_scores;        // [N_bx] p(person)
+  torch::Tensor boxes;             // [N_bx, 4]
+  torch::Tensor box_embeddings;    // [N_bx, D]
+  torch::Tensor track_scores;      // [N_tk]
+  torch::Tensor track_boxes;       // [N_tk, 4]
+  torch::Tensor track_embeddings;  // [N_tk, D]
 };
 
 class LdTrackNetImpl : public torch::nn::Module {
@@ -46,10 +46,12 @@ class LdTrackNetImpl : public torch::nn::Module {
                        const TrackQueries& tracks, const torch::Tensor& t);
   /// Inference for one frame (no gradients): x_S ~ N(0, I) from `rng`, DDIM steps S -> 0; the
   /// track queries take part in every step and their last outputs are returned.
-  FramePrediction Infer(const torch::Tensor& image, const TrackQueries& tracks, std::mt19937_64& rng);
+  FramePrediction Infer(const torch::Tensor& image, const TrackQueries& tracks,
+                        std::mt19937_64& rng);
   /// The same from an already encoded frame (Encode(image)): what a tuning run reuses when only
   /// the track-management thresholds change. Draws from `rng` exactly as Infer does.
-  FramePrediction InferFromMemory(const Memory& memory, const TrackQueries& tracks, std::mt19937_64& rng);
+  FramePrediction InferFromMemory(const Memory& memory, const TrackQueries& tracks,
+                                  std::mt19937_64& rng);
   /// Empty track queries on `device`.
   TrackQueries NoTracks(const torch::Device& device) const;
 

@@ -41,8 +41,10 @@ std::vector<int> MatchQueries(const torch::Tensor& logits, const torch::Tensor& 
   auto cost_class = (pos - neg).unsqueeze(0).expand({static_cast<int64_t>(rest.size()), n_box});
   auto cost_l1 = torch::cdist(gt, pred, 1.0);
   auto cost_giou = -PairwiseGiou(CxcywhToXyxy(gt), CxcywhToXyxy(pred));
-  auto cost = (config.cost_class * cost_class + config.cost_l1 * cost_l1 +
-               config.cost_giou * cost_giou).to(torch::kDouble).contiguous();
+  auto cost =
+      (config.cost_class * cost_class + config.cost_l1 * cost_l1 + config.cost_giou * cost_giou)
+          .to(torch::kDouble)
+          .contiguous();
   std::vector<double> flat(cost.data_ptr<double>(), cost.data_ptr<double>() + cost.numel());
   const Assignment pairs = SolveAssignment(flat, static_cast<int>(rest.size()), n_box);
   for (const auto& [row, col] : pairs) match[col] = static_cast<int>(rest[row]);
@@ -65,8 +67,7 @@ LossParts SetPredictionLoss(const torch::Tensor& logits, const torch::Tensor& bo
   // sigmoid focal loss over every query
   auto target = torch::tensor(labels).to(logits.device());
   auto p = torch::sigmoid(logits);
-  auto ce = torch::binary_cross_entropy_with_logits(logits, target, {}, {},
-                                                    at::Reduction::None);
+  auto ce = torch::binary_cross_entropy_with_logits(logits, target, {}, {}, at::Reduction::None);
   auto p_t = p * target + (1 - p) * (1 - target);
   auto alpha_t = config.focal_alpha * target + (1 - config.focal_alpha) * (1 - target);
   auto loss_class = (alpha_t * ce * (1 - p_t).pow(config.focal_gamma)).sum() / num_gt;
@@ -81,8 +82,8 @@ LossParts SetPredictionLoss(const torch::Tensor& logits, const torch::Tensor& bo
     loss_giou = (1 - ElementwiseGiou(CxcywhToXyxy(pred), CxcywhToXyxy(gt))).sum() / num_gt;
   }
   LossParts parts;
-  parts.total = config.cost_class * loss_class + config.cost_l1 * loss_l1 +
-                config.cost_giou * loss_giou;
+  parts.total =
+      config.cost_class * loss_class + config.cost_l1 * loss_l1 + config.cost_giou * loss_giou;
   parts.classification = loss_class.item<double>();
   parts.l1 = loss_l1.item<double>();
   parts.giou = loss_giou.item<double>();

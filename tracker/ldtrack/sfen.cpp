@@ -24,10 +24,12 @@ torch::Tensor SinePositionalEncoding(int64_t height, int64_t width, int dim) {
 }
 
 EncoderLayerImpl::EncoderLayerImpl(const ModelConfig& c) {
-  attention_ = register_module("attention", DeformableAttention(c.hidden_dim, c.feature_levels,
-                                                                c.num_heads, c.num_points));
-  norm1_ = register_module("norm1", torch::nn::LayerNorm(torch::nn::LayerNormOptions({c.hidden_dim})));
-  norm2_ = register_module("norm2", torch::nn::LayerNorm(torch::nn::LayerNormOptions({c.hidden_dim})));
+  attention_ = register_module(
+      "attention", DeformableAttention(c.hidden_dim, c.feature_levels, c.num_heads, c.num_points));
+  norm1_ =
+      register_module("norm1", torch::nn::LayerNorm(torch::nn::LayerNormOptions({c.hidden_dim})));
+  norm2_ =
+      register_module("norm2", torch::nn::LayerNorm(torch::nn::LayerNormOptions({c.hidden_dim})));
   ffn1_ = register_module("ffn1", torch::nn::Linear(c.hidden_dim, c.ffn_dim));
   ffn2_ = register_module("ffn2", torch::nn::Linear(c.ffn_dim, c.hidden_dim));
 }
@@ -36,7 +38,8 @@ torch::Tensor EncoderLayerImpl::forward(const torch::Tensor& tokens, const torch
                                         const torch::Tensor& reference,
                                         const std::vector<LevelShape>& shapes,
                                         const torch::Tensor& fixed) {
-  const torch::Tensor values = fixed.defined() && fixed.size(1) > 0 ? torch::cat({fixed, tokens}, 1) : tokens;
+  const torch::Tensor values =
+      fixed.defined() && fixed.size(1) > 0 ? torch::cat({fixed, tokens}, 1) : tokens;
   auto x = norm1_(tokens + attention_(tokens + pos, reference, values, shapes));
   return norm2_(x + ffn2_(torch::relu(ffn1_(x))));
 }
@@ -51,8 +54,8 @@ SfenImpl::SfenImpl(const ModelConfig& c) : dim_(c.hidden_dim), encoded_levels_(c
         torch::nn::GroupNorm(torch::nn::GroupNormOptions(groups, c.hidden_dim)));
     input_proj_.push_back(register_module("input_proj" + std::to_string(l), proj));
   }
-  level_embed_ = register_parameter("level_embed",
-                                    torch::randn({c.feature_levels, c.hidden_dim}) * 0.02);
+  level_embed_ =
+      register_parameter("level_embed", torch::randn({c.feature_levels, c.hidden_dim}) * 0.02);
   layers_ = register_module("layers", torch::nn::ModuleList());
   for (int i = 0; i < c.encoder_layers; ++i) layers_->push_back(EncoderLayer(c));
 }
@@ -67,7 +70,8 @@ Memory SfenImpl::forward(const torch::Tensor& image) {
     memory.shapes.push_back({h, w});
     tokens.push_back(projected.flatten(2).transpose(1, 2));
     positions.push_back((SinePositionalEncoding(h, w, dim_).to(image.device()) +
-                         level_embed_[static_cast<int64_t>(l)]).unsqueeze(0));
+                         level_embed_[static_cast<int64_t>(l)])
+                            .unsqueeze(0));
   }
   // the finest levels beyond encoded_levels are values only: [fixed ; encoded]
   const size_t fixed_levels =

@@ -17,8 +17,8 @@ torch::Tensor SinePositionalEncoding(int64_t height, int64_t width, int dim);
 
 /// Person feature embeddings of one image batch.
 struct Memory {
-  torch::Tensor tokens;             // [B, S, D] H_T
-  std::vector<LevelShape> shapes;   // per level token grid, finest first
+  torch::Tensor tokens;            // [B, S, D] H_T
+  std::vector<LevelShape> shapes;  // per level token grid, finest first
 };
 
 /// One encoder layer: deformable self-attention over all tokens, then an FFN (post-norm).

@@ -1,7 +1,7 @@
 #include "tracker/ldtrack/trainer.h"
 
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <sstream>
 
@@ -39,7 +39,8 @@ void CheckFinite(const DecoderOutput& out) {
     if (!torch::isfinite(out.logits[l]).all().item<bool>() ||
         !torch::isfinite(out.boxes[l]).all().item<bool>()) {
       throw TrainingDiverged(
-          "network outputs are not finite (NaN or inf); stopping, the last good checkpoint is kept");
+          "network outputs are not finite (NaN or inf); stopping, the last good checkpoint is "
+          "kept");
     }
   }
 }
@@ -81,11 +82,13 @@ Trainer::Trainer(const LdTrackConfig& config, const torch::Device& device)
   groups.emplace_back(backbone, std::make_unique<torch::optim::AdamWOptions>(
                                     torch::optim::AdamWOptions(config_.train.lr_backbone)
                                         .weight_decay(config_.train.weight_decay)));
-  groups.emplace_back(rest, std::make_unique<torch::optim::AdamWOptions>(
-                                torch::optim::AdamWOptions(config_.train.lr)
-                                    .weight_decay(config_.train.weight_decay)));
+  groups.emplace_back(
+      rest,
+      std::make_unique<torch::optim::AdamWOptions>(
+          torch::optim::AdamWOptions(config_.train.lr).weight_decay(config_.train.weight_decay)));
   optimizer_ = std::make_unique<torch::optim::AdamW>(
-      groups, torch::optim::AdamWOptions(config_.train.lr).weight_decay(config_.train.weight_decay));
+      groups,
+      torch::optim::AdamWOptions(config_.train.lr).weight_decay(config_.train.weight_decay));
 }
 
 TrainingTrackQueries Trainer::SelectTrackQueries(const torch::Tensor& boxes,
@@ -141,7 +144,9 @@ LossParts Trainer::PairLoss(const TrainingPair& pair, StepLoss* stats) {
     auto xs = schedule.QSample(x0, s, SeededNormal(rng_, {m.num_boxes, 4}));
     return SignalToBoxes(xs, m.signal_scale).unsqueeze(0).to(device_);
   };
-  auto time = [&](int s) { return torch::full({1}, static_cast<float>(s), torch::TensorOptions().device(device_)); };
+  auto time = [&](int s) {
+    return torch::full({1}, static_cast<float>(s), torch::TensorOptions().device(device_));
+  };
 
   // T-1: one reverse step without gradients (eq. 9); matched outputs become track queries
   std::vector<int64_t> track_rows;
@@ -151,12 +156,12 @@ LossParts Trainer::PairLoss(const TrainingPair& pair, StepLoss* stats) {
     torch::NoGradGuard no_grad;
     const int s = draw_step();
     Memory memory = net_->Encode(pair.previous.image.to(device_));
-    DecoderOutput out = net_->Decode(memory, noised(pair.previous.targets, s),
-                                     net_->NoTracks(device_), time(s));
+    DecoderOutput out =
+        net_->Decode(memory, noised(pair.previous.targets, s), net_->NoTracks(device_), time(s));
     CheckFinite(out);
     auto logits = out.logits.back()[0], boxes = out.boxes.back()[0];
-    const std::vector<int> match = MatchQueries(logits, boxes, pair.previous.targets, {},
-                                                m.num_boxes, c);
+    const std::vector<int> match =
+        MatchQueries(logits, boxes, pair.previous.targets, {}, m.num_boxes, c);
     TrainingTrackQueries selected = SelectTrackQueries(boxes, match, pair.previous.targets);
     track_rows = std::move(selected.rows);
     track_ids = std::move(selected.ids);
@@ -194,7 +199,8 @@ LossParts Trainer::PairLoss(const TrainingPair& pair, StepLoss* stats) {
   }
   if (heatmap_) {  // dense auxiliary supervision of the finest level (training only)
     const torch::Tensor map = FinestLevelMap(memory);
-    const torch::Tensor target = CentreHeatmapTarget(pair.current.targets.boxes, map.size(2), map.size(3));
+    const torch::Tensor target =
+        CentreHeatmapTarget(pair.current.targets.boxes, map.size(2), map.size(3));
     const torch::Tensor loss = CentreFocalLoss(heatmap_(map)[0][0], target.to(device_));
     stats->heatmap += loss.item<double>();
     total.total = total.total + c.heatmap_weight * loss;
@@ -238,7 +244,8 @@ void Trainer::SetLearningRatesForStep(int64_t step) {
   const TrainConfig& c = config_.train;
   const double scale = (c.lr_drop_step > 0 && step > c.lr_drop_step) ? c.lr_drop_factor : 1.0;
   auto& groups = optimizer_->param_groups();
-  LDT_CHECK(groups.size() == 2, "optimiser has " + std::to_string(groups.size()) + " groups, expected 2");
+  LDT_CHECK(groups.size() == 2,
+            "optimiser has " + std::to_string(groups.size()) + " groups, expected 2");
   static_cast<torch::optim::AdamWOptions&>(groups[0].options()).lr(c.lr_backbone * scale);
   static_cast<torch::optim::AdamWOptions&>(groups[1].options()).lr(c.lr * scale);
 }
@@ -278,7 +285,8 @@ int64_t Trainer::LoadCheckpoint(const fs::path& path) {
     archive.load_from(is, device_);
     torch::Tensor config_bytes;
     archive.read("config", config_bytes);
-    const LdTrackConfig stored = ConfigFromJson(nlohmann::json::parse(TensorToString(config_bytes)));
+    const LdTrackConfig stored =
+        ConfigFromJson(nlohmann::json::parse(TensorToString(config_bytes)));
     // inference_boxes is an inference setting (RunTraining keeps a tuned MODEL.json's)
     nlohmann::json stored_model = ToJson(stored)["model"], own_model = ToJson(config_)["model"];
     stored_model.erase("inference_boxes");
@@ -293,7 +301,8 @@ int64_t Trainer::LoadCheckpoint(const fs::path& path) {
       std::string list;
       for (const std::string& c : conflicts) list += (list.empty() ? "" : "; ") + c;
       std::string resumable;
-      for (const std::string& n : ResumableTrainOptions()) resumable += (resumable.empty() ? "" : ", ") + n;
+      for (const std::string& n : ResumableTrainOptions())
+        resumable += (resumable.empty() ? "" : ", ") + n;
       throw InputError(path.string() + ": checkpoint was trained with other training options " +
                        "(checkpoint -> now): " + list + ". Only " + resumable +
                        " may change on resume; to change the others, start a new run with "
@@ -315,8 +324,8 @@ int64_t Trainer::LoadCheckpoint(const fs::path& path) {
     rng_state >> rng_;
     return step.item<int64_t>();
   } catch (const c10::Error& e) {
-    throw InputError(path.string() + ": not a readable LDTrack checkpoint: " +
-                     e.what_without_backtrace());
+    throw InputError(path.string() +
+                     ": not a readable LDTrack checkpoint: " + e.what_without_backtrace());
   }
 }
 
@@ -329,7 +338,8 @@ namespace {
 bool CopyShiftedLevels(const std::string& name, const std::map<std::string, torch::Tensor>& from,
                        int shift, const ModelConfig& target, torch::Tensor& dst) {
   auto ends_with = [&](const std::string& suffix) {
-    return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return name.size() >= suffix.size() &&
+           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
   const std::string proj = "sfen.input_proj";
   if (name.rfind(proj, 0) == 0) {  // sfen.input_projK.rest -> sfen.input_proj(K - shift).rest
@@ -357,7 +367,8 @@ bool CopyShiftedLevels(const std::string& name, const std::map<std::string, torc
   if (!offsets && !weights) return false;
   const int64_t per_point = offsets ? 2 : 1;
   const int64_t cols = dst.dim() == 2 ? dst.size(1) : 1;
-  if (src.size(0) != heads * old_levels * points * per_point || src.numel() / src.size(0) != cols) return false;
+  if (src.size(0) != heads * old_levels * points * per_point || src.numel() / src.size(0) != cols)
+    return false;
   auto d = dst.view({heads, levels, points * per_point, cols});
   auto s = src.view({heads, old_levels, points * per_point, cols});
   d.narrow(1, shift, old_levels).copy_(s);

@@ -44,10 +44,11 @@ std::vector<int64_t> SampleFalseTracks(int true_tracks, std::vector<int64_t> unm
 
 /// The track queries that training carries from T-1 to T.
 struct TrainingTrackQueries {
-  std::vector<int64_t> rows;  // rows of the T-1 decoder output: the true tracks, then the false ones
-  std::vector<int> ids;       // ground-truth identity of each row, -1 for a false track
-  torch::Tensor boxes;        // [rows, 4] reference boxes (normalised cxcywh): the T-1 output boxes
-                              // clipped to the image as at inference (ClipTrackReferenceBoxes)
+  std::vector<int64_t>
+      rows;              // rows of the T-1 decoder output: the true tracks, then the false ones
+  std::vector<int> ids;  // ground-truth identity of each row, -1 for a false track
+  torch::Tensor boxes;   // [rows, 4] reference boxes (normalised cxcywh): the T-1 output boxes
+                         // clipped to the image as at inference (ClipTrackReferenceBoxes)
 };
 
 class Trainer {

@@ -53,7 +53,8 @@ LdTrackConfig ResolveTrainingConfig(const TrainRunOptions& options, std::string*
   if (source != nullptr) source->clear();
   if (options.keep_inference_settings) {
     std::vector<fs::path> candidates{ConfigPathFor(options.output)};
-    if (options.init_from && !options.resume) candidates.push_back(ConfigPathFor(*options.init_from));
+    if (options.init_from && !options.resume)
+      candidates.push_back(ConfigPathFor(*options.init_from));
     if (options.resume) {
       fs::path beside = *options.resume;
       candidates.push_back(beside.replace_extension(".json"));
@@ -81,7 +82,8 @@ LdTrackConfig ResolveTrainingConfig(const TrainRunOptions& options, std::string*
 namespace {
 
 // the training pairs: synthetic rectangles or the MOTChallenge sequences under options.data
-std::unique_ptr<PairSource> OpenTrainingData(const TrainRunOptions& options, const LdTrackConfig& config) {
+std::unique_ptr<PairSource> OpenTrainingData(const TrainRunOptions& options,
+                                             const LdTrackConfig& config) {
   if (options.synthetic) return std::make_unique<SyntheticPairSource>(config);
   if (options.data.empty()) throw InputError("ldtrack train: --data needs at least one folder");
   auto mot = std::make_unique<MotPairSource>(FindMotSequences(options.data), config);
@@ -140,14 +142,15 @@ int64_t StartTraining(const TrainRunOptions& options, Trainer* trainer, LossLog*
   if (options.resume) {
     const int64_t step = trainer->LoadCheckpoint(*options.resume);
     log->KeepUpTo(LossCsvPathFor(options.output), step);
-    if (!options.quiet) std::cerr << "resumed from " << options.resume->string() << " at step " << step << "\n";
+    if (!options.quiet)
+      std::cerr << "resumed from " << options.resume->string() << " at step " << step << "\n";
     return step;
   }
   if (options.init_from) {
     const auto [copied, total] = trainer->InitFrom(*options.init_from);
     if (!options.quiet)
-      std::cerr << "warm start from " << options.init_from->string() << ": " << copied << " of " << total
-                << " tensors copied (the rest differ in name or shape and start fresh)\n";
+      std::cerr << "warm start from " << options.init_from->string() << ": " << copied << " of "
+                << total << " tensors copied (the rest differ in name or shape and start fresh)\n";
   }
   return 0;
 }
@@ -199,7 +202,8 @@ TrainRunResult RunTraining(const TrainRunOptions& options) {
     AddToWindow(loss, &window);
     ++window_count;
     if (step % config.train.log_every == 0 || step == config.train.steps) {
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       last_loss = log.Add(step, window, window_count, seconds);
       log.Write(options.output);
       window = StepLoss{};
@@ -213,14 +217,14 @@ TrainRunResult RunTraining(const TrainRunOptions& options) {
   }
   bar.Finish("loss " + FormatFixed(last_loss, 3));
   result.final_loss = last_loss;
-  result.written = "wrote " + ConfigPathFor(options.output).string() + ": " +
-                   InferenceSettingsSummary(config) + " (" +
-                   (result.settings_source.empty()
-                        ? "profile '" + config.model.profile + "' defaults"
-                        : "kept from " + result.settings_source) +
-                   (options.inference_overrides.Any() || options.inference_boxes
-                        ? ", then the values given" : "") +
-                   ")";
+  result.written =
+      "wrote " + ConfigPathFor(options.output).string() + ": " + InferenceSettingsSummary(config) +
+      " (" +
+      (result.settings_source.empty() ? "profile '" + config.model.profile + "' defaults"
+                                      : "kept from " + result.settings_source) +
+      (options.inference_overrides.Any() || options.inference_boxes ? ", then the values given"
+                                                                    : "") +
+      ")";
   return result;
 }
 

@@ -17,7 +17,7 @@ namespace ldt::tracker::ldtrack {
 struct TrainRunOptions {
   std::vector<std::filesystem::path> data;  // sequence folders or folders of sequences
   bool synthetic = false;                   // train on SyntheticPairSource instead
-  std::filesystem::path output;             // MODEL (.pt); MODEL.json, .ckpt, .loss.csv, .loss.png beside
+  std::filesystem::path output;  // MODEL (.pt); MODEL.json, .ckpt, .loss.csv, .loss.png beside
   std::optional<std::filesystem::path> resume;
   std::optional<std::filesystem::path> init_from;  // warm start (ignored when resuming)
   LdTrackConfig config;
@@ -30,15 +30,15 @@ struct TrainRunOptions {
   bool keep_inference_settings = true;
   TrackManagementOverrides inference_overrides;
   std::optional<int> inference_boxes;
-  int threads = 0;                          // 0 = all cores
+  int threads = 0;  // 0 = all cores
   bool quiet = false;
 };
 
 /// What RunTraining did.
 struct TrainRunResult {
-  double final_loss = 0.0;     // the last logged loss
-  LdTrackConfig config;        // the config written into MODEL.json
-  std::string settings_source; // the JSON the inference settings were kept from, empty: none
+  double final_loss = 0.0;      // the last logged loss
+  LdTrackConfig config;         // the config written into MODEL.json
+  std::string settings_source;  // the JSON the inference settings were kept from, empty: none
   /// "wrote MODEL.json: inference_boxes ..., sigma_cls ..., ... (kept from F | profile defaults)"
   std::string written;
 };

@@ -28,7 +28,8 @@ void ModuleFromBytes(torch::nn::Module& module, const std::string& bytes,
   module.load(archive);
 }
 
-void SaveWeights(LdTrackNet& net, const LdTrackConfig& config, const std::filesystem::path& weights) {
+void SaveWeights(LdTrackNet& net, const LdTrackConfig& config,
+                 const std::filesystem::path& weights) {
   WriteFileAtomic(weights, ModuleToBytes(*net));
   WriteFileAtomic(ConfigPathFor(weights), ToJson(config).dump(2) + "\n");
 }
@@ -59,7 +60,8 @@ LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Devic
   return model;
 }
 
-void AverageWeights(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& output) {
+void AverageWeights(const std::vector<std::filesystem::path>& inputs,
+                    const std::filesystem::path& output) {
   if (inputs.size() < 2) throw InputError("averaging weights needs at least two files");
   const torch::Device cpu(torch::kCPU);
   LoadedModel first = LoadWeights(inputs.front(), cpu);
@@ -71,9 +73,11 @@ void AverageWeights(const std::vector<std::filesystem::path>& inputs, const std:
     for (auto& b : net->named_buffers()) t.push_back(b.value());
     return t;
   };
-  std::vector<torch::Tensor> acc = state_tensors(first.net);  // integer buffers keep the first file's
+  std::vector<torch::Tensor> acc =
+      state_tensors(first.net);  // integer buffers keep the first file's
   std::vector<torch::Tensor> total;
-  for (const auto& t : acc) total.push_back(t.is_floating_point() ? t.to(torch::kDouble) : t.clone());
+  for (const auto& t : acc)
+    total.push_back(t.is_floating_point() ? t.to(torch::kDouble) : t.clone());
   for (size_t i = 1; i < inputs.size(); ++i) {
     LoadedModel next = LoadWeights(inputs[i], cpu);
     if (ToJson(next.config)["model"] != model_json) {

@@ -16,7 +16,8 @@ namespace ldt::tracker::ldtrack {
 std::filesystem::path ConfigPathFor(const std::filesystem::path& weights);
 
 /// Writes the network's state to `weights` and the config to ConfigPathFor(weights).
-void SaveWeights(LdTrackNet& net, const LdTrackConfig& config, const std::filesystem::path& weights);
+void SaveWeights(LdTrackNet& net, const LdTrackConfig& config,
+                 const std::filesystem::path& weights);
 
 /// A network and the config it was trained with.
 struct LoadedModel {
@@ -32,10 +33,12 @@ LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Devic
 /// same model config), averages each parameter and buffer element-wise with equal weights and
 /// writes the result to `output` with the first input's config. InputError naming the file when
 /// one is missing or was trained with another model config; fewer than two inputs is an error.
-void AverageWeights(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& output);
+void AverageWeights(const std::vector<std::filesystem::path>& inputs,
+                    const std::filesystem::path& output);
 
 /// Serialises a module's parameters and buffers into bytes / restores them (exact round trip).
 std::string ModuleToBytes(torch::nn::Module& module);
-void ModuleFromBytes(torch::nn::Module& module, const std::string& bytes, const torch::Device& device);
+void ModuleFromBytes(torch::nn::Module& module, const std::string& bytes,
+                     const torch::Device& device);
 
 }  // namespace ldt::tracker::ldtrack

@@ -18,7 +18,8 @@ class ColorHistogramEmbedder : public Embedder {
  public:
   explicit ColorHistogramEmbedder(const ColorHistogramConfig& config);
   /// 2 x hue_bins x saturation_bins x value_bins floats per box (upper half, then lower half).
-  std::vector<std::vector<float>> Embed(const cv::Mat& image, const std::vector<Box>& boxes) override;
+  std::vector<std::vector<float>> Embed(const cv::Mat& image,
+                                        const std::vector<Box>& boxes) override;
   int Dimension() const override;
   std::string Name() const override { return "color_histogram"; }
 

@@ -9,7 +9,8 @@
 namespace ldt::tracker {
 
 std::string DefaultReidWeightsPath() {
-  return (std::filesystem::path(LDTRACK_SOURCE_ROOT_DIR) / "tracker/reid/weights/reid_small.pt").string();
+  return (std::filesystem::path(LDTRACK_SOURCE_ROOT_DIR) / "tracker/reid/weights/reid_small.pt")
+      .string();
 }
 
 std::unique_ptr<Embedder> MakeEmbedder(const std::string& reid_weights) {

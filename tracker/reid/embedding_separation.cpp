@@ -6,9 +6,11 @@
 
 namespace ldt::tracker {
 
-void AddPairDistances(const std::vector<std::vector<float>>& embeddings, const std::vector<int>& ids,
-                      std::vector<double>* same, std::vector<double>* different) {
-  LDT_CHECK(embeddings.size() == ids.size(), embeddings.size() << " embeddings, " << ids.size() << " ids");
+void AddPairDistances(const std::vector<std::vector<float>>& embeddings,
+                      const std::vector<int>& ids, std::vector<double>* same,
+                      std::vector<double>* different) {
+  LDT_CHECK(embeddings.size() == ids.size(), embeddings.size()
+                                                 << " embeddings, " << ids.size() << " ids");
   for (size_t a = 0; a < embeddings.size(); ++a)
     for (size_t b = a + 1; b < embeddings.size(); ++b) {
       double dot = 0;
@@ -36,7 +38,8 @@ SeparationStats Separation(std::vector<double> same, std::vector<double> diff) {
     while (hi < diff.size() && diff[hi] <= d) ++hi;
     wins += (diff.size() - hi) + 0.5 * (hi - lo);
   }
-  if (!same.empty() && !diff.empty()) s.auc = wins / (static_cast<double>(same.size()) * diff.size());
+  if (!same.empty() && !diff.empty())
+    s.auc = wins / (static_cast<double>(same.size()) * diff.size());
   return s;
 }
 

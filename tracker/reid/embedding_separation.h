@@ -14,8 +14,9 @@ struct SeparationStats {
 
 /// Appends the cosine distance 1 - a.b of every pair of `embeddings` (unit length, equal sizes) to
 /// `same` when their `ids` agree, else to `different`.
-void AddPairDistances(const std::vector<std::vector<float>>& embeddings, const std::vector<int>& ids,
-                      std::vector<double>* same, std::vector<double>* different);
+void AddPairDistances(const std::vector<std::vector<float>>& embeddings,
+                      const std::vector<int>& ids, std::vector<double>* same,
+                      std::vector<double>* different);
 
 /// Means and pair AUC of the distances (AUC 0 when either side is empty); O(n log n).
 SeparationStats Separation(std::vector<double> same, std::vector<double> different);

@@ -9,7 +9,8 @@
 
 namespace ldt::tracker {
 
-ReidCheckResult CheckReidEmbeddings(ReidNet& net, const std::vector<std::filesystem::path>& sequences,
+ReidCheckResult CheckReidEmbeddings(ReidNet& net,
+                                    const std::vector<std::filesystem::path>& sequences,
                                     const ReidDatasetConfig& dataset, uint64_t seed) {
   std::vector<double> reid_same, reid_diff, hist_same, hist_diff;
   ColorHistogramEmbedder histogram{ColorHistogramConfig{}};
@@ -31,12 +32,15 @@ ReidCheckResult CheckReidEmbeddings(ReidNet& net, const std::vector<std::filesys
     }
     std::vector<std::vector<float>> reid, hist;
     for (size_t start = 0; start < crops.size(); start += 128) {
-      const std::vector<cv::Mat> part(crops.begin() + start, crops.begin() + std::min(crops.size(), start + 128));
+      const std::vector<cv::Mat> part(crops.begin() + start,
+                                      crops.begin() + std::min(crops.size(), start + 128));
       const torch::Tensor e = net->forward(CropImagesToTensor(part)).contiguous();
       const float* p = e.data_ptr<float>();
-      for (size_t k = 0; k < part.size(); ++k) reid.emplace_back(p + k * e.size(1), p + (k + 1) * e.size(1));
+      for (size_t k = 0; k < part.size(); ++k)
+        reid.emplace_back(p + k * e.size(1), p + (k + 1) * e.size(1));
     }
-    for (const cv::Mat& c : crops) hist.push_back(histogram.Embed(c, {Box{0, 0, double(c.cols), double(c.rows)}})[0]);
+    for (const cv::Mat& c : crops)
+      hist.push_back(histogram.Embed(c, {Box{0, 0, double(c.cols), double(c.rows)}})[0]);
     AddPairDistances(reid, ids, &reid_same, &reid_diff);
     AddPairDistances(hist, ids, &hist_same, &hist_diff);
     result.crops += crops.size();

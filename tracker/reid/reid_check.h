@@ -23,7 +23,8 @@ struct ReidCheckResult {
 /// Embeds the crops of each sequence (LoadMotReidSamples with `dataset`; a fixed random subset of
 /// 600 per sequence drawn from `seed`) with `net` and with the colour histogram. InputError when
 /// no sequence has a crop.
-ReidCheckResult CheckReidEmbeddings(ReidNet& net, const std::vector<std::filesystem::path>& sequences,
+ReidCheckResult CheckReidEmbeddings(ReidNet& net,
+                                    const std::vector<std::filesystem::path>& sequences,
                                     const ReidDatasetConfig& dataset, uint64_t seed);
 
 }  // namespace ldt::tracker

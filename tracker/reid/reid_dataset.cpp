@@ -57,11 +57,12 @@ std::vector<ReidSample> LoadMotReidSamples(const std::vector<std::filesystem::pa
     std::map<int, std::vector<GtRow>> rows_by_frame;
     const mot::MotFile gt = mot::ReadMotFile(gt_path, mot::MotFileKind::kGroundTruth);
     for (const mot::MotRow& row : gt.rows) {
-      if (row.object_class != config.person_class || row.visibility < config.min_visibility) continue;
+      if (row.object_class != config.person_class || row.visibility < config.min_visibility)
+        continue;
       if (row.box.height < config.min_height_px || row.box.width < 1.0) continue;
       if ((row.frame - 1) % config.frame_stride != 0) continue;
-      rows_by_frame[row.frame].push_back(
-          GtRow{row.frame, static_cast<int>(row.id), row.box.left, row.box.top, row.box.width, row.box.height});
+      rows_by_frame[row.frame].push_back(GtRow{row.frame, static_cast<int>(row.id), row.box.left,
+                                               row.box.top, row.box.width, row.box.height});
     }
 
     // crop each kept row from its frame image

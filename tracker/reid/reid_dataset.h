@@ -17,13 +17,13 @@ struct ReidSample {
 };
 
 struct ReidDatasetConfig {
-  int person_class = 1;           // MOTChallenge class id kept (1 = pedestrian)
-  double min_visibility = 0.5;    // rows below this visibility are skipped
-  double min_height_px = 16.0;    // boxes smaller than this are skipped
-  int frame_stride = 1;           // use every n-th frame (consecutive crops are near duplicates)
+  int person_class = 1;              // MOTChallenge class id kept (1 = pedestrian)
+  double min_visibility = 0.5;       // rows below this visibility are skipped
+  double min_height_px = 16.0;       // boxes smaller than this are skipped
+  int frame_stride = 1;              // use every n-th frame (consecutive crops are near duplicates)
   int max_samples_per_identity = 0;  // 0 = no limit
-  int crop_height = 128;          // px
-  int crop_width = 64;            // px
+  int crop_height = 128;             // px
+  int crop_width = 64;               // px
   /// Throws ldt::InputError naming the field if a value is out of range.
   void Validate() const;
 };

@@ -64,8 +64,8 @@ torch::Tensor ReidNetImpl::forward(torch::Tensor crops) {
 
 torch::Tensor CropsToTensor(const cv::Mat& image, const std::vector<Box>& boxes,
                             std::vector<char>* empty) {
-  torch::Tensor out = torch::zeros({static_cast<int64_t>(boxes.size()), 3, kReidCropHeight,
-                                    kReidCropWidth});
+  torch::Tensor out =
+      torch::zeros({static_cast<int64_t>(boxes.size()), 3, kReidCropHeight, kReidCropWidth});
   if (empty) empty->assign(boxes.size(), 0);
   for (size_t k = 0; k < boxes.size(); ++k) {
     const Box& b = boxes[k];
@@ -141,8 +141,10 @@ std::vector<std::vector<float>> ReidNetEmbedder::Embed(const cv::Mat& image,
   const int dim = Dimension();
   const float* data = emb.data_ptr<float>();
   for (size_t k = 0; k < boxes.size(); ++k) {
-    if (empty[k]) out.emplace_back(dim, 0.0f);
-    else out.emplace_back(data + k * dim, data + (k + 1) * dim);
+    if (empty[k])
+      out.emplace_back(dim, 0.0f);
+    else
+      out.emplace_back(data + k * dim, data + (k + 1) * dim);
   }
   return out;
 }
@@ -159,7 +161,8 @@ void ReidTrainConfig::Validate() const {
   if (!(cosine_scale > 0.0)) throw InputError("reid_train.cosine_scale must be > 0");
 }
 
-ReidTrainResult TrainReidNet(const std::vector<ReidSample>& samples, const ReidTrainConfig& config) {
+ReidTrainResult TrainReidNet(const std::vector<ReidSample>& samples,
+                             const ReidTrainConfig& config) {
   config.Validate();
   std::set<int> ids;
   for (const ReidSample& s : samples) ids.insert(s.identity);

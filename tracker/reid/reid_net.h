@@ -4,9 +4,9 @@
 // Architecture: a stride-2 stem and four 3x3 conv + batch-norm + ReLU blocks (32-32-64-128
 // channels, max-pooling between), global average pooling, a linear projection, L2 normalisation.
 // Trained with a cosine softmax over identities (Wojke & Bewley 2018 style) by TrainReidNet.
+#include <torch/torch.h>
 #include <opencv2/core.hpp>
 #include <string>
-#include <torch/torch.h>
 #include <vector>
 
 #include "tracker/reid/embedder.h"
@@ -53,7 +53,8 @@ class ReidNetEmbedder : public Embedder {
  public:
   ReidNetEmbedder(ReidNet net, torch::Device device);
   /// One forward pass over the batch of crops.
-  std::vector<std::vector<float>> Embed(const cv::Mat& image, const std::vector<Box>& boxes) override;
+  std::vector<std::vector<float>> Embed(const cv::Mat& image,
+                                        const std::vector<Box>& boxes) override;
   int Dimension() const override { return net_->embedding_dim(); }
   std::string Name() const override { return "reid_net"; }
 
@@ -63,15 +64,15 @@ class ReidNetEmbedder : public Embedder {
 };
 
 struct ReidTrainConfig {
-  int steps = 3000;               // optimizer steps
-  int batch_size = 64;            // crops per step
-  double learning_rate = 1e-3;    // Adam
+  int steps = 3000;             // optimizer steps
+  int batch_size = 64;          // crops per step
+  double learning_rate = 1e-3;  // Adam
   double weight_decay = 5e-4;
-  double cosine_scale = 16.0;     // logit scale of the cosine softmax classifier
-  bool horizontal_flip = true;    // augmentation: mirror half of the crops
-  uint64_t seed = 1;              // sampling, augmentation and initialisation
-  std::string output_path;        // weights file written at the end (empty = not written)
-  bool show_progress = true;      // progress bar on stderr with the loss
+  double cosine_scale = 16.0;   // logit scale of the cosine softmax classifier
+  bool horizontal_flip = true;  // augmentation: mirror half of the crops
+  uint64_t seed = 1;            // sampling, augmentation and initialisation
+  std::string output_path;      // weights file written at the end (empty = not written)
+  bool show_progress = true;    // progress bar on stderr with the loss
   /// Throws ldt::InputError naming the field if a value is out of range.
   void Validate() const;
 };

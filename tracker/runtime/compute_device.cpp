@@ -23,8 +23,9 @@ torch::Device ParseComputeDevice(const std::string& name) {
   const long long available = static_cast<long long>(torch::cuda::device_count());
   if (index >= available) {
     throw InputError(what + ": " +
-                     (available == 0 ? std::string("LibTorch sees no CUDA device")
-                                     : "LibTorch sees " + std::to_string(available) + " CUDA device(s)"));
+                     (available == 0
+                          ? std::string("LibTorch sees no CUDA device")
+                          : "LibTorch sees " + std::to_string(available) + " CUDA device(s)"));
   }
   return torch::Device(torch::kCUDA, static_cast<torch::DeviceIndex>(index));
 }

@@ -19,12 +19,14 @@ int ComputeThreadsFromEnv(int fallback) {
 }
 
 int SetComputeThreads(int threads) {
-  const int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int n =
+      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   at::set_num_threads(n);
   // OpenBLAS is reached through libblas.so.3; look the setter up at run time so that another BLAS
   // (reference BLAS, BLIS) still links and simply keeps its own behaviour
   using SetThreads = void (*)(int);
-  if (auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(n);
+  if (auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+    set(n);
   return n;
 }
 

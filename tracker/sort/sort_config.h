@@ -15,7 +15,8 @@ struct SortConfig {
   void VisitFields(Visitor& v) {
     v("max_age", &max_age, AtLeast(0), "frames a track survives without a matched detection");
     v("min_hits", &min_hits, AtLeast(0), "consecutive hits before a track is reported");
-    v("iou_threshold", &iou_threshold, Closed(0, 1), "minimum IoU of an accepted detection-track pair");
+    v("iou_threshold", &iou_threshold, Closed(0, 1),
+      "minimum IoU of an accepted detection-track pair");
     v("min_detection_score", &min_detection_score, Closed(0, 1),
       "detections below this score are ignored (sort.py: none)");
   }

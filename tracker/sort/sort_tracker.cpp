@@ -8,9 +8,13 @@
 
 namespace ldt::tracker {
 
-void SortConfig::Validate() const { ValidateFields(*this, "sort"); }
+void SortConfig::Validate() const {
+  ValidateFields(*this, "sort");
+}
 
-SortTracker::SortTracker(const SortConfig& config) : config_(config) { config_.Validate(); }
+SortTracker::SortTracker(const SortConfig& config) : config_(config) {
+  config_.Validate();
+}
 
 void SortTracker::Reset() {
   tracks_.clear();

@@ -51,9 +51,10 @@ TEST(Generate, WritesTheMotChallengeLayout) {
     EXPECT_TRUE(fs::exists(seq / "gt" / "camera.csv"));
     EXPECT_TRUE(fs::exists(seq / "annotations.coco.json"));
     EXPECT_FALSE(fs::exists(seq / ".progress.jsonl"));
-    EXPECT_EQ(ReadFile(seq / "seqinfo.ini"),
-              std::string("[Sequence]\nname=small-") + cam +
-                  "\nimDir=img1\nframeRate=30\nseqLength=6\nimWidth=160\nimHeight=120\nimExt=.jpg\n");
+    EXPECT_EQ(
+        ReadFile(seq / "seqinfo.ini"),
+        std::string("[Sequence]\nname=small-") + cam +
+            "\nimDir=img1\nframeRate=30\nseqLength=6\nimWidth=160\nimHeight=120\nimExt=.jpg\n");
   }
   // people stand in front of and behind the robot: both cameras have rows
   const std::string front = ReadFile(out / "small-front" / "gt" / "gt.txt");

@@ -6,9 +6,9 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
-#include "scenarios/scenario/expectation_parse.h"
 #include "scenarios/regress/junit.h"
 #include "scenarios/regress/regress.h"
+#include "scenarios/scenario/expectation_parse.h"
 #include "scenarios/scenario/scenario_loader.h"
 
 namespace ldt::scenarios {
@@ -17,11 +17,13 @@ namespace fs = std::filesystem;
 
 // a tiny scenario: 6 frames, one camera at 160x120, two people
 std::string TinyScenario(const std::string& name, const std::string& extra) {
-  return "name: " + name + "\nscene: corridor\nframes: 30\nseed: 3\ncameras: [front, back]\n"
+  return "name: " + name +
+         "\nscene: corridor\nframes: 30\nseed: 3\ncameras: [front, back]\n"
          "robot:\n  motion: {type: still, pose: [0, 0, 0]}\n"
          "people:\n  - {count: 1, spawn: [3.0, 0.3], behaviour: stand}\n"
          "  - {count: 1, spawn: [2.5, -1.0], waypoints: [[2.5, 1.0]], speed: 0.8}\n"
-         "render: {width: 160, height: 120, offsamples: 0, shadows: false}\n" + extra;
+         "render: {width: 160, height: 120, offsamples: 0, shadows: false}\n" +
+         extra;
 }
 
 std::string ParseError(const std::string& yaml) {
@@ -45,7 +47,8 @@ tiers:
     height: 60
     expectations:
       sort: {HOTA: ">= 0.2"}
-)"), "t.yaml");
+)"),
+                                       "t.yaml");
   ASSERT_EQ(s.expectations.size(), 2u);
   EXPECT_EQ(s.expectations[0].tracker, "bytetrack");
   ASSERT_EQ(s.expectations[0].checks.size(), 3u);
@@ -64,16 +67,22 @@ tiers:
 
 TEST(ExpectationTest, BadExpectationsNameFileLineAndKey) {
   EXPECT_EQ(ParseError(TinyScenario("tiny", "expectations:\n  bytetrack: {MOTA: \"about 0.5\"}\n")),
-            "t.yaml:13: expectations.bytetrack.MOTA: expected \"<op> <number>\" with op >=, <=, >, < or ==, got \"about 0.5\"");
-  EXPECT_EQ(ParseError(TinyScenario("tiny", "expectations:\n  bytetrack: {MOTA: \">= high\"}\n")),
-            "t.yaml:13: expectations.bytetrack.MOTA: expected a number after \">=\", got \">= high\"");
+            "t.yaml:13: expectations.bytetrack.MOTA: expected \"<op> <number>\" with op >=, <=, >, "
+            "< or ==, got \"about 0.5\"");
+  EXPECT_EQ(
+      ParseError(TinyScenario("tiny", "expectations:\n  bytetrack: {MOTA: \">= high\"}\n")),
+      "t.yaml:13: expectations.bytetrack.MOTA: expected a number after \">=\", got \">= high\"");
   EXPECT_NE(ParseError(TinyScenario("tiny", "expectations:\n  bytetrak: {MOTA: \">= 0.5\"}\n"))
-                .find("expectations.bytetrak: unknown key"), std::string::npos);
+                .find("expectations.bytetrak: unknown key"),
+            std::string::npos);
   EXPECT_NE(ParseError(TinyScenario("tiny", "expectations:\n  sort: {MOTAA: \">= 0.5\"}\n"))
-                .find("expectations.sort.MOTAA: unknown key"), std::string::npos);
+                .find("expectations.sort.MOTAA: unknown key"),
+            std::string::npos);
   EXPECT_NE(ParseError(TinyScenario("tiny", "tiers:\n  short: {cameras: [top]}\n"))
-                .find("tiers.short.cameras: robot has no camera \"top\""), std::string::npos);
-  EXPECT_NE(ParseError(TinyScenario("tiny", "tiers:\n  quick: {frames: 5}\n")).find("tiers.quick: unknown key"),
+                .find("tiers.short.cameras: robot has no camera \"top\""),
+            std::string::npos);
+  EXPECT_NE(ParseError(TinyScenario("tiny", "tiers:\n  quick: {frames: 5}\n"))
+                .find("tiers.quick: unknown key"),
             std::string::npos);
 }
 
@@ -94,13 +103,17 @@ TEST(RegressTest, FailingExpectationNamesScenarioMetricValueAndThreshold) {
   RegressResult r;
   r.tier = "full";
   r.cases.push_back(Case("rcpc1_guide_corridor", "bytetrack", 0.41));
-  EXPECT_EQ(FailureLines(r), (std::vector<std::string>{"FAIL rcpc1_guide_corridor bytetrack MOTA 0.4100 < 0.55",
-                                                        "FAIL rcpc1_guide_corridor bytetrack IDSW 14 > 12"}));
+  EXPECT_EQ(FailureLines(r),
+            (std::vector<std::string>{"FAIL rcpc1_guide_corridor bytetrack MOTA 0.4100 < 0.55",
+                                      "FAIL rcpc1_guide_corridor bytetrack IDSW 14 > 12"}));
   EXPECT_EQ(r.Failures(), 1);
   const std::string xml = JUnitXml(r);
-  EXPECT_NE(xml.find("<testcase classname=\"rcpc1_guide_corridor\" name=\"bytetrack\""), std::string::npos);
-  EXPECT_NE(xml.find("<failure message=\"FAIL rcpc1_guide_corridor bytetrack MOTA 0.4100 &lt; 0.55; "
-                     "FAIL rcpc1_guide_corridor bytetrack IDSW 14 &gt; 12\">"), std::string::npos);
+  EXPECT_NE(xml.find("<testcase classname=\"rcpc1_guide_corridor\" name=\"bytetrack\""),
+            std::string::npos);
+  EXPECT_NE(
+      xml.find("<failure message=\"FAIL rcpc1_guide_corridor bytetrack MOTA 0.4100 &lt; 0.55; "
+               "FAIL rcpc1_guide_corridor bytetrack IDSW 14 &gt; 12\">"),
+      std::string::npos);
   // and back through regress.json unchanged
   EXPECT_EQ(RegressToJson(RegressFromJson(RegressToJson(r), "x")).dump(), RegressToJson(r).dump());
 }
@@ -108,12 +121,15 @@ TEST(RegressTest, FailingExpectationNamesScenarioMetricValueAndThreshold) {
 TEST(RegressTest, RunsTheSuiteAndReportsFailures) {
   const fs::path dir = fs::temp_directory_path() / "ldtrack_regress_test";
   fs::remove_all(dir);
-  WriteFileAtomic(dir / "suite" / "tiny_pass.yaml",
-                  TinyScenario("tiny_pass", "tiers:\n  short:\n    frames: 6\n    cameras: [front]\n"
-                                            "    expectations:\n      sort: {MOTA: \">= -10\", IDSW: \"<= 100\"}\n"));
+  WriteFileAtomic(
+      dir / "suite" / "tiny_pass.yaml",
+      TinyScenario("tiny_pass",
+                   "tiers:\n  short:\n    frames: 6\n    cameras: [front]\n"
+                   "    expectations:\n      sort: {MOTA: \">= -10\", IDSW: \"<= 100\"}\n"));
   WriteFileAtomic(dir / "suite" / "tiny_fail.yaml",
-                  TinyScenario("tiny_fail", "tiers:\n  short:\n    frames: 6\n    cameras: [front]\n"
-                                            "    expectations:\n      bytetrack: {MOTA: \">= 1.5\"}\n"));
+                  TinyScenario("tiny_fail",
+                               "tiers:\n  short:\n    frames: 6\n    cameras: [front]\n"
+                               "    expectations:\n      bytetrack: {MOTA: \">= 1.5\"}\n"));
   WriteFileAtomic(dir / "suite" / "tiny_none.yaml", TinyScenario("tiny_none", ""));
   RegressOptions o;
   o.suite = dir / "suite";

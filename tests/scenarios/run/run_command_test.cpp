@@ -22,7 +22,8 @@ namespace {
 using ldt::testing::RunLdtrack;
 using ldt::testing::RunResult;
 
-const std::string kScenario = std::string(LDTRACK_SOURCE_DIR) + "/tests/scenarios/run/tiny_corridor.yaml";
+const std::string kScenario =
+    std::string(LDTRACK_SOURCE_DIR) + "/tests/scenarios/run/tiny_corridor.yaml";
 const std::string kSeq = "tiny_corridor-front";
 
 class CliRun : public ldt::testing::TempDirTest {
@@ -43,7 +44,8 @@ void ExpectReport(const fs::path& out, const std::vector<std::string>& trackers)
     ASSERT_TRUE(seqs.contains("COMBINED_SEQ"));
     for (const char* s : {"COMBINED_SEQ", kSeq.c_str()}) {
       const nlohmann::json& m = seqs[s];
-      for (const char* field : {"MOTA", "MOTP", "MOTP*", "IDF1", "HOTA", "IDSW", "CLR_FP", "CLR_FN", "GT_Dets"})
+      for (const char* field :
+           {"MOTA", "MOTP", "MOTP*", "IDF1", "HOTA", "IDSW", "CLR_FP", "CLR_FN", "GT_Dets"})
         ASSERT_TRUE(m.contains(field)) << s << " lacks " << field;
       EXPECT_LE(m["MOTA"].get<double>(), 1.0);
       EXPECT_GE(m["HOTA"].get<double>(), 0.0);
@@ -54,16 +56,19 @@ void ExpectReport(const fs::path& out, const std::vector<std::string>& trackers)
   }
   const std::string md = ldt::ReadFile(out / "report.md");
   EXPECT_NE(md.find("| Tracker | HOTA | MOTA | MOTP | MOTP* | IDF1 |"), std::string::npos) << md;
-  for (const std::string& t : trackers) EXPECT_NE(md.find("| " + t + " |"), std::string::npos) << md;
+  for (const std::string& t : trackers)
+    EXPECT_NE(md.find("| " + t + " |"), std::string::npos) << md;
 }
 
 TEST_F(CliRun, OnlineRunWritesTrackEvalLayoutReportAndVideo) {
   const fs::path out = Path("out");
-  const RunResult r = RunLdtrack("run " + kScenario + " --tracker sort --detector sim -q -o " + out.string());
+  const RunResult r =
+      RunLdtrack("run " + kScenario + " --tracker sort --detector sim -q -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "gt" / kSeq / "gt" / "gt.txt"));
   EXPECT_TRUE(fs::exists(out / "gt" / kSeq / "gt" / "extra.csv"));
-  EXPECT_NE(ldt::ReadFile(out / "gt" / kSeq / "seqinfo.ini").find("seqLength=8"), std::string::npos);
+  EXPECT_NE(ldt::ReadFile(out / "gt" / kSeq / "seqinfo.ini").find("seqLength=8"),
+            std::string::npos);
   EXPECT_FALSE(fs::exists(out / "gt" / kSeq / "img1")) << "frames are only kept with --keep-images";
   ExpectReport(out, {"sort"});
   // one overlay video, not empty; nothing partial left behind
@@ -82,8 +87,9 @@ TEST_F(CliRun, OnlineRunWritesTrackEvalLayoutReportAndVideo) {
 
 TEST_F(CliRun, SeveralTrackersRunOnTheSameFrames) {
   const fs::path out = Path("out");
-  const RunResult r = RunLdtrack("run " + kScenario + " --tracker sort,bytetrack --tracker deepsort --no-video -q -o " +
-                                 out.string());
+  const RunResult r =
+      RunLdtrack("run " + kScenario +
+                 " --tracker sort,bytetrack --tracker deepsort --no-video -q -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ExpectReport(out, {"sort", "bytetrack", "deepsort"});
   // every tracker is scored against the same ground truth
@@ -97,10 +103,11 @@ TEST_F(CliRun, SeveralTrackersRunOnTheSameFrames) {
 TEST_F(CliRun, DataFolderGivesTheSameGroundTruthAndTracksAsOnline) {
   const fs::path data = Path("data"), online = Path("online"), offline = Path("offline");
   ASSERT_EQ(RunLdtrack("generate " + kScenario + " -q -o " + data.string()).exit_code, 0);
-  const RunResult a = RunLdtrack("run " + kScenario + " --tracker sort,bytetrack --no-video -q -o " + online.string());
+  const RunResult a = RunLdtrack("run " + kScenario +
+                                 " --tracker sort,bytetrack --no-video -q -o " + online.string());
   ASSERT_EQ(a.exit_code, 0) << a.output;
-  const RunResult b =
-      RunLdtrack("run --data " + data.string() + " --tracker sort,bytetrack --no-video -q -o " + offline.string());
+  const RunResult b = RunLdtrack("run --data " + data.string() +
+                                 " --tracker sort,bytetrack --no-video -q -o " + offline.string());
   ASSERT_EQ(b.exit_code, 0) << b.output;
   const fs::path gt = fs::path("gt") / kSeq / "gt" / "gt.txt";
   EXPECT_EQ(ldt::ReadFile(online / gt), ldt::ReadFile(data / kSeq / "gt" / "gt.txt"));
@@ -112,9 +119,12 @@ TEST_F(CliRun, DataFolderGivesTheSameGroundTruthAndTracksAsOnline) {
   }
   // --frames truncates a dataset: gt and seqinfo.ini say 5 frames
   const fs::path part = Path("part");
-  ASSERT_EQ(RunLdtrack("run --data " + data.string() + " --frames 5 --tracker sort --no-video -q -o " +
-                       part.string()).exit_code, 0);
-  EXPECT_NE(ldt::ReadFile(part / "gt" / kSeq / "seqinfo.ini").find("seqLength=5"), std::string::npos);
+  ASSERT_EQ(RunLdtrack("run --data " + data.string() +
+                       " --frames 5 --tracker sort --no-video -q -o " + part.string())
+                .exit_code,
+            0);
+  EXPECT_NE(ldt::ReadFile(part / "gt" / kSeq / "seqinfo.ini").find("seqLength=5"),
+            std::string::npos);
   const nlohmann::json report = nlohmann::json::parse(ldt::ReadFile(part / "report.json"));
   EXPECT_EQ(report["frames"], 5);
 }
@@ -122,15 +132,19 @@ TEST_F(CliRun, DataFolderGivesTheSameGroundTruthAndTracksAsOnline) {
 TEST_F(CliRun, UnknownTrackerListsValidNames) {
   const RunResult r = RunLdtrack("run " + kScenario + " --tracker kalmanator -o " + Path("out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("unknown tracker 'kalmanator' (valid trackers: sort, deepsort, bytetrack"),
-            std::string::npos) << r.output;
+  EXPECT_NE(
+      r.output.find("unknown tracker 'kalmanator' (valid trackers: sort, deepsort, bytetrack"),
+      std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(Path("out")));
 }
 
 TEST_F(CliRun, UnknownDetectorListsValidNames) {
-  const RunResult r = RunLdtrack("run " + kScenario + " --tracker sort --detector yolo -o " + Path("out"));
+  const RunResult r =
+      RunLdtrack("run " + kScenario + " --tracker sort --detector yolo -o " + Path("out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("unknown detector 'yolo' (valid detectors: sim, hog, ldtrack, public)"), std::string::npos)
+  EXPECT_NE(r.output.find("unknown detector 'yolo' (valid detectors: sim, hog, ldtrack, public)"),
+            std::string::npos)
       << r.output;
 }
 
@@ -138,24 +152,33 @@ TEST_F(CliRun, MissingOrMalformedDataFolderIsNamed) {
   const std::string missing = Path("no_such_dataset");
   RunResult r = RunLdtrack("run --data " + missing + " --tracker sort -o " + Path("out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("--data " + missing + ": dataset folder does not exist"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--data " + missing + ": dataset folder does not exist"),
+            std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(Path("out"))) << "a failed run leaves no OUT behind";
   // a sequence folder without seqinfo.ini (an unfinished generate run)
   fs::create_directories(root_ / "broken" / "seq-front" / "gt");
-  ldt::WriteFileAtomic(root_ / "broken" / "seq-front" / "gt" / "gt.txt", "1,1,10,10,20,40,1,1,1.0\n");
+  ldt::WriteFileAtomic(root_ / "broken" / "seq-front" / "gt" / "gt.txt",
+                       "1,1,10,10,20,40,1,1,1.0\n");
   r = RunLdtrack("run --data " + Path("broken") + " --tracker sort -o " + Path("out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find(Path("broken") + "/seq-front: malformed sequence folder: seqinfo.ini missing"),
-            std::string::npos) << r.output;
+  EXPECT_NE(
+      r.output.find(Path("broken") + "/seq-front: malformed sequence folder: seqinfo.ini missing"),
+      std::string::npos)
+      << r.output;
   // a malformed gt row names its file and line
   ldt::WriteFileAtomic(root_ / "broken" / "seq-front" / "seqinfo.ini",
-                       "[Sequence]\nname=seq-front\nimDir=img1\nframeRate=30\nseqLength=2\nimWidth=64\nimHeight=48\nimExt=.jpg\n");
+                       "[Sequence]\nname=seq-front\nimDir=img1\nframeRate=30\nseqLength=2\nimWidth="
+                       "64\nimHeight=48\nimExt=.jpg\n");
   fs::create_directories(root_ / "broken" / "seq-front" / "img1");
-  ldt::WriteFileAtomic(root_ / "broken" / "seq-front" / "gt" / "gt.txt", "1,1,10,10,20,40,1,1,1.0\n1,2,x,10,20,40,1,1,1\n");
+  ldt::WriteFileAtomic(root_ / "broken" / "seq-front" / "gt" / "gt.txt",
+                       "1,1,10,10,20,40,1,1,1.0\n1,2,x,10,20,40,1,1,1\n");
   r = RunLdtrack("run --data " + Path("broken") + " --tracker sort -o " + Path("out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find(Path("broken") + "/seq-front/gt/gt.txt:2: malformed row: left 'x' is not a number"),
-            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(Path("broken") +
+                          "/seq-front/gt/gt.txt:2: malformed row: left 'x' is not a number"),
+            std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(Path("out")));
 }
 
@@ -164,7 +187,9 @@ TEST_F(CliRun, NonEmptyOutputIsRefusedWithoutForce) {
   ldt::WriteFileAtomic(root_ / "out" / "keep.txt", "mine\n");
   RunResult r = RunLdtrack("run " + kScenario + " --tracker sort --no-video -q -o " + Path("out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find(Path("out") + ": output folder is not empty; use --force"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(Path("out") + ": output folder is not empty; use --force"),
+            std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(root_ / "out" / "report.json"));
   r = RunLdtrack("run " + kScenario + " --tracker sort --no-video --force -q -o " + Path("out"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -177,7 +202,8 @@ TEST_F(CliRun, InvalidScenarioAndConfigAreReported) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("bad.yaml:3: fps"), std::string::npos) << r.output;
   ldt::WriteFileAtomic(root_ / "tune.yaml", "sort: {max_agee: 2}\n");
-  r = RunLdtrack("run " + kScenario + " --tracker sort --config " + Path("tune.yaml") + " -o " + Path("out"));
+  r = RunLdtrack("run " + kScenario + " --tracker sort --config " + Path("tune.yaml") + " -o " +
+                 Path("out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("sort.max_agee: unknown key"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(Path("out")));
@@ -192,7 +218,8 @@ TEST_F(CliRun, DatasetWithoutImageAppearanceColumnsFallsBackWithANote) {
   const fs::path extra = data / kSeq / "gt" / "extra.csv";
   const std::string text = ldt::ReadFile(extra);
   const std::string header = text.substr(0, text.find('\n'));
-  EXPECT_NE(header.find(",luminance,background_luminance,contrast,noise"), std::string::npos) << header;
+  EXPECT_NE(header.find(",luminance,background_luminance,contrast,noise"), std::string::npos)
+      << header;
   // a dataset written before those columns: drop them (the last four of every row)
   std::string old;
   size_t start = 0;
@@ -205,8 +232,12 @@ TEST_F(CliRun, DatasetWithoutImageAppearanceColumnsFallsBackWithANote) {
     start = end + 1;
   }
   ldt::WriteFileAtomic(extra, old);
-  const RunResult r = RunLdtrack("run --data " + data.string() + " --tracker sort --no-video -q -o " + out.string());
+  const RunResult r = RunLdtrack("run --data " + data.string() +
+                                 " --tracker sort --no-video -q -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("note: " + extra.string() + " has no column 'luminance'"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("the sim detector uses the frame lighting level"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("note: " + extra.string() + " has no column 'luminance'"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("the sim detector uses the frame lighting level"), std::string::npos)
+      << r.output;
 }

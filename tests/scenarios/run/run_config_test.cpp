@@ -91,15 +91,20 @@ TEST(RunConfig, LdtrackWeightsAloneKeepTheWeightsThresholds) {
 }
 
 TEST(RunConfig, UnknownKeysAndBadValuesNameTheKey) {
-  EXPECT_EQ(ErrorOf("sort:\n  max_agee: 3\n"),
-            "tune.yaml:2: sort.max_agee: unknown key (known keys: max_age, min_hits, iou_threshold, "
-            "min_detection_score)");
-  EXPECT_NE(ErrorOf("kalman: {q: 1}\n").find("kalman: unknown key (known keys: sort, deepsort, bytetrack, ldtrack, "
-                                             "sim_detector, hog)"),
+  EXPECT_EQ(
+      ErrorOf("sort:\n  max_agee: 3\n"),
+      "tune.yaml:2: sort.max_agee: unknown key (known keys: max_age, min_hits, iou_threshold, "
+      "min_detection_score)");
+  EXPECT_NE(ErrorOf("kalman: {q: 1}\n")
+                .find("kalman: unknown key (known keys: sort, deepsort, bytetrack, ldtrack, "
+                      "sim_detector, hog)"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("bytetrack:\n  track_thresh: high\n").find("tune.yaml:2: bytetrack.track_thresh"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf("ldtrack: {sigma_cls: 1.5}\n").find("ldtrack.sigma_cls: must be in (0, 1), got 1.5"), std::string::npos);
+  EXPECT_NE(
+      ErrorOf("bytetrack:\n  track_thresh: high\n").find("tune.yaml:2: bytetrack.track_thresh"),
+      std::string::npos);
+  EXPECT_NE(
+      ErrorOf("ldtrack: {sigma_cls: 1.5}\n").find("ldtrack.sigma_cls: must be in (0, 1), got 1.5"),
+      std::string::npos);
   EXPECT_NE(ErrorOf("sort: [1, 2]\n").find("sort: expected a mapping"), std::string::npos);
 }
 

@@ -51,13 +51,16 @@ TEST(ScenarioLoader, DefaultScenarioIsEmbeddedAndValid) {
 TEST(ScenarioLoader, NonNumericValueNamesTheKeyPath) {
   std::string y = kMinimal;
   y.replace(y.find("[0.5, 0.0]"), 10, "fast");
-  EXPECT_EQ(ErrorOf(y), "bad.yaml:7: robot.motion.velocity: expected a list of 2 numbers, got \"fast\"");
-  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "fps: fast\n"), "bad.yaml:12: fps: expected a number, got \"fast\"");
+  EXPECT_EQ(ErrorOf(y),
+            "bad.yaml:7: robot.motion.velocity: expected a list of 2 numbers, got \"fast\"");
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "fps: fast\n"),
+            "bad.yaml:12: fps: expected a number, got \"fast\"");
 }
 
 TEST(ScenarioLoader, TheIssueExampleMessage) {
   const std::string y =
-      "name: x\nscene: corridor\nrobot:\n  motion:\n    type: waypoints\n    points: [[0, 0], [1, 0]]\n"
+      "name: x\nscene: corridor\nrobot:\n  motion:\n    type: waypoints\n    points: [[0, 0], [1, "
+      "0]]\n"
       "    speed: fast\n";
   EXPECT_EQ(ErrorOf(y), "bad.yaml:7: robot.motion.speed: expected a number, got \"fast\"");
 }
@@ -66,20 +69,28 @@ TEST(ScenarioLoader, UnknownKeyIsAnErrorListingKnownKeys) {
   std::string y = kMinimal;
   y.replace(y.find("spawn_region"), 12, "spwan_region");
   const std::string e = ErrorOf(y);
-  EXPECT_NE(e.find("bad.yaml:10: people[0].spwan_region: unknown key (known keys: count, spawn_region"), std::string::npos) << e;
+  EXPECT_NE(
+      e.find("bad.yaml:10: people[0].spwan_region: unknown key (known keys: count, spawn_region"),
+      std::string::npos)
+      << e;
 }
 
 TEST(ScenarioLoader, BadValuesSayWhy) {
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "seed: -3\n").find("seed: must be >= 0"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "seed: -3\n").find("seed: must be >= 0"),
+            std::string::npos);
   std::string y = kMinimal;
   y.replace(y.find("scene: corridor"), 15, "scene: moon");
-  EXPECT_NE(ErrorOf(y).find("bad.yaml:2: scene: unknown scene \"moon\" (known: "), std::string::npos);
+  EXPECT_NE(ErrorOf(y).find("bad.yaml:2: scene: unknown scene \"moon\" (known: "),
+            std::string::npos);
   EXPECT_NE(ErrorOf(std::string(kMinimal) + "cameras: [front, top]\n")
                 .find("cameras: robot has no camera \"top\" (cameras: front, left, back, right)"),
             std::string::npos)
       << ErrorOf(std::string(kMinimal) + "cameras: [front, top]\n");
-  EXPECT_NE(ErrorOf("name: Bad Name\nscene: corridor\n").find("name: use lower-case letters"), std::string::npos);
-  EXPECT_NE(ErrorOf("name: x\nscene: corridor\nframes: 0\n").find("frames: must be in [1, 1000000]"), std::string::npos);
+  EXPECT_NE(ErrorOf("name: Bad Name\nscene: corridor\n").find("name: use lower-case letters"),
+            std::string::npos);
+  EXPECT_NE(
+      ErrorOf("name: x\nscene: corridor\nframes: 0\n").find("frames: must be in [1, 1000000]"),
+      std::string::npos);
   EXPECT_NE(ErrorOf("name: x\n  scene: [\n").find("bad.yaml:"), std::string::npos);
   EXPECT_NE(ErrorOf("name: x\nscene: corridor\ntrain_seeds: [1, 2]\ntest_seeds: [2]\n")
                 .find("test_seeds: seed 2 is also a train seed"),
@@ -94,7 +105,8 @@ TEST(ScenarioLoader, RobotMotionValidationNamesTheField) {
 }
 
 TEST(ScenarioLoader, RenderSizeOverrideRecomputesIntrinsics) {
-  const ScenarioSpec s = ParseScenario(std::string(kMinimal) + "render:\n  width: 320\n  height: 240\n", "t.yaml");
+  const ScenarioSpec s =
+      ParseScenario(std::string(kMinimal) + "render:\n  width: 320\n  height: 240\n", "t.yaml");
   const auto& cam = s.robot.Camera("front");
   EXPECT_EQ(cam.width, 320);
   EXPECT_DOUBLE_EQ(cam.fx, 160.0);
@@ -111,7 +123,8 @@ TEST(ScenarioLoader, CommandLineOverrides) {
     ApplyOverrides(&s, std::nullopt, std::nullopt, {"up"});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "--cameras: robot has no camera \"up\" (cameras: front,left,back,right)");
+    EXPECT_STREQ(e.what(),
+                 "--cameras: robot has no camera \"up\" (cameras: front,left,back,right)");
   }
 }
 

@@ -19,7 +19,8 @@ const std::string kScenario =
     std::string(LDTRACK_SOURCE_DIR) + "/scenarios/suite/focus_crossing_occlusion.yaml";
 
 fs::path TempRoot(const std::string& name) {
-  const fs::path root = fs::temp_directory_path() / ("ldtrack_gen_shard_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path root =
+      fs::temp_directory_path() / ("ldtrack_gen_shard_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(root);
   fs::create_directories(root);
   return root;
@@ -30,16 +31,18 @@ TEST(GenerateShardCli, ShardsCoverTheSeedSetExactlyOnce) {
   std::multiset<std::string> seen;
   for (int k = 1; k <= 2; ++k) {
     const fs::path out = root / ("shard" + std::to_string(k));
-    const auto r = RunLdtrack("generate " + kScenario + " --seed-set all --shard " + std::to_string(k) +
-                              "/2 --frames 2 -q -o " + out.string());
+    const auto r = RunLdtrack("generate " + kScenario + " --seed-set all --shard " +
+                              std::to_string(k) + "/2 --frames 2 -q -o " + out.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     for (const auto& e : fs::directory_iterator(out)) {
       seen.insert(e.path().filename().string());
-      EXPECT_TRUE(fs::exists(e.path() / "focus_crossing_occlusion-front" / "gt" / "gt.txt")) << e.path();
+      EXPECT_TRUE(fs::exists(e.path() / "focus_crossing_occlusion-front" / "gt" / "gt.txt"))
+          << e.path();
     }
   }
   // the scenario's train seeds 701-703 and test seeds 751-752
-  const std::multiset<std::string> expected = {"seed-701", "seed-702", "seed-703", "seed-751", "seed-752"};
+  const std::multiset<std::string> expected = {"seed-701", "seed-702", "seed-703", "seed-751",
+                                               "seed-752"};
   EXPECT_EQ(seen, expected);
   fs::remove_all(root);
 }
@@ -48,14 +51,18 @@ TEST(GenerateShardCli, RefusesBadSeedSets) {
   const fs::path root = TempRoot("bad");
   auto r = RunLdtrack("generate " + kScenario + " --seed-set some -o " + (root / "a").string());
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.output.find("--seed-set some: expected train, test or all"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--seed-set some: expected train, test or all"), std::string::npos)
+      << r.output;
   r = RunLdtrack("generate " + kScenario + " --seed-set test --seed 3 -o " + (root / "b").string());
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.output.find("--seed and --seed-set exclude each other"), std::string::npos) << r.output;
-  r = RunLdtrack("generate --seed-set test -o " + (root / "c").string());  // the default lists no seeds
+  EXPECT_NE(r.output.find("--seed and --seed-set exclude each other"), std::string::npos)
+      << r.output;
+  r = RunLdtrack("generate --seed-set test -o " +
+                 (root / "c").string());  // the default lists no seeds
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("lists no such seeds"), std::string::npos) << r.output;
-  r = RunLdtrack("generate " + kScenario + " --seed-set all --shard 3/2 -o " + (root / "d").string());
+  r = RunLdtrack("generate " + kScenario + " --seed-set all --shard 3/2 -o " +
+                 (root / "d").string());
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("--shard"), std::string::npos) << r.output;
   fs::remove_all(root);

@@ -41,7 +41,8 @@ TEST(ShardTest, PartitionCoversEveryItemExactlyOnce) {
       std::vector<int> seen(items, 0);
       for (int k = 1; k <= n; ++k)
         for (size_t i : ShardItems(items, ShardSpec{k, n})) ++seen[i];
-      for (size_t i = 0; i < items; ++i) EXPECT_EQ(seen[i], 1) << "item " << i << " of " << items << ", N = " << n;
+      for (size_t i = 0; i < items; ++i)
+        EXPECT_EQ(seen[i], 1) << "item " << i << " of " << items << ", N = " << n;
     }
   }
   // item i goes to shard (i mod N) + 1

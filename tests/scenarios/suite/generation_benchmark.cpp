@@ -4,8 +4,8 @@
 //   ./build-NAME/tests/scenarios/suite/generation_benchmark
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 
 #include "scenarios/generate/generate_dataset.h"
 #include "scenarios/scenario/scenario_loader.h"

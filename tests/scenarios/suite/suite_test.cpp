@@ -27,7 +27,9 @@ namespace fs = std::filesystem;
 
 const fs::path kSuite = fs::path(LDTRACK_SOURCE_DIR) / "scenarios" / "suite";
 
-ScenarioSpec Suite(const std::string& name) { return LoadScenarioFile((kSuite / (name + ".yaml")).string()); }
+ScenarioSpec Suite(const std::string& name) {
+  return LoadScenarioFile((kSuite / (name + ".yaml")).string());
+}
 
 // renders at a small size to keep the test fast
 void Shrink(ScenarioSpec* spec, int width, int height) {
@@ -84,7 +86,8 @@ TEST(Suite, EveryFileLoadsValidatesAndStartsItsCrowd) {
     EXPECT_FALSE(crowd->Agents().empty());
   }
   EXPECT_GE(files, 15);
-  EXPECT_EQ(prefixes, (std::set<std::string>{"iod", "ktp", "isrt", "rcpc1", "rcpc2", "rcpc3", "focus"}));
+  EXPECT_EQ(prefixes,
+            (std::set<std::string>{"iod", "ktp", "isrt", "rcpc1", "rcpc2", "rcpc3", "focus"}));
 }
 
 TEST(Suite, DefaultScenarioIsTheEmbeddedOne) {
@@ -186,9 +189,10 @@ TEST(Rcpc3, AtLeastFifteenVisiblePedestriansInOneCameraFrame) {
     sim->AdvanceTo(static_cast<int>(t * spec.fps) + 1);
     for (const auto& cam : sim->RenderCameras(true)) {
       // class-1 rows: people in view at or above the minimum visibility
-      const int visible = static_cast<int>(std::count_if(cam.people.begin(), cam.people.end(), [&](const auto& p) {
-        return p.visibility >= spec.output.min_visibility;
-      }));
+      const int visible =
+          static_cast<int>(std::count_if(cam.people.begin(), cam.people.end(), [&](const auto& p) {
+            return p.visibility >= spec.output.min_visibility;
+          }));
       best = std::max(best, visible);
     }
   }
@@ -198,13 +202,16 @@ TEST(Rcpc3, AtLeastFifteenVisiblePedestriansInOneCameraFrame) {
 TEST(ScenarioErrors, LightingBlock) {
   EXPECT_EQ(ErrorOf(std::string(kBase) + "lighting:\n  preset: gloomy\n"),
             "t.yaml:4: lighting.preset: expected one of normal, dark, got \"gloomy\"");
-  EXPECT_EQ(ErrorOf(std::string(kBase) + "lighting:\n  events:\n    - {type: ramp, time: 2, level: 0.5}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kBase) +
+                    "lighting:\n  events:\n    - {type: ramp, time: 2, level: 0.5}\n"),
             "t.yaml:5: lighting.events[0].end_time: required number is missing");
-  EXPECT_EQ(ErrorOf(std::string(kBase) + "lighting:\n  events:\n    - {type: step, time: 1, level: 1.5}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kBase) +
+                    "lighting:\n  events:\n    - {type: step, time: 1, level: 1.5}\n"),
             "t.yaml:4: lighting.events[0].level: must be in [0, 1], got 1.5");
-  EXPECT_EQ(ErrorOf(std::string(kBase) + "lighting:\n  events:\n    - {type: step, time: 1, level: 0.5, "
-                                         "end_time: 2}\n"),
-            "t.yaml:5: lighting.events[0].end_time: a step has no end_time");
+  EXPECT_EQ(
+      ErrorOf(std::string(kBase) + "lighting:\n  events:\n    - {type: step, time: 1, level: 0.5, "
+                                   "end_time: 2}\n"),
+      "t.yaml:5: lighting.events[0].end_time: a step has no end_time");
   EXPECT_EQ(ErrorOf(std::string(kBase) + "lighting:\n  brightness: 2\n"),
             "t.yaml:4: lighting.brightness: unknown key (known keys: preset, events)");
 }
@@ -212,13 +219,16 @@ TEST(ScenarioErrors, LightingBlock) {
 TEST(ScenarioErrors, CameraModelBlock) {
   EXPECT_EQ(ErrorOf(std::string(kBase) + "camera_model:\n  jpeg: {quality: 0}\n"),
             "t.yaml:4: camera_model.jpeg.quality: must be in [1, 100], got 0");
-  EXPECT_EQ(ErrorOf(std::string(kBase) + "camera_model:\n  noise: {sigma: 2}\n"),
-            "t.yaml:4: camera_model.noise.sigma: unknown key (known keys: enabled, sigma_per_gain)");
+  EXPECT_EQ(
+      ErrorOf(std::string(kBase) + "camera_model:\n  noise: {sigma: 2}\n"),
+      "t.yaml:4: camera_model.noise.sigma: unknown key (known keys: enabled, sigma_per_gain)");
   EXPECT_EQ(ErrorOf(std::string(kBase) + "camera_model:\n  auto_exposure: {time_constant: fast}\n"),
             "t.yaml:4: camera_model.auto_exposure.time_constant: expected a number, got \"fast\"");
-  const ScenarioSpec off = ParseScenario(std::string(kBase) + "camera_model: {enabled: false}\n", "t.yaml");
+  const ScenarioSpec off =
+      ParseScenario(std::string(kBase) + "camera_model: {enabled: false}\n", "t.yaml");
   EXPECT_FALSE(off.camera_model.has_value());
-  const ScenarioSpec on = ParseScenario(std::string(kBase) + "seed: 9\ncamera_model: {}\n", "t.yaml");
+  const ScenarioSpec on =
+      ParseScenario(std::string(kBase) + "seed: 9\ncamera_model: {}\n", "t.yaml");
   ASSERT_TRUE(on.camera_model.has_value());
   EXPECT_EQ(on.camera_model->seed, 9u);
 }
@@ -238,7 +248,8 @@ TEST(Preview, ContactSheetHasOneCellPerCameraAndTime) {
   const cv::Mat sheet = RenderContactSheet(spec, options);
   EXPECT_EQ(sheet.cols, 2 * 128);
   EXPECT_EQ(sheet.rows, 26 + 2 * (22 + 96));
-  const fs::path out = fs::temp_directory_path() / ("ldt_sheet_" + std::to_string(::getpid()) + ".png");
+  const fs::path out =
+      fs::temp_directory_path() / ("ldt_sheet_" + std::to_string(::getpid()) + ".png");
   WriteContactSheet(sheet, out);
   EXPECT_GT(fs::file_size(out), 1000u);
   fs::remove(out);

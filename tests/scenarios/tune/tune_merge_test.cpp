@@ -39,7 +39,9 @@ TuneOptions Options(const fs::path& out, ShardSpec shard) {
   return o;
 }
 
-void RunShard(const fs::path& out, ShardSpec shard) { WriteTuneOutputs(RunTune(Options(out, shard)), out); }
+void RunShard(const fs::path& out, ShardSpec shard) {
+  WriteTuneOutputs(RunTune(Options(out, shard)), out);
+}
 
 TEST(TuneMergeTest, MergedShardsEqualTheUnshardedRun) {
   const fs::path dir = fs::temp_directory_path() / "ldtrack_tune_merge_test";
@@ -50,11 +52,12 @@ TEST(TuneMergeTest, MergedShardsEqualTheUnshardedRun) {
   EXPECT_EQ(ReadTuneOutputs(dir / "s1").rows.size(), 2u);
   EXPECT_EQ(ReadTuneOutputs(dir / "s4").rows.size(), 1u);
   EXPECT_FALSE(fs::exists(dir / "s1" / "best.yaml"));
-  const MergeSummary m = MergeOutputs({dir / "s3", dir / "s1", dir / "s4", dir / "s2"}, dir / "merged", "");
+  const MergeSummary m =
+      MergeOutputs({dir / "s3", dir / "s1", dir / "s4", dir / "s2"}, dir / "merged", "");
   EXPECT_EQ(m.kind, "tune");
   EXPECT_EQ(m.items, 6u);
-  for (const char* f : {"tune.csv", "tune.md", "best.yaml", "tune.json", "heatmap.png", "line_max_age.png",
-                        "line_min_hits.png"})
+  for (const char* f : {"tune.csv", "tune.md", "best.yaml", "tune.json", "heatmap.png",
+                        "line_max_age.png", "line_min_hits.png"})
     EXPECT_EQ(ReadFile(dir / "merged" / f), ReadFile(dir / "whole" / f)) << f;
   // the CSV: header and one row per point in point order
   const std::string csv = ReadFile(dir / "whole" / "tune.csv");
@@ -120,7 +123,8 @@ TEST(TuneMergeTest, LdTrackEncoderCacheGivesTheSameResults) {
 }
 
 TEST(TuneMergeTest, LdTrackDetectorUsesTheWeightsGiven) {
-  TuneOptions o = Options(fs::temp_directory_path() / "ldtrack_tune_ld_detector_test", ShardSpec{1, 1});
+  TuneOptions o =
+      Options(fs::temp_directory_path() / "ldtrack_tune_ld_detector_test", ShardSpec{1, 1});
   o.detector = "ldtrack";
   o.ldtrack_weights = "/nonexistent/weights.pt";
   try {
@@ -139,16 +143,24 @@ TEST(TuneMergeTest, RegressShardsMergeToTheUnshardedVerdicts) {
   a.shard = "2/2";  // ShardByKey: the sorted items alternate, so 1/2 holds alpha and 2/2 beta
   b.shard = "1/2";
   RegressCase c1, c2, c3;
-  c1.scenario = "alpha"; c1.tracker = "sort"; c1.detector = "sim";
-  c2.scenario = "alpha"; c2.tracker = "bytetrack"; c2.detector = "sim";
-  c3.scenario = "beta"; c3.tracker = "sort"; c3.detector = "sim"; c3.error = "render failed";
+  c1.scenario = "alpha";
+  c1.tracker = "sort";
+  c1.detector = "sim";
+  c2.scenario = "alpha";
+  c2.tracker = "bytetrack";
+  c2.detector = "sim";
+  c3.scenario = "beta";
+  c3.tracker = "sort";
+  c3.detector = "sim";
+  c3.error = "render failed";
   a.cases = {c3};
   b.cases = {c2, c1};
   whole.cases = {c2, c1, c3};  // sorted by key: alpha|..|bytetrack, alpha|..|sort, beta
   const RegressResult m = MergeRegress({a, b}, {"a", "b"});
   EXPECT_EQ(RegressToJson(m).dump(), RegressToJson(whole).dump());
   EXPECT_EQ(FailureLines(m), (std::vector<std::string>{"FAIL beta sort error: render failed"}));
-  const auto message = [](const std::vector<RegressResult>& shards, const std::vector<std::string>& names) {
+  const auto message = [](const std::vector<RegressResult>& shards,
+                          const std::vector<std::string>& names) {
     try {
       MergeRegress(shards, names);
     } catch (const InputError& e) {
@@ -168,7 +180,8 @@ TEST(TuneMergeTest, RegressShardsMergeToTheUnshardedVerdicts) {
   EXPECT_EQ(message({a, other}, {"a", "o"}), "o: shard 1/3 is not of the same split as a's 2/2");
   other = b;
   other.all_items = {"alpha|s0|sim"};
-  EXPECT_EQ(message({a, other}, {"a", "o"}), "o: not a shard of the same regress run as a (its work items differ)");
+  EXPECT_EQ(message({a, other}, {"a", "o"}),
+            "o: not a shard of the same regress run as a (its work items differ)");
 }
 
 }  // namespace

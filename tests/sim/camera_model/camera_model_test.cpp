@@ -70,7 +70,8 @@ TEST(CameraModel, JpegChangesPixelsMoreAtLowQuality) {
   config.jpeg.quality = 90;
   const double fine = cv::norm(CameraModel(config, 0).Apply(input, 0, 0.0, {}), input, cv::NORM_L2);
   config.jpeg.quality = 20;
-  const double coarse = cv::norm(CameraModel(config, 0).Apply(input, 0, 0.0, {}), input, cv::NORM_L2);
+  const double coarse =
+      cv::norm(CameraModel(config, 0).Apply(input, 0, 0.0, {}), input, cv::NORM_L2);
   EXPECT_GT(fine, 0.0);
   EXPECT_GT(coarse, 1.5 * fine);
 }
@@ -107,7 +108,8 @@ TEST(CameraModel, AutoExposureConvergesWithItsLag) {
   const cv::Mat bright = Scene(1.0), dim = Scene(0.4);
   model.Apply(bright, 0, dt, {});
   const double gain_bright = model.Gain();
-  EXPECT_NEAR(gain_bright, config.auto_exposure.target_mean / MeanGrey(bright), 1e-9);  // starts converged
+  EXPECT_NEAR(gain_bright, config.auto_exposure.target_mean / MeanGrey(bright),
+              1e-9);  // starts converged
   const double gain_dim = config.auto_exposure.target_mean / MeanGrey(dim);
   // after one time constant (15 frames) log(gain) has covered 1 - 1/e of the way
   for (int frame = 1; frame <= 15; ++frame) model.Apply(dim, frame, dt, {});

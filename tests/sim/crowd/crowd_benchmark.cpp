@@ -12,10 +12,10 @@ void BM_CrowdStep(benchmark::State& state) {
       ldt::scenes::BuildScene("conference_floor", ldt::scenes::SceneOptions{});
   ldt::sim::CrowdSpec spec;
   // eight loops criss-crossing the floor between the furniture, people spread along them
-  const ldt::sim::FloorPoint loops[8][2] = {{{-7.5, 0.0}, {7.5, 0.0}},   {{7.5, 0.6}, {-7.5, 0.6}},
-                                            {{-7.5, 4.5}, {7.5, 4.8}},   {{7.5, -4.6}, {-7.5, -4.6}},
-                                            {{-7.8, -4.5}, {-7.8, 4.5}}, {{7.8, 4.5}, {7.8, -4.5}},
-                                            {{-2.5, -5.0}, {2.5, 5.0}},  {{2.5, -5.0}, {-2.5, 5.0}}};
+  const ldt::sim::FloorPoint loops[8][2] = {
+      {{-7.5, 0.0}, {7.5, 0.0}},   {{7.5, 0.6}, {-7.5, 0.6}},   {{-7.5, 4.5}, {7.5, 4.8}},
+      {{7.5, -4.6}, {-7.5, -4.6}}, {{-7.8, -4.5}, {-7.8, 4.5}}, {{7.8, 4.5}, {7.8, -4.5}},
+      {{-2.5, -5.0}, {2.5, 5.0}},  {{2.5, -5.0}, {-2.5, 5.0}}};
   for (int g = 0; g < 8; ++g) {
     ldt::sim::PeopleGroupSpec group;
     group.count = agents / 8 + (g < agents % 8 ? 1 : 0);
@@ -37,8 +37,9 @@ void BM_CrowdStep(benchmark::State& state) {
     benchmark::DoNotOptimize(model.Agents().data());
   }
   state.counters["agents"] = agents;
-  state.counters["us_per_agent"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * agents, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_agent"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * agents,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_CrowdStep)->Arg(10)->Arg(50)->Arg(200)->Unit(benchmark::kMicrosecond);
 

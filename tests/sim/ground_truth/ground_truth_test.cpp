@@ -27,7 +27,8 @@ class ScriptedCrowd : public CrowdModel {
 scenes::SceneDescription TestScene(bool with_box, double box_y) {
   scenes::SceneDescription s;
   s.name = "test";
-  s.worldbody_mjcf = "<geom name=\"scene_floor\" type=\"plane\" size=\"20 20 0.1\" rgba=\"0.5 0.5 0.5 1\"/>";
+  s.worldbody_mjcf =
+      "<geom name=\"scene_floor\" type=\"plane\" size=\"20 20 0.1\" rgba=\"0.5 0.5 0.5 1\"/>";
   if (with_box) {
     s.worldbody_mjcf += "<geom name=\"scene_box\" type=\"box\" pos=\"3 " + std::to_string(box_y) +
                         " 1.2\" size=\"0.05 0.5 1.2\" rgba=\"0.6 0.3 0.1 1\"/>";
@@ -50,7 +51,8 @@ AgentState StandingAt(int id, double x, double y) {
   return a;
 }
 
-std::unique_ptr<Simulation> MakeSim(const scenes::SceneDescription& scene, std::vector<AgentState> agents) {
+std::unique_ptr<Simulation> MakeSim(const scenes::SceneDescription& scene,
+                                    std::vector<AgentState> agents) {
   WorldSpec w;
   w.scene = scene;
   w.robot = robot::LoadDefaultRobotModel();
@@ -169,8 +171,10 @@ TEST(GroundTruth, SittingPersonHasAShorterBox) {
   standing.yaw = sitting.yaw = M_PI / 2;  // side view: knees do not come toward the camera
   sitting.pose = PoseState::kSit;
   sitting.pose_time = 5.0;
-  const double h_stand = MakeSim(TestScene(false, 0), {standing})->RenderCameras()[0].people[0].full_box.Height();
-  const double h_sit = MakeSim(TestScene(false, 0), {sitting})->RenderCameras()[0].people[0].full_box.Height();
+  const double h_stand =
+      MakeSim(TestScene(false, 0), {standing})->RenderCameras()[0].people[0].full_box.Height();
+  const double h_sit =
+      MakeSim(TestScene(false, 0), {sitting})->RenderCameras()[0].people[0].full_box.Height();
   EXPECT_LT(h_sit, 0.85 * h_stand);
 }
 

@@ -24,7 +24,8 @@ cv::Mat Scene(double background, double person, double gain, double sigma, bool 
   cv::Mat value(kH, kW, CV_32FC3, cv::Scalar::all(background));
   value(kPerson).setTo(cv::Scalar::all(person));
   if (textured) {
-    const cv::Rect legs(kPerson.x, kPerson.y + kPerson.height / 2, kPerson.width, kPerson.height / 2);
+    const cv::Rect legs(kPerson.x, kPerson.y + kPerson.height / 2, kPerson.width,
+                        kPerson.height / 2);
     value(legs).setTo(cv::Scalar::all(person * 0.5));
   }
   value *= gain;
@@ -81,8 +82,10 @@ TEST(ImageAppearance, DarkNoisyPersonHasLowContrastAndMeasuredNoise) {
 TEST(ImageAppearance, AutoExposureGainRestoresContrastAndTexture) {
   // the dark scene brightened by a gain of 8 shows (nearly) the contrast of the lit scene
   const ImageAppearance lit = Measure(Scene(20, 120, 1.0, 1.2, true), Ids(), 7, kPerson);
-  const ImageAppearance gained = Measure(Scene(20 * 0.125, 120 * 0.125, 8.0, 9.6, true), Ids(), 7, kPerson);
-  const ImageAppearance dark = Measure(Scene(20 * 0.125, 120 * 0.125, 1.0, 1.2, true), Ids(), 7, kPerson);
+  const ImageAppearance gained =
+      Measure(Scene(20 * 0.125, 120 * 0.125, 8.0, 9.6, true), Ids(), 7, kPerson);
+  const ImageAppearance dark =
+      Measure(Scene(20 * 0.125, 120 * 0.125, 1.0, 1.2, true), Ids(), 7, kPerson);
   EXPECT_NEAR(gained.contrast, lit.contrast, 0.1 * lit.contrast);
   EXPECT_LT(dark.contrast, 0.2 * lit.contrast);
   EXPECT_GT(gained.noise, 4 * lit.noise);
@@ -119,7 +122,8 @@ TEST(ImageAppearance, NoiseEstimateReadsGainNoiseThroughJpeg) {
     EXPECT_NEAR(EstimateImageNoise(noisy), 0.67 * sigma, 0.1 * 0.67 * sigma) << sigma;
     std::vector<uchar> jpeg;
     cv::imencode(".jpg", noisy, jpeg, {cv::IMWRITE_JPEG_QUALITY, 85});
-    EXPECT_NEAR(EstimateImageNoise(cv::imdecode(jpeg, cv::IMREAD_COLOR)), 0.67 * sigma, 0.25 * 0.67 * sigma)
+    EXPECT_NEAR(EstimateImageNoise(cv::imdecode(jpeg, cv::IMREAD_COLOR)), 0.67 * sigma,
+                0.25 * 0.67 * sigma)
         << sigma;
   }
   // edges do not count as noise

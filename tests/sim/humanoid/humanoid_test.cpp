@@ -189,8 +189,8 @@ TEST(Appearance, DrawsEveryPatternHairStyleAndAccessory) {
 }
 
 TEST(Appearance, PatternedClothesCompileAsTexturedMaterials) {
-  for (ClothingPattern pattern : {ClothingPattern::kStripes, ClothingPattern::kChecker,
-                                  ClothingPattern::kSpeckle}) {
+  for (ClothingPattern pattern :
+       {ClothingPattern::kStripes, ClothingPattern::kChecker, ClothingPattern::kSpeckle}) {
     Appearance a;
     a.shirt_pattern = pattern;
     a.jacket = true;

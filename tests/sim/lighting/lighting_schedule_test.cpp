@@ -47,7 +47,8 @@ std::string ErrorOf(const LightingScheduleSpec& spec) {
 
 TEST(LightingSchedule, StepsAndRampsAtKnownTimes) {
   LightingScheduleSpec spec;
-  spec.events = {Ramp("ceiling", 4.0, 6.0, 0.2), Step("ceiling", 2.0, 0.6), Step("window", 1.0, 0.0)};
+  spec.events = {Ramp("ceiling", 4.0, 6.0, 0.2), Step("ceiling", 2.0, 0.6),
+                 Step("window", 1.0, 0.0)};
   const LightingSchedule schedule(spec);
   EXPECT_DOUBLE_EQ(schedule.LevelAt("ceiling", 0.0), 1.0);
   EXPECT_DOUBLE_EQ(schedule.LevelAt("ceiling", 1.999), 1.0);
@@ -109,7 +110,8 @@ TEST(LightingSchedule, SceneLevelWeighsLightsByIntensity) {
   spec.events = {Step("window", 0.0, 0.0)};
   const LightingSchedule schedule(spec);
   EXPECT_NEAR(schedule.SceneLevelAt(scene, 1.0), 0.6 / 0.7, 1e-12);
-  const scenes::SceneDescription hallway = scenes::BuildScene("dark_hallway", scenes::SceneOptions{});
+  const scenes::SceneDescription hallway =
+      scenes::BuildScene("dark_hallway", scenes::SceneOptions{});
   EXPECT_DOUBLE_EQ(LightingSchedule().SceneLevelAt(hallway, 0.0), 1.0);
 }
 
@@ -123,7 +125,8 @@ TEST(LightingSchedule, ValidationNamesTheField) {
   spec.events = {Step("ceiling", 1.0, 1.5)};
   EXPECT_EQ(ErrorOf(spec), "lighting.events[0].level: must be in [0, 1], got 1.5");
   spec.events = {Step("roof", 1.0, 0.5)};
-  EXPECT_EQ(ErrorOf(spec), "lighting.events[0].role: expected ceiling, window, lamp or all, got \"roof\"");
+  EXPECT_EQ(ErrorOf(spec),
+            "lighting.events[0].role: expected ceiling, window, lamp or all, got \"roof\"");
   spec.events = {Flicker("lamp", 1.0, 2.0, 0.0, 0.5)};
   EXPECT_EQ(ErrorOf(spec), "lighting.events[0].frequency: must be > 0 Hz, got 0");
   spec.events = {Flicker("lamp", 1.0, 2.0, 4.0, 1.2)};
@@ -132,7 +135,8 @@ TEST(LightingSchedule, ValidationNamesTheField) {
   EXPECT_EQ(ErrorOf(spec), "lighting.events[1]: overlaps the ramp of events[0] (1 s to 5 s)");
   spec.events = {Ramp("ceiling", 1.0, 5.0, 0.2), Ramp("ceiling", 4.0, 6.0, 0.9)};
   EXPECT_EQ(ErrorOf(spec), "lighting.events[1]: overlaps the ramp of events[0] (1 s to 5 s)");
-  spec.events = {Ramp("ceiling", 1.0, 5.0, 0.2), Ramp("window", 4.0, 6.0, 0.9), Flicker("all", 2, 3, 4, 0.3)};
+  spec.events = {Ramp("ceiling", 1.0, 5.0, 0.2), Ramp("window", 4.0, 6.0, 0.9),
+                 Flicker("all", 2, 3, 4, 0.3)};
   EXPECT_EQ(ErrorOf(spec), "");
   LightingScheduleSpec dusk;
   dusk.preset = "dusk";

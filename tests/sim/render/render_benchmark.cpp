@@ -36,7 +36,8 @@ std::unique_ptr<Simulation> MakeRoomWith18People(const RenderQuality& quality) {
   rotation.yaw_rate_radps = 0.3;
   motion.pattern = rotation;
   return std::make_unique<Simulation>(w, motion, std::move(model), 30.0,
-                                      std::vector<std::string>{"front", "left", "back", "right"}, nullptr);
+                                      std::vector<std::string>{"front", "left", "back", "right"},
+                                      nullptr);
 }
 
 void RunRender(benchmark::State& state, const RenderQuality& quality) {
@@ -52,10 +53,13 @@ void RunRender(benchmark::State& state, const RenderQuality& quality) {
   }
   state.counters["camera_frames_per_s"] =
       benchmark::Counter(static_cast<double>(camera_frames), benchmark::Counter::kIsRate);
-  state.counters["people_in_view"] = static_cast<double>(people) / static_cast<double>(camera_frames);
+  state.counters["people_in_view"] =
+      static_cast<double>(people) / static_cast<double>(camera_frames);
 }
 
-void BM_RenderGroundTruthFastDefaults(benchmark::State& state) { RunRender(state, RenderQuality{}); }
+void BM_RenderGroundTruthFastDefaults(benchmark::State& state) {
+  RunRender(state, RenderQuality{});
+}
 void BM_RenderGroundTruthMujocoDefaults(benchmark::State& state) {
   RunRender(state, RenderQuality::MujocoDefaults());
 }
@@ -65,9 +69,18 @@ void BM_RenderGroundTruthFastWithShadows(benchmark::State& state) {
   RunRender(state, q);
 }
 
-BENCHMARK(BM_RenderGroundTruthFastDefaults)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
-BENCHMARK(BM_RenderGroundTruthFastWithShadows)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
-BENCHMARK(BM_RenderGroundTruthMujocoDefaults)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
+BENCHMARK(BM_RenderGroundTruthFastDefaults)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(5.0);
+BENCHMARK(BM_RenderGroundTruthFastWithShadows)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(5.0);
+BENCHMARK(BM_RenderGroundTruthMujocoDefaults)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(5.0);
 
 }  // namespace
 }  // namespace ldt::sim

@@ -28,7 +28,8 @@ std::map<int, std::vector<int>> RunLowScoreSequence(const ByteTrackConfig& confi
     in.detections = dets;
     in.frame_index = frame;
     for (const Track& t : tracker.Update(in))
-      if (IoU(t.box, ldt::tracker::testing::PersonBox(p, frame)) > 0.5) ids_by_frame[frame].push_back(t.id);
+      if (IoU(t.box, ldt::tracker::testing::PersonBox(p, frame)) > 0.5)
+        ids_by_frame[frame].push_back(t.id);
   }
   return ids_by_frame;
 }
@@ -71,7 +72,8 @@ TEST(ByteTrack, RejectsBadConfig) {
     c.Validate();
     FAIL() << "expected InputError";
   } catch (const ldt::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "bytetrack.low_thresh: must be below bytetrack.track_thresh, got 0.6 and 0.5");
+    EXPECT_EQ(std::string(e.what()),
+              "bytetrack.low_thresh: must be below bytetrack.track_thresh, got 0.6 and 0.5");
   }
 }
 
@@ -89,12 +91,14 @@ namespace {
 // one confident detection in frames 1-5 and again from frame `back`; returns the id per frame
 std::map<int, int> ReturningPersonIds(int back) {
   ByteTrackConfig config;
-  config.track_buffer = 2;  // at 30 frames/s: a lost track is removed after 2 frames without a match
+  config.track_buffer =
+      2;  // at 30 frames/s: a lost track is removed after 2 frames without a match
   ByteTracker tracker(config);
   std::map<int, int> ids;
   for (int frame = 1; frame <= back + 3; ++frame) {
     FrameInput in;
-    if (frame <= 5 || frame >= back) in.detections.push_back(Detection{Box{100, 100, 40, 100}, 0.9, 1, {}});
+    if (frame <= 5 || frame >= back)
+      in.detections.push_back(Detection{Box{100, 100, 40, 100}, 0.9, 1, {}});
     for (const Track& t : tracker.Update(in)) ids[frame] = t.id;
   }
   return ids;

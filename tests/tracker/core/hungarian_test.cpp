@@ -45,4 +45,6 @@ TEST(Hungarian, InfeasibleAndThresholded) {
   EXPECT_EQ(kept[0], std::make_pair(0, 0));
 }
 
-TEST(Hungarian, EmptyMatrix) { EXPECT_TRUE(SolveAssignment({}, 0, 4).empty()); }
+TEST(Hungarian, EmptyMatrix) {
+  EXPECT_TRUE(SolveAssignment({}, 0, 4).empty());
+}

@@ -33,7 +33,8 @@ std::set<int> IdsOfPerson(Tracker& tracker, int who) {
     in.detections = dets;
     in.frame_index = frame;
     for (const Track& t : tracker.Update(in))
-      if (IoU(t.box, ldt::tracker::testing::PersonBox(people[who - 1], frame)) > 0.5) ids.insert(t.id);
+      if (IoU(t.box, ldt::tracker::testing::PersonBox(people[who - 1], frame)) > 0.5)
+        ids.insert(t.id);
   }
   return ids;
 }
@@ -62,11 +63,15 @@ TEST(DeepSort, AppearanceGateRejectsAStrangerAtTheSamePlace) {
   std::set<int> later;
   for (int frame = 0; frame < 30; ++frame) {
     FrameInput in;
-    if (frame < 10) in.detections = PeopleDetections({a}, frame);
-    else if (frame >= 15) in.detections = PeopleDetections({stranger}, frame);
+    if (frame < 10)
+      in.detections = PeopleDetections({a}, frame);
+    else if (frame >= 15)
+      in.detections = PeopleDetections({stranger}, frame);
     for (const Track& t : tracker.Update(in)) {
-      if (frame < 10) id_a = t.id;
-      else if (frame >= 15) later.insert(t.id);  // (frame 10 still reports the just-missed track 1)
+      if (frame < 10)
+        id_a = t.id;
+      else if (frame >= 15)
+        later.insert(t.id);  // (frame 10 still reports the just-missed track 1)
     }
   }
   EXPECT_EQ(id_a, 1);
@@ -126,8 +131,8 @@ TEST(DeepSort, NewTracksAreBornInDescendingScoreOrderAsAfterDeepSortAppsNms) {
   const Box a{100, 150, 40, 100}, b{400, 150, 40, 100};
   std::vector<Track> out;
   for (int frame = 0; frame < 3; ++frame)
-    out = tracker.Update(Frame(frame, {Detection{a, 0.5, 1, {1, 0, 0, 0}},
-                                       Detection{b, 0.9, 1, {0, 1, 0, 0}}}));
+    out = tracker.Update(
+        Frame(frame, {Detection{a, 0.5, 1, {1, 0, 0, 0}}, Detection{b, 0.9, 1, {0, 1, 0, 0}}}));
   EXPECT_EQ(IdAt(out, b), 1);
   EXPECT_EQ(IdAt(out, a), 2);
 }
@@ -143,8 +148,8 @@ TEST(DeepSort, UnmatchedDetectionsKeepMinCostMatchingsOrder) {
   tracker.Update(Frame(0, {Detection{t, 0.95, 1, {0, 0, 1, 0}}}));
   std::vector<Track> out;
   for (int frame = 1; frame < 4; ++frame)
-    out = tracker.Update(Frame(frame, {Detection{a, 0.9, 1, {1, 0, 0, 0}},
-                                       Detection{b, 0.8, 1, {0, 1, 0, 0}}}));
+    out = tracker.Update(
+        Frame(frame, {Detection{a, 0.9, 1, {1, 0, 0, 0}}, Detection{b, 0.8, 1, {0, 1, 0, 0}}}));
   EXPECT_EQ(IdAt(out, b), 2);
   EXPECT_EQ(IdAt(out, a), 3);
 }
@@ -159,14 +164,14 @@ TEST(DeepSort, NmsSuppressesByOverlapOfTheLowerScoredBoxWithPlusOnePixelAreas) {
   const Box a{100, 150, 40, 100}, touching{140, 150, 40, 100}, apart{141.5, 150, 40, 100};
   std::vector<Track> out;
   for (int frame = 0; frame < 3; ++frame)
-    out = tracker.Update(Frame(frame, {Detection{a, 0.9, 1, {1, 0, 0, 0}},
-                                       Detection{touching, 0.8, 1, {0, 1, 0, 0}}}));
+    out = tracker.Update(Frame(
+        frame, {Detection{a, 0.9, 1, {1, 0, 0, 0}}, Detection{touching, 0.8, 1, {0, 1, 0, 0}}}));
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(IdAt(out, a), 1);
   DeepSortTracker tracker2(c, nullptr);
   for (int frame = 0; frame < 3; ++frame)
-    out = tracker2.Update(Frame(frame, {Detection{a, 0.9, 1, {1, 0, 0, 0}},
-                                        Detection{apart, 0.8, 1, {0, 1, 0, 0}}}));
+    out = tracker2.Update(
+        Frame(frame, {Detection{a, 0.9, 1, {1, 0, 0, 0}}, Detection{apart, 0.8, 1, {0, 1, 0, 0}}}));
   EXPECT_EQ(out.size(), 2u);
 }
 
@@ -199,7 +204,8 @@ TEST(DeepSort, GalleryBudgetKeepsTheNewestFeatures) {
       tracker.Update(Frame(frame, {}));
       continue;
     }
-    for (const Track& t : tracker.Update(Frame(frame, PeopleDetections({p}, frame)))) ids.insert(t.id);
+    for (const Track& t : tracker.Update(Frame(frame, PeopleDetections({p}, frame))))
+      ids.insert(t.id);
   }
   EXPECT_EQ(ids, std::set<int>{1});
 }

@@ -37,9 +37,11 @@ namespace {
 // a rendered frame of the default scenario (back camera, frame 50) and its two fully visible
 // people from gt.txt (full boxes, px)
 cv::Mat RenderedFrame() {
-  return cv::imread(std::string(LDTRACK_TEST_DATA_DIR) + "/hog/default_corridor_back_000050.jpg", cv::IMREAD_COLOR);
+  return cv::imread(std::string(LDTRACK_TEST_DATA_DIR) + "/hog/default_corridor_back_000050.jpg",
+                    cv::IMREAD_COLOR);
 }
-const std::vector<Box> kPeople = {Box{344.43, 203.92, 46.06, 129.22}, Box{304.77, 212.26, 30.27, 88.74}};
+const std::vector<Box> kPeople = {Box{344.43, 203.92, 46.06, 129.22},
+                                  Box{304.77, 212.26, 30.27, 88.74}};
 
 double BestIoU(const Box& person, const std::vector<Detection>& dets) {
   double best = 0.0;
@@ -67,8 +69,10 @@ TEST(HogDetector, WindowMarginCorrectionMakesBoxesFitRenderedPeople) {
   // the correction is peopledetect.cpp's, applied in the upscaled image (cvRound there)
   for (size_t k = 0; k < a.size(); ++k) {
     const double s = corrected.upscale;
-    const int x = static_cast<int>(std::lround(b[k].box.left * s)), w = static_cast<int>(std::lround(b[k].box.width * s));
-    const int y = static_cast<int>(std::lround(b[k].box.top * s)), h = static_cast<int>(std::lround(b[k].box.height * s));
+    const int x = static_cast<int>(std::lround(b[k].box.left * s)),
+              w = static_cast<int>(std::lround(b[k].box.width * s));
+    const int y = static_cast<int>(std::lround(b[k].box.top * s)),
+              h = static_cast<int>(std::lround(b[k].box.height * s));
     EXPECT_DOUBLE_EQ(a[k].box.left, (x + cvRound(w * 0.1)) / s);
     EXPECT_DOUBLE_EQ(a[k].box.top, (y + cvRound(h * 0.07)) / s);
     EXPECT_DOUBLE_EQ(a[k].box.width, cvRound(w * 0.8) / s);

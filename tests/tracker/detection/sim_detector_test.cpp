@@ -113,8 +113,10 @@ TEST(SimDetector, ImageTermReadsWhatTheImageShowsNotTheLightLevel) {
   int lit_hits = 0, noisy_hits = 0;
   double lit_score = 0, noisy_score = 0;
   for (int f = 0; f < 4000; ++f) {
-    for (const Detection& d : detector.Detect(Frame(f, {Person(1, 1.0)}))) lit_score += d.score, ++lit_hits;
-    for (const Detection& d : detector.Detect(Frame(f, {Seen(2, 11.0, 6.0)}))) noisy_score += d.score, ++noisy_hits;
+    for (const Detection& d : detector.Detect(Frame(f, {Person(1, 1.0)})))
+      lit_score += d.score, ++lit_hits;
+    for (const Detection& d : detector.Detect(Frame(f, {Seen(2, 11.0, 6.0)})))
+      noisy_score += d.score, ++noisy_hits;
   }
   EXPECT_NEAR(lit_hits / 4000.0, 0.98, 0.01);
   EXPECT_LT(noisy_hits, lit_hits * 0.8);
@@ -127,13 +129,15 @@ TEST(SimDetector, WithoutImageMeasurementFallsBackToFrameLighting) {
   c.false_positives_per_frame = 0.0;
   const SimDetector detector(c);
   GroundTruthObject o = Person(1, 1.0);
-  o.luminance = o.background_luminance = o.contrast = o.noise = -1.0;  // a dataset without the columns
+  o.luminance = o.background_luminance = o.contrast = o.noise =
+      -1.0;  // a dataset without the columns
   ASSERT_FALSE(o.HasImageMeasurement());
   EXPECT_NEAR(detector.DetectionProbability(o, 1.0), 0.98, 1e-3);
   EXPECT_LT(detector.DetectionProbability(o, 0.05), 0.05);
   EXPECT_NEAR(detector.ImageQuality(o, 0.2), 0.5, 1e-9);  // lighting_mid
   int dark_hits = 0;
-  for (int f = 0; f < 2000; ++f) dark_hits += static_cast<int>(detector.Detect(Frame(f, {o}, 0.05)).size());
+  for (int f = 0; f < 2000; ++f)
+    dark_hits += static_cast<int>(detector.Detect(Frame(f, {o}, 0.05)).size());
   EXPECT_LT(dark_hits, 100);
 }
 

@@ -31,7 +31,8 @@ TEST(TrackerFactory, MissingReidWeightsNamesTheFile) {
     MakeTracker("deepsort", configs);
     FAIL() << "expected InputError";
   } catch (const ldt::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/reid.pt: re-identification weights file missing");
+    EXPECT_EQ(std::string(e.what()),
+              "/nonexistent/reid.pt: re-identification weights file missing");
   }
 }
 

@@ -16,7 +16,8 @@ using namespace ldt::tracker;
 //   u = 20 + 2 * 10011 / 10012 = 21.99980024; du = 2e4 / 10012 = 1.997602877.
 //   P_uu' = 10011 - 10011^2 / 10012 = 10011 / 10012 = 0.9999001198;
 //   P_du,du' = 10000.01 - 1e8 / 10012 = 11.99561726.
-//   s: S_s = 10011 + 10 = 10021, innovation 0 -> s stays 800; P_ss' = 10011 * 10 / 10021 = 9.990020956.
+//   s: S_s = 10011 + 10 = 10021, innovation 0 -> s stays 800; P_ss' = 10011 * 10 / 10021
+//   = 9.990020956.
 TEST(SortKalman, OnePredictOneUpdateByHand) {
   SortKalmanFilter kf(Box{10, 20, 20, 40});
   kf.Predict();

@@ -4,10 +4,10 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <random>
-#include <unistd.h>
 
 #include "common/error.h"
 #include "tracker/ldtrack/centre_heatmap.h"
@@ -29,19 +29,19 @@ TEST(CentreHeatmap, RadiusFollowsCenterNet) {
 TEST(CentreHeatmap, TargetPeaksAtEachCentreCellAndTakesTheMaximum) {
   // 40 x 30 cells; one large box centred in cell (10, 5), one small box in cell (30, 20), one
   // empty box (skipped)
-  const auto boxes = torch::tensor({10.5f / 40, 5.5f / 30, 10.0f / 40, 10.0f / 30,
-                                    30.2f / 40, 20.9f / 30, 1.0f / 40, 2.0f / 30,
-                                    0.5f, 0.5f, 0.0f, 0.0f}).view({3, 4});
+  const auto boxes = torch::tensor({10.5f / 40, 5.5f / 30, 10.0f / 40, 10.0f / 30, 30.2f / 40,
+                                    20.9f / 30, 1.0f / 40, 2.0f / 30, 0.5f, 0.5f, 0.0f, 0.0f})
+                         .view({3, 4});
   const auto t = CentreHeatmapTarget(boxes, 30, 40);
   ASSERT_EQ(t.sizes(), (std::vector<int64_t>{30, 40}));
   EXPECT_FLOAT_EQ(t[5][10].item<float>(), 1.0f);
   EXPECT_FLOAT_EQ(t[20][30].item<float>(), 1.0f);
-  EXPECT_EQ(t.eq(1.0).sum().item<int64_t>(), 2);     // exactly one peak per non-empty box
-  EXPECT_GT(t[5][11].item<float>(), 0.0f);           // radius 2: the neighbours are lit
+  EXPECT_EQ(t.eq(1.0).sum().item<int64_t>(), 2);  // exactly one peak per non-empty box
+  EXPECT_GT(t[5][11].item<float>(), 0.0f);        // radius 2: the neighbours are lit
   EXPECT_LT(t[5][11].item<float>(), 1.0f);
-  EXPECT_FLOAT_EQ(t[5][13].item<float>(), 0.0f);     // outside the radius
-  EXPECT_FLOAT_EQ(t[20][31].item<float>(), 0.0f);    // the small box: radius 0
-  EXPECT_FLOAT_EQ(t[15][20].item<float>(), 0.0f);    // the empty box left nothing
+  EXPECT_FLOAT_EQ(t[5][13].item<float>(), 0.0f);   // outside the radius
+  EXPECT_FLOAT_EQ(t[20][31].item<float>(), 0.0f);  // the small box: radius 0
+  EXPECT_FLOAT_EQ(t[15][20].item<float>(), 0.0f);  // the empty box left nothing
 }
 
 TEST(CentreHeatmap, FocalLossIsSmallForTheTargetAndLargeForTheOpposite) {
@@ -59,12 +59,12 @@ TEST(CentreHeatmap, FocalLossIsSmallForTheTargetAndLargeForTheOpposite) {
   EXPECT_GT(l_bad, l_prior);
   // no people: only the negative term, normalised by 1
   const auto empty = CentreHeatmapTarget(torch::zeros({0, 4}), 12, 16);
-  EXPECT_NEAR(CentreFocalLoss(prior, empty).item<double>(),
-              12 * 16 * 0.01 * -std::log(0.9), 0.01);
+  EXPECT_NEAR(CentreFocalLoss(prior, empty).item<double>(), 12 * 16 * 0.01 * -std::log(0.9), 0.01);
 }
 
 TEST(CentreHeatmap, TrainerReportsTheLossKeepsTheHeadInCheckpointsAndNotInWeights) {
-  const fs::path dir = fs::temp_directory_path() / ("ldtrack_test_heatmap_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("ldtrack_test_heatmap_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   LdTrackConfig c = LdTrackConfig::Profile("tiny");

@@ -45,7 +45,8 @@ TEST(DeformableAttention, HalfwayBetweenPixelsIsTheAverageAndOutsideIsZero) {
   torch::manual_seed(2);
   const int64_t h = 2, w = 2, dh = 2;
   auto value = torch::randn({1, h * w, 1, dh});
-  auto loc = torch::tensor({0.5f, 0.25f, 5.0f, 5.0f}).view({1, 2, 1, 1, 1, 2});  // mid top row; outside
+  auto loc =
+      torch::tensor({0.5f, 0.25f, 5.0f, 5.0f}).view({1, 2, 1, 1, 1, 2});  // mid top row; outside
   auto weights = torch::ones({1, 2, 1, 1, 1});
   auto out = DeformableAttentionCore(value, {{h, w}}, loc, weights);
   auto v = value.view({h, w, dh});

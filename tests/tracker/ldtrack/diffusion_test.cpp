@@ -33,8 +33,8 @@ TEST(CosineSchedule, DdimStepRecoversTheForwardProcess) {
   auto x0 = torch::randn({5, 4}, torch::kDouble);
   auto eps = torch::randn({5, 4}, torch::kDouble);
   auto x700 = s.QSample(x0, 700, eps);
-  EXPECT_TRUE(torch::allclose(x700, std::sqrt(s.AlphaBar(700)) * x0 +
-                                        std::sqrt(1 - s.AlphaBar(700)) * eps));
+  EXPECT_TRUE(torch::allclose(
+      x700, std::sqrt(s.AlphaBar(700)) * x0 + std::sqrt(1 - s.AlphaBar(700)) * eps));
   // with the true x0 the deterministic step lands exactly on q(x_300 | x0) with the same noise
   EXPECT_TRUE(torch::allclose(s.DdimStep(x700, 700, 300, x0), s.QSample(x0, 300, eps), 1e-9, 1e-9));
   EXPECT_TRUE(torch::equal(s.DdimStep(x700, 700, -1, x0), x0));
@@ -53,9 +53,11 @@ TEST(CosineSchedule, SamplingPairsFollowDiffusionDet) {
 TEST(BoxSignal, RoundTripsAndClamps) {
   auto boxes = torch::tensor({0.1f, 0.5f, 0.9f, 0.25f}).view({1, 4});
   EXPECT_TRUE(torch::allclose(SignalToBoxes(BoxesToSignal(boxes, 2.0), 2.0), boxes));
-  EXPECT_TRUE(torch::allclose(BoxesToSignal(boxes, 2.0), torch::tensor({-1.6f, 0.0f, 1.6f, -1.0f}).view({1, 4})));
+  EXPECT_TRUE(torch::allclose(BoxesToSignal(boxes, 2.0),
+                              torch::tensor({-1.6f, 0.0f, 1.6f, -1.0f}).view({1, 4})));
   auto far = torch::tensor({-10.0f, 10.0f, 0.0f, 1.0f}).view({1, 4});
-  EXPECT_TRUE(torch::allclose(SignalToBoxes(far, 2.0), torch::tensor({0.0f, 1.0f, 0.5f, 0.75f}).view({1, 4})));
+  EXPECT_TRUE(torch::allclose(SignalToBoxes(far, 2.0),
+                              torch::tensor({0.0f, 1.0f, 0.5f, 0.75f}).view({1, 4})));
 }
 
 TEST(PadBoxes, KeepsGroundTruthAndPadsFromTheNormal) {

@@ -26,8 +26,10 @@ TEST(ImageInput, InferenceAndTrainingSeeTheSameInput) {
   const cv::Mat img = RandomImage(160, 120);
   LdTrackNet net(config.model);
   const torch::Tensor inference = net->Preprocess(img, torch::kCPU);
-  EXPECT_TRUE(torch::equal(inference, ImageToInput(img, config.model.input_width, config.model.input_height)));
-  ASSERT_EQ(inference.sizes(), (std::vector<int64_t>{1, 3, config.model.input_height, config.model.input_width}));
+  EXPECT_TRUE(torch::equal(inference,
+                           ImageToInput(img, config.model.input_width, config.model.input_height)));
+  ASSERT_EQ(inference.sizes(),
+            (std::vector<int64_t>{1, 3, config.model.input_height, config.model.input_width}));
   // a training frame without flip and with neutral jitter: the same input up to float rounding
   const TrainingFrame frame = MakeTrainingFrame(img, {}, config, false, 1.0, 1.0);
   EXPECT_TRUE(torch::allclose(frame.image, inference, 0.0, 1e-5));

@@ -21,7 +21,9 @@
 namespace ldt::tracker::ldtrack {
 namespace {
 
-int Threads() { return ComputeThreadsFromEnv(2); }
+int Threads() {
+  return ComputeThreadsFromEnv(2);
+}
 
 double PeakRssMb() {
   rusage usage{};
@@ -51,8 +53,8 @@ void BM_Inference(benchmark::State& state, const std::string& profile) {
     benchmark::DoNotOptimize(tracker.Update(in));
     if (tracker.Manager().Queries().size() > 10) tracker.Reset();
   }
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                      benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["peak_rss_MB"] = PeakRssMb();
   state.counters["threads"] = Threads();
 }
@@ -68,8 +70,8 @@ void BM_InferenceCommitted(benchmark::State& state) {
     FrameInput in{&img, {}, frame++};
     benchmark::DoNotOptimize(tracker.Update(in));
   }
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                      benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["peak_rss_MB"] = PeakRssMb();
   state.counters["threads"] = Threads();
 }
@@ -130,17 +132,29 @@ void BM_TrainStep(benchmark::State& state, const std::string& profile) {
   for (auto _ : state) {
     benchmark::DoNotOptimize(trainer.Step({source.Sample(rng)}).total);
   }
-  state.counters["iterations_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                          benchmark::Counter::kIsRate);
+  state.counters["iterations_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["peak_rss_MB"] = PeakRssMb();
 }
 
-BENCHMARK_CAPTURE(BM_Inference, Small, std::string("small"))->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_Inference, Small, std::string("small"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 BENCHMARK(BM_InferenceCommitted)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_InferenceStagesCommitted)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK_CAPTURE(BM_Inference, Paper, std::string("paper"))->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
-BENCHMARK_CAPTURE(BM_TrainStep, Small, std::string("small"))->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
-BENCHMARK_CAPTURE(BM_TrainStep, Paper, std::string("paper"))->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK_CAPTURE(BM_Inference, Paper, std::string("paper"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(5);
+BENCHMARK_CAPTURE(BM_TrainStep, Small, std::string("small"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(10);
+BENCHMARK_CAPTURE(BM_TrainStep, Paper, std::string("paper"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 
 }  // namespace
 }  // namespace ldt::tracker::ldtrack

@@ -88,9 +88,9 @@ TEST(LdTrackConfig, JsonRecordsEveryTrainingOption) {
   t.seed = 12345678901234ull;
   const nlohmann::json j = ToJson(c);
   EXPECT_EQ(j["train"].size(), 28u) << j["train"].dump();
-  for (const char* key : {"contrast_jitter", "horizontal_flip", "cost_class", "cost_l1", "cost_giou",
-                          "focal_alpha", "focal_gamma", "aux_loss", "heatmap_weight", "log_every",
-                          "checkpoint_every"}) {
+  for (const char* key :
+       {"contrast_jitter", "horizontal_flip", "cost_class", "cost_l1", "cost_giou", "focal_alpha",
+        "focal_gamma", "aux_loss", "heatmap_weight", "log_every", "checkpoint_every"}) {
     EXPECT_TRUE(j["train"].contains(key)) << key;
   }
   const LdTrackConfig back = ConfigFromJson(j);
@@ -105,8 +105,9 @@ TEST(LdTrackConfig, JsonRecordsEveryTrainingOption) {
 // section at all) loads, the missing fields at the profile's defaults
 TEST(LdTrackConfig, OlderJsonWithoutTrainingOptionsLoadsWithDefaults) {
   nlohmann::json old = ToJson(LdTrackConfig::Profile("tiny"));
-  for (const char* key : {"contrast_jitter", "horizontal_flip", "cost_class", "cost_l1", "cost_giou",
-                          "focal_alpha", "focal_gamma", "aux_loss", "log_every", "checkpoint_every"}) {
+  for (const char* key :
+       {"contrast_jitter", "horizontal_flip", "cost_class", "cost_l1", "cost_giou", "focal_alpha",
+        "focal_gamma", "aux_loss", "log_every", "checkpoint_every"}) {
     old["train"].erase(key);
   }
   old["train"]["high_noise_fraction"] = 0.5;

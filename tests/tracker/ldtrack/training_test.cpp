@@ -25,7 +25,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TempDir(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("ldtrack_test_" + name + "_" + std::to_string(::getpid()));
+  fs::path p =
+      fs::temp_directory_path() / ("ldtrack_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
@@ -38,11 +39,11 @@ TEST(SetLoss, TrackQueriesTakeTheirOwnIdentityAndTheRestIsHungarian) {
                 .view({3, 4});
   t.ids = {10, 11, 12};
   // 3 box queries, 2 track queries (identity 11 and a false track)
-  auto boxes = torch::tensor({0.5f, 0.5f, 0.1f, 0.1f,    // box 0: on gt 12
-                              0.21f, 0.2f, 0.1f, 0.2f,   // box 1: on gt 10
-                              0.9f, 0.9f, 0.05f, 0.05f,  // box 2: nothing
-                              0.2f, 0.2f, 0.1f, 0.2f,    // track (id 11) sits on gt 10's box
-                              0.7f, 0.7f, 0.1f, 0.2f})   // false track on gt 11's box
+  auto boxes = torch::tensor({0.5f,  0.5f, 0.1f,  0.1f,   // box 0: on gt 12
+                              0.21f, 0.2f, 0.1f,  0.2f,   // box 1: on gt 10
+                              0.9f,  0.9f, 0.05f, 0.05f,  // box 2: nothing
+                              0.2f,  0.2f, 0.1f,  0.2f,   // track (id 11) sits on gt 10's box
+                              0.7f,  0.7f, 0.1f,  0.2f})  // false track on gt 11's box
                    .view({5, 4});
   auto logits = torch::zeros({5});
   const std::vector<int> match = MatchQueries(logits, boxes, t, {11, -1}, 3, c);
@@ -88,8 +89,9 @@ TEST(Training, NonFiniteLossStopsWithAClearMessage) {
     trainer.Step({pair});
     FAIL() << "expected TrainingDiverged";
   } catch (const TrainingDiverged& e) {
-    EXPECT_STREQ(e.what(), "network outputs are not finite (NaN or inf); stopping, the last good "
-                           "checkpoint is kept");
+    EXPECT_STREQ(e.what(),
+                 "network outputs are not finite (NaN or inf); stopping, the last good "
+                 "checkpoint is kept");
   }
 }
 
@@ -120,7 +122,8 @@ TEST(Training, CheckpointRestoresModelOptimiserStepAndGenerator) {
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("checkpoint was written for profile 'tiny'"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
   fs::remove_all(dir);
 }
@@ -182,14 +185,18 @@ TEST(MotData, ReadsGeneratedSequencesAndSamplesPairs) {
     EXPECT_LE(p.previous.targets.ids.size(), 1u);
   }
   // frame 1 box in normalised cxcywh
-  TrainingFrame f = MakeTrainingFrame(cv::Mat(120, 160, CV_8UC3), seqs[0].frames.at(1), c, false, 1.0, 1.0);
-  EXPECT_TRUE(torch::allclose(f.targets.boxes,
-                              torch::tensor({25.0f / 160, 50.0f / 120, 30.0f / 160, 60.0f / 120}).view({1, 4})));
-  TrainingFrame flipped = MakeTrainingFrame(cv::Mat(120, 160, CV_8UC3), seqs[0].frames.at(1), c, true, 1.0, 1.0);
+  TrainingFrame f =
+      MakeTrainingFrame(cv::Mat(120, 160, CV_8UC3), seqs[0].frames.at(1), c, false, 1.0, 1.0);
+  EXPECT_TRUE(torch::allclose(
+      f.targets.boxes,
+      torch::tensor({25.0f / 160, 50.0f / 120, 30.0f / 160, 60.0f / 120}).view({1, 4})));
+  TrainingFrame flipped =
+      MakeTrainingFrame(cv::Mat(120, 160, CV_8UC3), seqs[0].frames.at(1), c, true, 1.0, 1.0);
   EXPECT_NEAR(flipped.targets.boxes[0][0].item<float>(), 1.0f - 25.0f / 160, 1e-6);
   // frame 3 is below min_visibility
-  EXPECT_TRUE(MakeTrainingFrame(cv::Mat(120, 160, CV_8UC3), seqs[0].frames.at(3), c, false, 1.0, 1.0)
-                  .targets.ids.empty());
+  EXPECT_TRUE(
+      MakeTrainingFrame(cv::Mat(120, 160, CV_8UC3), seqs[0].frames.at(3), c, false, 1.0, 1.0)
+          .targets.ids.empty());
   try {
     FindMotSequences({dir / "seq-a" / "img1"});
     FAIL() << "expected InputError";
@@ -234,7 +241,8 @@ TEST(Training, RunTrainingWritesWeightsLogsAndResumes) {
   fs::remove_all(dir);
 }
 
-// (a) false tracks: drawn from every unmatched query, never twice, at track_false_prob per true track
+// (a) false tracks: drawn from every unmatched query, never twice, at track_false_prob per true
+// track
 TEST(TrackAugmentation, FalseTracksComeFromAllUnmatchedQueriesWithoutRepeatAtTheRate) {
   std::vector<int64_t> unmatched;
   for (int64_t q = 10; q < 100; ++q) unmatched.push_back(q);
@@ -277,8 +285,9 @@ TEST(TrackAugmentation, TrainerDrawsFalseTracksFromUnmatchedQueriesAfterTheTrueO
   c.train.track_false_prob = 1.0;
   Trainer trainer(c, torch::kCPU);
   FrameTargets targets;
-  targets.boxes = torch::tensor({0.2f, 0.3f, 0.1f, 0.2f, 0.5f, 0.5f, 0.1f, 0.2f, 0.7f, 0.4f, 0.1f, 0.2f})
-                      .view({3, 4});
+  targets.boxes =
+      torch::tensor({0.2f, 0.3f, 0.1f, 0.2f, 0.5f, 0.5f, 0.1f, 0.2f, 0.7f, 0.4f, 0.1f, 0.2f})
+          .view({3, 4});
   targets.ids = {4, 5, 6};
   auto boxes = torch::full({12, 4}, 0.1f);
   boxes.narrow(0, 0, 3).copy_(targets.boxes);
@@ -286,7 +295,8 @@ TEST(TrackAugmentation, TrainerDrawsFalseTracksFromUnmatchedQueriesAfterTheTrueO
   const TrainingTrackQueries q = trainer.SelectTrackQueries(boxes, match, targets);
   ASSERT_EQ(q.rows.size(), 6u);
   EXPECT_EQ(q.ids, (std::vector<int>{4, 5, 6, -1, -1, -1}));
-  EXPECT_EQ(std::vector<int64_t>(q.rows.begin(), q.rows.begin() + 3), (std::vector<int64_t>{0, 1, 2}));
+  EXPECT_EQ(std::vector<int64_t>(q.rows.begin(), q.rows.begin() + 3),
+            (std::vector<int64_t>{0, 1, 2}));
   const std::set<int64_t> false_rows(q.rows.begin() + 3, q.rows.end());
   EXPECT_EQ(false_rows.size(), 3u);
   for (int64_t r : false_rows) EXPECT_GE(r, 3);
@@ -306,16 +316,19 @@ TEST(TrackAugmentation, TrainerDrawsFalseTracksFromUnmatchedQueriesAfterTheTrueO
 TEST(TrackAugmentation, TrackReferenceBoxesAreClippedToTheImageAsAtInference) {
   // the shared function: corners clipped to the image, sizes kept >= 1e-4
   const auto clipped = ClipTrackReferenceBoxes(
-      torch::tensor({0.95f, 0.5f, 0.3f, 0.2f, 0.02f, -0.01f, 0.1f, 0.1f, 0.5f, 0.5f, 0.2f, 0.4f}).view({3, 4}),
+      torch::tensor({0.95f, 0.5f, 0.3f, 0.2f, 0.02f, -0.01f, 0.1f, 0.1f, 0.5f, 0.5f, 0.2f, 0.4f})
+          .view({3, 4}),
       320, 240);
   const auto expected =
-      torch::tensor({0.9f, 0.5f, 0.2f, 0.2f, 0.035f, 0.02f, 0.07f, 0.04f, 0.5f, 0.5f, 0.2f, 0.4f}).view({3, 4});
+      torch::tensor({0.9f, 0.5f, 0.2f, 0.2f, 0.035f, 0.02f, 0.07f, 0.04f, 0.5f, 0.5f, 0.2f, 0.4f})
+          .view({3, 4});
   EXPECT_TRUE(torch::allclose(clipped, expected, 0.0, 1e-6)) << clipped;
   // it is inference's path: decoder box -> pixel track box (clipped) -> reference box
   const float raw[4] = {0.95f, 0.5f, 0.3f, 0.2f};
   const Box px = NormalisedBoxToPixels(raw, 640, 480);
   EXPECT_DOUBLE_EQ(px.Right(), 640.0);
-  EXPECT_TRUE(torch::allclose(TrackReferenceBoxes({px}, 640, 480), expected.narrow(0, 0, 1), 0.0, 1e-6));
+  EXPECT_TRUE(
+      torch::allclose(TrackReferenceBoxes({px}, 640, 480), expected.narrow(0, 0, 1), 0.0, 1e-6));
 
   // the trainer: a matched box reaching past the right and bottom edges
   LdTrackConfig c = LdTrackConfig::Profile("tiny");
@@ -336,7 +349,8 @@ TEST(TrackAugmentation, TrackReferenceBoxesAreClippedToTheImageAsAtInference) {
   const auto xyxy = CxcywhToXyxy(q.boxes);
   EXPECT_LE(xyxy.max().item<float>(), 1.0f + 1e-6f) << q.boxes;
   EXPECT_GE(xyxy.min().item<float>(), -1e-6f) << q.boxes;
-  EXPECT_TRUE(torch::allclose(q.boxes, torch::tensor({0.9f, 0.85f, 0.2f, 0.3f}).view({1, 4}), 0.0, 1e-6))
+  EXPECT_TRUE(
+      torch::allclose(q.boxes, torch::tensor({0.9f, 0.85f, 0.2f, 0.3f}).view({1, 4}), 0.0, 1e-6))
       << q.boxes;
   EXPECT_TRUE(torch::equal(q.boxes, ClipTrackReferenceBoxes(boxes.narrow(0, 0, 1), 64, 48)));
 }
@@ -414,7 +428,8 @@ TEST(Training, RunTrainingKeepsTunedInferenceSettingsAndSaysWhatItWrote) {
     EXPECT_EQ(c.tracking.n_reid, 7) << json;
     EXPECT_DOUBLE_EQ(c.tracking.detect_nms_iou, 0.6) << json;
   };
-  const std::string tuned = "inference_boxes 20, sigma_cls 0.3, sigma_iou 0.45, n_reid 7, detect_nms_iou 0.6";
+  const std::string tuned =
+      "inference_boxes 20, sigma_cls 0.3, sigma_iou 0.45, n_reid 7, detect_nms_iou 0.6";
   // 1. MODEL.json exists: training again into it keeps them
   TrainRunResult again = RunTraining(o);
   expect_tuned(dir / "tiny.json");
@@ -445,7 +460,8 @@ TEST(Training, RunTrainingKeepsTunedInferenceSettingsAndSaysWhatItWrote) {
   reset.keep_inference_settings = false;
   const TrainRunResult r = RunTraining(reset);
   EXPECT_EQ(ToJson(r.config)["tracking"], ToJson(LdTrackConfig::Profile("tiny"))["tracking"]);
-  EXPECT_EQ(ConfigFromJson(nlohmann::json::parse(ReadFile(dir / "tiny.json"))).model.inference_boxes, 0);
+  EXPECT_EQ(
+      ConfigFromJson(nlohmann::json::parse(ReadFile(dir / "tiny.json"))).model.inference_boxes, 0);
   fs::remove_all(dir);
 }
 
@@ -481,11 +497,13 @@ TEST(Training, WarmStartAddsAFinerFeatureLevelAndKeepsTheCoarseOnes) {
   const std::string bias = "sfen.layers.0.attention.attention_weights.bias";
   auto d = dst[bias].view({heads, 3, points});
   auto s = src[bias].view({heads, 2, points});
-  EXPECT_TRUE(torch::allclose(d.select(1, 0), s.mean({1, 2}, true).squeeze(1).expand({heads, points}) - 2.0));
+  EXPECT_TRUE(torch::allclose(d.select(1, 0),
+                              s.mean({1, 2}, true).squeeze(1).expand({heads, points}) - 2.0));
   // a 3-level net runs on the warm-started weights
   torch::NoGradGuard no_grad;
   trainer.Net()->eval();
-  Memory memory = trainer.Net()->Encode(torch::rand({1, 3, three.model.input_height, three.model.input_width}));
+  Memory memory =
+      trainer.Net()->Encode(torch::rand({1, 3, three.model.input_height, three.model.input_width}));
   EXPECT_EQ(memory.shapes.size(), 3u);
   fs::remove_all(dir);
 }

@@ -104,7 +104,8 @@ TEST(LdTrackWeights, AverageIsTheElementwiseMeanOfSameConfigFiles) {
     AverageWeights({dir / "a.pt", dir / "wider.pt"}, dir / "bad.pt");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("wider.pt: trained with another model config"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("wider.pt: trained with another model config"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_FALSE(fs::exists(dir / "bad.pt"));
@@ -136,7 +137,8 @@ TEST(LdTracker, SameFramesAndSeedGiveTheSameTracks) {
       EXPECT_DOUBLE_EQ(a[f][i].box.left, b[f][i].box.left);
       EXPECT_DOUBLE_EQ(a[f][i].score, b[f][i].score);
     }
-    if (other[f].size() != a[f].size() || other[f][0].box.left != a[f][0].box.left) any_difference = true;
+    if (other[f].size() != a[f].size() || other[f][0].box.left != a[f][0].box.left)
+      any_difference = true;
   }
   EXPECT_TRUE(any_difference) << "another seed should draw other box queries";
   // Reset restarts ids and the noise
@@ -169,7 +171,8 @@ TEST(LdTracker, DetectReturnsScoredBoxesAndNeedsNoTracks) {
     tracker.Update(no_image);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "ldtrack tracker: frame 0 has no image (LDTrack tracks from RGB images)");
+    EXPECT_STREQ(e.what(),
+                 "ldtrack tracker: frame 0 has no image (LDTrack tracks from RGB images)");
   }
 }
 
@@ -209,7 +212,8 @@ TEST(LdTrackWarmStart, CopiesTensorsOfMatchingNameAndShapeOnly) {
     EXPECT_TRUE(torch::equal(params[p.key()], p.value())) << p.key();
   }
   EXPECT_GT(backbone, 10);
-  EXPECT_FALSE(params["sfen.level_embed"].sizes().equals(source->named_parameters()["sfen.level_embed"].sizes()));
+  EXPECT_FALSE(params["sfen.level_embed"].sizes().equals(
+      source->named_parameters()["sfen.level_embed"].sizes()));
   EXPECT_THROW(other.InitFrom(dir / "missing.pt"), InputError);
   fs::remove_all(dir);
 }
@@ -218,7 +222,8 @@ TEST(LdTrackWarmStart, CopiesTensorsOfMatchingNameAndShapeOnly) {
 // 2026-12-16, kept in tests/data/ldtrack) loads unchanged: its inference and tracking values as in
 // the file, the missing training options at defaults.
 TEST(LdTrackWeights, OlderJsonLoadsWithItsValuesAndDefaultTrainingOptions) {
-  const fs::path json_path = fs::path(LDTRACK_TEST_DATA_DIR) / "ldtrack" / "small_before_training_options.json";
+  const fs::path json_path =
+      fs::path(LDTRACK_TEST_DATA_DIR) / "ldtrack" / "small_before_training_options.json";
   const nlohmann::json file = nlohmann::json::parse(ReadFile(json_path));
   EXPECT_FALSE(file["train"].contains("contrast_jitter")) << "the file is meant to stay as it was";
   const LdTrackConfig c = ConfigFromJson(file);
@@ -230,7 +235,8 @@ TEST(LdTrackWeights, OlderJsonLoadsWithItsValuesAndDefaultTrainingOptions) {
     EXPECT_EQ(back["tracking"][item.key()], item.value()) << item.key();
   EXPECT_EQ(back["tracking"]["birth_frames"], 1) << "the birth rule the file predates: the paper's";
   EXPECT_EQ(back["tracking"]["sigma_birth"], 0.0);
-  for (const auto& item : file["train"].items()) EXPECT_EQ(back["train"][item.key()], item.value()) << item.key();
+  for (const auto& item : file["train"].items())
+    EXPECT_EQ(back["train"][item.key()], item.value()) << item.key();
   EXPECT_EQ(c.model.inference_boxes, 200);
   EXPECT_DOUBLE_EQ(c.tracking.sigma_cls, 0.4);
   EXPECT_DOUBLE_EQ(c.tracking.sigma_iou, 0.5);
@@ -259,7 +265,8 @@ TEST(LdTrackConfigTest, HighNoiseFractionMustBeAShare) {
     c.Validate();
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("train.high_noise_fraction"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("train.high_noise_fraction"), std::string::npos)
+        << e.what();
   }
 }
 

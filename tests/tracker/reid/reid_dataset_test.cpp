@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -34,8 +34,8 @@ TEST(ReidDataset, KeepsPedestriansWithVisibilityAtLeastHalf) {
   const fs::path seq = MakeSequence("reid_ds_ok",
                                     "1,1,10,10,40,100,1,1,1.0\n"
                                     "1,2,100,20,40,100,1,1,0.5\n"
-                                    "1,3,200,20,40,100,1,1,0.49\n"   // too hidden
-                                    "1,4,150,20,40,100,1,7,1.0\n"    // static person class
+                                    "1,3,200,20,40,100,1,1,0.49\n"  // too hidden
+                                    "1,4,150,20,40,100,1,7,1.0\n"   // static person class
                                     "2,1,14,10,40,100,1,1,0.9\n"
                                     "2,2,104,20,40,100,1,1,0.8\n");
   const auto samples = LoadMotReidSamples({seq}, ReidDatasetConfig{});
@@ -52,7 +52,8 @@ TEST(ReidDataset, KeepsPedestriansWithVisibilityAtLeastHalf) {
 }
 
 TEST(ReidDataset, MalformedRowNamesFileLineAndField) {
-  const fs::path seq = MakeSequence("reid_ds_bad", "1,1,10,10,40,100,1,1,1.0\n1,2,abc,20,40,100,1,1,1\n");
+  const fs::path seq =
+      MakeSequence("reid_ds_bad", "1,1,10,10,40,100,1,1,1.0\n1,2,abc,20,40,100,1,1,1\n");
   try {
     LoadMotReidSamples({seq}, ReidDatasetConfig{});
     FAIL() << "expected InputError";

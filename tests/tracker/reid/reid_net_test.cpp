@@ -1,11 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
-#include <unistd.h>
 
 #include "common/error.h"
 #include "tracker/reid/embedder_factory.h"
@@ -27,8 +27,8 @@ TEST(ReidNet, OutputShapeAndUnitNorm) {
 TEST(ReidNet, EmbedderBatchesCropsAndSavesLoadsIdentically) {
   torch::manual_seed(4);
   ReidNet net;
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("reid_net_test_" + std::to_string(::getpid()) + ".pt");
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("reid_net_test_" + std::to_string(::getpid()) + ".pt");
   SaveReidNet(net, path.string());
   cv::Mat image(240, 320, CV_8UC3);
   cv::randu(image, 0, 255);

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -88,7 +88,8 @@ TEST(Sort, RejectsBadConfig) {
     SortTracker t(c);
     FAIL() << "expected InputError";
   } catch (const ldt::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("sort.iou_threshold: must be in [0, 1], got 1.5"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("sort.iou_threshold: must be in [0, 1], got 1.5"),
+              std::string::npos);
   }
 }
 
@@ -105,9 +106,11 @@ TEST(Sort, NewTracksAreCreatedInSortPyOrder) {
   FrameInput second;
   // detection 0 overlaps the track a little (IoU ~0.08 < 0.3): the Hungarian step pairs it with
   // the track and the threshold rejects the pair; detection 1 is far away and untouched
-  second.detections = {Detection{Box{130, 100, 40, 100}, 0.9, 1, {}}, Detection{Box{400, 100, 40, 100}, 0.9, 1, {}}};
+  second.detections = {Detection{Box{130, 100, 40, 100}, 0.9, 1, {}},
+                       Detection{Box{400, 100, 40, 100}, 0.9, 1, {}}};
   std::map<int, int> id_of_left;
-  for (const Track& t : tracker.Update(second)) id_of_left[static_cast<int>(std::lround(t.box.left))] = t.id;
+  for (const Track& t : tracker.Update(second))
+    id_of_left[static_cast<int>(std::lround(t.box.left))] = t.id;
   ASSERT_EQ(id_of_left.count(130), 1u);
   ASSERT_EQ(id_of_left.count(400), 1u);
   EXPECT_EQ(id_of_left.at(400), 2) << "untouched detection first";
