@@ -17,18 +17,15 @@ using namespace crowd_constants;
 
 namespace {
 
-void CheckPositive(double value, const char* name) {
-  if (!(value > 0)) {
+// "social_force.<name>: must be <relation> <other> (<other value>), got <value>" unless
+// value >= bound (relation ">=") or value <= bound ("<=")
+void CheckFieldOrder(double value, const char* name, const char* relation, double bound,
+                     const char* bound_name) {
+  const bool ok = relation[0] == '>' ? value >= bound : value <= bound;
+  if (!ok) {
     std::ostringstream os;
-    os << "social_force." << name << ": must be > 0, got " << value;
-    throw InputError(os.str());
-  }
-}
-
-void CheckNonNegative(double value, const char* name) {
-  if (!(value >= 0)) {
-    std::ostringstream os;
-    os << "social_force." << name << ": must be >= 0, got " << value;
+    os << "social_force." << name << ": must be " << relation << " " << bound_name << " (" << bound
+       << "), got " << value;
     throw InputError(os.str());
   }
 }
@@ -36,71 +33,11 @@ void CheckNonNegative(double value, const char* name) {
 }  // namespace
 
 void SocialForceConfig::Validate() const {
-  CheckPositive(desired_speed_mean, "desired_speed_mean");
-  CheckNonNegative(desired_speed_std, "desired_speed_std");
-  CheckPositive(desired_speed_min, "desired_speed_min");
-  if (!(desired_speed_max >= desired_speed_min)) {
-    std::ostringstream os;
-    os << "social_force.desired_speed_max: must be >= desired_speed_min (" << desired_speed_min
-       << "), got " << desired_speed_max;
-    throw InputError(os.str());
-  }
-  CheckPositive(relaxation_time, "relaxation_time");
-  CheckPositive(body_radius, "body_radius");
-  if (!(max_speed_factor >= 1.0)) {
-    std::ostringstream os;
-    os << "social_force.max_speed_factor: must be >= 1, got " << max_speed_factor;
-    throw InputError(os.str());
-  }
-  CheckNonNegative(agent_strength, "agent_strength");
-  CheckPositive(agent_range, "agent_range");
-  if (!(anisotropy >= 0 && anisotropy <= 1)) {
-    std::ostringstream os;
-    os << "social_force.anisotropy: must be in [0, 1], got " << anisotropy;
-    throw InputError(os.str());
-  }
-  CheckPositive(agent_cutoff, "agent_cutoff");
-  CheckNonNegative(obstacle_strength, "obstacle_strength");
-  CheckPositive(obstacle_range, "obstacle_range");
-  CheckPositive(obstacle_cutoff, "obstacle_cutoff");
-  CheckNonNegative(group_gaze_strength, "group_gaze_strength");
-  CheckNonNegative(group_attraction_strength, "group_attraction_strength");
-  CheckNonNegative(group_repulsion_strength, "group_repulsion_strength");
-  CheckPositive(group_vision_half_angle, "group_vision_half_angle");
-  CheckNonNegative(overlap_tolerance, "overlap_tolerance");
-  if (projection_iterations < 0) {
-    throw InputError("social_force.projection_iterations: must be >= 0, got " +
-                     std::to_string(projection_iterations));
-  }
-  CheckPositive(max_substep, "max_substep");
-  CheckPositive(nav_cell_size, "nav_cell_size");
-  CheckNonNegative(nav_clearance, "nav_clearance");
-  CheckPositive(waypoint_tolerance, "waypoint_tolerance");
-  CheckPositive(goal_tolerance, "goal_tolerance");
-  CheckPositive(arrival_slowdown, "arrival_slowdown");
-  CheckNonNegative(replan_interval, "replan_interval");
-  CheckPositive(walk_speed_on, "walk_speed_on");
-  if (!(walk_speed_off >= 0 && walk_speed_off <= walk_speed_on)) {
-    std::ostringstream os;
-    os << "social_force.walk_speed_off: must be in [0, walk_speed_on], got " << walk_speed_off;
-    throw InputError(os.str());
-  }
-  CheckPositive(yaw_time_constant, "yaw_time_constant");
-  CheckPositive(max_yaw_rate, "max_yaw_rate");
-  CheckPositive(gait_cycle_nominal, "gait_cycle_nominal");
-  CheckPositive(gait_cycle_min, "gait_cycle_min");
-  if (!(gait_cycle_max >= gait_cycle_min)) {
-    std::ostringstream os;
-    os << "social_force.gait_cycle_max: must be >= gait_cycle_min (" << gait_cycle_min << "), got "
-       << gait_cycle_max;
-    throw InputError(os.str());
-  }
-  CheckPositive(sit_down_time, "sit_down_time");
-  CheckPositive(stand_up_time, "stand_up_time");
-  CheckNonNegative(present_pause_time, "present_pause_time");
-  CheckPositive(converse_turn_time, "converse_turn_time");
-  CheckPositive(follow_distance, "follow_distance");
-  CheckPositive(follow_spacing, "follow_spacing");
+  ValidateFields(*this, "social_force");
+  CheckFieldOrder(desired_speed_max, "desired_speed_max", ">=", desired_speed_min,
+                  "desired_speed_min");
+  CheckFieldOrder(walk_speed_off, "walk_speed_off", "<=", walk_speed_on, "walk_speed_on");
+  CheckFieldOrder(gait_cycle_max, "gait_cycle_max", ">=", gait_cycle_min, "gait_cycle_min");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -125,7 +62,8 @@ SocialForceModel::SocialForceModel(const CrowdSpec& spec, const scenes::SceneDes
   obstacle_grid_height_ =
       static_cast<int>(std::ceil((scene.bounds.max_y + 2 - obstacle_grid_min_y_) / kObstacleCell));
   obstacle_cells_.resize(static_cast<size_t>(obstacle_grid_width_) * obstacle_grid_height_);
-  const double reach = config_.obstacle_cutoff + config_.body_radius + kObstacleCell * std::sqrt(0.5);
+  const double reach =
+      config_.obstacle_cutoff + config_.body_radius + kObstacleCell * std::sqrt(0.5);
   for (int cy = 0; cy < obstacle_grid_height_; ++cy) {
     for (int cx = 0; cx < obstacle_grid_width_; ++cx) {
       const double x = obstacle_grid_min_x_ + (cx + 0.5) * kObstacleCell;
@@ -179,8 +117,10 @@ void SocialForceModel::Step(double dt, const RobotFloorState& robot) {
 }
 
 const std::vector<int>& SocialForceModel::ObstaclesNear(double x, double y) const {
-  const int cx = std::clamp(static_cast<int>((x - obstacle_grid_min_x_) / kObstacleCell), 0, obstacle_grid_width_ - 1);
-  const int cy = std::clamp(static_cast<int>((y - obstacle_grid_min_y_) / kObstacleCell), 0, obstacle_grid_height_ - 1);
+  const int cx = std::clamp(static_cast<int>((x - obstacle_grid_min_x_) / kObstacleCell), 0,
+                            obstacle_grid_width_ - 1);
+  const int cy = std::clamp(static_cast<int>((y - obstacle_grid_min_y_) / kObstacleCell), 0,
+                            obstacle_grid_height_ - 1);
   return obstacle_cells_[cy * obstacle_grid_width_ + cx];
 }
 
@@ -254,8 +194,8 @@ void SocialForceModel::AccumulateForces(int i, const RobotFloorState& robot) {
     if (d > config_.obstacle_cutoff) continue;
     double nx, ny;
     FootprintOutwardNormal(f, s.x, s.y, &nx, &ny);
-    const double mag =
-        config_.obstacle_strength * std::exp((config_.body_radius - std::max(d, 0.0)) / config_.obstacle_range);
+    const double mag = config_.obstacle_strength *
+                       std::exp((config_.body_radius - std::max(d, 0.0)) / config_.obstacle_range);
     a.ax += mag * nx;
     a.ay += mag * ny;
   }
@@ -399,8 +339,8 @@ void SocialForceModel::PushOutOfObstacles(const RobotFloorState& robot) {
   }
 }
 
-std::unique_ptr<CrowdModel> MakeCrowdModel(const CrowdSpec& spec, const scenes::SceneDescription& scene,
-                                           uint64_t seed) {
+std::unique_ptr<CrowdModel> MakeCrowdModel(const CrowdSpec& spec,
+                                           const scenes::SceneDescription& scene, uint64_t seed) {
   return std::make_unique<SocialForceModel>(spec, scene, seed);
 }
 

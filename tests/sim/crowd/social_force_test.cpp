@@ -35,8 +35,10 @@ scenes::SceneDescription DenseRoom() {
   scene.bounds = scenes::Region{"bounds", 0, 0, 6, 6};
   scene.obstacles = {Wall(3, -0.1, 3.2, 0.1), Wall(3, 6.1, 3.2, 0.1), Wall(-0.1, 3, 0.1, 3.2),
                      Wall(6.1, 3, 0.1, 3.2)};
-  scene.regions = {{"sw", 0.4, 0.4, 2.6, 2.6}, {"se", 3.4, 0.4, 5.6, 2.6},
-                   {"nw", 0.4, 3.4, 2.6, 5.6}, {"ne", 3.4, 3.4, 5.6, 5.6}};
+  scene.regions = {{"sw", 0.4, 0.4, 2.6, 2.6},
+                   {"se", 3.4, 0.4, 5.6, 2.6},
+                   {"nw", 0.4, 3.4, 2.6, 5.6},
+                   {"ne", 3.4, 3.4, 5.6, 5.6}};
   return scene;
 }
 
@@ -92,8 +94,12 @@ TEST(SocialForce, DenseRoomHasNoInterpenetration) {
   // and most have crossed the room: centre of each group in its goal half
   int crossed = 0;
   for (const AgentState& a : model.Agents()) {
-    const scenes::Region& goal = room.regions[a.group_index == 0 ? 3 : a.group_index == 1 ? 0 : a.group_index == 2 ? 2 : 1];
-    crossed += a.x > goal.min_x - 1.0 && a.x < goal.max_x + 1.0 && a.y > goal.min_y - 1.0 && a.y < goal.max_y + 1.0;
+    const scenes::Region& goal = room.regions[a.group_index == 0   ? 3
+                                              : a.group_index == 1 ? 0
+                                              : a.group_index == 2 ? 2
+                                                                   : 1];
+    crossed += a.x > goal.min_x - 1.0 && a.x < goal.max_x + 1.0 && a.y > goal.min_y - 1.0 &&
+               a.y < goal.max_y + 1.0;
   }
   EXPECT_GE(crossed, 36);
 }
@@ -115,7 +121,8 @@ TEST(SocialForce, WalkersReachTheirGoalsAndLeave) {
       if (last[i].present && !model.Agents()[i].present) {
         left[i] = true;
         // it left from inside (or right at) its goal region
-        const scenes::Region& goal = scenes::FindRegion(corridor, i < 10 ? "goal_east" : "goal_west");
+        const scenes::Region& goal =
+            scenes::FindRegion(corridor, i < 10 ? "goal_east" : "goal_west");
         EXPECT_GT(last[i].x, goal.min_x - 0.5) << i;
         EXPECT_LT(last[i].x, goal.max_x + 0.5) << i;
       }
@@ -126,7 +133,8 @@ TEST(SocialForce, WalkersReachTheirGoalsAndLeave) {
 }
 
 TEST(SocialForce, SameSeedSameTrajectories) {
-  const scenes::SceneDescription room = scenes::BuildScene("furniture_room", scenes::SceneOptions{});
+  const scenes::SceneDescription room =
+      scenes::BuildScene("furniture_room", scenes::SceneOptions{});
   CrowdSpec spec;
   spec.groups = {Group(6, "spawn_west", "goal_east"), Group(6, "spawn_east", "goal_door")};
   PeopleGroupSpec sit;
@@ -153,7 +161,8 @@ TEST(SocialForce, SameSeedSameTrajectories) {
 }
 
 TEST(SocialForce, SittersEndOnSeatsSitting) {
-  const scenes::SceneDescription room = scenes::BuildScene("furniture_room", scenes::SceneOptions{3, true});
+  const scenes::SceneDescription room =
+      scenes::BuildScene("furniture_room", scenes::SceneOptions{3, true});
   CrowdSpec spec;
   PeopleGroupSpec sit;
   sit.count = 5;
@@ -172,7 +181,8 @@ TEST(SocialForce, SittersEndOnSeatsSitting) {
     // on exactly one seat, facing its way
     int seat = -1;
     for (size_t k = 0; k < room.seats.size(); ++k) {
-      if (std::hypot(room.seats[k].x - a.x, room.seats[k].y - a.y) < 1e-6) seat = static_cast<int>(k);
+      if (std::hypot(room.seats[k].x - a.x, room.seats[k].y - a.y) < 1e-6)
+        seat = static_cast<int>(k);
     }
     ASSERT_GE(seat, 0);
     EXPECT_FALSE(used[seat]);
@@ -196,15 +206,18 @@ TEST(SocialForce, EveryRegionReachesEveryOther) {
         CrowdSpec spec;
         spec.groups = {Group(1, scene.regions[a].name, scene.regions[b].name)};
         SocialForceModel model(spec, scene, 1);
-        for (int frame = 0; frame < 90 * 30 && model.Agents()[0].present; ++frame) model.Step(kDt, FarRobot());
-        EXPECT_FALSE(model.Agents()[0].present) << scene.regions[a].name << " -> " << scene.regions[b].name;
+        for (int frame = 0; frame < 90 * 30 && model.Agents()[0].present; ++frame)
+          model.Step(kDt, FarRobot());
+        EXPECT_FALSE(model.Agents()[0].present)
+            << scene.regions[a].name << " -> " << scene.regions[b].name;
       }
     }
   }
 }
 
 TEST(SocialForce, ConferenceSittersFindDistinctSeats) {
-  const scenes::SceneDescription floor = scenes::BuildScene("conference_floor", scenes::SceneOptions{4, true});
+  const scenes::SceneDescription floor =
+      scenes::BuildScene("conference_floor", scenes::SceneOptions{4, true});
   CrowdSpec spec;
   PeopleGroupSpec sit;
   sit.count = 12;
@@ -221,7 +234,8 @@ TEST(SocialForce, ConferenceSittersFindDistinctSeats) {
 }
 
 TEST(SocialForce, SitThenStandUpAndLeave) {
-  const scenes::SceneDescription room = scenes::BuildScene("furniture_room", scenes::SceneOptions{});
+  const scenes::SceneDescription room =
+      scenes::BuildScene("furniture_room", scenes::SceneOptions{});
   CrowdSpec spec;
   PeopleGroupSpec sit;
   sit.count = 1;
@@ -286,7 +300,8 @@ TEST(SocialForce, WalkTogetherGroupStaysTogether) {
       cx += a.x / 4;
       cy += a.y / 4;
     }
-    for (const AgentState& a : model.Agents()) max_spread = std::max(max_spread, std::hypot(a.x - cx, a.y - cy));
+    for (const AgentState& a : model.Agents())
+      max_spread = std::max(max_spread, std::hypot(a.x - cx, a.y - cy));
   }
   EXPECT_LT(frames, 60 * 30) << "the group arrived";
   EXPECT_LT(max_spread, 2.0);
@@ -331,7 +346,8 @@ TEST(SocialForce, GaitPhaseFollowsDistanceWalked) {
     model.Step(kDt, FarRobot());
     const AgentState& now = model.Agents()[0];
     phase_total += std::remainder(now.gait_phase - before.gait_phase, 2 * kPi);
-    expected_total += 2 * kPi * std::hypot(now.x - before.x, now.y - before.y) / now.gait_cycle_length;
+    expected_total +=
+        2 * kPi * std::hypot(now.x - before.x, now.y - before.y) / now.gait_cycle_length;
     before = now;
   }
   EXPECT_NEAR(phase_total, expected_total, 1e-6 * expected_total);
@@ -366,7 +382,8 @@ TEST(SocialForce, FollowersKeepBehindTheRobot) {
 }
 
 TEST(SocialForce, BendAndPresentPoses) {
-  const scenes::SceneDescription posters = scenes::BuildScene("poster_room", scenes::SceneOptions{});
+  const scenes::SceneDescription posters =
+      scenes::BuildScene("poster_room", scenes::SceneOptions{});
   CrowdSpec spec;
   PeopleGroupSpec presenter;
   presenter.spawn_region = "presenter_0";
@@ -427,12 +444,15 @@ TEST(SocialForce, BadScriptsNameTheField) {
     SocialForceModel model(spec, corridor, 1);
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(
-                  "people[1].spawn_region: scene \"corridor\" has no region \"nowhere\"; its regions: ", 0),
-              0u)
+    EXPECT_EQ(
+        std::string(e.what()).rfind(
+            "people[1].spawn_region: scene \"corridor\" has no region \"nowhere\"; its regions: ",
+            0),
+        0u)
         << e.what();
   }
-  const scenes::SceneDescription posters = scenes::BuildScene("poster_room", scenes::SceneOptions{});
+  const scenes::SceneDescription posters =
+      scenes::BuildScene("poster_room", scenes::SceneOptions{});
   PeopleGroupSpec sit = Group(1, "entrance", "aisle");
   sit.behaviour = Behaviour::kSit;
   spec.groups = {sit};
@@ -472,10 +492,22 @@ TEST(SocialForceConfig, ValidateNamesTheField) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "social_force.anisotropy: must be in [0, 1], got 1.5");
   }
+  config = SocialForceConfig{};
+  config.walk_speed_off = 0.3;
+  try {
+    config.Validate();
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "social_force.walk_speed_off: must be <= walk_speed_on (0.25), got 0.3");
+  }
+  config = SocialForceConfig{};
+  config.projection_iterations = -2;
+  EXPECT_THROW(config.Validate(), InputError);
 }
 
 TEST(SocialForce, DesiredSpeedsFollowTheDistribution) {
-  const scenes::SceneDescription conference = scenes::BuildScene("conference_floor", scenes::SceneOptions{});
+  const scenes::SceneDescription conference =
+      scenes::BuildScene("conference_floor", scenes::SceneOptions{});
   // one walker per seed on a long straight line: after a few relaxation times it walks at v0
   double sum = 0, sum2 = 0;
   const int n = 200;
