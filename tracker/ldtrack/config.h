@@ -27,6 +27,10 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
   // one-frame false tracks.
   v("sigma_birth", &s.sigma_birth, ClosedOpen(0, 1),
     "a box query starts a track only with score > max(sigma_cls, sigma_birth) (0: sigma_cls)");
+  v("motion_prior", &s.motion_prior, Closed(0, 1),
+    "share of a track's image velocity (px/frame, smoothed over its active frames) by which its "
+    "track query's reference box leads its last box, per frame since that box (0: the last box, "
+    "the paper's rule)");
   v("birth_frames", &s.birth_frames, AtLeast(1),
     "a new track is reported once active in this many consecutive frames; a tentative track that "
     "turns inactive before that is dropped (1: reported from its first frame)");
@@ -40,18 +44,23 @@ struct TrackManagementConfig {
   int n_reid = 5;
   double detect_nms_iou = 0.5;
   double sigma_birth = 0.0;
+  double motion_prior = 0.0;
   int birth_frames = 1;
   template <class Visitor>
-  void VisitFields(Visitor& v) { VisitTrackManagementFields(*this, v); }
+  void VisitFields(Visitor& v) {
+    VisitTrackManagementFields(*this, v);
+  }
 };
 
 /// Track-management values a user gave (a run config's ldtrack section, a tuning grid point):
 /// each set field replaces the weights' value, the unset ones keep it.
 struct TrackManagementOverrides {
-  std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth;
+  std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior;
   std::optional<int> n_reid, birth_frames;
   template <class Visitor>
-  void VisitFields(Visitor& v) { VisitTrackManagementFields(*this, v); }
+  void VisitFields(Visitor& v) {
+    VisitTrackManagementFields(*this, v);
+  }
   /// True when any field is set.
   bool Any() const;
   /// `base` with the set fields replaced.
@@ -72,26 +81,26 @@ struct ModelConfig {
   int input_width = 320;                               // px, image resized to this
   int input_height = 240;                              // px
   std::vector<int> backbone_widths{32, 64, 128, 256};  // ResNet-18 stage widths
-  int feature_levels = 2;       // backbone stages fed to the encoder, counted from the last one
-                                // (small: strides 16 and 32; one level of 10 x 8 tokens at 320 x 240
-                                // was too coarse for 10 px wide people; paper: 1, the last block)
+  int feature_levels = 2;  // backbone stages fed to the encoder, counted from the last one
+                           // (small: strides 16 and 32; one level of 10 x 8 tokens at 320 x 240
+                           // was too coarse for 10 px wide people; paper: 1, the last block)
   // levels whose tokens the encoder updates, counted from the coarsest (0 = all). Finer levels are
   // then values only: the encoder's queries read them and the decoder samples their projected
   // features, at a fraction of the cost of encoding them (stride 8 at 320 x 240 is 1200 tokens).
   int encoded_levels = 0;
-  int hidden_dim = 128;         // D
-  int ffn_dim = 512;            // transformer feed-forward width
-  int num_heads = 8;            // attention heads
-  int num_points = 4;           // deformable sampling points per head and level
+  int hidden_dim = 128;  // D
+  int ffn_dim = 512;     // transformer feed-forward width
+  int num_heads = 8;     // attention heads
+  int num_points = 4;    // deformable sampling points per head and level
   int encoder_layers = 3;
   int decoder_layers = 3;
-  int num_boxes = 100;          // N_bx
+  int num_boxes = 100;  // N_bx
   // N_bx at inference (0: num_boxes). As in DiffusionDet, the decoder may sample more noise boxes
   // than it was trained with; more boxes raise recall, NMS at sigma_iou removes the duplicates.
   int inference_boxes = 0;
-  int diffusion_steps = 1000;   // S of the training schedule
-  int sampling_steps = 1;       // DDIM steps at inference
-  double signal_scale = 2.0;    // DiffusionDet box signal scale
+  int diffusion_steps = 1000;  // S of the training schedule
+  int sampling_steps = 1;      // DDIM steps at inference
+  double signal_scale = 2.0;   // DiffusionDet box signal scale
 
   /// The fields with their single-field ranges (cross-field rules: LdTrackConfig::Validate); the
   /// JSON round trip (ToJson, ConfigFromJson) and Validate walk this list.
@@ -100,7 +109,8 @@ struct ModelConfig {
     v("profile", &profile, AnyValue(), "small, paper or tiny");
     v("input_width", &input_width, AtLeast(32), "px, image resized to this");
     v("input_height", &input_height, AtLeast(32), "px");
-    v("backbone_widths", &backbone_widths, AnyValue(), "ResNet-18 stage widths (4, multiples of 8)");
+    v("backbone_widths", &backbone_widths, AnyValue(),
+      "ResNet-18 stage widths (4, multiples of 8)");
     v("feature_levels", &feature_levels, Closed(1, 3), "backbone stages fed to the encoder");
     v("encoded_levels", &encoded_levels, AtLeast(0), "levels the encoder updates (0: all)");
     v("hidden_dim", &hidden_dim, AtLeast(4), "D (a multiple of 4)");
@@ -112,15 +122,17 @@ struct ModelConfig {
     v("num_boxes", &num_boxes, AtLeast(1), "N_bx in training");
     v("inference_boxes", &inference_boxes, AtLeast(0), "N_bx at inference (0: num_boxes)");
     v("diffusion_steps", &diffusion_steps, AtLeast(2), "S of the training schedule");
-    v("sampling_steps", &sampling_steps, AtLeast(1), "DDIM steps at inference (<= diffusion_steps)");
+    v("sampling_steps", &sampling_steps, AtLeast(1),
+      "DDIM steps at inference (<= diffusion_steps)");
     v("signal_scale", &signal_scale, Above(0), "DiffusionDet box signal scale");
   }
 };
 
-/// Training settings (paper Sec. 5; TrackFormer and DiffusionDet defaults where the paper is silent).
+/// Training settings (paper Sec. 5; TrackFormer and DiffusionDet defaults where the paper is
+/// silent).
 struct TrainConfig {
   int64_t steps = 1000;
-  int batch = 1;                     // frame pairs per optimiser step (accumulated)
+  int batch = 1;  // frame pairs per optimiser step (accumulated)
   double lr_backbone = 1e-5;
   double lr = 1e-4;
   // from this step on both learning rates are multiplied by lr_drop_factor (DETR / TrackFormer's
@@ -128,19 +140,19 @@ struct TrainConfig {
   int64_t lr_drop_step = 0;
   double lr_drop_factor = 0.1;
   double weight_decay = 1e-4;
-  double grad_clip = 0.1;            // max gradient L2 norm
-  double cost_class = 2.0;           // lambda_cls
-  double cost_l1 = 5.0;              // lambda_L1
-  double cost_giou = 2.0;            // lambda_GIoU
+  double grad_clip = 0.1;   // max gradient L2 norm
+  double cost_class = 2.0;  // lambda_cls
+  double cost_l1 = 5.0;     // lambda_L1
+  double cost_giou = 2.0;   // lambda_GIoU
   double focal_alpha = 0.25;
   double focal_gamma = 2.0;
-  bool aux_loss = true;              // loss on every decoder layer's output
-  int min_frame_gap = 1;             // frames between T-1 and T
+  bool aux_loss = true;   // loss on every decoder layer's output
+  int min_frame_gap = 1;  // frames between T-1 and T
   int max_frame_gap = 3;
-  double track_drop_prob = 0.4;      // drop a true track query
-  double track_false_prob = 0.1;     // add a false track query (per true one)
-  double track_min_iou = 0.2;        // matched T-1 output kept as track query if IoU with its GT >= this
-  double min_visibility = 0.1;       // ground-truth rows below this visibility are ignored
+  double track_drop_prob = 0.4;   // drop a true track query
+  double track_false_prob = 0.1;  // add a false track query (per true one)
+  double track_min_iou = 0.2;   // matched T-1 output kept as track query if IoU with its GT >= this
+  double min_visibility = 0.1;  // ground-truth rows below this visibility are ignored
   // share of pairs whose diffusion step s is drawn from the noisiest 20% of the schedule instead
   // of uniformly (DiffusionDet: 0, uniform). One-step inference starts from pure noise, so a short
   // CPU training run gains from seeing that end more often.
@@ -148,7 +160,7 @@ struct TrainConfig {
   // weight of the auxiliary centre-heatmap loss (centre_heatmap.h) on the finest feature level,
   // added to the set prediction loss at T; training only (0: off, the paper's recipe)
   double heatmap_weight = 0.0;
-  double brightness_jitter = 0.4;    // image scale factor drawn from [1 - j, 1 + j]
+  double brightness_jitter = 0.4;  // image scale factor drawn from [1 - j, 1 + j]
   double contrast_jitter = 0.2;
   bool horizontal_flip = true;
   int log_every = 10;
@@ -163,7 +175,8 @@ struct TrainConfig {
     v("batch", &batch, AtLeast(1), "frame pairs per optimiser step");
     v("lr_backbone", &lr_backbone, AtLeast(0), "ResNet learning rate");
     v("lr", &lr, Above(0), "learning rate of everything else");
-    v("lr_drop_step", &lr_drop_step, AtLeast(0), "step after which both rates are x lr_drop_factor (0: never)");
+    v("lr_drop_step", &lr_drop_step, AtLeast(0),
+      "step after which both rates are x lr_drop_factor (0: never)");
     v("lr_drop_factor", &lr_drop_factor, OpenClosed(0, 1), "learning-rate drop factor");
     v("weight_decay", &weight_decay, AtLeast(0), "AdamW weight decay");
     v("grad_clip", &grad_clip, Above(0), "max gradient L2 norm");
@@ -176,13 +189,17 @@ struct TrainConfig {
     v("min_frame_gap", &min_frame_gap, AtLeast(1), "frames between T-1 and T, at least");
     v("max_frame_gap", &max_frame_gap, AtLeast(1), "frames between T-1 and T, at most (>= min)");
     v("track_drop_prob", &track_drop_prob, Closed(0, 1), "drop a true track query");
-    v("track_false_prob", &track_false_prob, Closed(0, 1), "add a false track query (per true one)");
-    v("track_min_iou", &track_min_iou, Closed(0, 1), "IoU a T-1 output needs with its GT to be a track query");
-    v("min_visibility", &min_visibility, Closed(0, 1), "ground-truth rows below this visibility are ignored");
+    v("track_false_prob", &track_false_prob, Closed(0, 1),
+      "add a false track query (per true one)");
+    v("track_min_iou", &track_min_iou, Closed(0, 1),
+      "IoU a T-1 output needs with its GT to be a track query");
+    v("min_visibility", &min_visibility, Closed(0, 1),
+      "ground-truth rows below this visibility are ignored");
     v("high_noise_fraction", &high_noise_fraction, Closed(0, 1),
       "share of pairs whose diffusion step comes from the noisiest 20%");
     v("heatmap_weight", &heatmap_weight, AtLeast(0), "weight of the centre-heatmap loss (0: off)");
-    v("brightness_jitter", &brightness_jitter, Closed(0, 1), "image scale factor in [1 - j, 1 + j]");
+    v("brightness_jitter", &brightness_jitter, Closed(0, 1),
+      "image scale factor in [1 - j, 1 + j]");
     v("contrast_jitter", &contrast_jitter, Closed(0, 1), "contrast factor in [1 - j, 1 + j]");
     v("horizontal_flip", &horizontal_flip, AnyValue(), "flip pairs horizontally at random");
     v("log_every", &log_every, AtLeast(1), "steps between loss rows");

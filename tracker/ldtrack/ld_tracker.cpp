@@ -53,7 +53,11 @@ LdTracker::LdTracker(const std::filesystem::path& weights, const torch::Device& 
 
 LdTracker::LdTracker(LdTrackNet net, const LdTrackConfig& config, const torch::Device& device,
                      uint64_t seed)
-    : config_(config), net_(net), device_(device), seed_(seed), rng_(seed),
+    : config_(config),
+      net_(net),
+      device_(device),
+      seed_(seed),
+      rng_(seed),
       manager_(config.tracking) {
   config_.Validate();
   net_->eval();
@@ -96,7 +100,7 @@ FrameOutputs LdTracker::InferFromMemory(const Memory& memory, int width, int hei
       LDT_CHECK(static_cast<int64_t>(q.embedding.size()) == d,
                 "track " << q.id << " embedding has " << q.embedding.size() << " values");
       std::copy(q.embedding.begin(), q.embedding.end(), emb.data_ptr<float>() + i * d);
-      boxes.push_back(q.box);
+      boxes.push_back(ReferenceBox(q, config_.tracking.motion_prior));
     }
     tq.embeddings = emb.to(device_);
     tq.boxes = TrackReferenceBoxes(boxes, width, height).unsqueeze(0).to(device_);

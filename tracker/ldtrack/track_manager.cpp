@@ -10,6 +10,14 @@ namespace ldt::tracker::ldtrack {
 
 TrackManager::TrackManager(const TrackManagementConfig& config) : config_(config) {}
 
+Box ReferenceBox(const TrackQuery& query, double motion_prior) {
+  const double frames = motion_prior * (1 + query.inactive_frames);
+  Box b = query.box;
+  b.left += frames * query.vx;
+  b.top += frames * query.vy;
+  return b;
+}
+
 void TrackManager::Reset() {
   tracks_.clear();
   scores_.clear();
@@ -21,12 +29,14 @@ namespace {
 // 1. classification threshold on the track queries (deactivation / reactivation), then
 // 2. NMS among the surviving tracks at sigma_iou (higher score wins; ties: older track).
 // Returns which tracks continue (active this frame).
-std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs, const std::vector<TrackQuery>& tracks,
+std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs,
+                                  const std::vector<TrackQuery>& tracks,
                                   const TrackManagementConfig& config) {
   const size_t n = tracks.size();
   std::vector<bool> candidate(n, false);
   for (size_t i = 0; i < n; ++i) {
-    candidate[i] = tracks[i].active ? outputs[i].score >= config.sigma_cls : outputs[i].score > config.sigma_cls;
+    candidate[i] = tracks[i].active ? outputs[i].score >= config.sigma_cls
+                                    : outputs[i].score > config.sigma_cls;
   }
   std::vector<size_t> rows;  // the candidates, then their boxes and scores for the NMS
   std::vector<Box> boxes;
@@ -44,8 +54,8 @@ std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs, const
 
 // 4. new tracks from the box queries, suppressed by active tracks and by each other; appended to
 // *next (whose first `existing` entries are the continuing tracks) with their scores
-void BirthTracks(const std::vector<QueryOutput>& boxes, const TrackManagementConfig& config, int* next_id,
-                 std::vector<TrackQuery>* next, std::vector<double>* next_scores) {
+void BirthTracks(const std::vector<QueryOutput>& boxes, const TrackManagementConfig& config,
+                 int* next_id, std::vector<TrackQuery>* next, std::vector<double>* next_scores) {
   std::vector<size_t> fresh;
   std::vector<Box> fresh_boxes;
   std::vector<double> fresh_scores;
@@ -76,8 +86,9 @@ void BirthTracks(const std::vector<QueryOutput>& boxes, const TrackManagementCon
 }  // namespace
 
 std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
-  LDT_CHECK(outputs.tracks.size() == tracks_.size(),
-            "got " << outputs.tracks.size() << " track outputs for " << tracks_.size() << " tracks");
+  LDT_CHECK(outputs.tracks.size() == tracks_.size(), "got " << outputs.tracks.size()
+                                                            << " track outputs for "
+                                                            << tracks_.size() << " tracks");
   const std::vector<bool> candidate = SurvivingTracks(outputs.tracks, tracks_, config_);
 
   // 3. update active tracks; age and remove inactive ones
@@ -86,9 +97,13 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
   for (size_t i = 0; i < tracks_.size(); ++i) {
     TrackQuery t = tracks_[i];
     if (candidate[i]) {
+      const Box& now = outputs.tracks[i].box;
+      const double frames = 1 + t.inactive_frames;  // since the last box
+      t.vx = 0.5 * t.vx + 0.5 * (now.CenterX() - t.box.CenterX()) / frames;
+      t.vy = 0.5 * t.vy + 0.5 * (now.CenterY() - t.box.CenterY()) / frames;
       t.active = true;
       t.inactive_frames = 0;
-      t.box = outputs.tracks[i].box;
+      t.box = now;
       t.embedding = outputs.tracks[i].embedding;
       if (!t.confirmed && ++t.active_frames >= config_.birth_frames) t.confirmed = true;
     } else {
@@ -106,7 +121,8 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
 
   std::vector<ManagedTrack> active;
   for (size_t i = 0; i < tracks_.size(); ++i) {
-    if (tracks_[i].active && tracks_[i].confirmed) active.push_back({tracks_[i].id, tracks_[i].box, scores_[i]});
+    if (tracks_[i].active && tracks_[i].confirmed)
+      active.push_back({tracks_[i].id, tracks_[i].box, scores_[i]});
   }
   return active;
 }

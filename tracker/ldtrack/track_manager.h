@@ -15,6 +15,9 @@
 //  5. a new track is tentative until it has been active in birth_frames consecutive frames; a
 //     tentative track that turns inactive is removed at once; only confirmed tracks are reported.
 //     (sigma_birth 0 and birth_frames 1, the defaults, are the paper's rule.)
+//  6. with motion_prior > 0 each track keeps its image velocity (an EMA of the centre's
+//     displacement per frame) and its next track query is placed ahead of its last box
+//     (ReferenceBox); 0, the default, feeds the last box as the paper does.
 // Ids start at 1 and are never reused.
 #include <cstdint>
 #include <vector>
@@ -44,10 +47,15 @@ struct TrackQuery {
   Box box;                       // last box, px
   std::vector<float> embedding;  // last output embedding
   bool active = true;
-  int inactive_frames = 0;       // consecutive frames spent inactive
-  int active_frames = 1;         // consecutive frames active since birth (tentative tracks)
-  bool confirmed = true;         // reported (active for birth_frames frames)
+  int inactive_frames = 0;    // consecutive frames spent inactive
+  int active_frames = 1;      // consecutive frames active since birth (tentative tracks)
+  bool confirmed = true;      // reported (active for birth_frames frames)
+  double vx = 0.0, vy = 0.0;  // box centre velocity, px/frame (EMA over its active frames)
 };
+
+/// The reference box of a track query for the next frame: its last box moved by motion_prior times
+/// its velocity per frame since that box (1 + inactive_frames); px, not clipped.
+Box ReferenceBox(const TrackQuery& query, double motion_prior);
 
 /// A track reported for the current frame.
 struct ManagedTrack {

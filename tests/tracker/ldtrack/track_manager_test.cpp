@@ -166,7 +166,6 @@ TEST(TrackManager, WrongNumberOfTrackOutputsIsAnInternalError) {
   EXPECT_EQ(m.Step(g)[0].id, 1);
 }
 
-
 TEST(TrackManager, BirthThresholdAboveSigmaClsStartsOnlyConfidentTracks) {
   TrackManagementConfig c = Config();
   c.sigma_birth = 0.6;
@@ -209,6 +208,35 @@ TEST(TrackManager, DefaultBirthRuleIsThePapers) {
   const TrackManagementConfig c;
   EXPECT_EQ(c.sigma_birth, 0.0);
   EXPECT_EQ(c.birth_frames, 1);
+}
+
+TEST(TrackManager, TracksKeepTheirImageVelocityForTheReferenceBox) {
+  TrackManager m(Config(/*n_reid=*/3));
+  FrameOutputs f;
+  f.boxes = {Out(100, 0.9)};
+  m.Step(f);  // born at left 100
+  for (double left : {104.0, 108.0}) {
+    FrameOutputs g;
+    g.tracks = {Out(left, 0.9)};
+    m.Step(g);
+  }
+  const TrackQuery& q = m.Queries()[0];
+  // EMA of +4 px/frame from 0: 2, then 3
+  EXPECT_DOUBLE_EQ(q.vx, 3.0);
+  EXPECT_DOUBLE_EQ(q.vy, 0.0);
+  EXPECT_DOUBLE_EQ(ReferenceBox(q, 0.0).left, 108.0);  // the paper's rule: the last box
+  EXPECT_DOUBLE_EQ(ReferenceBox(q, 1.0).left, 111.0);
+  EXPECT_DOUBLE_EQ(ReferenceBox(q, 0.5).left, 109.5);
+  EXPECT_DOUBLE_EQ(ReferenceBox(q, 1.0).width, q.box.width);
+  // lost for two frames, it coasts: the reference leads by three frames of motion
+  for (int k = 0; k < 2; ++k) m.Step(TracksAt(m, 0.1));
+  EXPECT_FALSE(m.Queries()[0].active);
+  EXPECT_DOUBLE_EQ(ReferenceBox(m.Queries()[0], 1.0).left, 108.0 + 3 * 3.0);
+  // found 12 px on, three frames after its last box: 4 px/frame enters the EMA
+  FrameOutputs back;
+  back.tracks = {Out(120, 0.9)};
+  m.Step(back);
+  EXPECT_DOUBLE_EQ(m.Queries()[0].vx, 0.5 * 3.0 + 0.5 * 4.0);
 }
 
 TEST(TrackManagementOverrides, ApplyToReplacesOnlyTheSetFields) {
