@@ -1,6 +1,9 @@
 #include "robot/robot_model.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <set>
@@ -152,6 +155,7 @@ void CheckTreeElements(const TiXmlElement* robot, const std::string& robot_name,
     }
   }
   std::set<std::string> joint_names;
+  std::map<std::string, std::string> parent_joint;  // child link -> the first joint naming it
   for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
        joint = joint->NextSiblingElement("joint")) {
     const std::string name = Attribute(joint, "name");
@@ -170,6 +174,13 @@ void CheckTreeElements(const TiXmlElement* robot, const std::string& robot_name,
       } else if (link_names->count(link) == 0) {
         problems->Add(joint, "joint " + Quoted(name) + ": " + role + " link " + Quoted(link) +
                                  " is not a link of robot " + Quoted(robot_name));
+      } else if (std::string(role) == "child") {
+        const auto [first, fresh] = parent_joint.emplace(link, name);
+        if (!fresh) {
+          problems->Add(joint, "link " + Quoted(link) + " has two parent joints (" +
+                                   Quoted(first->second) + " and " + Quoted(name) +
+                                   "): the links of a URDF form a tree");
+        }
       }
     }
   }
@@ -209,10 +220,17 @@ bool ParseCameraSensor(const TiXmlElement* element, const std::string& robot_nam
   // image size from the raw attributes: urdfdom stores them unsigned, so -5 would wrap around
   const TiXmlElement* image = element->FirstChildElement("camera")->FirstChildElement("image");
   for (const char* key : {"width", "height"}) {
-    int value = 0;
-    if (image->QueryIntAttribute(key, &value) != TIXML_SUCCESS || value <= 0) {
-      problems->Add(image, what + ": image " + key + " must be a positive integer (px), got " +
-                               Quoted(Attribute(image, key)));
+    const std::string text = Attribute(image, key);
+    char* end = nullptr;
+    errno = 0;
+    const long long value = std::strtoll(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || errno == ERANGE || value <= 0) {
+      problems->Add(
+          image, what + ": image " + key + " must be a positive integer (px), got " + Quoted(text));
+      ok = false;
+    } else if (value > kMaxCameraPixels) {
+      problems->Add(image, what + ": image " + key + " must be at most " +
+                               std::to_string(kMaxCameraPixels) + " px, got " + text);
       ok = false;
     }
   }
@@ -323,8 +341,44 @@ std::vector<std::string> RobotModel::CameraNames() const {
   return names;
 }
 
+int ElementNestingDepth(const std::string& xml, int limit, int* line) {
+  int depth = 0, deepest = 0;
+  *line = 1;
+  for (size_t i = 0; i < xml.size(); ++i) {
+    if (xml[i] == '\n') ++*line;
+    if (xml[i] != '<' || i + 1 >= xml.size()) continue;
+    const char next = xml[i + 1];
+    if (next == '!' || next == '?') {  // comment, CDATA, DOCTYPE, declaration: skip to its end
+      const char* end = xml.compare(i, 4, "<!--") == 0        ? "-->"
+                        : xml.compare(i, 9, "<![CDATA[") == 0 ? "]]>"
+                                                              : ">";
+      const size_t close = xml.find(end, i + 2);
+      const size_t stop = close == std::string::npos ? xml.size() : close;
+      *line += static_cast<int>(std::count(xml.begin() + i, xml.begin() + stop, '\n'));
+      i = stop;
+      continue;
+    }
+    if (next == '/') {
+      --depth;
+      continue;
+    }
+    const size_t close = xml.find('>', i);
+    if (close == std::string::npos) break;             // TinyXML reports the unterminated tag
+    if (close > i && xml[close - 1] == '/') continue;  // <empty/>
+    deepest = std::max(deepest, ++depth);
+    if (deepest > limit) return deepest;
+  }
+  return deepest;
+}
+
 RobotModel LoadRobotModel(const std::string& urdf_xml, const std::string& source_name,
                           const RobotLoadConfig& config) {
+  // bounded nesting first: TinyXML parses recursively and a deep file overflows the stack
+  int line = 0;
+  if (ElementNestingDepth(urdf_xml, kMaxUrdfNesting, &line) > kMaxUrdfNesting) {
+    throw InputError(source_name + ":" + std::to_string(line) + ": elements nested deeper than " +
+                     std::to_string(kMaxUrdfNesting) + " levels (a URDF needs about 5)");
+  }
   // well-formed XML with a <robot> root
   TiXmlDocument document;
   document.Parse(urdf_xml.c_str());

@@ -75,10 +75,20 @@ struct RobotLoadConfig {
   double default_camera_rate_hz = 30.0;
 };
 
+/// The deepest element nesting LoadRobotModel accepts (TinyXML parses recursively).
+inline constexpr int kMaxUrdfNesting = 100;
+/// The largest camera image width or height LoadRobotModel accepts, px.
+inline constexpr int kMaxCameraPixels = 8192;
+
+/// The element nesting depth of an XML text (comments, CDATA and declarations skipped), counted
+/// up to `limit` + 1 at most; *line gets the line where counting stopped (1-based).
+int ElementNestingDepth(const std::string& xml, int limit, int* line);
+
 /// Parses urdf_xml (a whole URDF document) into a RobotModel. source_name names the input in
 /// error messages. Throws ldt::InputError naming the element for malformed XML, duplicate or
 /// unknown links, joints with an unknown parent/child, sensors on a missing link, non-camera
-/// sensors, zero/negative image sizes, hfov outside (0, pi), near <= 0 or near >= far.
+/// sensors, zero/negative image sizes, hfov outside (0, pi), near <= 0 or near >= far, a link with
+/// two parent joints, image sizes above kMaxCameraPixels and nesting deeper than kMaxUrdfNesting.
 RobotModel LoadRobotModel(const std::string& urdf_xml, const std::string& source_name,
                           const RobotLoadConfig& config = {});
 

@@ -200,6 +200,50 @@ TEST(RobotModelTest, MalformedXmlNamesTheFile) {
             "tiny.urdf: the root element must be <robot>, got <model>");
 }
 
+// issue 13, case 1: j1 a->b, j2 b->c, j3 c->b made AddSubtree recurse until the stack overflowed
+TEST(RobotModelTest, LinkWithTwoParentJointsIsRefused) {
+  const std::string xml =
+      "<robot name=\"loop\">\n"
+      "  <link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>\n"
+      "  <joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"
+      "  <joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint>\n"
+      "  <joint name=\"j3\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/></joint>\n"
+      "</robot>\n";
+  EXPECT_EQ(LoadError(xml),
+            "tiny.urdf:5: link \"b\" has two parent joints (\"j1\" and \"j3\"): the links of a "
+            "URDF form a tree");
+}
+
+// issue 13, case 2: 200,000 nested elements overflowed TinyXML's recursive parser
+TEST(RobotModelTest, DeeplyNestedXmlIsRefusedBeforeParsing) {
+  std::string xml = "<robot name=\"deep\">\n";
+  for (int i = 0; i < 200000; ++i) xml += "<a>";
+  for (int i = 0; i < 200000; ++i) xml += "</a>";
+  xml += "\n</robot>\n";
+  EXPECT_EQ(LoadError(xml),
+            "tiny.urdf:2: elements nested deeper than 100 levels (a URDF needs about 5)");
+  int line = 0;
+  EXPECT_EQ(ElementNestingDepth("<r>\n<!-- <x><y> -->\n<a/><b><c></c></b></r>", 100, &line), 3);
+  EXPECT_EQ(ElementNestingDepth("<?xml version=\"1.0\"?><r><![CDATA[<<<]]></r>", 100, &line), 1);
+}
+
+// issue 13, case 12: 100000 x 100000 threw bad_alloc, 4294967297 wrapped to 1
+TEST(RobotModelTest, CameraImageSizesAreBoundedAndParsedExactly) {
+  const auto image = [](const std::string& width) {
+    return "width=\"" + width +
+           "\" height=\"480\" format=\"R8G8B8\" hfov=\"1.5708\" near=\"0.05\" far=\"30\"";
+  };
+  EXPECT_EQ(LoadError(TestUrdf("cam_link", image("100000"))),
+            "tiny.urdf:10: sensor \"cam_x\": image width must be at most 8192 px, got 100000");
+  EXPECT_EQ(LoadError(TestUrdf("cam_link", image("4294967297"))),
+            "tiny.urdf:10: sensor \"cam_x\": image width must be at most 8192 px, got 4294967297");
+  EXPECT_EQ(LoadError(TestUrdf("cam_link", image("640px"))),
+            "tiny.urdf:10: sensor \"cam_x\": image width must be a positive integer (px), got "
+            "\"640px\"");
+  EXPECT_EQ(LoadRobotModel(TestUrdf("cam_link", image("8192")), "tiny.urdf").cameras[0].width,
+            8192);
+}
+
 TEST(RobotModelTest, MissingFileNamesThePath) {
   try {
     LoadRobotModelFile("/nonexistent/robot.urdf");
