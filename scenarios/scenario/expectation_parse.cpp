@@ -5,6 +5,7 @@
 #include "common/error.h"
 #include "common/text.h"
 #include "robot/camera_spec.h"
+#include "scenarios/scenario/scenario_loader.h"
 
 namespace ldt::scenarios {
 namespace {
@@ -84,10 +85,8 @@ void ParseRegressionKeys(const YamlFields& root, ScenarioSpec* spec) {
       if (*t.frames < 1) f.Fail("frames", "must be >= 1");
     }
     if (f.Has("cameras")) t.cameras = f.StringList("cameras");
-    const auto all = spec->robot.CameraNames();
-    for (const std::string& c : t.cameras)
-      if (std::find(all.begin(), all.end(), c) == all.end())
-        f.Fail("cameras", "robot has no camera \"" + c + "\" (cameras: " + Join(all, ", ") + ")");
+    const std::string camera_problem = CameraListProblem(t.cameras, spec->robot.CameraNames());
+    if (!camera_problem.empty()) f.Fail("cameras", camera_problem);
     if (f.Has("width")) t.width = f.Integer("width", 0);
     if (f.Has("height")) t.height = f.Integer("height", 0);
     if (t.width && (*t.width < 16 || *t.width > 4096)) f.Fail("width", "must be in [16, 4096] px");

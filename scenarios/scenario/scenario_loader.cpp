@@ -342,13 +342,8 @@ void ParseRobotAndCameras(const YamlFields& root, const std::string& base_dir, S
 
   s.cameras = root.Has("cameras") ? root.StringList("cameras") : s.robot.CameraNames();
   if (s.cameras.empty()) root.Fail("cameras", "at least one camera is needed");
-  for (const auto& c : s.cameras) {
-    const auto all = s.robot.CameraNames();
-    if (std::find(all.begin(), all.end(), c) == all.end()) {
-      const std::string list = Join(all, ", ");
-      root.Fail("cameras", "robot has no camera \"" + c + "\" (cameras: " + list + ")");
-    }
-  }
+  const std::string camera_problem = CameraListProblem(s.cameras, s.robot.CameraNames());
+  if (!camera_problem.empty()) root.Fail("cameras", camera_problem);
 }
 
 }  // namespace
@@ -421,15 +416,22 @@ void ApplyOverrides(ScenarioSpec* spec, std::optional<int> frames, std::optional
     spec->scene_options.seed = *seed;
   }
   if (!cameras.empty()) {
-    const auto all = spec->robot.CameraNames();
-    for (const auto& c : cameras) {
-      if (std::find(all.begin(), all.end(), c) == all.end()) {
-        const std::string list = Join(all, ",");
-        throw InputError("--cameras: robot has no camera \"" + c + "\" (cameras: " + list + ")");
-      }
-    }
+    const std::string problem = CameraListProblem(cameras, spec->robot.CameraNames());
+    if (!problem.empty()) throw InputError("--cameras: " + problem);
     spec->cameras = cameras;
   }
+}
+
+std::string CameraListProblem(const std::vector<std::string>& cameras,
+                              const std::vector<std::string>& robot_cameras) {
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    const std::string& c = cameras[i];
+    if (std::find(robot_cameras.begin(), robot_cameras.end(), c) == robot_cameras.end())
+      return "robot has no camera \"" + c + "\" (cameras: " + Join(robot_cameras, ", ") + ")";
+    if (std::find(cameras.begin(), cameras.begin() + i, c) != cameras.begin() + i)
+      return "camera \"" + c + "\" is listed twice";
+  }
+  return "";
 }
 
 }  // namespace ldt::scenarios

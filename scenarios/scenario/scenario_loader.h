@@ -23,6 +23,12 @@ ScenarioSpec LoadDefaultScenario();
 /// The default scenario's YAML text.
 const std::string& DefaultScenarioYaml();
 
+/// What is wrong with a camera list for a robot with cameras `robot_cameras`: "" when each camera
+/// is the robot's and none repeats; else "robot has no camera \"x\" (cameras: ...)" or "camera
+/// \"x\" is listed twice" (a repeat scored one sequence twice).
+std::string CameraListProblem(const std::vector<std::string>& cameras,
+                              const std::vector<std::string>& robot_cameras);
+
 /// Applies command-line overrides: frames (> 0), seed, camera subset. Throws InputError naming
 /// the flag for bad values.
 void ApplyOverrides(ScenarioSpec* spec, std::optional<int> frames, std::optional<uint64_t> seed,

@@ -1,7 +1,9 @@
 #include "scenarios/tune/grid.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 
 #include "common/error.h"
 #include "common/text.h"
@@ -10,6 +12,7 @@ namespace ldt::scenarios {
 namespace {
 
 constexpr size_t kMaxAxisValues = 10000;
+constexpr size_t kMaxGridPoints = 10000;
 
 // digits after the point in a number's text ("0.05" -> 2)
 int Decimals(const std::string& text) {
@@ -45,6 +48,10 @@ GridAxis ParseGridArg(const std::string& argument) {
   axis.name = Trim(argument.substr(0, eq));
   const std::string rhs = Trim(argument.substr(eq + 1));
   if (axis.name.empty()) Fail(argument, "the parameter name before '=' is empty");
+  for (const char c : axis.name) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
+      Fail(argument, "the parameter name may hold only letters, digits and '_'");
+  }
   if (rhs.empty()) Fail(argument, "no values after '='");
   if (rhs.find(':') != std::string::npos) {
     // inclusive range START:STOP:STEP, values printed with the inputs' decimals
@@ -91,6 +98,14 @@ void CheckGrid(const std::string& tracker, const std::vector<GridAxis>& axes,
     throw InputError("--tracker " + tracker + ": not a tunable tracker (valid: " + list + ")");
   }
   if (axes.empty()) throw InputError("give at least one --grid NAME=VALUES");
+  if (GridSize(axes) > kMaxGridPoints) {
+    std::string shape;
+    for (const GridAxis& a : axes)
+      shape += (shape.empty() ? "" : " x ") + std::to_string(a.values.size());
+    throw InputError("the grid has " + shape + " points, more than " +
+                     std::to_string(kMaxGridPoints) +
+                     " in one tune (each point tracks every scenario): use fewer values");
+  }
   for (size_t i = 0; i < axes.size(); ++i) {
     for (size_t j = 0; j < i; ++j)
       if (axes[j].name == axes[i].name)
@@ -115,7 +130,10 @@ void CheckGrid(const std::string& tracker, const std::vector<GridAxis>& axes,
 
 size_t GridSize(const std::vector<GridAxis>& axes) {
   size_t n = axes.empty() ? 0 : 1;
-  for (const GridAxis& a : axes) n *= a.values.size();
+  for (const GridAxis& a : axes) {
+    const size_t k = a.values.size();
+    n = (k != 0 && n > SIZE_MAX / k) ? SIZE_MAX : n * k;  // saturates instead of wrapping
+  }
   return n;
 }
 

@@ -124,8 +124,16 @@ TEST(ScenarioLoader, CommandLineOverrides) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "--cameras: robot has no camera \"up\" (cameras: front,left,back,right)");
+                 "--cameras: robot has no camera \"up\" (cameras: front, left, back, right)");
   }
+  // issue 13, case 10: front,front scored one sequence twice
+  try {
+    ApplyOverrides(&s, std::nullopt, std::nullopt, {"front", "back", "front"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--cameras: camera \"front\" is listed twice");
+  }
+  EXPECT_EQ(CameraListProblem({"left"}, {"front", "left"}), "");
 }
 
 }  // namespace

@@ -1,4 +1,6 @@
 // --grid parsing and checking: lists, ranges, and errors naming the bad argument.
+#include <cstdint>
+
 #include <gtest/gtest.h>
 
 #include "common/error.h"
@@ -50,6 +52,22 @@ TEST(GridTest, SyntaxErrorsNameTheArgument) {
   EXPECT_EQ(GridError("sigma_cls=0.6:0.3:0.1"),
             "--grid sigma_cls=0.6:0.3:0.1: STOP must be >= START, got 0.6:0.3");
   EXPECT_EQ(GridError("n_reid=5,5"), "--grid n_reid=5,5: value 5 is given twice");
+  // issue 13, case 13: a newline in the name was written into the point's YAML and tune.csv
+  EXPECT_EQ(GridError("max_age\nmin_hits=1,2"),
+            "--grid max_age\nmin_hits=1,2: the parameter name may hold only letters, digits and "
+            "'_'");
+  EXPECT_EQ(GridError("max_age: 3=1,2"),
+            "--grid max_age: 3=1,2: the parameter name may hold only letters, digits and '_'");
+}
+
+// issue 13, case 13: 10,000 x 200 points were accepted and ran for hours
+TEST(GridTest, GridsOfMoreThanTenThousandPointsAreRefused) {
+  EXPECT_EQ(CheckError("sort", {"max_age=1:10000:1", "min_hits=1:200:1"}),
+            "the grid has 10000 x 200 points, more than 10000 in one tune (each point tracks every "
+            "scenario): use fewer values");
+  EXPECT_EQ(CheckError("sort", {"max_age=1:100:1", "min_hits=1:100:1"}), "");
+  std::vector<GridAxis> huge(6, ParseGridArg("max_age=1:10000:1"));
+  EXPECT_EQ(GridSize(huge), SIZE_MAX);  // saturates, no wrap to a small count
 }
 
 TEST(GridTest, ValuesAreCheckedAgainstTheTrackerSection) {
