@@ -201,6 +201,10 @@ TuneResult ReadTuneOutputs(const fs::path& dir) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError(json_file.string() + ": malformed tune.json: " + e.what());
   }
+  if (r.grid_size != GridSize(r.axes))
+    throw InputError(json_file.string() + ": grid_size " + std::to_string(r.grid_size) +
+                     " is not the product of its axes' value counts (" +
+                     std::to_string(GridSize(r.axes)) + ")");
   const std::vector<std::string> lines = Split(ReadFile(csv_file), '\n');
   const size_t columns = 1 + r.axes.size() + TuneColumns().size();
   for (size_t i = 1; i < lines.size(); ++i) {
@@ -215,9 +219,16 @@ TuneResult ReadTuneOutputs(const fs::path& dir) {
       throw InputError(where + "bad point index");
     row.point = static_cast<size_t>(*point);
     row.values.assign(cells.begin() + 1, cells.begin() + 1 + static_cast<long>(r.axes.size()));
+    if (row.values != GridPointValues(r.axes, row.point))
+      throw InputError(where + "the values " + Join(row.values, ",") + " are not grid point " +
+                       std::to_string(row.point) + "'s (" +
+                       Join(GridPointValues(r.axes, row.point), ",") + ")");
     for (size_t c = 0; c < TuneColumns().size(); ++c) {
-      const auto v = ParseDouble(cells[1 + r.axes.size() + c]);
-      if (!v) throw InputError(where + "bad " + TuneColumns()[c] + " value");
+      const std::string& cell = cells[1 + r.axes.size() + c];
+      const auto v = ParseDouble(cell);
+      if (!v || !std::isfinite(*v))
+        throw InputError(where + "bad " + TuneColumns()[c] + " value \"" + cell +
+                         "\" (a finite number is expected)");
       row.metrics[TuneColumns()[c]] = *v;
     }
     r.rows.push_back(std::move(row));

@@ -6,6 +6,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/text.h"
 #include "scenarios/regress/regress.h"
 #include "scenarios/scenario/scenario_loader.h"
 #include "scenarios/tune/merge.h"
@@ -83,6 +84,31 @@ TEST(TuneMergeTest, MergedShardsEqualTheUnshardedRun) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "grid point 0 appears in two shards");
   }
+  // issue 13, case 11: a shard row with NaN metrics or values off the grid was merged
+  const fs::path csv_file = dir / "s4" / "tune.csv";
+  const std::string good = ReadFile(csv_file);
+  const size_t row = good.find('\n') + 1;  // s4 holds one point (3: max_age 5, min_hits 1)
+  const std::vector<std::string> cells = Split(Trim(good.substr(row)), ',');
+  ASSERT_EQ(cells.size(), 10u);
+  ASSERT_EQ(cells[0], "3");
+  const auto with_row = [&](const std::string& line) {
+    WriteFileAtomic(csv_file, good.substr(0, row) + line + "\n");
+  };
+  const auto merge_error = [&]() -> std::string {
+    try {
+      MergeOutputs({dir / "s1", dir / "s2", dir / "s3", dir / "s4"}, dir / "bad", "");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "merged";
+  };
+  with_row("3,5,1,nan," + Join(std::vector<std::string>(cells.begin() + 4, cells.end()), ","));
+  EXPECT_EQ(merge_error(),
+            csv_file.string() + ":2: bad HOTA value \"nan\" (a finite number is expected)");
+  with_row("3,5,7," + Join(std::vector<std::string>(cells.begin() + 3, cells.end()), ","));
+  EXPECT_EQ(merge_error(), csv_file.string() + ":2: the values 5,7 are not grid point 3's (5,1)");
+  with_row(Join(cells, ","));
+  EXPECT_EQ(merge_error(), "merged");
   fs::remove_all(dir);
 }
 
