@@ -1,9 +1,12 @@
 #include "scenarios/run/run_tracking.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -39,7 +42,15 @@ bool IsEmptyFolder(const fs::path& p) {
          (fs::is_directory(p) && fs::directory_iterator(p) == fs::directory_iterator());
 }
 
-// one MOTChallenge result row: frame,id,left,top,width,height,score,-1,-1,-1
+// True for OUT/.partial-<pid>/ of a process that is still running.
+bool IsLiveRunsPartialFolder(const fs::path& p) {
+  const std::string name = p.filename().string(), prefix = ".partial-";
+  if (name.rfind(prefix, 0) != 0) return false;
+  const std::optional<long long> pid = ParseInt(name.substr(prefix.size()));
+  if (!pid || *pid <= 0 || *pid > INT32_MAX) return false;
+  return ::kill(static_cast<pid_t>(*pid), 0) == 0 || errno == EPERM;
+}
+
 // removes the partial folder (and OUT when this run created it) unless the run finished
 class PartialOutput {
  public:
@@ -58,8 +69,15 @@ class PartialOutput {
     }
   }
   const fs::path& dir() const { return dir_; }
-  /// Moves every entry of the partial folder into OUT (replacing same-named ones).
+  /// Replaces the contents of OUT by the partial folder's entries. OUT was empty or --force was
+  /// given, so what else is there belongs to an earlier run (videos a --no-video run would leave,
+  /// another tracker's files) and goes, as do the partial folders of runs no longer alive; a
+  /// live run's partial folder stays.
   void Commit() {
+    for (const auto& e : fs::directory_iterator(out_)) {
+      if (e.path() == dir_ || IsLiveRunsPartialFolder(e.path())) continue;
+      fs::remove_all(e.path());
+    }
     for (const auto& e : fs::directory_iterator(dir_)) {
       const fs::path target = out_ / e.path().filename();
       if (fs::exists(target)) fs::remove_all(target);

@@ -163,6 +163,15 @@ std::string BestYaml(const TuneResult& r) {
 }
 
 void WriteTuneOutputs(const TuneResult& r, const fs::path& out) {
+  // an earlier tune's best.yaml and plots (other axes, a full grid) must not stay beside these
+  if (fs::is_directory(out)) {
+    for (const auto& e : fs::directory_iterator(out)) {
+      const std::string name = e.path().filename().string();
+      const bool plot =
+          e.path().extension() == ".png" && (name == "heatmap.png" || name.rfind("line_", 0) == 0);
+      if (plot || name == "best.yaml") fs::remove(e.path());
+    }
+  }
   nlohmann::json axes = nlohmann::json::array();
   for (const GridAxis& a : r.axes)
     axes.push_back({{"argument", a.argument}, {"name", a.name}, {"values", a.values}});

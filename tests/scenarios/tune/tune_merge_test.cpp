@@ -84,6 +84,11 @@ TEST(TuneMergeTest, MergedShardsEqualTheUnshardedRun) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "grid point 0 appears in two shards");
   }
+  // issue 13, case 9: tune outputs written into an earlier tune's folder replace its plots
+  ldt::WriteFileAtomic(dir / "s1" / "line_track_buffer.png", "an older tune's plot");
+  WriteTuneOutputs(ReadTuneOutputs(dir / "s1"), dir / "s1");
+  EXPECT_FALSE(fs::exists(dir / "s1" / "line_track_buffer.png"));
+  EXPECT_FALSE(fs::exists(dir / "s1" / "best.yaml"));  // a shard has no best point
   // issue 13, case 11: a shard row with NaN metrics or values off the grid was merged
   const fs::path csv_file = dir / "s4" / "tune.csv";
   const std::string good = ReadFile(csv_file);
