@@ -107,21 +107,21 @@ struct ModelConfig {
   template <class Visitor>
   void VisitFields(Visitor& v) {
     v("profile", &profile, AnyValue(), "small, paper or tiny");
-    v("input_width", &input_width, AtLeast(32), "px, image resized to this");
-    v("input_height", &input_height, AtLeast(32), "px");
+    v("input_width", &input_width, Closed(32, 4096), "px, image resized to this");
+    v("input_height", &input_height, Closed(32, 4096), "px");
     v("backbone_widths", &backbone_widths, AnyValue(),
       "ResNet-18 stage widths (4, multiples of 8)");
     v("feature_levels", &feature_levels, Closed(1, 3), "backbone stages fed to the encoder");
     v("encoded_levels", &encoded_levels, AtLeast(0), "levels the encoder updates (0: all)");
-    v("hidden_dim", &hidden_dim, AtLeast(4), "D (a multiple of 4)");
-    v("ffn_dim", &ffn_dim, AtLeast(1), "transformer feed-forward width");
-    v("num_heads", &num_heads, AtLeast(1), "attention heads (divides D)");
-    v("num_points", &num_points, AtLeast(1), "deformable sampling points per head and level");
-    v("encoder_layers", &encoder_layers, AtLeast(1), "encoder layers");
-    v("decoder_layers", &decoder_layers, AtLeast(1), "decoder layers");
-    v("num_boxes", &num_boxes, AtLeast(1), "N_bx in training");
-    v("inference_boxes", &inference_boxes, AtLeast(0), "N_bx at inference (0: num_boxes)");
-    v("diffusion_steps", &diffusion_steps, AtLeast(2), "S of the training schedule");
+    v("hidden_dim", &hidden_dim, Closed(4, 2048), "D (a multiple of 4)");
+    v("ffn_dim", &ffn_dim, Closed(1, 8192), "transformer feed-forward width");
+    v("num_heads", &num_heads, Closed(1, 64), "attention heads (divides D)");
+    v("num_points", &num_points, Closed(1, 32), "deformable sampling points per head and level");
+    v("encoder_layers", &encoder_layers, Closed(1, 24), "encoder layers");
+    v("decoder_layers", &decoder_layers, Closed(1, 24), "decoder layers");
+    v("num_boxes", &num_boxes, Closed(1, 5000), "N_bx in training");
+    v("inference_boxes", &inference_boxes, Closed(0, 5000), "N_bx at inference (0: num_boxes)");
+    v("diffusion_steps", &diffusion_steps, Closed(2, 100000), "S of the training schedule");
     v("sampling_steps", &sampling_steps, AtLeast(1),
       "DDIM steps at inference (<= diffusion_steps)");
     v("signal_scale", &signal_scale, Above(0), "DiffusionDet box signal scale");

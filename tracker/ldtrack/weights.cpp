@@ -1,11 +1,30 @@
 #include "tracker/ldtrack/weights.h"
 
+#include <map>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
 
 namespace ldt::tracker::ldtrack {
+
+namespace {
+
+// "[2, 3]"
+std::string ShapeText(const std::vector<int64_t>& shape) {
+  std::string s = "[";
+  for (size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
+  return s + "]";
+}
+
+std::string FirstLine(const std::string& text) {
+  return text.substr(0, text.find('\n'));
+}
+
+}  // namespace
 
 std::filesystem::path ConfigPathFor(const std::filesystem::path& weights) {
   std::filesystem::path p = weights;
@@ -47,14 +66,36 @@ LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Devic
     model.config = ConfigFromJson(nlohmann::json::parse(ReadFile(json_path)));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(json_path.string() + ": invalid LDTrack config: " + e.what());
+  } catch (const InputError& e) {
+    throw InputError(json_path.string() + ": " + e.what());
   }
   model.net = LdTrackNet(model.config.model);
   model.net->to(device);
+  // the shapes the JSON's model section gives: Module::load replaces each tensor by the file's,
+  // whatever its shape, so a JSON that does not belong to the .pt would load and fail later
+  std::vector<std::pair<std::string, std::vector<int64_t>>> expected;
+  for (const auto& p : model.net->named_parameters())
+    expected.push_back({p.key(), p.value().sizes().vec()});
+  for (const auto& b : model.net->named_buffers())
+    expected.push_back({b.key(), b.value().sizes().vec()});
   try {
     ModuleFromBytes(*model.net, ReadFile(weights), device);
   } catch (const c10::Error& e) {
-    throw InputError(weights.string() + ": weights do not fit profile '" +
-                     model.config.model.profile + "': " + e.what_without_backtrace());
+    throw InputError(weights.string() + ": weights do not fit " + json_path.string() +
+                     " (profile '" + model.config.model.profile +
+                     "'): " + FirstLine(e.what_without_backtrace()));
+  }
+  std::map<std::string, std::vector<int64_t>> loaded;
+  for (const auto& p : model.net->named_parameters()) loaded[p.key()] = p.value().sizes().vec();
+  for (const auto& b : model.net->named_buffers()) loaded[b.key()] = b.value().sizes().vec();
+  for (const auto& [name, shape] : expected) {
+    if (loaded.at(name) != shape) {
+      throw InputError(weights.string() + ": tensor " + name + " has shape " +
+                       ShapeText(loaded.at(name)) + " but the model section of " +
+                       json_path.string() + " makes it " + ShapeText(shape) +
+                       " (hidden_dim, num_heads, num_points, widths or levels differ from "
+                       "the weights')");
+    }
   }
   model.net->eval();
   return model;

@@ -76,6 +76,45 @@ TEST(LdTrackWeights, MissingFilesNameThePath) {
   }
 }
 
+// issue 13, case 7: a JSON that does not fit its .pt loaded (Module::load takes the file's shapes)
+// and failed deep in LibTorch; absurd sizes tried to allocate tens of GB
+TEST(LdTrackWeights, JsonThatDoesNotFitThePtIsRefusedNamingTheTensor) {
+  const fs::path dir = fs::temp_directory_path() / ("ldtrack_fit_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const LdTrackConfig c = TinyConfig();
+  torch::manual_seed(0);
+  LdTrackNet net(c.model);
+  SaveWeights(net, c, dir / "w.pt");
+  EXPECT_NO_THROW(LoadWeights(dir / "w.pt", torch::kCPU));
+  const auto load_error = [&](const std::string& key, const nlohmann::json& value) {
+    nlohmann::json j = nlohmann::json::parse(ReadFile(dir / "w.json"));
+    j["model"][key] = value;
+    WriteFileAtomic(dir / "w2.json", j.dump(2));
+    fs::copy_file(dir / "w.pt", dir / "w2.pt", fs::copy_options::overwrite_existing);
+    try {
+      LoadWeights(dir / "w2.pt", torch::kCPU);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("loaded");
+  };
+  for (const auto& [key, value] : std::vector<std::pair<std::string, int>>{
+           {"num_points", 3}, {"num_heads", 8}, {"hidden_dim", 64}}) {
+    const std::string message = load_error(key, value);
+    SCOPED_TRACE(key + ": " + message);
+    EXPECT_EQ(message.rfind((dir / "w2.pt").string() + ": ", 0), 0u);
+    EXPECT_NE(message.find("w2.json"), std::string::npos);
+    EXPECT_EQ(message.find("Exception raised from"), std::string::npos);  // no C++ backtrace
+  }
+  EXPECT_EQ(load_error("num_boxes", 2000000000),
+            (dir / "w2.json").string() +
+                ": ldtrack config: model.num_boxes: must be in [1, 5000], got 2000000000");
+  EXPECT_EQ(load_error("input_width", 100000),
+            (dir / "w2.json").string() +
+                ": ldtrack config: model.input_width: must be in [32, 4096], got 100000");
+  fs::remove_all(dir);
+}
+
 TEST(LdTrackWeights, AverageIsTheElementwiseMeanOfSameConfigFiles) {
   const fs::path dir = fs::temp_directory_path() / ("ldtrack_avg_" + std::to_string(::getpid()));
   fs::remove_all(dir);
