@@ -1,8 +1,10 @@
 #include "scenarios/run/frame_source.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -276,6 +278,23 @@ void ReadSequence(DatasetSequence* s, int max_frames) {
   if (s->desc.has_ground_truth) ReadExtraColumns(s);
 }
 
+// True for a .jpg/.jpeg file that does not end with the JPEG end-of-image marker FF D9 (libjpeg
+// decodes such a file with a warning and grey rows); false for other files and unreadable ones.
+bool IsTruncatedJpeg(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".jpg" && ext != ".jpeg") return false;
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::streamoff size = in.tellg();
+  if (size < 2) return true;
+  in.seekg(size - 2);
+  unsigned char tail[2] = {0, 0};
+  in.read(reinterpret_cast<char*>(tail), 2);
+  return !(tail[0] == 0xFF && tail[1] == 0xD9);
+}
+
 class DatasetSource : public FrameSource {
  public:
   DatasetSource(const fs::path& dir, int max_frames, const std::vector<std::string>& cameras,
@@ -360,9 +379,17 @@ class DatasetSource : public FrameSource {
       const fs::path image_path = s.dir / s.image_dir / (name + s.image_ext);
       SequenceFrame& f = out[k];
       if (s.desc.has_images) {
+        if (IsTruncatedJpeg(image_path))
+          throw InputError(image_path.string() + ": truncated JPEG (no end-of-image marker)");
         f.image = cv::imread(image_path.string(), cv::IMREAD_COLOR);
         if (f.image.empty())
           throw InputError(image_path.string() + ": image missing or unreadable");
+        if (f.image.cols != s.desc.width || f.image.rows != s.desc.height)
+          throw InputError(image_path.string() + ": the image is " + std::to_string(f.image.cols) +
+                           "x" + std::to_string(f.image.rows) + " px but " +
+                           (s.dir / "seqinfo.ini").string() +
+                           " says imWidth=" + std::to_string(s.desc.width) +
+                           ", imHeight=" + std::to_string(s.desc.height));
       }
       const auto dets = s.detections.find(frame);
       if (dets != s.detections.end()) f.public_detections = dets->second;

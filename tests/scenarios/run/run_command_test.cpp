@@ -219,6 +219,33 @@ TEST_F(CliRun, InvalidScenarioAndConfigAreReported) {
 
 }  // namespace
 
+// issue 13, case 5: images that disagree with seqinfo.ini gave an empty video, exit 0; a truncated
+// JPEG passed with only libjpeg's unnamed warning
+TEST_F(CliRun, DatasetImagesMustMatchSeqinfoAndBeComplete) {
+  const fs::path data = Path("data");
+  ASSERT_EQ(RunLdtrack("generate " + kScenario + " --frames 3 -q -o " + data.string()).exit_code,
+            0);
+  const fs::path seqinfo = data / kSeq / "seqinfo.ini";
+  const std::string info = ldt::ReadFile(seqinfo);
+  std::string wrong = info;
+  const size_t w = wrong.find("imWidth=");
+  wrong.replace(w, wrong.find('\n', w) - w, "imWidth=1280");
+  ldt::WriteFileAtomic(seqinfo, wrong);
+  RunResult r = RunLdtrack("run --data " + data.string() + " --tracker sort -q -o " + Path("o1"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("000001.jpg: the image is "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("seqinfo.ini says imWidth=1280"), std::string::npos) << r.output;
+  ldt::WriteFileAtomic(seqinfo, info);
+  const fs::path jpg = data / kSeq / "img1" / "000002.jpg";
+  const std::string bytes = ldt::ReadFile(jpg);
+  ldt::WriteFileAtomic(jpg, bytes.substr(0, bytes.size() / 2));
+  r = RunLdtrack("run --data " + data.string() + " --tracker sort -q -o " + Path("o2"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(jpg.string() + ": truncated JPEG (no end-of-image marker)"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST_F(CliRun, DatasetWithoutImageAppearanceColumnsFallsBackWithANote) {
   const fs::path data = Path("data"), out = Path("out");
   ASSERT_EQ(RunLdtrack("generate " + kScenario + " -q -o " + data.string()).exit_code, 0);
