@@ -101,6 +101,10 @@ sim::Behaviour ParseBehaviour(const YamlFields& f) {
   return sim::Behaviour::kWalk;
 }
 
+// the most people a scenario may script, all groups together (each group: at most 500); 1,001
+// people rendered no frame in 60 s
+constexpr int kMaxPeople = 500;
+
 // people: the crowd script, one group per list entry
 sim::CrowdSpec ParsePeople(const YamlFields& root) {
   sim::CrowdSpec crowd;
@@ -142,6 +146,12 @@ sim::CrowdSpec ParsePeople(const YamlFields& root) {
     if (f.Has("clothing")) g.clothing = f.Choice("clothing", {"random", "similar"}, "random");
     crowd.groups.push_back(g);
   }
+  int total = 0;
+  for (const sim::PeopleGroupSpec& g : crowd.groups) total += g.count;
+  if (total > kMaxPeople)
+    root.Fail("people", "at most " + std::to_string(kMaxPeople) + " people in all, got " +
+                            std::to_string(total) + " in " + std::to_string(crowd.groups.size()) +
+                            " groups");
   return crowd;
 }
 

@@ -14,7 +14,9 @@ Renderer::Renderer(const mjModel* model, int width, int height, const RenderQual
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);
   mjr_defaultContext(&context_);
-  mjv_makeScene(model, &scene_, 4000);
+  // room for every geom of the model twice over (decorations), so a crowd never fills the buffer
+  // ("Pre-allocated visual geom buffer is full" dropped people from the image with 500 people)
+  mjv_makeScene(model, &scene_, std::max(4000, 2 * model->ngeom + 1000));
   mjr_makeContext(model, &context_, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   LDT_CHECK(context_.currentBuffer == mjFB_OFFSCREEN, "offscreen framebuffer not available");
@@ -35,6 +37,8 @@ void Renderer::Render(const mjModel* model, mjData* data, int camera_id,
   camera.type = mjCAMERA_FIXED;
   camera.fixedcamid = camera_id;
   mjv_updateScene(model, data, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
+  LDT_CHECK(scene_.ngeom < scene_.maxgeom,
+            "visual geom buffer full (" << scene_.maxgeom << " geoms): the image would miss some");
 
   // lighting schedule: scale each model light (scene lights follow model light order)
   for (int i = 0; i < scene_.nlight && i < static_cast<int>(light_scale.size()); ++i) {

@@ -95,6 +95,15 @@ TEST(ScenarioLoader, BadValuesSayWhy) {
   EXPECT_NE(ErrorOf("name: x\nscene: corridor\ntrain_seeds: [1, 2]\ntest_seeds: [2]\n")
                 .find("test_seeds: seed 2 is also a train seed"),
             std::string::npos);
+  // issue 13, case 8: groups were capped at 500 each but their total was not
+  std::string crowd = "name: x\nscene: corridor\npeople:\n";
+  for (int k = 0; k < 3; ++k) crowd += "  - {count: 200, spawn: [1.0, 0.0]}\n";
+  EXPECT_NE(ErrorOf(crowd).find("people: at most 500 people in all, got 600 in 3 groups"),
+            std::string::npos)
+      << ErrorOf(crowd);
+  EXPECT_NE(ErrorOf(kMinimal + std::string("cameras: [front, front]\n"))
+                .find("cameras: camera \"front\" is listed twice"),
+            std::string::npos);
 }
 
 TEST(ScenarioLoader, RobotMotionValidationNamesTheField) {
