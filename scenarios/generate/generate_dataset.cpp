@@ -1,6 +1,8 @@
 #include "scenarios/generate/generate_dataset.h"
 
 #include <chrono>
+#include <cstdint>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.h"
@@ -14,10 +16,46 @@ namespace ldt::scenarios {
 namespace fs = std::filesystem;
 namespace {
 
+// 64-bit FNV-1a of a text, as 16 hex digits
+std::string Fnv1aHex(const std::string& text) {
+  uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+// the scenario's content: its YAML text and its robot's URDF text (an edited file, a robot pose
+// or a spawn region changed between runs, gives another hash)
+std::string ScenarioContentHash(const ScenarioSpec& spec) {
+  std::string text = spec.source_text;
+  const std::string& urdf = spec.robot.source_name;
+  text += "\n--- robot " + urdf + "\n";
+  if (fs::is_regular_file(urdf)) text += ReadFile(urdf);
+  return Fnv1aHex(text);
+}
+
 // what identifies a run, so --resume refuses to mix two different runs
 nlohmann::json RunIdentity(const ScenarioSpec& spec) {
-  return {{"scenario", spec.name}, {"source", spec.source}, {"seed", spec.seed},
-          {"frames", spec.frames}, {"fps", spec.fps},       {"cameras", spec.cameras}};
+  return {{"scenario", spec.name},
+          {"source", spec.source},
+          {"seed", spec.seed},
+          {"frames", spec.frames},
+          {"fps", spec.fps},
+          {"cameras", spec.cameras},
+          {"content", ScenarioContentHash(spec)}};
+}
+
+// the keys of two run identities whose values differ, e.g. "content (the scenario or robot file
+// was edited), frames"
+std::string IdentityDifferences(const nlohmann::json& before, const nlohmann::json& now) {
+  std::string diff;
+  for (const auto& [key, value] : now.items()) {
+    if (before.is_object() && before.contains(key) && before.at(key) == value) continue;
+    diff += (diff.empty() ? "" : ", ") + key +
+            (key == "content" ? std::string(" (the scenario or robot file was edited)") : "");
+  }
+  return diff;
 }
 
 bool IsEmptyFolder(const fs::path& p) {
@@ -54,9 +92,10 @@ void PrepareOutput(const ScenarioSpec& spec, const GenerateOptions& options,
     } catch (const nlohmann::json::exception& e) {
       throw InputError(run_file.string() + ": unreadable (" + e.what() + ")");
     }
-    if (previous.value("run", nlohmann::json()) != identity)
-      throw InputError(run_file.string() + ": the folder holds a different run (" +
-                       previous.value("run", nlohmann::json()).dump() +
+    const nlohmann::json before = previous.value("run", nlohmann::json());
+    if (before != identity)
+      throw InputError(run_file.string() + ": the folder holds a different run (differs in " +
+                       IdentityDifferences(before, identity) + ": " + before.dump() +
                        "); use --force to start over");
     return;
   }

@@ -373,6 +373,7 @@ ScenarioSpec ParseScenario(const std::string& text, const std::string& source_na
                          "output", "lighting", "camera_model", "expectations", "tiers"});
   ScenarioSpec s;
   s.source = source_name;
+  s.source_text = text;
   s.name = root.RequiredString("name");
   if (!std::regex_match(s.name, std::regex("[a-z0-9_]+")))
     root.Fail("name", "use lower-case letters, digits and '_' only, got \"" + s.name + "\"");

@@ -29,7 +29,8 @@ struct OutputOptions {
 struct ScenarioSpec {
   std::string name;  // [a-z0-9_-]+, used in sequence names "<name>-<camera>"
   std::string description;
-  std::string source;  // file it came from ("<default>" for the embedded default)
+  std::string source;       // file it came from ("<default>" for the embedded default)
+  std::string source_text;  // the YAML text it was parsed from
   std::string scene;
   scenes::SceneOptions scene_options;
   int frames = 150;

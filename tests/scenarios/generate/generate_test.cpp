@@ -116,6 +116,20 @@ TEST(Generate, RefusesNonEmptyOutputAndResumesToTheSameFiles) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("the folder holds a different run"), std::string::npos);
   }
+  // issue 13, case 4: the same name, seed and frames from an edited scenario file (a standing
+  // person moved) joined the old and the new run in one dataset
+  const ScenarioSpec edited = ParseScenario(
+      Small().source_text.replace(Small().source_text.find("[1.5, 0.5]"), 10, "[2.5, 0.5]"),
+      "small.yaml");
+  try {
+    GenerateDataset(edited, partial);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("differs in content (the scenario or robot file was edited)"),
+        std::string::npos)
+        << e.what();
+  }
   // --force starts over
   partial.existing = ExistingOutput::kForce;
   EXPECT_EQ(GenerateDataset(other, partial).frames_rendered, 6);
