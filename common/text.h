@@ -25,4 +25,7 @@ std::string Join(const std::vector<std::string>& parts, const std::string& separ
 /// Formats a double with `digits` digits after the point.
 std::string FormatFixed(double value, int digits);
 
+/// `text` safe inside an XML attribute or element: & < > " ' as entities.
+std::string XmlEscape(const std::string& text);
+
 }  // namespace ldt

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/text.h"
 
 namespace ldt::robot {
 namespace {
@@ -60,30 +61,6 @@ std::string PoseAttributes(const Eigen::Isometry3d& X) {
   return out;
 }
 
-// XML attribute-safe text
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 // text safe inside an XML comment (no "--")
 std::string CommentText(const std::string& s) {
   std::string out;
@@ -114,7 +91,7 @@ void WriteGeoms(const LinkSpec& link, const std::string& prefix, const std::stri
         continue;
     }
     const Eigen::Vector4d& c = visual.rgba;
-    *os << indent << "<geom name=\"" << Escape(prefix + link.name) << "_visual" << i << "\" "
+    *os << indent << "<geom name=\"" << XmlEscape(prefix + link.name) << "_visual" << i << "\" "
         << type_and_size << PoseAttributes(visual.X_LG) << " rgba=\"" << Channel(c[0]) << " "
         << Channel(c[1]) << " " << Channel(c[2]) << " " << Channel(c[3]) << "\" group=\""
         << kRobotGeomGroup << "\" contype=\"0\" conaffinity=\"0\"/>\n";
@@ -128,7 +105,7 @@ void WriteCameras(const RobotModel& robot, const LinkSpec& link, const std::stri
     // MuJoCo's camera frame M in the link: X_LM = X_LC R_CM
     Eigen::Isometry3d X_LM = camera.X_LC;
     X_LM.linear() = camera.X_LC.linear() * RotationCameraToMujoco();
-    *os << indent << "<camera name=\"" << Escape(camera.name) << "\" mode=\"fixed\""
+    *os << indent << "<camera name=\"" << XmlEscape(camera.name) << "\" mode=\"fixed\""
         << PoseAttributes(X_LM) << " fovy=\"" << Num(camera.fovy_deg) << "\"/>\n";
   }
 }
@@ -139,10 +116,11 @@ void WriteBody(const RobotModel& robot, const LinkSpec& link, const LinkSpec* pa
                const std::string& prefix, int depth, std::ostringstream* os) {
   const std::string indent(2 * depth, ' ');
   if (parent == nullptr) {
-    *os << indent << "<body name=\"" << Escape(RobotRootBodyName(prefix)) << "\" mocap=\"true\">\n";
+    *os << indent << "<body name=\"" << XmlEscape(RobotRootBodyName(prefix))
+        << "\" mocap=\"true\">\n";
   } else {
     // the link frame in its parent link frame (every joint at zero)
-    *os << indent << "<body name=\"" << Escape(prefix + link.name) << "\""
+    *os << indent << "<body name=\"" << XmlEscape(prefix + link.name) << "\""
         << PoseAttributes(parent->X_BL.inverse() * link.X_BL) << ">\n";
   }
   WriteGeoms(link, prefix, indent + "  ", os);

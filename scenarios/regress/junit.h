@@ -11,7 +11,4 @@ namespace ldt::scenarios {
 /// The whole XML document.
 std::string JUnitXml(const RegressResult& result);
 
-/// `text` with &, <, >, " and ' escaped for an XML attribute or text node.
-std::string XmlEscape(const std::string& text);
-
 }  // namespace ldt::scenarios
