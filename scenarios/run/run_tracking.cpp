@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -69,14 +70,18 @@ class PartialOutput {
     }
   }
   const fs::path& dir() const { return dir_; }
-  /// Replaces the contents of OUT by the partial folder's entries. OUT was empty or --force was
-  /// given, so what else is there belongs to an earlier run (videos a --no-video run would leave,
-  /// another tracker's files) and goes, as do the partial folders of runs no longer alive; a
-  /// live run's partial folder stays.
+  /// Moves the partial folder's entries into OUT. What an earlier run wrote there (OUT was empty
+  /// or --force was given) goes first, so that nothing of it stays beside the new report: its
+  /// gt/, trackers/, videos/ (which a --no-video run would leave), detections/, reports, and the
+  /// partial folders of runs no longer alive. Other files in OUT are the user's and stay.
   void Commit() {
+    static const std::set<std::string> kRunOutputs = {"gt",         "trackers",    "videos",
+                                                      "detections", "report.json", "report.md"};
     for (const auto& e : fs::directory_iterator(out_)) {
-      if (e.path() == dir_ || IsLiveRunsPartialFolder(e.path())) continue;
-      fs::remove_all(e.path());
+      const std::string name = e.path().filename().string();
+      const bool stale_partial =
+          name.rfind(".partial-", 0) == 0 && e.path() != dir_ && !IsLiveRunsPartialFolder(e.path());
+      if (kRunOutputs.count(name) != 0 || stale_partial) fs::remove_all(e.path());
     }
     for (const auto& e : fs::directory_iterator(dir_)) {
       const fs::path target = out_ / e.path().filename();

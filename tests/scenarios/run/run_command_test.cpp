@@ -191,7 +191,7 @@ TEST_F(CliRun, NonEmptyOutputIsRefusedWithoutForce) {
             std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(root_ / "out" / "report.json"));
-  // issue 13, case 9: --force replaces the contents: an earlier run's videos and the partial
+  // issue 13, case 9: --force replaces an earlier run's outputs: its videos and the partial
   // folder of a run that died are not left beside the new report
   fs::create_directories(root_ / "out" / "videos");
   ldt::WriteFileAtomic(root_ / "out" / "videos" / "old-front.mp4", "old\n");
@@ -199,7 +199,7 @@ TEST_F(CliRun, NonEmptyOutputIsRefusedWithoutForce) {
   r = RunLdtrack("run " + kScenario + " --tracker sort --no-video --force -q -o " + Path("out"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(root_ / "out" / "report.json"));
-  EXPECT_FALSE(fs::exists(root_ / "out" / "keep.txt"));
+  EXPECT_TRUE(fs::exists(root_ / "out" / "keep.txt"));  // not a run's output: the user's
   EXPECT_FALSE(fs::exists(root_ / "out" / "videos"));
   EXPECT_FALSE(fs::exists(root_ / "out" / ".partial-2147483647"));
 }
