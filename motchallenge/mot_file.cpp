@@ -193,7 +193,8 @@ MotFile ParseMotText(const std::string& text, const std::string& name, MotFileKi
   }
   std::string_view f[kMaxColumns];
   double v[kMaxColumns];
-  const std::string_view all(text);
+  std::string_view all(text);
+  if (all.substr(0, 3) == "\xEF\xBB\xBF") all.remove_prefix(3);  // a UTF-8 byte order mark
   int line_no = 0;
   for (size_t pos = 0; pos < all.size();) {
     const size_t nl = all.find('\n', pos);

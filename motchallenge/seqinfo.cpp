@@ -14,7 +14,8 @@ SeqInfo ParseSeqInfo(const std::string& text, const std::string& name) {
   info.path = name;
   bool in_sequence = false, have_length = false;
   int line_no = 0;
-  for (const std::string& raw : Split(text, '\n')) {
+  const bool bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0;  // a UTF-8 byte order mark
+  for (const std::string& raw : Split(bom ? text.substr(3) : text, '\n')) {
     ++line_no;
     const std::string line = Trim(raw);
     if (line.empty() || line[0] == ';' || line[0] == '#') continue;

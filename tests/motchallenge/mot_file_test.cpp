@@ -49,6 +49,17 @@ TEST(MotFile, ReadsGroundTruthAndResultLayouts) {
   EXPECT_DOUBLE_EQ(spaces.rows[0].conf, 0.9);
 }
 
+// issue 13 (unclear messages): a UTF-8 byte order mark gave "frame '1' is not a number"
+TEST(MotFile, Utf8ByteOrderMarkIsSkipped) {
+  const MotFile f = ParseMotText(
+      "\xEF\xBB\xBF"
+      "1,2,10,20,30,40,1,-1,-1,-1\n",
+      "r.txt", MotFileKind::kResult);
+  ASSERT_EQ(f.rows.size(), 1u);
+  EXPECT_EQ(f.rows[0].frame, 1);
+  EXPECT_EQ(ParseSeqInfo("\xEF\xBB\xBF[Sequence]\nseqLength=7\n", "s.ini").seq_length, 7);
+}
+
 TEST(MotFile, EmptyFileIsValid) {
   EXPECT_TRUE(ParseMotText("", "r.txt", MotFileKind::kResult).rows.empty());
   EXPECT_TRUE(ParseMotText("\n\n", "r.txt", MotFileKind::kResult).rows.empty());
