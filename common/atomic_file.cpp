@@ -74,4 +74,10 @@ int RemoveTemporaryFiles(const fs::path& folder) {
   return removed;
 }
 
+bool IsEmptyFolder(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  return !fs::exists(path) ||
+         (fs::is_directory(path) && fs::directory_iterator(path) == fs::directory_iterator());
+}
+
 }  // namespace ldt

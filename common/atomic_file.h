@@ -21,6 +21,9 @@ std::string ReadFile(const std::filesystem::path& path);
 /// leftovers).
 std::filesystem::path TemporaryPathFor(const std::filesystem::path& path);
 
+/// True when `path` does not exist or is a folder with no entries.
+bool IsEmptyFolder(const std::filesystem::path& path);
+
 /// Removes leftover temporary files ("*.tmp-*") under `folder`, recursively. Returns how many.
 int RemoveTemporaryFiles(const std::filesystem::path& folder);
 

@@ -58,11 +58,6 @@ std::string IdentityDifferences(const nlohmann::json& before, const nlohmann::js
   return diff;
 }
 
-bool IsEmptyFolder(const fs::path& p) {
-  return !fs::exists(p) ||
-         (fs::is_directory(p) && fs::directory_iterator(p) == fs::directory_iterator());
-}
-
 }  // namespace
 
 std::string SequenceName(const ScenarioSpec& spec, const std::string& camera) {

@@ -38,14 +38,12 @@ double Since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-bool IsEmptyFolder(const fs::path& p) {
-  return !fs::exists(p) ||
-         (fs::is_directory(p) && fs::directory_iterator(p) == fs::directory_iterator());
-}
+// OUT/.partial-<pid>/: where a run writes until it finishes
+constexpr const char* kPartialPrefix = ".partial-";
 
 // True for OUT/.partial-<pid>/ of a process that is still running.
 bool IsLiveRunsPartialFolder(const fs::path& p) {
-  const std::string name = p.filename().string(), prefix = ".partial-";
+  const std::string name = p.filename().string(), prefix = kPartialPrefix;
   if (name.rfind(prefix, 0) != 0) return false;
   const std::optional<long long> pid = ParseInt(name.substr(prefix.size()));
   if (!pid || *pid <= 0 || *pid > INT32_MAX) return false;
@@ -58,7 +56,7 @@ class PartialOutput {
   PartialOutput(const fs::path& out) : out_(out) {
     created_out_ = !fs::exists(out_);
     fs::create_directories(out_);
-    dir_ = out_ / (".partial-" + std::to_string(::getpid()));
+    dir_ = out_ / (kPartialPrefix + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -79,8 +77,8 @@ class PartialOutput {
                                                       "detections", "report.json", "report.md"};
     for (const auto& e : fs::directory_iterator(out_)) {
       const std::string name = e.path().filename().string();
-      const bool stale_partial =
-          name.rfind(".partial-", 0) == 0 && e.path() != dir_ && !IsLiveRunsPartialFolder(e.path());
+      const bool stale_partial = name.rfind(kPartialPrefix, 0) == 0 && e.path() != dir_ &&
+                                 !IsLiveRunsPartialFolder(e.path());
       if (kRunOutputs.count(name) != 0 || stale_partial) fs::remove_all(e.path());
     }
     for (const auto& e : fs::directory_iterator(dir_)) {

@@ -72,7 +72,7 @@ struct FieldByName {
   }
 };
 
-// Calls f(name, override_field, other_field) for each field of `overrides` and the field of the
+// Calls f(override_field, other_field) for each field of `overrides` and the field of the
 // same name in `other` (a TrackManagementConfig: T, or another TrackManagementOverrides:
 // std::optional<T>); both walk VisitTrackManagementFields, so every field has its partner.
 template <template <class> class Partner, class Other, class F>
@@ -111,11 +111,9 @@ TrackManagementConfig TrackManagementOverrides::ApplyTo(TrackManagementConfig ba
 }
 
 void TrackManagementOverrides::Merge(const TrackManagementOverrides& later) {
-  TrackManagementOverrides merged = later;
-  ZipOverrideFields<Optional>(*this, merged, [](const auto& mine, auto& theirs) {
-    if (!theirs) theirs = mine;
+  ZipOverrideFields<Optional>(later, *this, [](const auto& theirs, auto& mine) {
+    if (theirs) mine = theirs;
   });
-  *this = merged;
 }
 
 LdTrackConfig LdTrackConfig::Profile(const std::string& name) {

@@ -3,7 +3,6 @@
 #include <map>
 #include <sstream>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "common/atomic_file.h"
@@ -18,6 +17,14 @@ std::string ShapeText(const std::vector<int64_t>& shape) {
   std::string s = "[";
   for (size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
   return s + "]";
+}
+
+// the shape of every parameter and buffer of `module`, by name
+std::map<std::string, std::vector<int64_t>> TensorShapes(torch::nn::Module& module) {
+  std::map<std::string, std::vector<int64_t>> shapes;
+  for (const auto& p : module.named_parameters()) shapes[p.key()] = p.value().sizes().vec();
+  for (const auto& b : module.named_buffers()) shapes[b.key()] = b.value().sizes().vec();
+  return shapes;
 }
 
 std::string FirstLine(const std::string& text) {
@@ -73,11 +80,7 @@ LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Devic
   model.net->to(device);
   // the shapes the JSON's model section gives: Module::load replaces each tensor by the file's,
   // whatever its shape, so a JSON that does not belong to the .pt would load and fail later
-  std::vector<std::pair<std::string, std::vector<int64_t>>> expected;
-  for (const auto& p : model.net->named_parameters())
-    expected.push_back({p.key(), p.value().sizes().vec()});
-  for (const auto& b : model.net->named_buffers())
-    expected.push_back({b.key(), b.value().sizes().vec()});
+  const std::map<std::string, std::vector<int64_t>> expected = TensorShapes(*model.net);
   try {
     ModuleFromBytes(*model.net, ReadFile(weights), device);
   } catch (const c10::Error& e) {
@@ -85,9 +88,7 @@ LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Devic
                      " (profile '" + model.config.model.profile +
                      "'): " + FirstLine(e.what_without_backtrace()));
   }
-  std::map<std::string, std::vector<int64_t>> loaded;
-  for (const auto& p : model.net->named_parameters()) loaded[p.key()] = p.value().sizes().vec();
-  for (const auto& b : model.net->named_buffers()) loaded[b.key()] = b.value().sizes().vec();
+  const std::map<std::string, std::vector<int64_t>> loaded = TensorShapes(*model.net);
   for (const auto& [name, shape] : expected) {
     if (loaded.at(name) != shape) {
       throw InputError(weights.string() + ": tensor " + name + " has shape " +
