@@ -20,6 +20,27 @@ if(LDTRACK_WERROR)
   list(APPEND LDTRACK_WARNINGS -Werror)
 endif()
 
+# The LibTorch layer (LDTrack, the re-ID CNN), the scenario runner and the ldtrack CLI. OFF builds
+# everything else (simulator, metrics, MOT I/O, baselines, the scenario and run-config readers)
+# and its tests: the sanitizer and fuzzing build (tests/fuzz/README.md) is configured so.
+option(LDTRACK_WITH_TORCH "build the LibTorch layer, the scenario runner and the CLI" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer on every target (any UB report aborts the test)
+option(LDTRACK_SANITIZE "build with ASan and UBSan" OFF)
+if(LDTRACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
+# libFuzzer targets for the input readers (tests/fuzz); needs clang: the libraries get
+# coverage instrumentation (-fsanitize=fuzzer-no-link), the targets link libFuzzer's main
+option(LDTRACK_BUILD_FUZZERS "build the libFuzzer targets (clang)" OFF)
+if(LDTRACK_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LDTRACK_BUILD_FUZZERS needs clang (CXX=clang++), got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
@@ -35,7 +56,9 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio objdetect
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(Torch REQUIRED)
+if(LDTRACK_WITH_TORCH)
+  find_package(Torch REQUIRED)
+endif()
 
 # the project's own source root, so includes read "sim/renderer.h"
 set(LDTRACK_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
@@ -60,4 +83,7 @@ if(LDTRACK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(LDTRACK_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

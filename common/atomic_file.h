@@ -14,8 +14,18 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::string& conte
 /// Same as WriteFileAtomic for binary data.
 void WriteFileAtomic(const std::filesystem::path& path, const std::vector<unsigned char>& bytes);
 
-/// Reads a whole file; throws ldt::InputError("<path>: cannot read ...") if it cannot.
+/// Reads a whole file; throws ldt::InputError("<path>: cannot read ...") if it cannot, and
+/// "<path>: is a folder, not a file" for a folder.
 std::string ReadFile(const std::filesystem::path& path);
+
+/// The longest line ReadTextFile accepts by default, bytes.
+inline constexpr size_t kMaxTextLineBytes = 1 << 20;
+
+/// Reads a text file in blocks, and stops at the first sign that it is not text: a NUL byte or a
+/// line longer than `max_line_bytes` is ldt::InputError "<path>:<line>: ..." as soon as the block
+/// holding it is read (a gigabyte of junk fails after one block, not after reading it all).
+std::string ReadTextFile(const std::filesystem::path& path,
+                         size_t max_line_bytes = kMaxTextLineBytes);
 
 /// The temporary name WriteFileAtomic uses for `path` (exposed so cleanup code can remove
 /// leftovers).

@@ -131,7 +131,7 @@ std::vector<BinStats> ComputeBreakdown(const SequenceData& data, const ClearDeta
     if (detail.is_switch[t][i]) bin.IDSW += 1;
   };
 
-  for (int t = 0; t < data.num_timesteps; ++t) {
+  for (int t = 0; t < data.NumStored(); ++t) {
     for (size_t i = 0; i < data.gt_ids[t].size(); ++i) {
       const mot::MotRow& row = gt.rows[data.gt_rows[t][i]];
       const GtAttributes* a = nullptr;

@@ -18,10 +18,10 @@ constexpr double kThreshold = 0.5;
 ClearResult EvaluateClear(const SequenceData& data, ClearDetail* detail) {
   ClearResult res;
   if (detail) {
-    detail->matched_tracker.assign(data.num_timesteps, {});
-    detail->matched_iou.assign(data.num_timesteps, {});
-    detail->is_switch.assign(data.num_timesteps, {});
-    for (int t = 0; t < data.num_timesteps; ++t) {
+    detail->matched_tracker.assign(data.NumStored(), {});
+    detail->matched_iou.assign(data.NumStored(), {});
+    detail->is_switch.assign(data.NumStored(), {});
+    for (int t = 0; t < data.NumStored(); ++t) {
       const size_t n = data.gt_ids[t].size();
       detail->matched_tracker[t].assign(n, -1);
       detail->matched_iou[t].assign(n, 0.0);
@@ -50,7 +50,7 @@ ClearResult EvaluateClear(const SequenceData& data, ClearDetail* detail) {
   std::vector<char> not_previously_tracked(num_gt_ids);
 
   std::vector<double> neg_score, sim;
-  for (int t = 0; t < data.num_timesteps; ++t) {
+  for (int t = 0; t < data.NumStored(); ++t) {
     const auto& gt_ids = data.gt_ids[t];
     const auto& tr_ids = data.tracker_ids[t];
     const int ng = static_cast<int>(gt_ids.size()), nt = static_cast<int>(tr_ids.size());

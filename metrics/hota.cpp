@@ -88,7 +88,7 @@ HotaResult EvaluateHota(const SequenceData& data) {
 
   // pass 1: potential matches, normalised by the per-timestep similarity sums
   std::vector<double> col_sum, row_sum, sim;
-  for (int t = 0; t < data.num_timesteps; ++t) {
+  for (int t = 0; t < data.NumStored(); ++t) {
     const auto& gt_ids = data.gt_ids[t];
     const auto& tr_ids = data.tracker_ids[t];
     const size_t ng = gt_ids.size(), nt = tr_ids.size();
@@ -128,7 +128,7 @@ HotaResult EvaluateHota(const SequenceData& data) {
   std::vector<double> neg_score;
   std::vector<int> cell;
   size_t next_cell = 0;
-  for (int t = 0; t < data.num_timesteps; ++t) {
+  for (int t = 0; t < data.NumStored(); ++t) {
     const auto& gt_ids = data.gt_ids[t];
     const auto& tr_ids = data.tracker_ids[t];
     const int ng = static_cast<int>(gt_ids.size()), nt = static_cast<int>(tr_ids.size());

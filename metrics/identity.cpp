@@ -27,7 +27,7 @@ IdentityResult EvaluateIdentity(const SequenceData& data) {
   const long long T = data.num_tracker_ids;
   std::unordered_map<long long, double> potential;  // key gt * T + tracker
   std::vector<double> gt_id_count(data.num_gt_ids, 0.0), tracker_id_count(T, 0.0);
-  for (int t = 0; t < data.num_timesteps; ++t) {
+  for (int t = 0; t < data.NumStored(); ++t) {
     const auto& gt_ids = data.gt_ids[t];
     const auto& tr_ids = data.tracker_ids[t];
     for (size_t k = data.overlap_begin[t]; k < data.overlap_begin[t + 1]; ++k) {

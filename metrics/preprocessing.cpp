@@ -5,6 +5,7 @@
 // how its equality with TrackEval is checked.
 
 #include <algorithm>
+#include <iterator>
 #include <limits>
 #include <unordered_map>
 
@@ -16,31 +17,49 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-// rows of a file grouped by timestep, in file order: timestep t's row indices (into file.rows) are
-// rows[begin[t]] .. rows[begin[t + 1] - 1] (a counting sort: two passes, no per-frame vectors)
+// rows of a file grouped by timestep, in file order: group g holds timestep timesteps[g] and its
+// row indices (into file.rows) are rows[begin[g]] .. rows[begin[g + 1] - 1]; only timesteps with
+// rows have a group (memory follows the rows, not the largest frame number)
 struct FrameGroups {
-  std::vector<int> begin;  // size num_timesteps + 1
+  std::vector<int> timesteps;  // increasing
+  std::vector<int> begin;      // size timesteps.size() + 1
   std::vector<int> rows;
-  const int* Begin(int t) const { return rows.data() + begin[t]; }
-  int Size(int t) const { return begin[t + 1] - begin[t]; }
+  // the rows of timestep t (*n = 0 when it has none); *cursor walks the groups in order, so calls
+  // must come with increasing t
+  const int* At(int t, size_t* cursor, int* n) const {
+    if (*cursor < timesteps.size() && timesteps[*cursor] == t) {
+      const size_t g = (*cursor)++;
+      *n = begin[g + 1] - begin[g];
+      return rows.data() + begin[g];
+    }
+    *n = 0;
+    return nullptr;
+  }
 };
 
 FrameGroups GroupByFrame(const mot::MotFile& file, int num_timesteps) {
   FrameGroups out;
-  out.begin.assign(static_cast<size_t>(num_timesteps) + 1, 0);
-  for (const mot::MotRow& row : file.rows) {
+  out.rows.resize(file.rows.size());
+  for (size_t k = 0; k < file.rows.size(); ++k) {
+    const mot::MotRow& row = file.rows[k];
     if (row.frame > num_timesteps) {
       throw InputError(file.path + ":" + std::to_string(row.line) + ": frame " +
                        std::to_string(row.frame) + " is beyond the sequence length " +
                        std::to_string(num_timesteps));
     }
-    ++out.begin[row.frame];
+    out.rows[k] = static_cast<int>(k);
   }
-  for (int t = 0; t < num_timesteps; ++t) out.begin[t + 1] += out.begin[t];
-  out.rows.resize(file.rows.size());
-  std::vector<int> next(out.begin.begin(), out.begin.end() - 1);
-  for (size_t k = 0; k < file.rows.size(); ++k)
-    out.rows[next[file.rows[k].frame - 1]++] = static_cast<int>(k);
+  const auto by_frame = [&](int a, int b) { return file.rows[a].frame < file.rows[b].frame; };
+  if (!std::is_sorted(out.rows.begin(), out.rows.end(), by_frame))
+    std::stable_sort(out.rows.begin(), out.rows.end(), by_frame);
+  for (size_t k = 0; k < out.rows.size(); ++k) {
+    const int frame = file.rows[out.rows[k]].frame;
+    if (k == 0 || frame != file.rows[out.rows[k - 1]].frame) {
+      out.timesteps.push_back(frame - 1);
+      out.begin.push_back(static_cast<int>(k));
+    }
+  }
+  out.begin.push_back(static_cast<int>(out.rows.size()));
   return out;
 }
 
@@ -107,21 +126,26 @@ SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& resu
   SequenceData data;
   data.name = name;
   data.num_timesteps = num_timesteps;
-  data.gt_ids.resize(num_timesteps);
-  data.tracker_ids.resize(num_timesteps);
-  data.overlap_begin.assign(static_cast<size_t>(num_timesteps) + 1, 0);
-  data.gt_rows.resize(num_timesteps);
-  std::vector<std::vector<long long>> gt_raw_ids(num_timesteps), tr_raw_ids(num_timesteps);
+  // the timesteps holding a row of either file; the others hold nothing to score
+  std::set_union(gt_by_t.timesteps.begin(), gt_by_t.timesteps.end(), res_by_t.timesteps.begin(),
+                 res_by_t.timesteps.end(), std::back_inserter(data.timesteps));
+  const int num_stored = data.NumStored();
+  data.gt_ids.resize(num_stored);
+  data.tracker_ids.resize(num_stored);
+  data.overlap_begin.assign(static_cast<size_t>(num_stored) + 1, 0);
+  data.gt_rows.resize(num_stored);
+  std::vector<std::vector<long long>> gt_raw_ids(num_stored), tr_raw_ids(num_stored);
   std::vector<long long> all_gt_ids, all_tr_ids;
   std::vector<tracker::Box> tracker_boxes;  // one frame's, contiguous
 
   std::vector<double> sim;  // scratch of one timestep
   std::vector<char> remove_tracker;
   std::vector<int> keep_gt, keep_tr;
-  for (int t = 0; t < num_timesteps; ++t) {
-    const int* g = gt_by_t.Begin(t);
-    const int* r = res_by_t.Begin(t);
-    const int ng = gt_by_t.Size(t), nr = res_by_t.Size(t);
+  size_t gt_cursor = 0, res_cursor = 0;
+  for (int t = 0; t < num_stored; ++t) {  // t: the stored timestep
+    int ng = 0, nr = 0;
+    const int* g = gt_by_t.At(data.timesteps[t], &gt_cursor, &ng);
+    const int* r = res_by_t.At(data.timesteps[t], &res_cursor, &nr);
 
     // evaluation is only valid for the pedestrian class
     for (int j = 0; j < nr; ++j) {
@@ -201,7 +225,7 @@ SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& resu
     data.num_tracker_dets += static_cast<int>(keep_tr.size());
   }
 
-  data.overlap_begin[num_timesteps] = data.overlaps.size();
+  data.overlap_begin[num_stored] = data.overlaps.size();
   data.overlaps.shrink_to_fit();
 
   // relabel ids so that there are no empty ids
@@ -211,7 +235,7 @@ SequenceData PreprocessSequence(const mot::MotFile& gt, const mot::MotFile& resu
   data.tracker_original_ids = all_tr_ids;
   data.num_gt_ids = static_cast<int>(all_gt_ids.size());
   data.num_tracker_ids = static_cast<int>(all_tr_ids.size());
-  for (int t = 0; t < num_timesteps; ++t) {
+  for (int t = 0; t < num_stored; ++t) {
     for (long long id : gt_raw_ids[t]) data.gt_ids[t].push_back(gt_map.at(id));
     for (long long id : tr_raw_ids[t]) data.tracker_ids[t].push_back(tr_map.at(id));
   }

@@ -19,12 +19,15 @@ Benchmark ParseBenchmark(const std::string& name);
 /// The benchmark's name ("MOT17").
 std::string BenchmarkName(Benchmark benchmark);
 
-/// One sequence after preprocessing, as TrackEval's metrics see it. Per timestep t (0-based, frame
-/// t+1): gt_ids[t] and tracker_ids[t] are contiguous indices (0..num_gt_ids-1,
-/// 0..num_tracker_ids-1, in increasing order of the original ids), in file order. The IoU of gt det
-/// i with tracker det j at timestep t is kept sparse: only the nonzero IoUs are stored (memory
-/// follows the overlapping pairs, not gt dets x tracker dets); DenseSimilarity rebuilds one
-/// timestep's full matrix.
+/// One sequence after preprocessing, as TrackEval's metrics see it. Only the timesteps that hold a
+/// row of either file are stored (memory follows the rows, not the sequence length or the largest
+/// frame number: a timestep with neither gt nor tracker dets adds nothing to any metric, and
+/// TrackEval's CLEAR carries its previous-timestep matches over such a timestep unchanged). Stored
+/// timestep k is timestep timesteps[k] (0-based, frame timesteps[k] + 1): gt_ids[k] and
+/// tracker_ids[k] are contiguous indices (0..num_gt_ids-1, 0..num_tracker_ids-1, in increasing
+/// order of the original ids), in file order. The IoU of gt det i with tracker det j at stored
+/// timestep k is kept sparse: only the nonzero IoUs are stored (memory follows the overlapping
+/// pairs, not gt dets x tracker dets); DenseSimilarity rebuilds one timestep's full matrix.
 struct SequenceData {
   /// One nonzero IoU at a timestep: gt det `gt` (index into gt_ids[t]) and tracker det `tracker`.
   struct Overlap {
@@ -34,21 +37,25 @@ struct SequenceData {
   };
 
   std::string name;
-  int num_timesteps = 0;
+  int num_timesteps = 0;  // the sequence length (seqinfo.ini seqLength), stored or not
   int num_gt_ids = 0;
   int num_tracker_ids = 0;
   int num_gt_dets = 0;
   int num_tracker_dets = 0;
-  std::vector<std::vector<int>> gt_ids;       // [timestep][det]
-  std::vector<std::vector<int>> tracker_ids;  // [timestep][det]
+  std::vector<int> timesteps;                 // [stored k] -> timestep (0-based), increasing
+  std::vector<std::vector<int>> gt_ids;       // [stored k][det]
+  std::vector<std::vector<int>> tracker_ids;  // [stored k][det]
   std::vector<Overlap> overlaps;              // nonzero IoUs, by timestep, row-major within one
-  std::vector<size_t> overlap_begin;          // [timestep] -> first of its overlaps; size T + 1
-  std::vector<std::vector<int>> gt_rows;   // [timestep][det] -> index into the gt mot::MotFile rows
+  std::vector<size_t> overlap_begin;          // [stored k] -> first of its overlaps; size K + 1
+  std::vector<std::vector<int>> gt_rows;   // [stored k][det] -> index into the gt mot::MotFile rows
   std::vector<long long> gt_original_ids;  // [gt index] -> id in the file
   std::vector<long long> tracker_original_ids;  // [tracker index] -> id in the file
+
+  /// The number of stored timesteps K (<= num_timesteps).
+  int NumStored() const { return static_cast<int>(timesteps.size()); }
 };
 
-/// Timestep t's IoU matrix, row-major gt_ids[t].size() x tracker_ids[t].size(), written into
+/// Stored timestep t's IoU matrix, row-major gt_ids[t].size() x tracker_ids[t].size(), written into
 /// *dense (resized; zero where the boxes do not overlap): the same values as the dense IoU.
 void DenseSimilarity(const SequenceData& data, int t, std::vector<double>* dense);
 

@@ -9,17 +9,24 @@
 
 namespace ldt::metrics {
 
+TimelineState Timeline::At(int gt, int t) const {
+  const auto& e = events.at(gt);
+  const auto it = std::lower_bound(
+      e.begin(), e.end(), t, [](const TimelineEvent& a, int time) { return a.timestep < time; });
+  return it != e.end() && it->timestep == t ? it->state : TimelineState::kAbsent;
+}
+
 Timeline BuildTimeline(const SequenceData& data, const ClearDetail& detail) {
   Timeline tl;
   tl.gt_ids = data.gt_original_ids;
-  tl.states.assign(data.num_gt_ids,
-                   std::vector<TimelineState>(data.num_timesteps, TimelineState::kAbsent));
-  for (int t = 0; t < data.num_timesteps; ++t) {
-    for (size_t i = 0; i < data.gt_ids[t].size(); ++i) {
+  tl.num_frames = data.num_timesteps;
+  tl.events.assign(data.num_gt_ids, {});
+  for (int k = 0; k < data.NumStored(); ++k) {
+    for (size_t i = 0; i < data.gt_ids[k].size(); ++i) {
       TimelineState s = TimelineState::kMissed;
-      if (!detail.matched_tracker.empty() && detail.matched_tracker[t][i] >= 0)
-        s = detail.is_switch[t][i] ? TimelineState::kSwitched : TimelineState::kTracked;
-      tl.states[data.gt_ids[t][i]][t] = s;
+      if (!detail.matched_tracker.empty() && detail.matched_tracker[k][i] >= 0)
+        s = detail.is_switch[k][i] ? TimelineState::kSwitched : TimelineState::kTracked;
+      tl.events[data.gt_ids[k][i]].push_back({data.timesteps[k], s});
     }
   }
   return tl;
@@ -28,8 +35,8 @@ Timeline BuildTimeline(const SequenceData& data, const ClearDetail& detail) {
 std::vector<unsigned char> RenderTimelinePng(const Timeline& tl, const std::string& title,
                                              int max_width_px) {
   LDT_CHECK(max_width_px > 0, "max_width_px must be positive");
-  const int num_frames = tl.states.empty() ? 0 : static_cast<int>(tl.states[0].size());
-  const int rows = static_cast<int>(tl.states.size());
+  const int num_frames = tl.num_frames;
+  const int rows = static_cast<int>(tl.events.size());
   // short sequences get wider cells (up to 10 px a frame, about 800 px in all)
   const int columns = std::max(1, std::min(num_frames, max_width_px));
   const int cell_w =
@@ -68,17 +75,20 @@ std::vector<unsigned char> RenderTimelinePng(const Timeline& tl, const std::stri
     const int y = top + r * row_h;
     cv::putText(img, "id " + std::to_string(tl.gt_ids[r]), {4, y + row_h - 2},
                 cv::FONT_HERSHEY_SIMPLEX, 0.3, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    for (int c = 0; c < columns && num_frames > 0; ++c) {
-      // frames [f0, f1) fall into pixel column c
-      const int f0 = static_cast<int>(static_cast<long long>(c) * num_frames / columns);
-      const int f1 =
-          std::max(f0 + 1, static_cast<int>(static_cast<long long>(c + 1) * num_frames / columns));
-      TimelineState worst = TimelineState::kAbsent;
-      for (int f = f0; f < f1; ++f)
-        if (severity(tl.states[r][f]) > severity(worst)) worst = tl.states[r][f];
-      if (worst != TimelineState::kAbsent)
+    // the worst state of each pixel column: frame f falls into column
+    // floor(((f + 1) * columns - 1) / num_frames), i.e. column c holds frames
+    // [c * num_frames / columns, (c + 1) * num_frames / columns)
+    std::vector<TimelineState> worst(columns, TimelineState::kAbsent);
+    for (const TimelineEvent& e : tl.events[r]) {
+      if (e.timestep < 0 || e.timestep >= num_frames) continue;
+      const int c =
+          static_cast<int>(((static_cast<long long>(e.timestep) + 1) * columns - 1) / num_frames);
+      if (severity(e.state) > severity(worst[c])) worst[c] = e.state;
+    }
+    for (int c = 0; c < columns; ++c) {
+      if (worst[c] != TimelineState::kAbsent)
         cv::rectangle(img, cv::Rect(label_w + c * cell_w, y + 1, cell_w, row_h - 2),
-                      colours[static_cast<int>(worst)], cv::FILLED);
+                      colours[static_cast<int>(worst[c])], cv::FILLED);
     }
   }
   cv::putText(img, "frame 1", {label_w, height - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.3,

@@ -13,11 +13,21 @@ namespace ldt::metrics {
 /// State of one gt id in one frame.
 enum class TimelineState : unsigned char { kAbsent = 0, kTracked = 1, kSwitched = 2, kMissed = 3 };
 
-/// states[gt index][timestep]; gt_ids[gt index] is the id in the file (rows in increasing id
+/// One gt id's state at one timestep (0-based) where it is present.
+struct TimelineEvent {
+  int timestep = 0;
+  TimelineState state = TimelineState::kAbsent;
+};
+
+/// events[gt index]: the timesteps where the id is present, increasing (memory follows the gt
+/// rows, not the sequence length); gt_ids[gt index] is the id in the file (rows in increasing id
 /// order).
 struct Timeline {
   std::vector<long long> gt_ids;
-  std::vector<std::vector<TimelineState>> states;
+  int num_frames = 0;  // the sequence length
+  std::vector<std::vector<TimelineEvent>> events;
+  /// The state of gt index `gt` at timestep `t` (kAbsent where it has no event).
+  TimelineState At(int gt, int t) const;
 };
 
 /// Builds the timeline from the CLEAR matching of one sequence.

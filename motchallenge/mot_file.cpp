@@ -123,18 +123,20 @@ long long ToWhole(std::string_view text, double value, const char* what, const s
 void CheckUniqueIds(const MotFile& file) {
   const std::vector<MotRow>& rows = file.rows;
   // row indices grouped by frame, file order within a frame: the rows themselves when the file is
-  // in frame order (as written by every tool), a counting sort otherwise
+  // in frame order (as written by every tool), a stable sort otherwise (memory follows the rows,
+  // not the largest frame number)
   std::vector<int> order;
-  std::vector<int> start;
+  std::vector<size_t> start;  // unsorted: where each frame's run of `order` begins, and the end
   const bool sorted = std::is_sorted(
       rows.begin(), rows.end(), [](const MotRow& a, const MotRow& b) { return a.frame < b.frame; });
   if (!sorted) {
-    start.assign(static_cast<size_t>(file.max_frame) + 2, 0);
-    for (const MotRow& r : rows) ++start[r.frame + 1];
-    for (size_t f = 1; f < start.size(); ++f) start[f] += start[f - 1];
     order.resize(rows.size());
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (size_t k = 0; k < rows.size(); ++k) order[fill[rows[k].frame]++] = static_cast<int>(k);
+    for (size_t k = 0; k < rows.size(); ++k) order[k] = static_cast<int>(k);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return rows[a].frame < rows[b].frame; });
+    for (size_t k = 0; k < order.size(); ++k)
+      if (k == 0 || rows[order[k]].frame != rows[order[k - 1]].frame) start.push_back(k);
+    start.push_back(order.size());
   }
   int worst = -1, first = -1;  // the offending row with the smallest line, and its first occurrence
   std::vector<std::pair<long long, int>> group;  // (id, row index)
@@ -164,7 +166,7 @@ void CheckUniqueIds(const MotFile& file) {
       b = e;
     }
   } else {
-    for (int f = 1; f <= file.max_frame; ++f) check(start[f], start[f + 1]);
+    for (size_t g = 0; g + 1 < start.size(); ++g) check(start[g], start[g + 1]);
   }
   if (worst >= 0) {
     const MotRow& r = rows[worst];
@@ -203,6 +205,8 @@ MotFile ParseMotText(const std::string& text, const std::string& name, MotFileKi
     pos = nl == std::string_view::npos ? all.size() : nl + 1;
     ++line_no;
     if (line.empty()) continue;
+    if (line.find('\0') != std::string_view::npos)
+      Fail(name, line_no, "a NUL byte: not a text file");
     const size_t n = SplitRow(line, f);
     if (n < min_cols || n > kMaxColumns) {
       Fail(name, line_no,
@@ -235,7 +239,12 @@ MotFile ParseMotText(const std::string& text, const std::string& name, MotFileKi
     if (v[4] < 0.0) Fail(name, line_no, "negative width " + std::string(f[4]));
     if (v[5] < 0.0) Fail(name, line_no, "negative height " + std::string(f[5]));
     if (n >= 7) row.conf = v[6];
-    if (n >= 8) row.object_class = static_cast<int>(std::trunc(v[7]));
+    if (n >= 8) {
+      // TrackEval truncates the class to int; beyond int the cast is undefined (found by fuzzing)
+      if (std::fabs(v[7]) > 1e9)
+        Fail(name, line_no, "class " + std::string(f[7]) + " is not a class number");
+      row.object_class = static_cast<int>(std::trunc(v[7]));
+    }
     if (n >= 9) row.visibility = v[8];
     file.max_frame = std::max(file.max_frame, row.frame);
     file.rows.push_back(row);
@@ -245,7 +254,7 @@ MotFile ParseMotText(const std::string& text, const std::string& name, MotFileKi
 }
 
 MotFile ReadMotFile(const std::filesystem::path& path, MotFileKind kind) {
-  return ParseMotText(ReadFile(path), path.string(), kind);
+  return ParseMotText(ReadTextFile(path), path.string(), kind);
 }
 
 }  // namespace ldt::mot

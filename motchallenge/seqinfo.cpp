@@ -64,7 +64,7 @@ SeqInfo ParseSeqInfo(const std::string& text, const std::string& name) {
 SeqInfo ReadSeqInfo(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path))
     throw InputError(path.string() + ": seqinfo.ini missing");
-  return ParseSeqInfo(ReadFile(path), path.string());
+  return ParseSeqInfo(ReadTextFile(path), path.string());
 }
 
 int SeqInfo::RequireWidth() const {

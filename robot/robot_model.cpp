@@ -318,14 +318,14 @@ void AddSubtree(const urdf::Link& link, const Eigen::Isometry3d& X_BL, RobotMode
 
 }  // namespace
 
-const LinkSpec& RobotModel::Link(const std::string& link_name) const {
+const LinkSpec& RobotModel::Link(const std::string& link_name) const& {
   for (const LinkSpec& link : links) {
     if (link.name == link_name) return link;
   }
   throw InputError("robot " + Quoted(name) + " has no link " + Quoted(link_name));
 }
 
-const CameraSpec& RobotModel::Camera(const std::string& camera_name) const {
+const CameraSpec& RobotModel::Camera(const std::string& camera_name) const& {
   std::string known;
   for (const CameraSpec& camera : cameras) {
     if (camera.name == camera_name) return camera;

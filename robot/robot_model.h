@@ -61,9 +61,12 @@ struct RobotModel {
   std::vector<CameraSpec> cameras;  ///< in the order of the <sensor> elements
 
   /// The link called name; throws ldt::InputError naming the robot when there is none.
-  const LinkSpec& Link(const std::string& name) const;
+  const LinkSpec& Link(const std::string& name) const&;
   /// The camera called name; throws ldt::InputError listing the robot's cameras when there is none.
-  const CameraSpec& Camera(const std::string& name) const;
+  const CameraSpec& Camera(const std::string& name) const&;
+  // a reference into a temporary model dangles (the sanitizer build found two tests doing it)
+  const LinkSpec& Link(const std::string& name) && = delete;
+  const CameraSpec& Camera(const std::string& name) && = delete;
   /// The camera names in model order.
   std::vector<std::string> CameraNames() const;
 };

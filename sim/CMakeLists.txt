@@ -8,6 +8,7 @@ add_subdirectory(camera_model)
 
 ldtrack_add_library(ldtrack_sim
   world/mujoco_handles.cpp
+  world/mujoco_warnings.cpp
   world/world_builder.cpp
   render/osmesa_context.cpp
   render/render_quality.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "sim/world/mujoco_warnings.h"
 
 namespace ldt::sim {
 
@@ -87,6 +88,7 @@ void Simulation::ApplyState() {
   // 5. kinematics (4. lighting is applied per render from the schedule)
   mj_kinematics(m, d);
   mj_camlight(m, d);
+  ThrowIfMujocoWarned("frame " + std::to_string(frame_) + ": kinematics");
 }
 
 double Simulation::lighting_level() const {

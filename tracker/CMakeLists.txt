@@ -22,11 +22,19 @@ ldtrack_add_library(ldtrack_baselines
 target_link_libraries(ldtrack_baselines PUBLIC ldtrack_tracker_core ldtrack_common Eigen3::Eigen
   opencv_core opencv_imgproc opencv_objdetect)
 
+# ldtrack_tracker_config: LDTrack's configuration (the weights' JSON, the track-management
+# overrides a run config gives) without LibTorch, so the run-config reader builds without it.
+ldtrack_add_library(ldtrack_tracker_config ldtrack/config.cpp)
+target_link_libraries(ldtrack_tracker_config PUBLIC ldtrack_common nlohmann_json::nlohmann_json)
+
+if(NOT LDTRACK_WITH_TORCH)
+  return()
+endif()
+
 # ldtrack_tracker: the LibTorch layer on top: LDTrack (network, training, track management), the
 # re-ID CNN and its data, the compute-thread choice, and the factory that builds any tracker by
 # name; knows nothing of MuJoCo.
 ldtrack_add_library(ldtrack_tracker
-  ldtrack/config.cpp
   ldtrack/box_ops.cpp
   ldtrack/image_input.cpp
   ldtrack/backbone.cpp
@@ -51,6 +59,6 @@ ldtrack_add_library(ldtrack_tracker
   runtime/compute_threads.cpp
   runtime/compute_device.cpp
   factory/tracker_factory.cpp)
-target_link_libraries(ldtrack_tracker PUBLIC ldtrack_baselines ldtrack_motchallenge ldtrack_tracker_core ldtrack_line_chart ldtrack_common)
+target_link_libraries(ldtrack_tracker PUBLIC ldtrack_tracker_config ldtrack_baselines ldtrack_motchallenge ldtrack_tracker_core ldtrack_line_chart ldtrack_common)
 target_link_libraries(ldtrack_tracker PUBLIC ${OpenCV_LIBS} ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 target_compile_definitions(ldtrack_tracker PRIVATE LDTRACK_SOURCE_ROOT_DIR="${LDTRACK_SOURCE_ROOT}")

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/error.h"
+#include "sim/world/mujoco_warnings.h"
 
 namespace ldt::sim {
 
@@ -19,6 +20,7 @@ Renderer::Renderer(const mjModel* model, int width, int height, const RenderQual
   mjv_makeScene(model, &scene_, std::max(4000, 2 * model->ngeom + 1000));
   mjr_makeContext(model, &context_, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  ThrowIfMujocoWarned("making the off-screen render context");
   LDT_CHECK(context_.currentBuffer == mjFB_OFFSCREEN, "offscreen framebuffer not available");
   rgb_buffer_.resize(static_cast<size_t>(width) * height * 3);
   depth_buffer_.resize(static_cast<size_t>(width) * height);
@@ -37,6 +39,7 @@ void Renderer::Render(const mjModel* model, mjData* data, int camera_id,
   camera.type = mjCAMERA_FIXED;
   camera.fixedcamid = camera_id;
   mjv_updateScene(model, data, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
+  ThrowIfMujocoWarned("camera " + std::to_string(camera_id) + ": building the visual scene");
   LDT_CHECK(scene_.ngeom < scene_.maxgeom,
             "visual geom buffer full (" << scene_.maxgeom << " geoms): the image would miss some");
 
@@ -58,6 +61,7 @@ void Renderer::Render(const mjModel* model, mjData* data, int camera_id,
   scene_.flags[mjRND_SKYBOX] = 0;
   mjr_render(viewport, &scene_, &context_);
   mjr_readPixels(rgb_buffer_.data(), depth_buffer_.data(), viewport, &context_);
+  ThrowIfMujocoWarned("camera " + std::to_string(camera_id) + ": rendering");
 
   // OpenGL rows are bottom-first: flip while converting RGB -> BGR
   out->bgr.create(height_, width_, CV_8UC3);
@@ -91,6 +95,7 @@ void Renderer::Render(const mjModel* model, mjData* data, int camera_id,
   scene_.flags[mjRND_IDCOLOR] = 1;
   mjr_render(viewport, &scene_, &context_);
   mjr_readPixels(rgb_buffer_.data(), nullptr, viewport, &context_);
+  ThrowIfMujocoWarned("camera " + std::to_string(camera_id) + ": rendering");
   scene_.flags[mjRND_SEGMENT] = 0;
   scene_.flags[mjRND_IDCOLOR] = 0;
 

@@ -4,10 +4,12 @@
 #include <vector>
 
 #include "common/error.h"
+#include "sim/world/mujoco_warnings.h"
 
 namespace ldt::sim {
 
 ModelPtr LoadModelFromString(const std::string& mjcf, const std::string& source_name) {
+  HookMujocoWarnings();
   // compile through a one-file virtual file system: nothing touches the disk
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -21,13 +23,17 @@ ModelPtr LoadModelFromString(const std::string& mjcf, const std::string& source_
   mjModel* model = mj_loadXML(kName, vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
   if (!model) throw InputError(source_name + ": MuJoCo rejected the world: " + error);
-  return ModelPtr(model);
+  ModelPtr owned(model);
+  ThrowIfMujocoWarned(source_name + ": compiling the world");
+  return owned;
 }
 
 DataPtr MakeData(const mjModel* model) {
   mjData* data = mj_makeData(model);
   LDT_CHECK(data != nullptr, "mj_makeData failed");
-  return DataPtr(data);
+  DataPtr owned(data);
+  ThrowIfMujocoWarned("allocating the simulation state");
+  return owned;
 }
 
 }  // namespace ldt::sim

@@ -5,9 +5,11 @@ ldtrack_add_test(metrics_test
   LIBS ldtrack_metrics opencv_imgcodecs)
 
 # end to end through the ldtrack binary
-ldtrack_add_test(metrics_cli_eval_test SOURCES cli_eval_test.cpp LIBS ldtrack_common nlohmann_json::nlohmann_json)
-target_compile_definitions(metrics_cli_eval_test PRIVATE LDTRACK_BINARY="$<TARGET_FILE:ldtrack>")
-add_dependencies(metrics_cli_eval_test ldtrack)
+if(LDTRACK_WITH_TORCH)
+  ldtrack_add_test(metrics_cli_eval_test SOURCES cli_eval_test.cpp LIBS ldtrack_common nlohmann_json::nlohmann_json)
+  target_compile_definitions(metrics_cli_eval_test PRIVATE LDTRACK_BINARY="$<TARGET_FILE:ldtrack>")
+  add_dependencies(metrics_cli_eval_test ldtrack)
+endif()
 
 # speed target (not a ctest): all metrics on 10,000 frames x 20 objects
 if(LDTRACK_BUILD_BENCHMARKS)

@@ -103,15 +103,39 @@ TEST(Breakdown, AttributeCsvErrors) {
             "extra.csv:2: lighting 'x' is not a finite number");
 }
 
+// Issue 13 case 6: a 100-million-frame sequence with three rows is drawn from its rows
+TEST(Timeline, AHugeSequenceIsDrawnFromItsRows) {
+  const mot::MotFile gt = mot::ParseMotText(GtRow(1, 1, 0, 0) + GtRow(100000000, 1, 0, 0), "gt.txt",
+                                            mot::MotFileKind::kGroundTruth);
+  const mot::MotFile res =
+      mot::ParseMotText(ResRow(1, 10, 0, 0), "res.txt", mot::MotFileKind::kResult);
+  const SequenceData data = PreprocessSequence(gt, res, 100000000, Benchmark::kMOT17, "seq");
+  ClearDetail detail;
+  EvaluateClear(data, &detail);
+  const Timeline tl = BuildTimeline(data, detail);
+  EXPECT_EQ(tl.num_frames, 100000000);
+  ASSERT_EQ(tl.events.size(), 1u);
+  EXPECT_EQ(tl.events[0].size(), 2u);
+  EXPECT_EQ(tl.At(0, 0), TimelineState::kTracked);
+  EXPECT_EQ(tl.At(0, 5000), TimelineState::kAbsent);
+  EXPECT_EQ(tl.At(0, 99999999), TimelineState::kMissed);
+  const cv::Mat img = cv::imdecode(RenderTimelinePng(tl, "seq"), cv::IMREAD_COLOR);
+  ASSERT_EQ(img.cols, 70 + 1600 + 10);  // one pixel column per 62,500 frames
+  const int y = 44 + 5;
+  EXPECT_EQ(img.at<cv::Vec3b>(y, 70), cv::Vec3b(60, 170, 60));           // tracked, frame 1
+  EXPECT_EQ(img.at<cv::Vec3b>(y, 70 + 800), cv::Vec3b(255, 255, 255));   // absent
+  EXPECT_EQ(img.at<cv::Vec3b>(y, 70 + 1599), cv::Vec3b(170, 170, 170));  // missed, last frame
+}
+
 TEST(Timeline, StatesAndPng) {
   Fixture f;
   const Timeline tl = BuildTimeline(f.data, f.detail);
   ASSERT_EQ(tl.gt_ids.size(), 2u);
-  EXPECT_EQ(tl.states[0][0], TimelineState::kTracked);
-  EXPECT_EQ(tl.states[0][2], TimelineState::kMissed);
-  EXPECT_EQ(tl.states[0][3], TimelineState::kSwitched);
-  EXPECT_EQ(tl.states[1][0], TimelineState::kAbsent);
-  EXPECT_EQ(tl.states[1][2], TimelineState::kTracked);
+  EXPECT_EQ(tl.At(0, 0), TimelineState::kTracked);
+  EXPECT_EQ(tl.At(0, 2), TimelineState::kMissed);
+  EXPECT_EQ(tl.At(0, 3), TimelineState::kSwitched);
+  EXPECT_EQ(tl.At(1, 0), TimelineState::kAbsent);
+  EXPECT_EQ(tl.At(1, 2), TimelineState::kTracked);
   const auto png = RenderTimelinePng(tl, "seq");
   const cv::Mat img = cv::imdecode(png, cv::IMREAD_COLOR);
   ASSERT_FALSE(img.empty());

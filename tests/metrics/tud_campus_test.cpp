@@ -1,6 +1,8 @@
 // The TUD-Campus reference: every field TrackEval reports must match to 1e-9.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.h"
@@ -40,6 +42,28 @@ TEST(TudCampus, EveryTrackEvalFieldMatches) {
   EXPECT_NEAR(m.identity.IDF1, 0.557659, 1e-6);
   EXPECT_NEAR(m.clear.MOTA, 0.526462, 1e-6);
   EXPECT_NEAR(1.0 - m.clear.MOTP, 0.277201, 1e-6);
+}
+
+// Issue 13 case 6: memory follows the rows, not the sequence length. The same rows spread over a
+// 71-million-frame sequence (frame f at (f - 1) * 1e6 + 1; the old dense timesteps took ~10 GB)
+// and read in reverse order score every TrackEval field the same except CLR_Frames.
+TEST(TudCampus, SpreadOverAHugeSequenceScoresTheSame) {
+  auto expected = nlohmann::json::parse(ReadFile(kDir + "expected-trackeval.json"));
+  mot::MotFile gt = mot::ReadMotFile(kDir + "gt.txt", mot::MotFileKind::kGroundTruth);
+  mot::MotFile res = mot::ReadMotFile(kDir + "test.txt", mot::MotFileKind::kResult);
+  for (mot::MotFile* f : {&gt, &res}) {
+    for (mot::MotRow& row : f->rows) row.frame = (row.frame - 1) * 1000000 + 1;
+    std::reverse(f->rows.begin(), f->rows.end());
+  }
+  const int length = 71000000;
+  const SequenceData data = PreprocessSequence(gt, res, length, Benchmark::kMOT15, "TUD-Campus");
+  EXPECT_EQ(data.num_timesteps, length);
+  EXPECT_EQ(data.NumStored(), 71);
+  EXPECT_EQ(data.timesteps[1], 1000000);
+  expected["CLR_Frames"] = length;
+  expected["seq_length"] = length;
+  expected["FP_per_frame"] = 13.0 / length;
+  ExpectMatchesReference(SequenceToJson(EvaluateSequence(data), Benchmark::kMOT15), expected, 1e-9);
 }
 
 TEST(TudCampus, CombiningOneSequenceKeepsItsValues) {

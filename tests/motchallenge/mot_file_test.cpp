@@ -60,6 +60,28 @@ TEST(MotFile, Utf8ByteOrderMarkIsSkipped) {
   EXPECT_EQ(ParseSeqInfo("\xEF\xBB\xBF[Sequence]\nseqLength=7\n", "s.ini").seq_length, 7);
 }
 
+// found by tests/fuzz/mot_text_fuzzer: a class beyond int was an undefined cast
+TEST(MotFile, ClassBeyondIntIsAnError) {
+  EXPECT_EQ(ErrorOf("1,1,0,0,5,5,1,444444444444,1\n", MotFileKind::kGroundTruth),
+            "res.txt:1: class 444444444444 is not a class number");
+  EXPECT_EQ(ParseMotText("1,1,0,0,5,5,1,7.9,1\n", "g.txt", MotFileKind::kGroundTruth)
+                .rows[0]
+                .object_class,
+            7);
+}
+
+// Issue 13 case 6: an unsorted file with a frame near the 1e8 limit (the duplicate-id check sized
+// an array by the largest frame), and a NUL byte (junk) in a row
+TEST(MotFile, SparseUnsortedFramesAndJunk) {
+  EXPECT_EQ(ErrorOf("100000000,1,0,0,5,5\n1,1,0,0,5,5\n100000000,1,3,3,5,5\n"),
+            "res.txt:3: duplicate id 1 in frame 100000000 (first at line 1)");
+  EXPECT_EQ(
+      ParseMotText("100000000,1,0,0,5,5\n1,1,0,0,5,5\n", "r.txt", MotFileKind::kResult).max_frame,
+      100000000);
+  EXPECT_EQ(ErrorOf(std::string("1,1,0,0,5,5\n1,2,0,0,5,5\0\n", 25)),
+            "res.txt:2: a NUL byte: not a text file");
+}
+
 TEST(MotFile, EmptyFileIsValid) {
   EXPECT_TRUE(ParseMotText("", "r.txt", MotFileKind::kResult).rows.empty());
   EXPECT_TRUE(ParseMotText("\n\n", "r.txt", MotFileKind::kResult).rows.empty());

@@ -44,7 +44,8 @@ TEST(CameraSpecTest, PointAheadLandsOnThePrincipalPoint) {
 }
 
 TEST(CameraSpecTest, PointLeftAndUpMovesLeftAndUpInTheImage) {
-  const CameraSpec& front = LoadDefaultRobotModel().Camera("front");
+  const RobotModel robot = LoadDefaultRobotModel();
+  const CameraSpec& front = robot.Camera("front");
   const Eigen::Isometry3d X_WC = front.X_BC;
   // 1 m left of the optical axis at 2 m: u = cx - fx/2
   double depth = 0.0;
@@ -65,7 +66,8 @@ TEST(CameraSpecTest, PointLeftAndUpMovesLeftAndUpInTheImage) {
 }
 
 TEST(CameraSpecTest, PointBehindIsNotInFront) {
-  const CameraSpec& left = LoadDefaultRobotModel().Camera("left");
+  const RobotModel robot = LoadDefaultRobotModel();
+  const CameraSpec& left = robot.Camera("left");
   const Eigen::Isometry3d X_WC = left.X_BC;
   double depth = 0.0;
   const Eigen::Vector2d uv =

@@ -47,7 +47,8 @@ TEST(RobotModelTest, DefaultRobotHasFourCamerasOnePerSide) {
 }
 
 TEST(RobotModelTest, IntrinsicsOfTheDefaultCameras) {
-  const CameraSpec& front = LoadDefaultRobotModel().Camera("front");
+  const RobotModel robot = LoadDefaultRobotModel();
+  const CameraSpec& front = robot.Camera("front");
   EXPECT_NEAR(front.hfov, M_PI / 2.0, 1e-12);
   EXPECT_NEAR(front.fx, 320.0, 1e-9);
   EXPECT_NEAR(front.fy, 320.0, 1e-9);

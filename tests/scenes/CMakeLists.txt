@@ -1,1 +1,1 @@
-ldtrack_add_test(scenes_test SOURCES scene_library_test.cpp LIBS ldtrack_scenes mujoco::mujoco)
+ldtrack_add_test(scenes_test MUJOCO SOURCES scene_library_test.cpp LIBS ldtrack_scenes)

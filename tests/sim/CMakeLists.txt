@@ -1,5 +1,5 @@
 # tests of sim/: one folder per sub-library
-foreach(sub crowd lighting camera_model dataset humanoid ground_truth)
+foreach(sub crowd lighting camera_model dataset humanoid ground_truth world)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -1,11 +1,15 @@
 ldtrack_add_test(tracker_core_test SOURCES core/box_test.cpp core/hungarian_test.cpp core/greedy_nms_test.cpp LIBS ldtrack_tracker_core)
-ldtrack_add_test(tracker_ldtrack_test SOURCES ldtrack/modules_test.cpp ldtrack/deformable_attention_test.cpp ldtrack/diffusion_test.cpp ldtrack/track_manager_test.cpp ldtrack/training_test.cpp ldtrack/weights_test.cpp ldtrack/image_input_test.cpp ldtrack/centre_heatmap_test.cpp LIBS ldtrack_tracker)
 ldtrack_add_test(tracker_kalman_test SOURCES kalman/kalman_test.cpp LIBS ldtrack_baselines)
 ldtrack_add_test(tracker_sort_test SOURCES sort/sort_test.cpp LIBS ldtrack_baselines)
 ldtrack_add_test(tracker_deepsort_test SOURCES deepsort/deepsort_test.cpp LIBS ldtrack_baselines)
 ldtrack_add_test(tracker_bytetrack_test SOURCES bytetrack/bytetrack_test.cpp LIBS ldtrack_baselines)
-ldtrack_add_test(tracker_factory_test SOURCES factory/tracker_factory_test.cpp LIBS ldtrack_tracker)
 ldtrack_add_test(tracker_detection_test SOURCES detection/sim_detector_test.cpp detection/hog_detector_test.cpp LIBS ldtrack_baselines opencv_imgcodecs)
+if(NOT LDTRACK_WITH_TORCH)
+  return()
+endif()
+# the LibTorch layer
+ldtrack_add_test(tracker_ldtrack_test SOURCES ldtrack/modules_test.cpp ldtrack/deformable_attention_test.cpp ldtrack/diffusion_test.cpp ldtrack/track_manager_test.cpp ldtrack/training_test.cpp ldtrack/weights_test.cpp ldtrack/image_input_test.cpp ldtrack/centre_heatmap_test.cpp LIBS ldtrack_tracker)
+ldtrack_add_test(tracker_factory_test SOURCES factory/tracker_factory_test.cpp LIBS ldtrack_tracker)
 ldtrack_add_test(tracker_runtime_test SOURCES runtime/compute_threads_test.cpp runtime/compute_device_test.cpp LIBS ldtrack_tracker)
 ldtrack_add_test(tracker_reid_test SOURCES reid/color_histogram_test.cpp reid/reid_net_test.cpp reid/reid_dataset_test.cpp reid/embedding_separation_test.cpp LIBS ldtrack_tracker)
 # speed targets (not a ctest): tracker update rates and the re-ID CNN per batch

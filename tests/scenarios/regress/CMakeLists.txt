@@ -1,4 +1,4 @@
-ldtrack_add_test(scenarios_regress_test SOURCES regress_test.cpp LIBS ldtrack_scenarios)
+ldtrack_add_test(scenarios_regress_test MUJOCO SOURCES regress_test.cpp LIBS ldtrack_scenarios)
 # the CI tier: `ldtrack regress --tier short` on the suite (expectations in scenarios/suite/*.yaml)
 add_test(NAME scenarios_regress_short_tier
   COMMAND ldtrack regress --suite ${LDTRACK_SOURCE_ROOT}/scenarios/suite --tier short -q

@@ -1,5 +1,5 @@
 # the scenario suite: every file loads, lighting follows its schedule, determinism, crowd density
-ldtrack_add_test(scenarios_suite_test SOURCES suite_test.cpp LIBS ldtrack_scenarios)
+ldtrack_add_test(scenarios_suite_test MUJOCO SOURCES suite_test.cpp LIBS ldtrack_scenarios)
 if(LDTRACK_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(generation_benchmark generation_benchmark.cpp)

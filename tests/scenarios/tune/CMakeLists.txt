@@ -1,1 +1,1 @@
-ldtrack_add_test(scenarios_tune_test SOURCES grid_test.cpp tune_merge_test.cpp LIBS ldtrack_scenarios)
+ldtrack_add_test(scenarios_tune_test MUJOCO SOURCES grid_test.cpp tune_merge_test.cpp LIBS ldtrack_scenarios)

@@ -1,2 +1,2 @@
-ldtrack_add_test(sim_image_appearance_test SOURCES image_appearance_test.cpp LIBS ldtrack_sim)
-ldtrack_add_test(sim_ground_truth_test SOURCES ground_truth_test.cpp LIBS ldtrack_sim)
+ldtrack_add_test(sim_image_appearance_test MUJOCO SOURCES image_appearance_test.cpp LIBS ldtrack_sim)
+ldtrack_add_test(sim_ground_truth_test MUJOCO SOURCES ground_truth_test.cpp LIBS ldtrack_sim)

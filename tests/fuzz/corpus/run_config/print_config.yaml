@@ -1,0 +1,84 @@
+# ldtrack run --config FILE.yaml: every section and key with its default value, range and
+# meaning (ldtrack: unset keys keep the LDTrack weights' JSON values). Give only what you
+# change; an unknown section or key is an error.
+sort:
+  max_age: 1  # >= 0; frames a track survives without a matched detection
+  min_hits: 3  # >= 0; consecutive hits before a track is reported
+  iou_threshold: 0.3  # in [0, 1]; minimum IoU of an accepted detection-track pair
+  min_detection_score: 0  # in [0, 1]; detections below this score are ignored (sort.py: none)
+deepsort:
+  max_cosine_distance: 0.2  # in [0, 2]; appearance gate: max cosine distance to a track's gallery
+  gallery_budget: 100  # >= 1; appearance vectors kept per track (nn_budget)
+  max_iou_distance: 0.7  # in [0, 1]; second stage: max 1 - IoU for unconfirmed / age-1 tracks
+  max_age: 30  # >= 1; frames a confirmed track survives unmatched (cascade depth)
+  n_init: 3  # >= 1; consecutive hits before a tentative track is confirmed
+  gate_only_position: false  # Mahalanobis gate on (x, y) only (chi2, 2 dof) instead of (x, y, a, h)
+  min_detection_score: 0.3  # in [0, 1]; detections below are dropped (deep_sort README: 0.3)
+  max_output_time_since_update: 1  # >= 0; deep_sort_app reports confirmed tracks missed at most this many frames
+  reid_weights: "default"  # appearance source for detections without an embedding: "default" = the committed ReidNet weights (tracker/reid/weights/reid_small.pt) when present, else the colour histogram; "" = colour histogram; otherwise a ReidNet weights file
+  min_detection_height: 0  # >= 0; px; shorter boxes are dropped (deep_sort_app default 0)
+  nms_max_overlap: 1  # >= 0; deep_sort_app's NMS threshold (1.0: suppresses nothing)
+bytetrack:
+  track_thresh: 0.5  # in [0, 1]; high-score detections: score > track_thresh
+  low_thresh: 0.1  # in [0, 1]; low-score detections: low_thresh < score < track_thresh (below track_thresh)
+  match_thresh: 0.8  # in [0, 1]; first stage: max (fused) 1 - IoU cost
+  second_match_thresh: 0.5  # in [0, 1]; second stage (low-score detections): max 1 - IoU
+  unconfirmed_match_thresh: 0.7  # in [0, 1]; unconfirmed tracks: max (fused) 1 - IoU
+  new_track_margin: 0.1  # >= 0; new tracks need score >= track_thresh + new_track_margin
+  track_buffer: 30  # >= 0; frames a lost track is kept (at 30 frames/s)
+  frame_rate: 30  # > 0; frames/s; the lost-track buffer scales with it
+  fuse_score: true  # first and unconfirmed stages multiply IoU by the score (MOT17)
+  duplicate_iou_distance: 0.15  # in [0, 1]; tracked/lost pairs closer than this (1 - IoU) are duplicates
+  min_box_area: 10  # >= 0; px^2; smaller tracks are not reported (official MOT17 eval)
+  max_aspect_ratio: 1.6  # > 0; w / h; wider tracks are not reported (official MOT17 eval)
+  pixel_inclusive_iou: true  # true: the official tracker's pixel-inclusive IoU (cython_bbox); false: the plain IoU of tracker/core/box.h
+ldtrack:
+  # sigma_cls:   # in (0, 1); score below which a track becomes inactive / above which it is born
+  # sigma_iou:   # in (0, 1]; IoU at or above which the weaker of two boxes is suppressed
+  # n_reid:   # >= 0; frames an inactive track is kept for re-identification
+  # detect_nms_iou:   # in (0, 1]; NMS among boxes when LDTrack is used as a plain detector
+  # sigma_birth:   # in [0, 1); a box query starts a track only with score > max(sigma_cls, sigma_birth) (0: sigma_cls)
+  # motion_prior:   # in [0, 1]; share of a track's image velocity (px/frame, smoothed over its active frames) by which its track query's reference box leads its last box, per frame since that box (0: the last box, the paper's rule)
+  # birth_frames:   # >= 1; a new track is reported once active in this many consecutive frames; a tentative track that turns inactive before that is dropped (1: reported from its first frame)
+  weights: ""  # LDTrack tracker and detector weights (.pt with its .json); empty: the committed weights
+sim_detector:
+  p_max: 0.98  # in [0, 1]; detection probability of an ideal person
+  visibility_mid: 0.2  # logistic midpoint in visibility
+  visibility_scale: 0.04  # > 0; logistic scale in visibility
+  height_mid_px: 25  # logistic midpoint in box height (px)
+  height_scale_px: 5  # > 0; logistic scale in box height (px)
+  lighting_mid: 0.2  # logistic midpoint in frame lighting (the fallback for objects without an image measurement)
+  lighting_scale: 0.04  # > 0; logistic scale in frame lighting
+  contrast_mid: 7  # >= 0; logistic midpoint in the person's image contrast (grey levels, 0-255)
+  contrast_scale: 1  # > 0; logistic scale in image contrast (grey levels)
+  snr_mid: 1.5  # >= 0; logistic midpoint in contrast / noise sigma
+  snr_scale: 0.3  # > 0; logistic scale in contrast / noise sigma
+  noise_floor: 0.5  # > 0; grey levels: noise below this counts as this much (8-bit quantisation), so a clean render does not divide by zero
+  position_sigma: 0.03  # >= 0; centre jitter, fraction of w (x) and h (y)
+  size_sigma: 0.05  # in [0, 0.5); relative jitter of w and h
+  visible_pull_start: 0.6  # in (0, 1]; below this visibility the box moves toward the visible box
+  visible_pull_max: 0.8  # in [0, 1]; fraction of the way at visibility 0
+  false_positives_per_frame: 0.3  # >= 0; Poisson mean
+  fp_min_height_px: 40  # > 0; false positive heights uniform in [fp_min_height_px, fp_max_height_fraction * H]
+  fp_max_height_fraction: 0.6  # in (0, 1]; see fp_min_height_px
+  fp_min_aspect: 0.35  # > 0; false positive w / h uniform in [fp_min_aspect, fp_max_aspect] (min <= max)
+  fp_max_aspect: 0.45  # > 0; see fp_min_aspect
+  true_score_min: 0.3  # in [0, 1); true scores in [true_score_min, 1]
+  true_score_concentration: 7  # >= 0; true scores: Beta(1 + c q, true_score_beta)
+  true_score_beta: 3  # > 0; see true_score_concentration
+  fp_score_min: 0.1  # in [0, 1); false positive scores in [fp_score_min, fp_score_max] (min < max)
+  fp_score_max: 0.6  # in (0, 1]; see fp_score_min
+hog:
+  hit_threshold: 0  # SVM margin a window needs (detectMultiScale hitThreshold)
+  scale: 1.05  # > 1; pyramid scale step
+  win_stride_px: 8  # >= 1; window stride (px)
+  padding_px: 8  # >= 0; image padding (px)
+  group_threshold: 2  # >= 0; detectMultiScale finalThreshold (window grouping)
+  upscale: 1  # > 0; image resize factor before detection (boxes mapped back)
+  score_slope: 2  # > 0; score = logistic(score_slope * (weight - score_offset))
+  score_offset: 0.5  # see score_slope
+  correct_window_margin: true  # shrink each window to the person as peopledetect.cpp does (false keeps the raw window)
+  margin_left_fraction: 0.1  # in [0, 1]; of the window width, added to x
+  margin_top_fraction: 0.07  # in [0, 1]; of the window height, added to y
+  kept_width_fraction: 0.8  # in (0, 1]; of the window width
+  kept_height_fraction: 0.8  # in (0, 1]; of the window height

@@ -1,0 +1,1 @@
+ldtrack_add_test(sim_world_test MUJOCO SOURCES mujoco_warnings_test.cpp LIBS ldtrack_sim)
