@@ -61,6 +61,12 @@ std::string FormatFixed(double value, int digits) {
   return buf;
 }
 
+std::string FormatGeneral(double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", value);
+  return buf;
+}
+
 std::string XmlEscape(const std::string& text) {
   std::string out;
   for (char c : text) {

@@ -25,6 +25,9 @@ std::string Join(const std::vector<std::string>& parts, const std::string& separ
 /// Formats a double with `digits` digits after the point.
 std::string FormatFixed(double value, int digits);
 
+/// Formats a double as printf's %g (6 significant digits: "1e+300", "0.5", "30").
+std::string FormatGeneral(double value);
+
 /// `text` safe inside an XML attribute or element: & < > " ' as entities.
 std::string XmlEscape(const std::string& text);
 

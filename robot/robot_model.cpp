@@ -15,6 +15,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/text.h"
 #include "robot/default_robot_urdf.h"
 
 namespace ldt::robot {
@@ -142,6 +143,69 @@ Geometry ToGeometry(const urdf::Geometry& g) {
   return out;
 }
 
+// a comment or DOCTYPE that is never closed swallows the rest of the file, and TinyXML then only
+// reports that there is no root element: what is open, with its line in *line; "" when nothing is
+std::string UnclosedMarkup(const std::string& xml, int* line) {
+  const auto line_of = [&](size_t pos) {
+    return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + pos, '\n'));
+  };
+  for (size_t pos = xml.find("<!--"); pos != std::string::npos; pos = xml.find("<!--", pos)) {
+    const size_t end = xml.find("-->", pos + 4);
+    if (end == std::string::npos) {
+      *line = line_of(pos);
+      return "comment <!-- is never closed with -->";
+    }
+    pos = end + 3;
+  }
+  const size_t doctype = xml.find("<!DOCTYPE");
+  if (doctype != std::string::npos) {
+    const size_t close = xml.find('>', doctype);
+    const size_t next = xml.find('<', doctype + 1);
+    if (close == std::string::npos || (next != std::string::npos && next < close)) {
+      *line = line_of(doctype);
+      return "<!DOCTYPE is not closed with > before the next element";
+    }
+  }
+  return "";
+}
+
+// the shapes of one link's <visual> and <collision> elements: every size a positive finite number
+// (urdfdom drops a visual whose size does not parse, "nan" among them, without a word)
+void CheckShapeSizes(const TiXmlElement* link, const std::string& link_name, Problems* problems) {
+  const std::map<std::string, std::vector<std::pair<const char*, size_t>>> kSizes = {
+      {"box", {{"size", 3}}},
+      {"sphere", {{"radius", 1}}},
+      {"cylinder", {{"radius", 1}, {"length", 1}}}};
+  for (const char* part : {"visual", "collision"}) {
+    for (const TiXmlElement* e = link->FirstChildElement(part); e != nullptr;
+         e = e->NextSiblingElement(part)) {
+      const TiXmlElement* geometry = e->FirstChildElement("geometry");
+      const TiXmlElement* shape = geometry ? geometry->FirstChildElement() : nullptr;
+      if (shape == nullptr) continue;
+      const auto sizes = kSizes.find(shape->Value());
+      if (sizes == kSizes.end()) continue;  // a mesh: its file and scale are urdfdom's
+      for (const auto& [attribute, count] : sizes->second) {
+        const std::string text = Attribute(shape, attribute);
+        std::vector<std::string> fields;
+        std::istringstream words(text);
+        for (std::string w; words >> w;) fields.push_back(w);
+        bool good = fields.size() == count;
+        for (const std::string& f : fields) {
+          const std::optional<double> v = ParseDouble(f);
+          good = good && v && std::isfinite(*v) && *v > 0;
+        }
+        if (!good) {
+          problems->Add(shape,
+                        "link " + Quoted(link_name) + ": " + part + " " + shape->Value() + " " +
+                            attribute + "=\"" + text + "\" must be " +
+                            (count == 1 ? "a positive finite number"
+                                        : std::to_string(count) + " positive finite numbers"));
+        }
+      }
+    }
+  }
+}
+
 // pre-checks on the raw XML, so that errors name the element (urdfdom only says "failed")
 void CheckTreeElements(const TiXmlElement* robot, const std::string& robot_name,
                        std::set<std::string>* link_names, Problems* problems) {
@@ -153,6 +217,7 @@ void CheckTreeElements(const TiXmlElement* robot, const std::string& robot_name,
     } else if (!link_names->insert(name).second) {
       problems->Add(link, "link " + Quoted(name) + " is defined twice");
     }
+    CheckShapeSizes(link, name, problems);
   }
   std::set<std::string> joint_names;
   std::map<std::string, std::string> parent_joint;  // child link -> the first joint naming it
@@ -388,6 +453,8 @@ RobotModel LoadRobotModel(const std::string& urdf_xml, const std::string& source
                      ": malformed XML: " + document.ErrorDesc());
   }
   const TiXmlElement* robot = document.RootElement();
+  if (const std::string unclosed = UnclosedMarkup(urdf_xml, &line); !unclosed.empty())
+    throw InputError(source_name + ":" + std::to_string(line) + ": " + unclosed);
   if (robot == nullptr || std::string(robot->Value()) != "robot") {
     throw InputError(source_name + ": the root element must be <robot>, got <" +
                      (robot == nullptr ? std::string() : std::string(robot->Value())) + ">");

@@ -5,6 +5,18 @@
 
 namespace ldt::cli {
 
+/// The check of every --seed: a whole number >= 0 ("-1" would wrap to 2^64 - 1 in the unsigned
+/// seed); the message names the value.
+inline CLI::Validator SeedValue() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+          return "a seed is a whole number >= 0, got " + text;
+        return "";
+      },
+      "SEED>=0");
+}
+
 /// Adds `ldtrack eval` (score MOTChallenge results against ground truth).
 void RegisterEvalCommand(CLI::App& app);
 

@@ -12,6 +12,7 @@
 #include "scenarios/cli/scenario_args.h"
 #include "scenarios/run/run_config.h"
 #include "scenarios/run/run_tracking.h"
+#include "scenarios/scenario/scenario_loader.h"
 
 namespace ldt::cli {
 
@@ -93,7 +94,9 @@ scenarios::RunOptions ToRunOptions(const RunArgs& a) {
     throw InputError("give either SCENARIO (render online) or --data DIR, not both");
   o.data = a.data;
   o.max_frames = a.scenario.frames.value_or(0);
-  if (a.scenario.frames && *a.scenario.frames < 1) throw InputError("--frames must be >= 1");
+  if (a.scenario.frames && (*a.scenario.frames < 1 || *a.scenario.frames > scenarios::kMaxFrames))
+    throw InputError("--frames: must be in [1, " + std::to_string(scenarios::kMaxFrames) +
+                     "], got " + std::to_string(*a.scenario.frames));
   o.cameras = a.scenario.cameras;
   o.seed = a.scenario.seed;
   return o;

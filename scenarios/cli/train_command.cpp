@@ -169,7 +169,7 @@ void RegisterTrainCommand(CLI::App& app) {
       ->excludes(resume);
   cmd->add_option("--threads", args->threads, "CPU threads (default: all cores)");
   cmd->add_option("--batch", args->batch, "frame pairs per step (gradient accumulation)");
-  cmd->add_option("--seed", args->seed, "seed of weights, sampling and noise");
+  cmd->add_option("--seed", args->seed, "seed of weights, sampling and noise")->check(SeedValue());
   cmd->add_option("--log-every", args->log_every,
                   "steps between loss CSV / plot rows (may change on --resume)");
   cmd->add_option("--checkpoint-every", args->checkpoint_every,

@@ -146,7 +146,8 @@ void RegisterTrainReidCommand(CLI::App& app) {
   cmd->add_option("--steps", a->steps, "Optimizer steps")->check(CLI::PositiveNumber);
   cmd->add_option("--batch", a->batch, "Crops per step")->check(CLI::Range(2, 4096));
   cmd->add_option("--lr", a->lr, "Adam learning rate")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", a->seed, "Seed of initialisation, sampling and augmentation");
+  cmd->add_option("--seed", a->seed, "Seed of initialisation, sampling and augmentation")
+      ->check(SeedValue());
   cmd->add_option("--frame-stride", a->frame_stride, "Use every n-th frame")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--min-visibility", a->min_visibility, "Skip gt rows below this visibility")

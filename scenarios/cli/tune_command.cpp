@@ -51,7 +51,7 @@ void AddTuneOptions(CLI::App* cmd, TuneArgs* a) {
   cmd->add_option("--tier", a->tier,
                   "Run the scenarios at a tier (short: their tiers.short), default full");
   cmd->add_option("--frames", a->frames, "Frames per scenario (after the tier)");
-  cmd->add_option("--seed", a->seed, "Scenario seed");
+  cmd->add_option("--seed", a->seed, "Scenario seed")->check(SeedValue());
   cmd->add_option("--cameras", a->cameras, "Camera subset (comma-separated)")->delimiter(',');
   cmd->add_option("-o,--out", a->out, "Output folder")->required();
   cmd->add_flag("--no-cache", a->no_cache,
@@ -74,7 +74,9 @@ scenarios::TuneOptions ToTuneOptions(const TuneArgs& a) {
   if (!a.data.empty()) {
     if (!a.files.empty()) throw InputError("give either SCENARIO files or --data DIR, not both");
     if (a.seed) throw InputError("--seed applies to SCENARIO files, not to --data");
-    if (a.frames && *a.frames < 1) throw InputError("--frames must be >= 1");
+    if (a.frames && (*a.frames < 1 || *a.frames > scenarios::kMaxFrames))
+      throw InputError("--frames: must be in [1, " + std::to_string(scenarios::kMaxFrames) +
+                       "], got " + std::to_string(*a.frames));
     o.data = a.data;
     o.max_frames = a.frames.value_or(0);
     o.cameras = a.cameras;

@@ -140,7 +140,7 @@ struct DatasetSequence {
   fs::path dir;
   std::string image_dir = "img1", image_ext = ".jpg";
   std::string seqinfo_text;
-  std::vector<std::string> gt_lines;  // kept rows, as read
+  std::vector<std::string> gt_lines;  // the file's lines: kept rows as read, the others blank
   std::string extra_header;
   std::vector<std::string> extra_lines;  // kept rows, as read (empty without extra.csv)
   bool has_extra = false;
@@ -205,9 +205,12 @@ void ReadGroundTruthRows(DatasetSequence* s) {
   const mot::MotFile gt =
       mot::ParseMotText(gt_text, gt_path.string(), mot::MotFileKind::kGroundTruth);
   const std::vector<std::string> lines = Split(gt_text, '\n');
+  // the copy keeps the file's line numbers (dropped rows become blank lines), so that an error
+  // found when scoring the copy names the line of the user's file
+  s->gt_lines.assign(lines.size(), "");
   for (const mot::MotRow& row : gt.rows) {
     if (row.frame > s->desc.length) continue;
-    s->gt_lines.push_back(Trim(lines[row.line - 1]));
+    s->gt_lines[row.line - 1] = Trim(lines[row.line - 1]);
     s->gt[row.frame].push_back(GtRow{static_cast<int>(row.id), row.box, row.object_class,
                                      row.visibility < 0 ? 1.0 : row.visibility});
   }

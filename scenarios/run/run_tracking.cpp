@@ -261,6 +261,24 @@ void WriteTrackerFiles(const RunOptions& o, const fs::path& work, RunState* r) {
       WriteFileAtomic(work / "detections" / (sequences[s].name + ".txt"), r->detection_rows[s]);
 }
 
+// an error about the copy of a dataset's gt.txt or seqinfo.ini in OUT/.partial-<pid>/gt/ names the
+// user's file instead (the copy keeps its line numbers)
+std::string NameTheUsersFiles(std::string message, const std::vector<SequenceDesc>& sequences,
+                              const fs::path& work) {
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    for (size_t pos = message.find(from); pos != std::string::npos;
+         pos = message.find(from, pos + to.size()))
+      message.replace(pos, from.size(), to);
+  };
+  for (const SequenceDesc& d : sequences) {
+    if (d.dir.empty()) continue;
+    replace(mot::GroundTruthPath(work / "gt" / d.name).string(),
+            mot::GroundTruthPath(d.dir).string());
+    replace(mot::SeqInfoPath(work / "gt" / d.name).string(), mot::SeqInfoPath(d.dir).string());
+  }
+  return message;
+}
+
 // scores: the project's evaluator (MOT17 preprocessing unless --benchmark says otherwise), on the
 // sequences that have ground truth; each tracker's report also goes into *tracker_json
 std::vector<TrackerResult> ScoreTrackers(const RunOptions& o,
@@ -292,7 +310,11 @@ std::vector<TrackerResult> ScoreTrackers(const RunOptions& o,
     if (inputs.empty()) continue;
     TrackerResult r;
     r.name = o.trackers[t];
-    r.report = metrics::Evaluate(inputs, eval, r.name);
+    try {
+      r.report = metrics::Evaluate(inputs, eval, r.name);
+    } catch (const InputError& e) {
+      throw InputError(NameTheUsersFiles(e.what(), sequences, work));
+    }
     const TrackerTiming& timing = summary->trackers[t];
     r.frames_per_second = timing.seconds > 0 ? timing.frames / timing.seconds : 0.0;
     (*tracker_json)[r.name] = metrics::ReportToJson(r.report);

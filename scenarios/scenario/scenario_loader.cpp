@@ -1,5 +1,7 @@
 #include "scenarios/scenario/scenario_loader.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <regex>
 
@@ -105,8 +107,33 @@ sim::Behaviour ParseBehaviour(const YamlFields& f) {
 // people rendered no frame in 60 s
 constexpr int kMaxPeople = 500;
 
-// people: the crowd script, one group per list entry
-sim::CrowdSpec ParsePeople(const YamlFields& root) {
+// what is wrong with floor point (x, y) in `scene`: outside the walkable floor, or inside a wall;
+// "" when neither
+std::string FloorPointProblem(const scenes::SceneDescription& scene, double x, double y) {
+  const scenes::Region& b = scene.bounds;
+  if (x < b.min_x || x > b.max_x || y < b.min_y || y > b.max_y) {
+    return "[" + FormatGeneral(x) + ", " + FormatGeneral(y) +
+           "] is outside the walkable floor of " + scene.name + " (x in [" +
+           FormatGeneral(b.min_x) + ", " + FormatGeneral(b.max_x) + "], y in [" +
+           FormatGeneral(b.min_y) + ", " + FormatGeneral(b.max_y) + "])";
+  }
+  for (const scenes::Footprint& o : scene.obstacles) {
+    if (o.kind != "wall") continue;
+    const double dx = x - o.center_x, dy = y - o.center_y;
+    const double lx = std::cos(o.yaw) * dx + std::sin(o.yaw) * dy;
+    const double ly = -std::sin(o.yaw) * dx + std::cos(o.yaw) * dy;
+    if (std::fabs(lx) < o.half_length && std::fabs(ly) < o.half_width) {
+      return "[" + FormatGeneral(x) + ", " + FormatGeneral(y) + "] is inside a wall of " +
+             scene.name + " (centre [" + FormatGeneral(o.center_x) + ", " +
+             FormatGeneral(o.center_y) + "])";
+    }
+  }
+  return "";
+}
+
+// people: the crowd script, one group per list entry; regions and points are checked against
+// `scene` so that the error names the file and line
+sim::CrowdSpec ParsePeople(const YamlFields& root, const scenes::SceneDescription& scene) {
   sim::CrowdSpec crowd;
   if (!root.Has("people")) return crowd;
   const YAML::Node list = root.Node("people");
@@ -127,9 +154,30 @@ sim::CrowdSpec ParsePeople(const YamlFields& root) {
     }
     if (!g.spawn_region && !g.spawn_point) f.Fail("", "needs spawn_region or spawn");
     if (g.spawn_region && g.spawn_point) f.Fail("spawn", "give spawn_region or spawn, not both");
-    if (f.Has("waypoints"))
-      for (const auto& p : f.PointList("waypoints", 2)) g.waypoints.push_back({p[0], p[1]});
+    if (g.spawn_point) {
+      const std::string problem = FloorPointProblem(scene, g.spawn_point->x, g.spawn_point->y);
+      if (!problem.empty()) f.Fail("spawn", problem);
+    }
+    if (f.Node("waypoints").IsDefined()) {
+      const auto points = f.PointList("waypoints", 2);
+      if (points.empty()) f.Fail("waypoints", "an empty list (leave the key out for none)");
+      for (size_t k = 0; k < points.size(); ++k) {
+        const std::string problem = FloorPointProblem(scene, points[k][0], points[k][1]);
+        if (!problem.empty()) f.Fail("waypoints", "point " + std::to_string(k) + " " + problem);
+        g.waypoints.push_back({points[k][0], points[k][1]});
+      }
+    }
     g.goal_region = f.OptionalString("goal_region");
+    const auto check_region = [&](const char* key, const std::optional<std::string>& region) {
+      if (!region) return;
+      std::vector<std::string> known;
+      for (const scenes::Region& r : scene.regions) known.push_back(r.name);
+      if (std::find(known.begin(), known.end(), *region) == known.end())
+        f.Fail(key, "scene " + scene.name + " has no region \"" + *region +
+                        "\" (regions: " + Join(known, ", ") + ")");
+    };
+    check_region("spawn_region", g.spawn_region);
+    check_region("goal_region", g.goal_region);
     g.behaviour = ParseBehaviour(f);
     g.start_time = f.Number("start_time", 0.0);
     if (g.start_time < 0) f.Fail("start_time", "must be >= 0");
@@ -314,16 +362,21 @@ std::optional<sim::CameraModelConfig> ParseCameraModel(const YamlFields& root, u
 void ParseTiming(const YamlFields& root, ScenarioSpec* out) {
   ScenarioSpec& s = *out;
   s.fps = root.Number("fps", 30.0);
-  if (s.fps <= 0 || s.fps > 240) root.Fail("fps", "must be in (0, 240]");
+  if (s.fps < 1 || s.fps > 240) root.Fail("fps", "must be in [1, 240] frames/s");
   if (root.Has("frames") && root.Has("duration"))
     root.Fail("duration", "give frames or duration, not both");
   s.frames = root.Integer("frames", 150);
   if (root.Has("duration")) {
     const double d = root.Number("duration", 5.0);
     if (d <= 0) root.Fail("duration", "must be > 0 s");
+    if (d * s.fps > kMaxFrames + 0.5)
+      root.Fail("duration", "gives " + FormatGeneral(d * s.fps) + " frames at " +
+                                FormatGeneral(s.fps) + " frames/s; at most " +
+                                std::to_string(kMaxFrames));
     s.frames = static_cast<int>(std::lround(d * s.fps));
   }
-  if (s.frames < 1 || s.frames > 1000000) root.Fail("frames", "must be in [1, 1000000]");
+  if (s.frames < 1 || s.frames > kMaxFrames)
+    root.Fail("frames", "must be in [1, " + std::to_string(kMaxFrames) + "]");
   const auto seed = root.OptionalInteger("seed");
   if (seed && *seed < 0) root.Fail("seed", "must be >= 0");
   s.seed = seed ? static_cast<uint64_t>(*seed) : 1;
@@ -389,7 +442,7 @@ ScenarioSpec ParseScenario(const std::string& text, const std::string& source_na
 
   ParseRobotAndCameras(root, base_dir, &s);
 
-  s.crowd = ParsePeople(root);
+  s.crowd = ParsePeople(root, scenes::BuildScene(s.scene, s.scene_options));
   std::optional<int> width, height;
   s.quality = ParseRender(root, &width, &height);
   if (width || height) {
@@ -419,7 +472,9 @@ ScenarioSpec LoadDefaultScenario() {
 void ApplyOverrides(ScenarioSpec* spec, std::optional<int> frames, std::optional<uint64_t> seed,
                     const std::vector<std::string>& cameras) {
   if (frames) {
-    if (*frames < 1) throw InputError("--frames: must be >= 1, got " + std::to_string(*frames));
+    if (*frames < 1 || *frames > kMaxFrames)
+      throw InputError("--frames: must be in [1, " + std::to_string(kMaxFrames) + "], got " +
+                       std::to_string(*frames));
     spec->frames = *frames;
   }
   if (seed) {

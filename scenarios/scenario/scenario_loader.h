@@ -9,6 +9,9 @@
 
 namespace ldt::scenarios {
 
+/// The most frames a scenario (frames, duration x fps) or --frames may ask for.
+inline constexpr int kMaxFrames = 1000000;
+
 /// Parses scenario text. `source_name` appears in errors; relative URDF paths resolve against
 /// `base_dir`. Throws ldt::InputError.
 ScenarioSpec ParseScenario(const std::string& yaml_text, const std::string& source_name,

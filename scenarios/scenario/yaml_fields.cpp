@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "common/error.h"
 #include "common/text.h"
@@ -24,13 +25,25 @@ YamlFields::YamlFields(const YAML::Node& node, std::string file, std::string pat
                      (path_.empty() ? "document" : path_) + ": expected a mapping of keys, got " +
                      Describe(node_));
   }
+  std::map<std::string, int> first_line;  // key -> the line it was first given on
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const int line = kv.first.Mark().line + 1;
+    if (!kv.first.IsScalar()) {
+      throw InputError(file_ + ":" + std::to_string(line) + ": " +
+                       (path_.empty() ? "document" : path_) + ": a key must be a name, got " +
+                       Describe(kv.first));
+    }
+    const std::string key = kv.first.Scalar();
     if (std::find(known.begin(), known.end(), key) == known.end()) {
       const std::string list = Join(known, ", ");
-      const int line = kv.first.Mark().line + 1;
       throw InputError(file_ + ":" + std::to_string(line) + ": " + PathOf(key) +
                        ": unknown key (known keys: " + list + ")");
+    }
+    // yaml-cpp keeps the first of two equal keys and drops the other without a word
+    const auto [it, inserted] = first_line.emplace(key, line);
+    if (!inserted) {
+      throw InputError(file_ + ":" + std::to_string(line) + ": " + PathOf(key) +
+                       ": given twice (first on line " + std::to_string(it->second) + ")");
     }
   }
 }

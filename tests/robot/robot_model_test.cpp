@@ -245,6 +245,33 @@ TEST(RobotModelTest, CameraImageSizesAreBoundedAndParsedExactly) {
             8192);
 }
 
+// issue 13, accepted without a word: sizes that are not positive finite numbers
+TEST(RobotModelTest, ShapeSizesMustBePositiveFiniteNumbers) {
+  const auto robot = [](const std::string& geometry) {
+    return "<robot name=\"r\">\n  <link name=\"base\"><visual><geometry>" + geometry +
+           "</geometry></visual></link>\n</robot>\n";
+  };
+  EXPECT_EQ(LoadError(robot("<sphere radius=\"nan\"/>")),
+            "tiny.urdf:2: link \"base\": visual sphere radius=\"nan\" must be a positive finite "
+            "number");
+  EXPECT_EQ(LoadError(robot("<box size=\"1 -2 1\"/>")),
+            "tiny.urdf:2: link \"base\": visual box size=\"1 -2 1\" must be 3 positive finite "
+            "numbers");
+  EXPECT_EQ(LoadError(robot("<cylinder radius=\"0.1\" length=\"inf\"/>")),
+            "tiny.urdf:2: link \"base\": visual cylinder length=\"inf\" must be a positive finite "
+            "number");
+  EXPECT_EQ(LoadRobotModel(robot("<sphere radius=\"0.5\"/>"), "tiny.urdf").links.size(), 1u);
+}
+
+// issue 13, unclear messages: an unclosed comment or DOCTYPE swallowed the file ("the root element
+// must be <robot>, got <>")
+TEST(RobotModelTest, UnclosedCommentOrDoctypeIsNamedWithItsLine) {
+  EXPECT_EQ(LoadError("<robot name=\"r\"><link name=\"a\"/></robot>\n<!-- trailing\n"),
+            "tiny.urdf:2: comment <!-- is never closed with -->");
+  EXPECT_EQ(LoadError("<!DOCTYPE robot\n<robot name=\"r\"><link name=\"a\"/></robot>\n"),
+            "tiny.urdf:1: <!DOCTYPE is not closed with > before the next element");
+}
+
 TEST(RobotModelTest, MissingFileNamesThePath) {
   try {
     LoadRobotModelFile("/nonexistent/robot.urdf");

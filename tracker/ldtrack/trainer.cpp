@@ -279,6 +279,8 @@ void Trainer::SaveCheckpoint(const fs::path& path, int64_t step) const {
 
 int64_t Trainer::LoadCheckpoint(const fs::path& path) {
   const std::string bytes = ReadFile(path);
+  if (bytes.empty())
+    throw InputError(path.string() + ": an empty file (0 bytes), not a checkpoint");
   torch::serialize::InputArchive archive, model, optimizer;
   try {
     std::istringstream is(bytes);

@@ -81,8 +81,11 @@ LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Devic
   // the shapes the JSON's model section gives: Module::load replaces each tensor by the file's,
   // whatever its shape, so a JSON that does not belong to the .pt would load and fail later
   const std::map<std::string, std::vector<int64_t>> expected = TensorShapes(*model.net);
+  const std::string bytes = ReadFile(weights);
+  if (bytes.empty())
+    throw InputError(weights.string() + ": an empty file (0 bytes), not LDTrack weights");
   try {
-    ModuleFromBytes(*model.net, ReadFile(weights), device);
+    ModuleFromBytes(*model.net, bytes, device);
   } catch (const c10::Error& e) {
     throw InputError(weights.string() + ": weights do not fit " + json_path.string() +
                      " (profile '" + model.config.model.profile +

@@ -110,6 +110,9 @@ void SaveReidNet(ReidNet& net, const std::string& path) {
 ReidNet LoadReidNet(const std::string& path, const ReidNetOptions& options) {
   if (!std::filesystem::exists(path))
     throw InputError(path + ": re-identification weights file missing");
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) == 0)
+    throw InputError(path + ": an empty file (0 bytes), not ReidNet weights");
   ReidNet net(options);
   try {
     torch::serialize::InputArchive archive;

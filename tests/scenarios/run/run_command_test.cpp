@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.h"
+#include "common/text.h"
 #include "tests/common/run_ldtrack.h"
 #include "tests/common/temp_dir_test.h"
 
@@ -242,6 +243,45 @@ TEST_F(CliRun, DatasetImagesMustMatchSeqinfoAndBeComplete) {
   r = RunLdtrack("run --data " + data.string() + " --tracker sort -q -o " + Path("o2"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(jpg.string() + ": truncated JPEG (no end-of-image marker)"),
+            std::string::npos)
+      << r.output;
+}
+
+// issue 13, unclear messages: an error in a dataset's gt.txt found while scoring named the copy in
+// OUT/.partial-<pid>/ (with the copy's line numbers)
+TEST_F(CliRun, ScoringErrorsNameTheUsersGroundTruthFileAndLine) {
+  const fs::path data = Path("data");
+  ASSERT_EQ(RunLdtrack("generate " + kScenario + " --frames 3 -q -o " + data.string()).exit_code,
+            0);
+  const fs::path gt = data / kSeq / "gt" / "gt.txt";
+  std::vector<std::string> lines = ldt::Split(ldt::ReadFile(gt), '\n');
+  if (lines.back().empty()) lines.pop_back();
+  ASSERT_EQ(lines.back().rfind("3,", 0), 0u);  // a row of frame 3, dropped by --frames 2 ...
+  lines.insert(lines.begin(), lines.back());   // ... moved to line 1
+  lines.pop_back();
+  std::vector<std::string> f = ldt::Split(lines[2], ',');  // line 3: a frame-1 row
+  f[7] = "99";                                             // not a MOTChallenge class
+  lines[2] = ldt::Join(f, ",");
+  ldt::WriteFileAtomic(gt, ldt::Join(lines, "\n") + "\n");
+  const RunResult r = RunLdtrack("run --data " + data.string() +
+                                 " --frames 2 --tracker sort --no-video -q -o " + Path("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(gt.string() + ":3: gt class 99 is not a MOTChallenge class"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find(".partial-"), std::string::npos) << r.output;
+}
+
+// issue 13: a negative seed wrapped to 2^64 - 1; a filesystem error was an "internal error", rc 3
+TEST_F(CliRun, NegativeSeedAndUnwritableOutputAreUserErrors) {
+  RunResult r = RunLdtrack("generate --seed -1 --frames 1 -q -o " + Path("g"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--seed: a seed is a whole number >= 0, got -1"), std::string::npos)
+      << r.output;
+  ldt::WriteFileAtomic(Path("afile"), std::string("x"));
+  r = RunLdtrack("generate --frames 1 -q -o " + Path("afile") + "/sub");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("error: '" + Path("afile") + "/sub': cannot create directories"),
             std::string::npos)
       << r.output;
 }

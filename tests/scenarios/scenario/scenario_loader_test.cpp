@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "common/error.h"
 
 namespace ldt::scenarios {
@@ -104,6 +107,53 @@ TEST(ScenarioLoader, BadValuesSayWhy) {
   EXPECT_NE(ErrorOf(kMinimal + std::string("cameras: [front, front]\n"))
                 .find("cameras: camera \"front\" is listed twice"),
             std::string::npos);
+}
+
+// issue 13: inputs that gave an unclear message or were accepted without a word
+TEST(ScenarioLoader, KeysValuesAndPeopleAreCheckedWithFileAndLine) {
+  const std::string base = "name: x\nscene: corridor\n";
+  EXPECT_EQ(ErrorOf("[a, b]: 1\nname: x\n"),
+            "bad.yaml:1: document: a key must be a name, got a list");
+  EXPECT_EQ(ErrorOf(base + "fps: 20\nfps: 30\n"), "bad.yaml:4: fps: given twice (first on line 3)");
+  EXPECT_EQ(ErrorOf(base + "fps: 1e-300\n"), "bad.yaml:3: fps: must be in [1, 240] frames/s");
+  EXPECT_EQ(ErrorOf(base + "duration: 1e300\n"),
+            "bad.yaml:3: duration: gives 3e+301 frames at 30 frames/s; at most 1000000");
+  const auto people = [&](const std::string& group) {
+    return ErrorOf(base + "people:\n  - " + group + "\n");
+  };
+  EXPECT_EQ(people("{count: 1, spawn_region: nowhere}"),
+            "bad.yaml:4: people[0].spawn_region: scene corridor has no region \"nowhere\" "
+            "(regions: spawn_west, spawn_east, goal_west, goal_east, middle, alcove_north, "
+            "alcove_south)");
+  EXPECT_EQ(people("{count: 1, spawn_region: spawn_west, goal_region: moon}")
+                .find("bad.yaml:4: people[0].goal_region: scene corridor has no region \"moon\""),
+            0u);
+  EXPECT_EQ(people("{count: 1, spawn: [500, 0]}"),
+            "bad.yaml:4: people[0].spawn: [500, 0] is outside the walkable floor of corridor (x in "
+            "[-10, 10], y in [-2.6, 2.6])");
+  EXPECT_EQ(people("{count: 1, spawn: [0, 0], waypoints: []}"),
+            "bad.yaml:4: people[0].waypoints: an empty list (leave the key out for none)");
+  EXPECT_EQ(
+      people("{count: 1, spawn: [0, 0], waypoints: [[1, 0], [0, 9]]}")
+          .find("bad.yaml:4: people[0].waypoints: point 1 [0, 9] is outside the walkable floor"),
+      0u);
+  // a point inside a wall of the corridor
+  const scenes::SceneDescription corridor = scenes::BuildScene("corridor", {});
+  const auto wall = std::find_if(
+      corridor.obstacles.begin(), corridor.obstacles.end(), [&](const scenes::Footprint& o) {
+        return o.kind == "wall" && std::fabs(o.center_y) < corridor.bounds.max_y;
+      });
+  ASSERT_NE(wall, corridor.obstacles.end());
+  const std::string inside = people("{count: 1, spawn: [" + std::to_string(wall->center_x) + ", " +
+                                    std::to_string(wall->center_y) + "]}");
+  EXPECT_NE(inside.find("is inside a wall of corridor"), std::string::npos) << inside;
+  ScenarioSpec s = ParseScenario(kMinimal, "t.yaml");
+  try {
+    ApplyOverrides(&s, 2000000, std::nullopt, {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--frames: must be in [1, 1000000], got 2000000");
+  }
 }
 
 TEST(ScenarioLoader, RobotMotionValidationNamesTheField) {

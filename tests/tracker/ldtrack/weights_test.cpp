@@ -76,6 +76,24 @@ TEST(LdTrackWeights, MissingFilesNameThePath) {
   }
 }
 
+// issue 13, unclear messages: an empty .pt said "weights do not fit ...: istream reader failed"
+TEST(LdTrackWeights, AnEmptyWeightsFileIsNamedAsEmpty) {
+  const fs::path dir = fs::temp_directory_path() / ("ldtrack_empty_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const LdTrackConfig c = TinyConfig();
+  LdTrackNet net(c.model);
+  SaveWeights(net, c, dir / "w.pt");
+  WriteFileAtomic(dir / "w.pt", std::string());
+  try {
+    LoadWeights(dir / "w.pt", torch::kCPU);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "w.pt").string() + ": an empty file (0 bytes), not LDTrack weights");
+  }
+  fs::remove_all(dir);
+}
+
 // issue 13, case 7: a JSON that does not fit its .pt loaded (Module::load takes the file's shapes)
 // and failed deep in LibTorch; absurd sizes tried to allocate tens of GB
 TEST(LdTrackWeights, JsonThatDoesNotFitThePtIsRefusedNamingTheTensor) {
