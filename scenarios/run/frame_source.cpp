@@ -431,7 +431,9 @@ class DatasetSource : public FrameSource {
       WriteFileAtomic(mot::SeqInfoPath(out), s.seqinfo_text);
       if (!s.desc.has_ground_truth) continue;
       std::string gt;
-      for (const std::string& line : s.gt_lines) gt += line + "\n";
+      size_t end = s.gt_lines.size();  // trailing dropped rows are left out, not written blank
+      while (end > 0 && s.gt_lines[end - 1].empty()) --end;
+      for (size_t k = 0; k < end; ++k) gt += s.gt_lines[k] + "\n";
       WriteFileAtomic(mot::GroundTruthPath(out), gt);
       if (s.has_extra) {
         std::string extra = s.extra_header + "\n";
