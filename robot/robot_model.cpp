@@ -221,6 +221,8 @@ void CheckTreeElements(const TiXmlElement* robot, const std::string& robot_name,
   }
   std::set<std::string> joint_names;
   std::map<std::string, std::string> parent_joint;  // child link -> the first joint naming it
+  std::map<std::string, std::string> parent_link;   // child link -> that joint's parent link
+  std::map<std::string, const TiXmlElement*> joint_element;
   for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
        joint = joint->NextSiblingElement("joint")) {
     const std::string name = Attribute(joint, "name");
@@ -240,13 +242,43 @@ void CheckTreeElements(const TiXmlElement* robot, const std::string& robot_name,
         problems->Add(joint, "joint " + Quoted(name) + ": " + role + " link " + Quoted(link) +
                                  " is not a link of robot " + Quoted(robot_name));
       } else if (std::string(role) == "child") {
+        const TiXmlElement* parent = joint->FirstChildElement("parent");
+        if (parent != nullptr && Attribute(parent, "link") == link) {
+          problems->Add(joint, "joint " + Quoted(name) + ": parent and child are the same link " +
+                                   Quoted(link));
+          continue;
+        }
         const auto [first, fresh] = parent_joint.emplace(link, name);
+        if (fresh && parent != nullptr) {
+          parent_link[link] = Attribute(parent, "link");
+          joint_element[name] = joint;
+        }
         if (!fresh) {
           problems->Add(joint, "link " + Quoted(link) + " has two parent joints (" +
                                    Quoted(first->second) + " and " + Quoted(name) +
                                    "): the links of a URDF form a tree");
         }
       }
+    }
+  }
+  // a loop of joints (a -> b -> a) leaves every link of it with one parent, and urdfdom's model of
+  // it never frees (found by tests/fuzz/urdf_fuzzer): walk up from each link
+  std::set<std::string> in_reported_loop;
+  for (const auto& [start, unused] : parent_link) {
+    if (in_reported_loop.count(start)) continue;
+    std::vector<std::string> chain = {start};
+    for (size_t steps = 0; steps <= parent_link.size(); ++steps) {
+      const auto up = parent_link.find(chain.back());
+      if (up == parent_link.end()) break;
+      if (up->second == start) {
+        const std::string& joint = parent_joint.at(start);
+        problems->Add(joint_element.at(joint),
+                      "joint " + Quoted(joint) + " closes a loop of joints through link " +
+                          Quoted(start) + ": the links of a URDF form a tree");
+        in_reported_loop.insert(chain.begin(), chain.end());
+        break;
+      }
+      chain.push_back(up->second);
     }
   }
 }

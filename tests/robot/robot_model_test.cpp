@@ -215,6 +215,23 @@ TEST(RobotModelTest, LinkWithTwoParentJointsIsRefused) {
             "URDF form a tree");
 }
 
+// found by tests/fuzz/urdf_fuzzer: a joint from a link to itself, or a loop of joints, gives every
+// link one parent; urdfdom accepted it and never freed the model
+TEST(RobotModelTest, LoopsOfJointsAreRefused) {
+  EXPECT_EQ(LoadError("<robot name=\"self\">\n  <link name=\"a\"/><link name=\"b\"/>\n"
+                      "  <joint name=\"j\" type=\"fixed\"><parent link=\"b\"/><child link=\"b\"/>"
+                      "</joint>\n</robot>\n"),
+            "tiny.urdf:3: joint \"j\": parent and child are the same link \"b\"");
+  EXPECT_EQ(
+      LoadError("<robot name=\"loop\">\n  <link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>\n"
+                "  <joint name=\"j1\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/>"
+                "</joint>\n"
+                "  <joint name=\"j2\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/>"
+                "</joint>\n</robot>\n"),
+      "tiny.urdf:4: joint \"j2\" closes a loop of joints through link \"b\": the links of a "
+      "URDF form a tree");
+}
+
 // issue 13, case 2: 200,000 nested elements overflowed TinyXML's recursive parser
 TEST(RobotModelTest, DeeplyNestedXmlIsRefusedBeforeParsing) {
   std::string xml = "<robot name=\"deep\">\n";

@@ -1,0 +1,2 @@
+ldtrack:
+? si§š¶c+s: 
