@@ -30,6 +30,14 @@ void CheckPositive(const std::string& path, double value, std::vector<std::strin
   }
 }
 
+// |value| <= limit (a speed or a turn rate); `unit` for the message
+void CheckAtMost(const std::string& path, double value, double limit, const char* unit,
+                 std::vector<std::string>* problems) {
+  if (std::isfinite(value) && std::fabs(value) > limit)
+    problems->push_back(path + ": must be at most " + Num(limit) + " " + unit + " in size, got " +
+                        Num(value));
+}
+
 void CheckPose(const std::string& path, const BasePose2D& pose,
                std::vector<std::string>* problems) {
   CheckFinite(Key(path, "x"), pose.x, problems);
@@ -248,6 +256,9 @@ std::vector<std::string> TranslationMotion::Validate(const std::string& path_pre
   CheckPose(Key(path_prefix, "start"), start, &problems);
   CheckFinite(Key(path_prefix, "velocity[0]"), velocity_mps.x(), &problems);
   CheckFinite(Key(path_prefix, "velocity[1]"), velocity_mps.y(), &problems);
+  if (velocity_mps.allFinite())
+    CheckAtMost(Key(path_prefix, "velocity"), std::hypot(velocity_mps.x(), velocity_mps.y()),
+                kMaxBaseSpeedMps, "m/s", &problems);
   if (back_and_forth) {
     CheckPositive(Key(path_prefix, "distance"), distance_m, &problems);
     if (velocity_mps.norm() == 0.0) {
@@ -261,6 +272,8 @@ std::vector<std::string> RotationInPlaceMotion::Validate(const std::string& path
   std::vector<std::string> problems;
   CheckPose(Key(path_prefix, "pose"), pose, &problems);
   CheckFinite(Key(path_prefix, "yaw_rate"), yaw_rate_radps, &problems);
+  CheckAtMost(Key(path_prefix, "yaw_rate"), yaw_rate_radps, kMaxBaseYawRateRadps, "rad/s",
+              &problems);
   return problems;
 }
 
@@ -274,6 +287,11 @@ std::vector<std::string> ArcMotion::Validate(const std::string& path_prefix) con
     problems.push_back(Key(path_prefix, "angular_speed") + ": must be a non-zero number, got " +
                        Num(angular_speed_radps));
   }
+  CheckAtMost(Key(path_prefix, "angular_speed"), angular_speed_radps, kMaxBaseYawRateRadps, "rad/s",
+              &problems);
+  if (radius_m > 0 && std::isfinite(radius_m))
+    CheckAtMost(Key(path_prefix, "angular_speed") + " x radius", angular_speed_radps * radius_m,
+                kMaxBaseSpeedMps, "m/s", &problems);
   return problems;
 }
 
@@ -302,14 +320,16 @@ std::vector<std::string> WaypointMotion::Validate(const std::string& path_prefix
   const size_t segments = loop ? points.size() : points.size() - 1;
   if (segment_speeds_mps.empty()) {
     CheckPositive(Key(path_prefix, "speed"), speed_mps, &problems);
+    CheckAtMost(Key(path_prefix, "speed"), speed_mps, kMaxBaseSpeedMps, "m/s", &problems);
   } else if (segment_speeds_mps.size() != segments) {
     problems.push_back(Key(path_prefix, "segment_speeds") + ": needs one speed per segment (" +
                        std::to_string(segments) + "), got " +
                        std::to_string(segment_speeds_mps.size()));
   } else {
     for (size_t i = 0; i < segments; ++i) {
-      CheckPositive(Key(path_prefix, "segment_speeds[" + std::to_string(i) + "]"),
-                    segment_speeds_mps[i], &problems);
+      const std::string key = Key(path_prefix, "segment_speeds[" + std::to_string(i) + "]");
+      CheckPositive(key, segment_speeds_mps[i], &problems);
+      CheckAtMost(key, segment_speeds_mps[i], kMaxBaseSpeedMps, "m/s", &problems);
     }
   }
   if (!(yaw_blend_time_s >= 0.0) || !std::isfinite(yaw_blend_time_s)) {

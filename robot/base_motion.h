@@ -11,6 +11,11 @@
 
 namespace ldt::robot {
 
+/// The fastest a base motion may drive, m/s (a service robot: walking pace is about 1.4), and
+/// turn, rad/s; faster values are refused, not clamped.
+inline constexpr double kMaxBaseSpeedMps = 3.0;
+inline constexpr double kMaxBaseYawRateRadps = 6.3;
+
 /// Planar base pose: position (m) and heading (rad, about world z, 0 = world +x).
 struct BasePose2D {
   double x = 0.0;

@@ -187,6 +187,23 @@ TEST(BaseMotionTest, ValidationMessagesNameTheField) {
   translation.distance_m = -2.0;
   EXPECT_EQ(ValidationError(Spec(translation)), "robot.motion.distance: must be > 0, got -2");
   EXPECT_EQ(ValidationError(Spec(LPath())), "no error");
+  // issue 13, accepted without a word: speeds of 1e308 m/s
+  translation = TranslationMotion();
+  translation.velocity_mps = Eigen::Vector2d(1e308, 0.0);
+  EXPECT_EQ(ValidationError(Spec(translation)),
+            "robot.motion.velocity: must be at most 3 m/s in size, got 1e+308");
+  RotationInPlaceMotion spin;
+  spin.yaw_rate_radps = -100.0;
+  EXPECT_EQ(ValidationError(Spec(spin)),
+            "robot.motion.yaw_rate: must be at most 6.3 rad/s in size, got -100");
+  ArcMotion fast_arc;
+  fast_arc.radius_m = 10.0;
+  fast_arc.angular_speed_radps = 1.0;
+  EXPECT_EQ(ValidationError(Spec(fast_arc)),
+            "robot.motion.angular_speed x radius: must be at most 3 m/s in size, got 10");
+  m = LPath();
+  m.speed_mps = 4.0;
+  EXPECT_EQ(ValidationError(Spec(m)), "robot.motion.speed: must be at most 3 m/s in size, got 4");
   // an invalid spec is a bug when evaluated (the scenario loader validates first)
   EXPECT_THROW(BasePoseAt(Spec(arc), 1.0), InternalError);
 }
