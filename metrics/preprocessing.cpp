@@ -39,19 +39,14 @@ struct FrameGroups {
 
 FrameGroups GroupByFrame(const mot::MotFile& file, int num_timesteps) {
   FrameGroups out;
-  out.rows.resize(file.rows.size());
-  for (size_t k = 0; k < file.rows.size(); ++k) {
-    const mot::MotRow& row = file.rows[k];
+  for (const mot::MotRow& row : file.rows) {
     if (row.frame > num_timesteps) {
       throw InputError(file.path + ":" + std::to_string(row.line) + ": frame " +
                        std::to_string(row.frame) + " is beyond the sequence length " +
                        std::to_string(num_timesteps));
     }
-    out.rows[k] = static_cast<int>(k);
   }
-  const auto by_frame = [&](int a, int b) { return file.rows[a].frame < file.rows[b].frame; };
-  if (!std::is_sorted(out.rows.begin(), out.rows.end(), by_frame))
-    std::stable_sort(out.rows.begin(), out.rows.end(), by_frame);
+  out.rows = mot::RowsInFrameOrder(file);
   for (size_t k = 0; k < out.rows.size(); ++k) {
     const int frame = file.rows[out.rows[k]].frame;
     if (k == 0 || frame != file.rows[out.rows[k - 1]].frame) {

@@ -123,17 +123,13 @@ long long ToWhole(std::string_view text, double value, const char* what, const s
 void CheckUniqueIds(const MotFile& file) {
   const std::vector<MotRow>& rows = file.rows;
   // row indices grouped by frame, file order within a frame: the rows themselves when the file is
-  // in frame order (as written by every tool), a stable sort otherwise (memory follows the rows,
-  // not the largest frame number)
+  // in frame order (as written by every tool), RowsInFrameOrder otherwise
   std::vector<int> order;
   std::vector<size_t> start;  // unsorted: where each frame's run of `order` begins, and the end
   const bool sorted = std::is_sorted(
       rows.begin(), rows.end(), [](const MotRow& a, const MotRow& b) { return a.frame < b.frame; });
   if (!sorted) {
-    order.resize(rows.size());
-    for (size_t k = 0; k < rows.size(); ++k) order[k] = static_cast<int>(k);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int a, int b) { return rows[a].frame < rows[b].frame; });
+    order = RowsInFrameOrder(file);
     for (size_t k = 0; k < order.size(); ++k)
       if (k == 0 || rows[order[k]].frame != rows[order[k - 1]].frame) start.push_back(k);
     start.push_back(order.size());
@@ -177,6 +173,24 @@ void CheckUniqueIds(const MotFile& file) {
 }
 
 }  // namespace
+
+std::vector<int> RowsInFrameOrder(const MotFile& file) {
+  const std::vector<MotRow>& rows = file.rows;
+  std::vector<int> order(rows.size());
+  int max_frame = 0;
+  for (const MotRow& r : rows) max_frame = std::max(max_frame, r.frame);
+  if (static_cast<size_t>(max_frame) <= 4 * rows.size()) {  // dense: a counting sort, O(rows)
+    std::vector<int> start(static_cast<size_t>(max_frame) + 2, 0);
+    for (const MotRow& r : rows) ++start[r.frame + 1];
+    for (size_t f = 1; f < start.size(); ++f) start[f] += start[f - 1];
+    for (size_t k = 0; k < rows.size(); ++k) order[start[rows[k].frame]++] = static_cast<int>(k);
+    return order;
+  }
+  for (size_t k = 0; k < rows.size(); ++k) order[k] = static_cast<int>(k);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return rows[a].frame < rows[b].frame; });
+  return order;
+}
 
 MotFile ParseMotText(const std::string& text, const std::string& name, MotFileKind kind) {
   const bool is_gt = kind == MotFileKind::kGroundTruth;

@@ -41,6 +41,11 @@ struct MotFile {
 /// repeated in one frame.
 MotFile ParseMotText(const std::string& text, const std::string& name, MotFileKind kind);
 
+/// The indices of file.rows in frame order, file order within a frame. A counting sort when the
+/// frames are dense (the largest frame at most 4 x the rows), else a stable sort: memory follows
+/// the rows either way, never the largest frame number alone.
+std::vector<int> RowsInFrameOrder(const MotFile& file);
+
 /// Reads and parses a file (see ParseMotText). An empty file is valid (no rows).
 MotFile ReadMotFile(const std::filesystem::path& path, MotFileKind kind);
 
