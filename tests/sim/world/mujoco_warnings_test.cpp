@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "common/error.h"
+#include "sim/world/mujoco_handles.h"
 #include "tests/common/mujoco_warning_guard.h"
 
 namespace ldt::sim {
@@ -59,6 +60,26 @@ TEST(MujocoWarnings, AnotherThreadsWarningIsNotThisThreads) {
   }
   EXPECT_EQ(other, "their frame: MuJoCo warned: theirs");
   EXPECT_EQ(ErrorOf("my frame"), "(no error)");
+}
+
+// issue 13, unclear messages: MuJoCo cites a line of the generated MJCF, which the user never sees
+TEST(MujocoErrors, ACompileErrorQuotesTheGeneratedLine) {
+  const std::string mjcf =
+      "<mujoco>\n<worldbody>\n<body name=\"base_link\">\n"
+      "<geom name=\"base_link_visual_0\" type=\"box\" size=\"0.1 0.1\"/>\n</body>\n"
+      "</worldbody>\n</mujoco>\n";
+  try {
+    LoadModelFromString(mjcf, "world of scene 'test'");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("world of scene 'test': MuJoCo rejected the world: ", 0), 0u)
+        << message;
+    EXPECT_NE(message.find("(line 4 of the generated MJCF: <geom name=\"base_link_visual_0\" "
+                           "type=\"box\" size=\"0.1 0.1\"/>)"),
+              std::string::npos)
+        << message;
+  }
 }
 
 TEST(MujocoWarningGuard, AnUnexpectedWarningFailsTheTest) {
