@@ -45,6 +45,7 @@ ModelPtr LoadModelFromString(const std::string& mjcf, const std::string& source_
   mjModel* model = mj_loadXML(kName, vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
   if (!model) {
+    ForgetMujocoWarnings();  // the compile error is the report
     throw InputError(source_name + ": MuJoCo rejected the world: " + std::string(error) +
                      QuoteMjcfLine(mjcf, error));
   }

@@ -38,4 +38,8 @@ void ThrowIfMujocoWarned(const std::string& during) {
   throw InputError(text);
 }
 
+void ForgetMujocoWarnings() {
+  pending_warnings.clear();
+}
+
 }  // namespace ldt::sim

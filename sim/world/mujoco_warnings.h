@@ -16,4 +16,7 @@ void HookMujocoWarnings();
 /// since the last call, and forgets the warnings; does nothing otherwise.
 void ThrowIfMujocoWarned(const std::string& during);
 
+/// Forgets this thread's kept warnings (after an error that already reports the failure).
+void ForgetMujocoWarnings();
+
 }  // namespace ldt::sim
