@@ -6,6 +6,7 @@
 # findings) plus the repository's own inputs of that kind (the scenario suite, the URDF, the MOT
 # test data). New inputs the fuzzer finds go to a scratch folder, not into the repository; a crash,
 # leak, timeout or out-of-memory leaves its input in BUILD_DIR/fuzz-findings/ and exits 1.
+# FUZZ_SEED (default 1) seeds libFuzzer's mutations, so a CI run can be repeated.
 set -euo pipefail
 if [ $# -lt 2 ]; then sed -n '2,9p' "$0"; exit 2; fi
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -41,6 +42,7 @@ for t in "${targets[@]}"; do
   # -rss_limit_mb: an input that makes a reader allocate gigabytes is a finding (issue 13 case 6)
   if ! LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp" "$exe" "$work" \
       -max_total_time="$seconds" -max_len=16384 -rss_limit_mb=2048 -timeout=20 \
+      -seed="${FUZZ_SEED:-1}" \
       -print_final_stats=1 -artifact_prefix="$findings/$t-" 2> "$findings/$t.log"; then
     echo "run_fuzzers: $t found a problem: $(grep -m1 -E 'ERROR|SUMMARY|deadly' "$findings/$t.log")" >&2
     ls "$findings" | grep "^$t-" >&2 || true
