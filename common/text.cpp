@@ -67,6 +67,38 @@ std::string FormatGeneral(double value) {
   return buf;
 }
 
+size_t FirstInvalidUtf8(const std::string& text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const size_t n = text.size();
+  for (size_t k = 0; k < n;) {
+    const unsigned char c = s[k];
+    if (c < 0x80) {
+      ++k;
+      continue;
+    }
+    // the sequence length and the smallest code point it may encode (no overlong forms)
+    size_t len = 0;
+    unsigned long cp = 0, min = 0;
+    if ((c & 0xE0) == 0xC0) {
+      len = 2, cp = c & 0x1F, min = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      len = 3, cp = c & 0x0F, min = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      len = 4, cp = c & 0x07, min = 0x10000;
+    } else {
+      return k;  // a continuation byte without a lead, or 0xF8..0xFF
+    }
+    if (k + len > n) return k;
+    for (size_t j = 1; j < len; ++j) {
+      if ((s[k + j] & 0xC0) != 0x80) return k;
+      cp = (cp << 6) | (s[k + j] & 0x3F);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return k;
+    k += len;
+  }
+  return std::string::npos;
+}
+
 std::string XmlEscape(const std::string& text) {
   std::string out;
   for (char c : text) {

@@ -28,6 +28,11 @@ std::string FormatFixed(double value, int digits);
 /// Formats a double as printf's %g (6 significant digits: "1e+300", "0.5", "30").
 std::string FormatGeneral(double value);
 
+/// The byte offset of the first byte of `text` that does not belong to a well-formed UTF-8
+/// sequence (a stray continuation byte, a truncated or overlong sequence, a surrogate, a code
+/// point beyond U+10FFFF), or npos when all of `text` is UTF-8.
+size_t FirstInvalidUtf8(const std::string& text);
+
 /// `text` safe inside an XML attribute or element: & < > " ' as entities.
 std::string XmlEscape(const std::string& text);
 

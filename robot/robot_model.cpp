@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -475,6 +476,16 @@ RobotModel LoadRobotModel(const std::string& urdf_xml, const std::string& source
   if (ElementNestingDepth(urdf_xml, kMaxUrdfNesting, &line) > kMaxUrdfNesting) {
     throw InputError(source_name + ":" + std::to_string(line) + ": elements nested deeper than " +
                      std::to_string(kMaxUrdfNesting) + " levels (a URDF needs about 5)");
+  }
+  // UTF-8 first: TinyXML 2.6.2 steps over the end of the text after a truncated multi-byte
+  // sequence (a heap-buffer-overflow found by tests/fuzz/urdf_fuzzer)
+  if (const size_t bad = FirstInvalidUtf8(urdf_xml); bad != std::string::npos) {
+    const int bad_line =
+        1 + static_cast<int>(std::count(urdf_xml.begin(), urdf_xml.begin() + bad, '\n'));
+    char byte[8];
+    std::snprintf(byte, sizeof(byte), "0x%02X", static_cast<unsigned char>(urdf_xml[bad]));
+    throw InputError(source_name + ":" + std::to_string(bad_line) + ": not UTF-8 text (byte " +
+                     byte + " at offset " + std::to_string(bad) + ")");
   }
   // well-formed XML with a <robot> root
   TiXmlDocument document;

@@ -232,6 +232,17 @@ TEST(RobotModelTest, LoopsOfJointsAreRefused) {
       "URDF form a tree");
 }
 
+// found by tests/fuzz/urdf_fuzzer: TinyXML read past the end of the text after a truncated UTF-8
+// sequence (heap-buffer-overflow); the loader refuses text that is not UTF-8 before parsing
+TEST(RobotModelTest, TextThatIsNotUtf8IsRefusedBeforeParsing) {
+  EXPECT_EQ(LoadError("<robot name=\"r\">\n<link name=\"a\"/><color rg\xF4\xF4"),
+            "tiny.urdf:2: not UTF-8 text (byte 0xF4 at offset 42)");
+  EXPECT_EQ(LoadRobotModel("<robot name=\"r\"><!-- caf\xC3\xA9 --><link name=\"a\"/></robot>",
+                           "tiny.urdf")
+                .links.size(),
+            1u);
+}
+
 // issue 13, case 2: 200,000 nested elements overflowed TinyXML's recursive parser
 TEST(RobotModelTest, DeeplyNestedXmlIsRefusedBeforeParsing) {
   std::string xml = "<robot name=\"deep\">\n";
