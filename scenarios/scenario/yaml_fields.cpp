@@ -136,6 +136,8 @@ std::string YamlFields::RequiredString(const std::string& key) const {
 }
 
 std::vector<double> YamlFields::NumberList(const std::string& key, size_t length) const {
+  // an absent key is an invalid node, whose IsSequence() throws (found by tests/fuzz)
+  if (!Has(key)) Fail(key, "required list of numbers is missing");
   const YAML::Node n = node_[key];
   if (!n.IsSequence() || n.size() != length)
     Fail(key, "expected a list of " + std::to_string(length) + " numbers, got " + Describe(n));
@@ -150,6 +152,8 @@ std::vector<double> YamlFields::NumberList(const std::string& key, size_t length
 }
 
 std::vector<std::vector<double>> YamlFields::PointList(const std::string& key, size_t dims) const {
+  // an absent key is an invalid node, whose IsSequence() throws (found by tests/fuzz)
+  if (!Has(key)) Fail(key, "required list of points is missing");
   const YAML::Node n = node_[key];
   if (!n.IsSequence()) Fail(key, "expected a list of points, got " + Describe(n));
   std::vector<std::vector<double>> out;
@@ -171,6 +175,8 @@ std::vector<std::vector<double>> YamlFields::PointList(const std::string& key, s
 }
 
 std::vector<std::string> YamlFields::StringList(const std::string& key) const {
+  // an absent key is an invalid node, whose IsSequence() throws (found by tests/fuzz)
+  if (!Has(key)) Fail(key, "required list of names is missing");
   const YAML::Node n = node_[key];
   if (!n.IsSequence()) Fail(key, "expected a list of names, got " + Describe(n));
   std::vector<std::string> out;

@@ -156,6 +156,15 @@ TEST(ScenarioLoader, KeysValuesAndPeopleAreCheckedWithFileAndLine) {
   }
 }
 
+// found by tests/fuzz/scenario_fuzzer: an absent list (waypoint motion without points) threw
+// YAML::InvalidNode, an internal error
+TEST(ScenarioLoader, AnAbsentRequiredListIsNamed) {
+  std::string y = kMinimal;
+  const std::string motion = "type: translation\n    velocity: [0.5, 0.0]";
+  y.replace(y.find(motion), motion.size(), "type: waypoints");
+  EXPECT_EQ(ErrorOf(y), "bad.yaml:6: robot.motion.points: required list of points is missing");
+}
+
 TEST(ScenarioLoader, RobotMotionValidationNamesTheField) {
   std::string y = kMinimal;
   y.replace(y.find("type: translation\n    velocity: [0.5, 0.0]"), 41, "type: arc\n    radius: -1");
