@@ -144,16 +144,18 @@ Geometry ToGeometry(const urdf::Geometry& g) {
   return out;
 }
 
+// the 1-based line of byte `pos` of `text`
+int LineOfOffset(const std::string& text, size_t pos) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
+}
+
 // a comment or DOCTYPE that is never closed swallows the rest of the file, and TinyXML then only
 // reports that there is no root element: what is open, with its line in *line; "" when nothing is
 std::string UnclosedMarkup(const std::string& xml, int* line) {
-  const auto line_of = [&](size_t pos) {
-    return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + pos, '\n'));
-  };
   for (size_t pos = xml.find("<!--"); pos != std::string::npos; pos = xml.find("<!--", pos)) {
     const size_t end = xml.find("-->", pos + 4);
     if (end == std::string::npos) {
-      *line = line_of(pos);
+      *line = LineOfOffset(xml, pos);
       return "comment <!-- is never closed with -->";
     }
     pos = end + 3;
@@ -163,7 +165,7 @@ std::string UnclosedMarkup(const std::string& xml, int* line) {
     const size_t close = xml.find('>', doctype);
     const size_t next = xml.find('<', doctype + 1);
     if (close == std::string::npos || (next != std::string::npos && next < close)) {
-      *line = line_of(doctype);
+      *line = LineOfOffset(xml, doctype);
       return "<!DOCTYPE is not closed with > before the next element";
     }
   }
@@ -480,8 +482,7 @@ RobotModel LoadRobotModel(const std::string& urdf_xml, const std::string& source
   // UTF-8 first: TinyXML 2.6.2 steps over the end of the text after a truncated multi-byte
   // sequence (a heap-buffer-overflow found by tests/fuzz/urdf_fuzzer)
   if (const size_t bad = FirstInvalidUtf8(urdf_xml); bad != std::string::npos) {
-    const int bad_line =
-        1 + static_cast<int>(std::count(urdf_xml.begin(), urdf_xml.begin() + bad, '\n'));
+    const int bad_line = LineOfOffset(urdf_xml, bad);
     char byte[8];
     std::snprintf(byte, sizeof(byte), "0x%02X", static_cast<unsigned char>(urdf_xml[bad]));
     throw InputError(source_name + ":" + std::to_string(bad_line) + ": not UTF-8 text (byte " +
