@@ -35,6 +35,9 @@ struct TrainArgs {
   int encoded_levels = -1;
   double high_noise = -1.0;
   double heatmap_weight = -1.0;
+  double quality_weight = -1.0;
+  int extra_positives = -1;
+  double extra_positive_iou = -1.0;
   bool reset_inference = false;
   std::optional<int> inference_boxes;
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou;
@@ -59,6 +62,9 @@ void RunTrain(const TrainArgs& a) {
   if (a.encoded_levels >= 0) o.config.model.encoded_levels = a.encoded_levels;
   if (a.high_noise >= 0.0) o.config.train.high_noise_fraction = a.high_noise;
   if (a.heatmap_weight >= 0.0) o.config.train.heatmap_weight = a.heatmap_weight;
+  if (a.quality_weight >= 0.0) o.config.train.quality_weight = a.quality_weight;
+  if (a.extra_positives >= 0) o.config.train.extra_positives = a.extra_positives;
+  if (a.extra_positive_iou >= 0.0) o.config.train.extra_positive_iou = a.extra_positive_iou;
   o.config.Validate();
   for (const std::string& d : a.data) o.data.emplace_back(d);
   o.synthetic = a.synthetic;
@@ -105,6 +111,18 @@ void AddRecipeOptions(CLI::App* cmd, TrainArgs* args) {
                   "weight of the auxiliary person-centre heatmap loss on the finest feature level "
                   "(training only, dropped at inference; default 0: off)")
       ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--quality-weight", args->quality_weight,
+                  "IoU-aware class targets: a matched query's target is 1 - q + q * IoU(box, "
+                  "ground truth), with the quality focal loss (default 0: target 1, the paper's "
+                  "focal loss; 1: the target is the IoU)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--extra-positives", args->extra_positives,
+                  "one-to-many assignment at T: up to this many more box queries per matched "
+                  "person, those overlapping it by IoU >= --extra-positive-iou (default 0: off)")
+      ->check(CLI::Range(0, 100));
+  cmd->add_option("--extra-positive-iou", args->extra_positive_iou,
+                  "IoU an extra positive needs with its person (default 0.6)")
+      ->check(CLI::Range(0.01, 1.0));
 }
 
 // the inference and tracking values written into MODEL.json

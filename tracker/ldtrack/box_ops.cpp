@@ -17,8 +17,9 @@ torch::Tensor XyxyToCxcywh(const torch::Tensor& b) {
 
 namespace {
 
-// giou of broadcastable xyxy tensors a [..., 4], b [..., 4]
-torch::Tensor Giou(const torch::Tensor& a, const torch::Tensor& b) {
+// IoU and union area of broadcastable xyxy tensors a [..., 4], b [..., 4]
+std::pair<torch::Tensor, torch::Tensor> IouAndUnion(const torch::Tensor& a,
+                                                    const torch::Tensor& b) {
   auto area_a = (a.select(-1, 2) - a.select(-1, 0)).clamp_min(0) *
                 (a.select(-1, 3) - a.select(-1, 1)).clamp_min(0);
   auto area_b = (b.select(-1, 2) - b.select(-1, 0)).clamp_min(0) *
@@ -28,7 +29,12 @@ torch::Tensor Giou(const torch::Tensor& a, const torch::Tensor& b) {
   auto wh = (rb - lt).clamp_min(0);
   auto inter = wh.select(-1, 0) * wh.select(-1, 1);
   auto uni = area_a + area_b - inter;
-  auto iou = inter / uni.clamp_min(1e-7);
+  return {inter / uni.clamp_min(1e-7), uni};
+}
+
+// giou of broadcastable xyxy tensors a [..., 4], b [..., 4]
+torch::Tensor Giou(const torch::Tensor& a, const torch::Tensor& b) {
+  auto [iou, uni] = IouAndUnion(a, b);
   auto lt2 = torch::min(a.narrow(-1, 0, 2), b.narrow(-1, 0, 2));
   auto rb2 = torch::max(a.narrow(-1, 2, 2), b.narrow(-1, 2, 2));
   auto wh2 = (rb2 - lt2).clamp_min(0);
@@ -44,6 +50,14 @@ torch::Tensor PairwiseGiou(const torch::Tensor& a, const torch::Tensor& b) {
 
 torch::Tensor ElementwiseGiou(const torch::Tensor& a, const torch::Tensor& b) {
   return Giou(a, b);
+}
+
+torch::Tensor PairwiseIou(const torch::Tensor& a, const torch::Tensor& b) {
+  return IouAndUnion(a.unsqueeze(1), b.unsqueeze(0)).first;
+}
+
+torch::Tensor ElementwiseIou(const torch::Tensor& a, const torch::Tensor& b) {
+  return IouAndUnion(a, b).first;
 }
 
 torch::Tensor InverseSigmoid(const torch::Tensor& x, double eps) {

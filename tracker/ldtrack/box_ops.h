@@ -17,6 +17,10 @@ torch::Tensor XyxyToCxcywh(const torch::Tensor& boxes);
 torch::Tensor PairwiseGiou(const torch::Tensor& a, const torch::Tensor& b);
 /// Element-wise generalised IoU of xyxy boxes: [N, 4], [N, 4] -> [N].
 torch::Tensor ElementwiseGiou(const torch::Tensor& a, const torch::Tensor& b);
+/// Pairwise IoU of xyxy boxes: [N, 4] x [M, 4] -> [N, M] in [0, 1].
+torch::Tensor PairwiseIou(const torch::Tensor& a, const torch::Tensor& b);
+/// Element-wise IoU of xyxy boxes: [N, 4], [N, 4] -> [N].
+torch::Tensor ElementwiseIou(const torch::Tensor& a, const torch::Tensor& b);
 /// logit(x) with x clamped to [eps, 1 - eps].
 torch::Tensor InverseSigmoid(const torch::Tensor& x, double eps = 1e-5);
 

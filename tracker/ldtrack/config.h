@@ -160,6 +160,19 @@ struct TrainConfig {
   // weight of the auxiliary centre-heatmap loss (centre_heatmap.h) on the finest feature level,
   // added to the set prediction loss at T; training only (0: off, the paper's recipe)
   double heatmap_weight = 0.0;
+  // quality-aware classification (not in the paper; Generalized Focal Loss's quality focal loss):
+  // a matched query's class target is 1 - q + q * IoU(its box, its ground truth), the IoU taken
+  // without gradient, and the focal modulation is |target - p|^gamma. 0: the focal loss with
+  // target 1 (the paper's recipe, bit for bit); 1: the target is the IoU, so a person's
+  // best-placed box scores highest and a mislocalised one low
+  double quality_weight = 0.0;
+  // one-to-many assignment in the loss at T (not in the paper; DiffusionDet-style extra
+  // positives): besides its Hungarian match, a ground-truth box matched to a box query also
+  // labels up to this many unmatched box queries whose boxes overlap it by IoU >=
+  // extra_positive_iou (each query goes to the ground truth it overlaps most). Track queries and
+  // the T-1 pass keep the one-to-one matching. 0: off
+  int extra_positives = 0;
+  double extra_positive_iou = 0.6;
   double brightness_jitter = 0.4;  // image scale factor drawn from [1 - j, 1 + j]
   double contrast_jitter = 0.2;
   bool horizontal_flip = true;
@@ -198,6 +211,12 @@ struct TrainConfig {
     v("high_noise_fraction", &high_noise_fraction, Closed(0, 1),
       "share of pairs whose diffusion step comes from the noisiest 20%");
     v("heatmap_weight", &heatmap_weight, AtLeast(0), "weight of the centre-heatmap loss (0: off)");
+    v("quality_weight", &quality_weight, Closed(0, 1),
+      "share of a matched query's class target taken from its box IoU (0: target 1)");
+    v("extra_positives", &extra_positives, AtLeast(0),
+      "extra box queries labelled per matched ground truth (one-to-many; 0: off)");
+    v("extra_positive_iou", &extra_positive_iou, OpenClosed(0, 1),
+      "IoU an extra positive's box needs with its ground truth");
     v("brightness_jitter", &brightness_jitter, Closed(0, 1),
       "image scale factor in [1 - j, 1 + j]");
     v("contrast_jitter", &contrast_jitter, Closed(0, 1), "contrast factor in [1 - j, 1 + j]");

@@ -1,5 +1,6 @@
 #include "tracker/ldtrack/set_loss.h"
 
+#include <algorithm>
 #include <map>
 
 #include "common/error.h"
@@ -51,26 +52,77 @@ std::vector<int> MatchQueries(const torch::Tensor& logits, const torch::Tensor& 
   return match;
 }
 
+std::vector<int> AddExtraPositives(const torch::Tensor& boxes, const FrameTargets& targets,
+                                   const std::vector<int>& match, int n_box,
+                                   const TrainConfig& config) {
+  const int64_t m = static_cast<int64_t>(targets.ids.size());
+  if (config.extra_positives <= 0 || m == 0 || n_box == 0) return match;
+  torch::NoGradGuard no_grad;
+  std::vector<bool> open_gt(m, false);  // matched to a box query by the Hungarian step
+  for (int q = 0; q < n_box; ++q) {
+    if (match[q] >= 0) open_gt[match[q]] = true;
+  }
+  auto iou = PairwiseIou(CxcywhToXyxy(boxes.narrow(0, 0, n_box).to(torch::kFloat).cpu()),
+                         CxcywhToXyxy(targets.boxes.to(torch::kFloat).cpu()))
+                 .contiguous();  // [n_box, M]
+  const float* v = iou.data_ptr<float>();
+  std::vector<std::vector<std::pair<float, int>>> candidates(m);  // per GT: (IoU, query)
+  for (int q = 0; q < n_box; ++q) {
+    if (match[q] >= 0) continue;
+    int best = -1;
+    for (int64_t g = 0; g < m; ++g) {
+      if (best < 0 || v[q * m + g] > v[q * m + best]) best = static_cast<int>(g);
+    }
+    if (open_gt[best] && v[q * m + best] >= config.extra_positive_iou) {
+      candidates[best].emplace_back(v[q * m + best], q);
+    }
+  }
+  std::vector<int> result = match;
+  for (int64_t g = 0; g < m; ++g) {
+    auto& c = candidates[g];
+    std::sort(c.begin(), c.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+    const size_t keep = std::min<size_t>(c.size(), static_cast<size_t>(config.extra_positives));
+    for (size_t i = 0; i < keep; ++i) result[c[i].second] = static_cast<int>(g);
+  }
+  return result;
+}
+
 LossParts SetPredictionLoss(const torch::Tensor& logits, const torch::Tensor& boxes,
                             const FrameTargets& targets, const std::vector<int>& match,
                             const TrainConfig& config) {
   const int64_t n = logits.size(0);
   const double num_gt = std::max<double>(1.0, static_cast<double>(targets.ids.size()));
   std::vector<int64_t> query_index, gt_index;
-  std::vector<float> labels(n, 0.0f);
+  std::vector<float> labels(n, 0.0f), positive(n, 0.0f);
   for (int64_t q = 0; q < n; ++q) {
     if (match[q] < 0) continue;
     labels[q] = 1.0f;
+    positive[q] = 1.0f;
     query_index.push_back(q);
     gt_index.push_back(match[q]);
   }
-  // sigmoid focal loss over every query
+  if (config.quality_weight > 0.0 && !query_index.empty()) {  // IoU-aware class targets
+    torch::NoGradGuard no_grad;
+    auto qi = torch::tensor(query_index);
+    auto gi = torch::tensor(gt_index);
+    auto pred = boxes.detach().to(torch::kFloat).cpu().index_select(0, qi);
+    auto gt = targets.boxes.to(torch::kFloat).cpu().index_select(0, gi);
+    auto iou = ElementwiseIou(CxcywhToXyxy(pred), CxcywhToXyxy(gt)).contiguous();
+    const float* v = iou.data_ptr<float>();
+    for (size_t k = 0; k < query_index.size(); ++k) {
+      labels[query_index[k]] = static_cast<float>(1.0 - config.quality_weight +
+                                                  config.quality_weight * std::max(0.0f, v[k]));
+    }
+  }
+  // sigmoid focal loss over every query (quality focal loss for soft targets)
   auto target = torch::tensor(labels).to(logits.device());
+  auto is_positive = torch::tensor(positive).to(logits.device());
   auto p = torch::sigmoid(logits);
   auto ce = torch::binary_cross_entropy_with_logits(logits, target, {}, {}, at::Reduction::None);
-  auto p_t = p * target + (1 - p) * (1 - target);
-  auto alpha_t = config.focal_alpha * target + (1 - config.focal_alpha) * (1 - target);
-  auto loss_class = (alpha_t * ce * (1 - p_t).pow(config.focal_gamma)).sum() / num_gt;
+  auto alpha_t = config.focal_alpha * is_positive + (1 - config.focal_alpha) * (1 - is_positive);
+  auto loss_class = (alpha_t * ce * (target - p).abs().pow(config.focal_gamma)).sum() / num_gt;
   auto loss_l1 = torch::zeros({}, logits.options());
   auto loss_giou = torch::zeros({}, logits.options());
   if (!query_index.empty()) {

@@ -34,7 +34,20 @@ std::vector<int> MatchQueries(const torch::Tensor& logits, const torch::Tensor& 
                               const FrameTargets& targets, const std::vector<int>& track_ids,
                               int n_box, const TrainConfig& config);
 
-/// Loss of one decoder layer's outputs given the matching.
+/// One-to-many labels for the loss (train.extra_positives, train.extra_positive_iou): `match` from
+/// MatchQueries plus, for each ground truth matched to a box query (index < n_box), up to
+/// extra_positives unmatched box queries whose boxes [N, 4] (normalised cxcywh) overlap it by IoU
+/// >= extra_positive_iou, the highest IoU first; a query goes to the ground truth it overlaps
+/// most. Ground truth held by a track query gets none (its box queries stay background). Returns
+/// `match` unchanged when extra_positives is 0.
+std::vector<int> AddExtraPositives(const torch::Tensor& boxes, const FrameTargets& targets,
+                                   const std::vector<int>& match, int n_box,
+                                   const TrainConfig& config);
+
+/// Loss of one decoder layer's outputs given the matching (several queries may share a ground
+/// truth). The class target of a matched query is 1 - q + q * IoU with q = train.quality_weight
+/// (the IoU without gradient) and the focal term is alpha_t * BCE * |target - p|^gamma, which is
+/// the sigmoid focal loss when q is 0.
 LossParts SetPredictionLoss(const torch::Tensor& logits, const torch::Tensor& boxes,
                             const FrameTargets& targets, const std::vector<int>& match,
                             const TrainConfig& config);

@@ -188,7 +188,9 @@ LossParts Trainer::PairLoss(const TrainingPair& pair, StepLoss* stats) {
   const size_t first = c.aux_loss ? 0 : out.logits.size() - 1;
   for (size_t l = first; l < out.logits.size(); ++l) {
     auto logits = out.logits[l][0], boxes = out.boxes[l][0];
-    const std::vector<int> match = MatchQueries(logits, boxes, targets, track_ids, m.num_boxes, c);
+    const std::vector<int> match = AddExtraPositives(
+        boxes, targets, MatchQueries(logits, boxes, targets, track_ids, m.num_boxes, c),
+        m.num_boxes, c);
     LossParts part = SetPredictionLoss(logits, boxes, targets, match, c);
     total.total = total.total.defined() ? total.total + part.total : part.total;
     if (l + 1 == out.logits.size()) {

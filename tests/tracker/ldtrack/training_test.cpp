@@ -4,6 +4,7 @@
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -51,6 +52,87 @@ TEST(SetLoss, TrackQueriesTakeTheirOwnIdentityAndTheRestIsHungarian) {
   LossParts loss = SetPredictionLoss(logits, boxes, t, match, c);
   EXPECT_GT(loss.total.item<double>(), 0.0);
   EXPECT_GT(loss.l1, 0.0);
+}
+
+// the focal loss of the paper's recipe, written out: alpha_t * BCE * (1 - p_t)^gamma / num_gt
+double ReferenceFocalLoss(const torch::Tensor& logits, const std::vector<int>& match, double num_gt,
+                          const TrainConfig& c) {
+  double sum = 0.0;
+  for (int64_t q = 0; q < logits.size(0); ++q) {
+    const double p = 1.0 / (1.0 + std::exp(-logits[q].item<double>()));
+    const bool pos = match[q] >= 0;
+    const double p_t = pos ? p : 1.0 - p;
+    sum += (pos ? c.focal_alpha : 1.0 - c.focal_alpha) * -std::log(p_t) *
+           std::pow(1.0 - p_t, c.focal_gamma);
+  }
+  return sum / num_gt;
+}
+
+TEST(SetLoss, QualityWeightZeroIsTheFocalLossAndOneTargetsTheIou) {
+  TrainConfig c;
+  FrameTargets t;
+  t.boxes = torch::tensor({0.3f, 0.3f, 0.1f, 0.2f, 0.7f, 0.7f, 0.1f, 0.2f}).view({2, 4});
+  t.ids = {1, 2};
+  auto boxes = torch::tensor({0.3f, 0.3f, 0.1f, 0.2f,     // exactly on gt 0 (IoU 1)
+                              0.72f, 0.7f, 0.1f, 0.2f,    // shifted off gt 1 (IoU 2/3)
+                              0.1f, 0.9f, 0.05f, 0.05f})  // background
+                   .view({3, 4});
+  const std::vector<int> match = {0, 1, -1};
+  auto logits = torch::tensor({0.5f, 1.5f, -1.0f});
+  const LossParts focal = SetPredictionLoss(logits, boxes, t, match, c);
+  EXPECT_NEAR(focal.classification, ReferenceFocalLoss(logits, match, 2.0, c), 1e-6);
+
+  c.quality_weight = 1.0;
+  const LossParts quality = SetPredictionLoss(logits, boxes, t, match, c);
+  // query 1's target is its IoU 2/3: BCE(p, 2/3) * |2/3 - p|^2; the others as before
+  const double iou = (0.1 - 0.02) * 0.2 / (2 * 0.1 * 0.2 - (0.1 - 0.02) * 0.2);
+  auto term = [&](double logit, double y, double alpha) {
+    const double p = 1.0 / (1.0 + std::exp(-logit));
+    return alpha * -(y * std::log(p) + (1 - y) * std::log(1 - p)) * std::pow(std::abs(y - p), 2);
+  };
+  const double expected =
+      (term(0.5, 1.0, 0.25) + term(1.5, iou, 0.25) + term(-1.0, 0.0, 0.75)) / 2.0;
+  EXPECT_NEAR(quality.classification, expected, 1e-5);
+  // the box losses do not depend on the class targets
+  EXPECT_DOUBLE_EQ(quality.l1, focal.l1);
+  EXPECT_DOUBLE_EQ(quality.giou, focal.giou);
+  // a box query scored above its IoU is pushed down under the quality target, up under target 1
+  auto l = logits.clone().set_requires_grad(true);
+  SetPredictionLoss(l, boxes, t, match, c).total.backward();
+  EXPECT_GT(l.grad()[1].item<double>(), 0.0);  // gradient descent lowers the logit
+  c.quality_weight = 0.0;
+  auto l0 = logits.clone().set_requires_grad(true);
+  SetPredictionLoss(l0, boxes, t, match, c).total.backward();
+  EXPECT_LT(l0.grad()[1].item<double>(), 0.0);
+}
+
+TEST(SetLoss, ExtraPositivesLabelOverlappingBoxQueriesOfBoxMatchedPeopleOnly) {
+  TrainConfig c;
+  FrameTargets t;
+  t.boxes = torch::tensor({0.3f, 0.3f, 0.1f, 0.2f, 0.7f, 0.7f, 0.1f, 0.2f}).view({2, 4});
+  t.ids = {1, 2};
+  auto boxes = torch::tensor({0.3f,   0.3f,  0.1f, 0.2f,   // 0: Hungarian match of gt 0
+                              0.305f, 0.3f,  0.1f, 0.2f,   // 1: IoU ~0.9 with gt 0
+                              0.31f,  0.3f,  0.1f, 0.2f,   // 2: IoU ~0.82 with gt 0
+                              0.34f,  0.3f,  0.1f, 0.2f,   // 3: IoU ~0.43 with gt 0 (too low)
+                              0.7f,   0.71f, 0.1f, 0.2f,   // 4: on gt 1, which a track holds
+                              0.7f,   0.7f,  0.1f, 0.2f})  // 5: track query of identity 2
+                   .view({6, 4});
+  const std::vector<int> one_to_one = {0, -1, -1, -1, -1, 1};
+  EXPECT_EQ(AddExtraPositives(boxes, t, one_to_one, 5, c), one_to_one);  // off by default
+  c.extra_positives = 1;
+  EXPECT_EQ(AddExtraPositives(boxes, t, one_to_one, 5, c),
+            (std::vector<int>{0, 0, -1, -1, -1, 1}));  // the best overlap only
+  c.extra_positives = 3;
+  EXPECT_EQ(AddExtraPositives(boxes, t, one_to_one, 5, c),
+            (std::vector<int>{0, 0, 0, -1, -1, 1}));  // IoU >= 0.6 only, track's gt none
+  c.extra_positive_iou = 0.4;
+  EXPECT_EQ(AddExtraPositives(boxes, t, one_to_one, 5, c), (std::vector<int>{0, 0, 0, 0, -1, 1}));
+  // the loss takes every positive: class target 1 and box losses for each
+  const LossParts one = SetPredictionLoss(torch::zeros({6}), boxes, t, one_to_one, c);
+  const LossParts many = SetPredictionLoss(torch::zeros({6}), boxes, t,
+                                           AddExtraPositives(boxes, t, one_to_one, 5, c), c);
+  EXPECT_GT(many.l1, one.l1);
 }
 
 TEST(Training, LossFallsOverFiftyStepsOnATinyFixedBatch) {
