@@ -163,8 +163,8 @@ struct TrainConfig {
   // quality-aware classification (not in the paper; Generalized Focal Loss's quality focal loss):
   // a matched query's class target is 1 - q + q * IoU(its box, its ground truth), the IoU taken
   // without gradient, and the focal modulation is |target - p|^gamma. 0: the focal loss with
-  // target 1 (the paper's recipe, bit for bit); 1: the target is the IoU, so a person's
-  // best-placed box scores highest and a mislocalised one low
+  // target 1 (the paper's recipe; equal up to float rounding); 1: the target is the IoU, so a
+  // person's best-placed box scores highest and a mislocalised one low
   double quality_weight = 0.0;
   // one-to-many assignment in the loss at T (not in the paper; DiffusionDet-style extra
   // positives): besides its Hungarian match, a ground-truth box matched to a box query also

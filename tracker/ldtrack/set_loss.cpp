@@ -63,18 +63,15 @@ std::vector<int> AddExtraPositives(const torch::Tensor& boxes, const FrameTarget
     if (match[q] >= 0) open_gt[match[q]] = true;
   }
   auto iou = PairwiseIou(CxcywhToXyxy(boxes.narrow(0, 0, n_box).to(torch::kFloat).cpu()),
-                         CxcywhToXyxy(targets.boxes.to(torch::kFloat).cpu()))
-                 .contiguous();  // [n_box, M]
-  const float* v = iou.data_ptr<float>();
+                         CxcywhToXyxy(targets.boxes.to(torch::kFloat).cpu()));  // [n_box, M]
+  const auto [best_iou_t, best_gt_t] = iou.max(1);  // each query's most-overlapped GT
+  const auto best_iou = best_iou_t.contiguous(), best_gt = best_gt_t.contiguous();
+  const float* best_v = best_iou.data_ptr<float>();
+  const int64_t* best_g = best_gt.data_ptr<int64_t>();
   std::vector<std::vector<std::pair<float, int>>> candidates(m);  // per GT: (IoU, query)
   for (int q = 0; q < n_box; ++q) {
-    if (match[q] >= 0) continue;
-    int best = -1;
-    for (int64_t g = 0; g < m; ++g) {
-      if (best < 0 || v[q * m + g] > v[q * m + best]) best = static_cast<int>(g);
-    }
-    if (open_gt[best] && v[q * m + best] >= config.extra_positive_iou) {
-      candidates[best].emplace_back(v[q * m + best], q);
+    if (match[q] < 0 && open_gt[best_g[q]] && best_v[q] >= config.extra_positive_iou) {
+      candidates[best_g[q]].emplace_back(best_v[q], q);
     }
   }
   std::vector<int> result = match;
@@ -95,34 +92,15 @@ LossParts SetPredictionLoss(const torch::Tensor& logits, const torch::Tensor& bo
   const int64_t n = logits.size(0);
   const double num_gt = std::max<double>(1.0, static_cast<double>(targets.ids.size()));
   std::vector<int64_t> query_index, gt_index;
-  std::vector<float> labels(n, 0.0f), positive(n, 0.0f);
+  std::vector<float> labels(n, 0.0f);
   for (int64_t q = 0; q < n; ++q) {
     if (match[q] < 0) continue;
     labels[q] = 1.0f;
-    positive[q] = 1.0f;
     query_index.push_back(q);
     gt_index.push_back(match[q]);
   }
-  if (config.quality_weight > 0.0 && !query_index.empty()) {  // IoU-aware class targets
-    torch::NoGradGuard no_grad;
-    auto qi = torch::tensor(query_index);
-    auto gi = torch::tensor(gt_index);
-    auto pred = boxes.detach().to(torch::kFloat).cpu().index_select(0, qi);
-    auto gt = targets.boxes.to(torch::kFloat).cpu().index_select(0, gi);
-    auto iou = ElementwiseIou(CxcywhToXyxy(pred), CxcywhToXyxy(gt)).contiguous();
-    const float* v = iou.data_ptr<float>();
-    for (size_t k = 0; k < query_index.size(); ++k) {
-      labels[query_index[k]] = static_cast<float>(1.0 - config.quality_weight +
-                                                  config.quality_weight * std::max(0.0f, v[k]));
-    }
-  }
-  // sigmoid focal loss over every query (quality focal loss for soft targets)
-  auto target = torch::tensor(labels).to(logits.device());
-  auto is_positive = torch::tensor(positive).to(logits.device());
-  auto p = torch::sigmoid(logits);
-  auto ce = torch::binary_cross_entropy_with_logits(logits, target, {}, {}, at::Reduction::None);
-  auto alpha_t = config.focal_alpha * is_positive + (1 - config.focal_alpha) * (1 - is_positive);
-  auto loss_class = (alpha_t * ce * (target - p).abs().pow(config.focal_gamma)).sum() / num_gt;
+  const auto is_positive = torch::tensor(labels).to(logits.device());
+  auto target = is_positive.clone();  // 1 for a matched query, 0 for background
   auto loss_l1 = torch::zeros({}, logits.options());
   auto loss_giou = torch::zeros({}, logits.options());
   if (!query_index.empty()) {
@@ -132,7 +110,19 @@ LossParts SetPredictionLoss(const torch::Tensor& logits, const torch::Tensor& bo
     auto gt = targets.boxes.to(boxes.device()).index_select(0, gi);
     loss_l1 = (pred - gt).abs().sum() / num_gt;
     loss_giou = (1 - ElementwiseGiou(CxcywhToXyxy(pred), CxcywhToXyxy(gt))).sum() / num_gt;
+    if (config.quality_weight > 0.0) {  // IoU-aware class targets, the IoU without gradient
+      torch::NoGradGuard no_grad;
+      auto iou = ElementwiseIou(CxcywhToXyxy(pred.detach()), CxcywhToXyxy(gt)).clamp_min(0);
+      target.index_put_(
+          {qi},
+          (1.0 - config.quality_weight + config.quality_weight * iou).to(target.scalar_type()));
+    }
   }
+  // sigmoid focal loss over every query (quality focal loss for soft targets)
+  auto p = torch::sigmoid(logits);
+  auto ce = torch::binary_cross_entropy_with_logits(logits, target, {}, {}, at::Reduction::None);
+  auto alpha_t = config.focal_alpha * is_positive + (1 - config.focal_alpha) * (1 - is_positive);
+  auto loss_class = (alpha_t * ce * (target - p).abs().pow(config.focal_gamma)).sum() / num_gt;
   LossParts parts;
   parts.total =
       config.cost_class * loss_class + config.cost_l1 * loss_l1 + config.cost_giou * loss_giou;
