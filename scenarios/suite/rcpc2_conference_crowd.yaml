@@ -58,7 +58,7 @@ expectations:
   sort: {MOTA: ">= 0.71", IDF1: ">= 0.70", HOTA: ">= 0.60", IDSW: "<= 41"}  # measured MOTA 0.814, IDF1 0.805, HOTA 0.705, IDSW 27
   bytetrack: {MOTA: ">= 0.78", IDF1: ">= 0.80", HOTA: ">= 0.67", IDSW: "<= 12"}  # measured MOTA 0.881, IDF1 0.905, HOTA 0.770, IDSW 8
   deepsort: {MOTA: ">= 0.81", IDF1: ">= 0.75", HOTA: ">= 0.64", IDSW: "<= 27"}  # measured MOTA 0.910, IDF1 0.858, HOTA 0.748, IDSW 18
-  ldtrack: {MOTA: ">= 0.36", IDF1: ">= 0.43", HOTA: ">= 0.33", IDSW: "<= 48"}  # measured MOTA 0.461, IDF1 0.539, HOTA 0.433, IDSW 32
+  ldtrack: {MOTA: ">= 0.36", IDF1: ">= 0.45", HOTA: ">= 0.34", IDSW: "<= 36"}  # measured MOTA 0.464, IDF1 0.551, HOTA 0.441, IDSW 24
 tiers:
   short:
     frames: 120
@@ -68,4 +68,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.21", IDF1: ">= 0.27", HOTA: ">= 0.28", IDSW: "<= 20"}  # measured MOTA 0.315, IDF1 0.377, HOTA 0.386, IDSW 13
       bytetrack: {MOTA: ">= 0.51", IDF1: ">= 0.66", HOTA: ">= 0.48", IDSW: "<= 3"}  # measured MOTA 0.619, IDF1 0.763, HOTA 0.588, IDSW 0
-      ldtrack: {MOTA: ">= 0.25", IDF1: ">= 0.39", HOTA: ">= 0.34", IDSW: "<= 4"}  # measured MOTA 0.350, IDF1 0.493, HOTA 0.447, IDSW 1
+      ldtrack: {MOTA: ">= 0.30", IDF1: ">= 0.51", HOTA: ">= 0.42", IDSW: "<= 3"}  # measured MOTA 0.407, IDF1 0.613, HOTA 0.523, IDSW 0

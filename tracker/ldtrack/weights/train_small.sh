@@ -1,11 +1,13 @@
 #!/bin/bash
-# Reproduces the committed LDTrack `small` weights' last three stages (MODEL_CARD.md, "Stage 5",
-# "Stage 6" and "Stage 7"): generates the training data (finished parts are skipped), warm-starts
-# from the stage-4 weights in git, adding a stride-8 feature level that the encoder reads without
-# updating (stage 5: STEPS steps, learning rates x0.1 after DROP), continues that run with the
-# learning rates raised again (stage 6: to STEPS6 steps, x0.1 after DROP6), then starts a new run
-# from stage 6's weights with the centre-heatmap loss (stage 7: OUT/stage7/small.pt, 14,000 steps,
-# x0.1 after 11,750; the committed weights).
+# Reproduces the committed LDTrack `small` weights' last four stages (MODEL_CARD.md, "Stage 5",
+# "Stage 6", "Stage 7" and "Stage 9"): generates the training data (finished parts are skipped),
+# warm-starts from the stage-4 weights in git, adding a stride-8 feature level that the encoder
+# reads without updating (stage 5: STEPS steps, learning rates x0.1 after DROP), continues that run
+# with the learning rates raised again (stage 6: to STEPS6 steps, x0.1 after DROP6), starts a new
+# run from stage 6's weights with the centre-heatmap loss (stage 7: OUT/stage7/small.pt, 14,000
+# steps, x0.1 after 11,750), then a short new run from stage 7's weights with IoU-aware class
+# targets (stage 9: OUT/stage9/small.pt, 3,250 steps, x0.1 after 2,500, written with the tuned
+# tracking thresholds; the committed weights). Stage 8 was an experiment that did not pay.
 # Usage: tracker/ldtrack/weights/train_small.sh DATA OUT [STEPS=14000] [DROP=10500]
 #                                               [STEPS6=25000] [DROP6=21500]
 #   DATA: folder for the generated sequences (about 1.5 GB); OUT: run folder (OUT/small.pt ...)
@@ -57,3 +59,14 @@ start7=(--init-from "$out/small.pt")
 OPENBLAS_NUM_THREADS=1 "$ldtrack" train "${args[@]}" --profile small -o "$s7/small.pt" --threads 1 \
   --lr-backbone 1e-4 --log-every 20 --checkpoint-every 250 --seed 7 --high-noise 0.5 \
   --feature-levels 3 --encoded-levels 2 --heatmap-weight 1.0 --steps 14000 --lr-drop 11750 "${start7[@]}"
+# stage 9: a new run from stage 7's weights with the quality focal loss on IoU-aware class targets
+# (--quality-weight 1), another sampling seed, and the thresholds tuned for it on validation seeds
+s9=$out/stage9
+mkdir -p "$s9"
+start9=(--init-from "$s7/small.pt")
+[ -f "$s9/small.ckpt" ] && start9=(--resume "$s9/small.ckpt")
+OPENBLAS_NUM_THREADS=1 "$ldtrack" train "${args[@]}" --profile small -o "$s9/small.pt" --threads 1 \
+  --lr-backbone 1e-4 --log-every 20 --checkpoint-every 250 --seed 9 --high-noise 0.5 \
+  --feature-levels 3 --encoded-levels 2 --heatmap-weight 1.0 --quality-weight 1.0 --steps 3250 \
+  --lr-drop 2500 --inference-boxes 200 --sigma-cls 0.35 --sigma-iou 0.4 --n-reid 5 \
+  --detect-nms-iou 0.5 "${start9[@]}"
