@@ -33,40 +33,36 @@ if [ ! -f "$init/small.pt" ]; then
 fi
 args=()
 for d in "$data"/suite/*/seed-* "$data"/corridor/seed-* "$data"/crowd/*/seed-*; do args+=(--data "$d"); done
-mkdir -p "$out"
-common=(--profile small -o "$out/small.pt" --threads 1 --lr-backbone 1e-4 --log-every 20
-        --checkpoint-every 250 --seed 5 --high-noise 0.5 --feature-levels 3 --encoded-levels 2)
+# the options every stage since 5 shares (one thread, the stride-8 level the encoder reads only)
+shared=(--profile small --threads 1 --lr-backbone 1e-4 --log-every 20 --checkpoint-every 250
+        --high-noise 0.5 --feature-levels 3 --encoded-levels 2)
+# train_run DIR INIT ARGS...: a run writing DIR/small.pt, warm-started from the weights INIT, or
+# continued from DIR/small.ckpt when an interrupted run left one; ARGS are the stage's own options
+train_run() {
+  local dir=$1 init=$2
+  shift 2
+  mkdir -p "$dir"
+  local start=(--init-from "$init")
+  [ -f "$dir/small.ckpt" ] && start=(--resume "$dir/small.ckpt")
+  OPENBLAS_NUM_THREADS=1 "$ldtrack" train "${args[@]}" "${shared[@]}" -o "$dir/small.pt" "$@" "${start[@]}"
+}
 # stage 5 (OUT/.stage5-done marks its end)
 if [ ! -f "$out/.stage5-done" ]; then
-  start=(--init-from "$init/small.pt")
-  [ -f "$out/small.ckpt" ] && start=(--resume "$out/small.ckpt")  # continue an interrupted run
-  OPENBLAS_NUM_THREADS=1 "$ldtrack" train "${args[@]}" "${common[@]}" --steps "$steps" --lr-drop "$drop" \
-    "${start[@]}"
+  train_run "$out" "$init/small.pt" --seed 5 --steps "$steps" --lr-drop "$drop"
   touch "$out/.stage5-done"
 fi
 # stage 6: the same run continued, the learning rates back at 1e-4 until DROP6
 if [ ! -f "$out/.stage6-done" ]; then
-  OPENBLAS_NUM_THREADS=1 "$ldtrack" train "${args[@]}" "${common[@]}" --steps "$steps6" --lr-drop "$drop6" \
-    --lr 1e-4 --resume "$out/small.ckpt"
+  OPENBLAS_NUM_THREADS=1 "$ldtrack" train "${args[@]}" "${shared[@]}" -o "$out/small.pt" --seed 5 \
+    --steps "$steps6" --lr-drop "$drop6" --lr 1e-4 --resume "$out/small.ckpt"
   touch "$out/.stage6-done"
 fi
 # stage 7: a new run warm-started from stage 6's weights, with the auxiliary centre-heatmap loss
 # (a training option, so not a resume) and another sampling seed
 s7=$out/stage7
-mkdir -p "$s7"
-start7=(--init-from "$out/small.pt")
-[ -f "$s7/small.ckpt" ] && start7=(--resume "$s7/small.ckpt")
-OPENBLAS_NUM_THREADS=1 "$ldtrack" train "${args[@]}" --profile small -o "$s7/small.pt" --threads 1 \
-  --lr-backbone 1e-4 --log-every 20 --checkpoint-every 250 --seed 7 --high-noise 0.5 \
-  --feature-levels 3 --encoded-levels 2 --heatmap-weight 1.0 --steps 14000 --lr-drop 11750 "${start7[@]}"
+train_run "$s7" "$out/small.pt" --seed 7 --heatmap-weight 1.0 --steps 14000 --lr-drop 11750
 # stage 9: a new run from stage 7's weights with the quality focal loss on IoU-aware class targets
 # (--quality-weight 1), another sampling seed, and the thresholds tuned for it on validation seeds
-s9=$out/stage9
-mkdir -p "$s9"
-start9=(--init-from "$s7/small.pt")
-[ -f "$s9/small.ckpt" ] && start9=(--resume "$s9/small.ckpt")
-OPENBLAS_NUM_THREADS=1 "$ldtrack" train "${args[@]}" --profile small -o "$s9/small.pt" --threads 1 \
-  --lr-backbone 1e-4 --log-every 20 --checkpoint-every 250 --seed 9 --high-noise 0.5 \
-  --feature-levels 3 --encoded-levels 2 --heatmap-weight 1.0 --quality-weight 1.0 --steps 3250 \
-  --lr-drop 2500 --inference-boxes 200 --sigma-cls 0.35 --sigma-iou 0.4 --n-reid 5 \
-  --detect-nms-iou 0.5 "${start9[@]}"
+train_run "$out/stage9" "$s7/small.pt" --seed 9 --heatmap-weight 1.0 --quality-weight 1.0 \
+  --steps 3250 --lr-drop 2500 --inference-boxes 200 --sigma-cls 0.35 --sigma-iou 0.4 --n-reid 5 \
+  --detect-nms-iou 0.5
