@@ -42,6 +42,7 @@ ldtrack_add_library(ldtrack_tracker
   ldtrack/sfen.cpp
   ldtrack/lfen.cpp
   ldtrack/diffusion.cpp
+  ldtrack/hard_negatives.cpp
   ldtrack/itrn.cpp
   ldtrack/network.cpp
   ldtrack/weights.cpp

@@ -38,6 +38,7 @@ struct TrainArgs {
   double quality_weight = -1.0;
   int extra_positives = -1;
   double extra_positive_iou = -1.0;
+  int hard_negatives = -1;
   bool reset_inference = false;
   std::optional<int> inference_boxes;
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou;
@@ -65,6 +66,7 @@ void RunTrain(const TrainArgs& a) {
   if (a.quality_weight >= 0.0) o.config.train.quality_weight = a.quality_weight;
   if (a.extra_positives >= 0) o.config.train.extra_positives = a.extra_positives;
   if (a.extra_positive_iou >= 0.0) o.config.train.extra_positive_iou = a.extra_positive_iou;
+  if (a.hard_negatives >= 0) o.config.train.hard_negatives = a.hard_negatives;
   o.config.Validate();
   for (const std::string& d : a.data) o.data.emplace_back(d);
   o.synthetic = a.synthetic;
@@ -123,6 +125,11 @@ void AddRecipeOptions(CLI::App* cmd, TrainArgs* args) {
   cmd->add_option("--extra-positive-iou", args->extra_positive_iou,
                   "IoU an extra positive needs with its person (default 0.6)")
       ->check(CLI::Range(0.01, 1.0));
+  cmd->add_option("--hard-negatives", args->hard_negatives,
+                  "hard-negative box queries: up to this many padding slots of each noised box set "
+                  "hold a box over two overlapping people or over part of one (IoU < 0.5 with "
+                  "every person), trained as background (default 0: off)")
+      ->check(CLI::Range(0, 100));
 }
 
 // the inference and tracking values written into MODEL.json

@@ -173,6 +173,10 @@ struct TrainConfig {
   // the T-1 pass keep the one-to-one matching. 0: off
   int extra_positives = 0;
   double extra_positive_iou = 0.6;
+  // hard-negative box queries (not in the paper; hard_negatives.h): up to this many padding slots
+  // of each noised box set hold a box over two overlapping people or over part of one (IoU < 0.5
+  // with every person), so the class head learns to score such boxes low. 0: off
+  int hard_negatives = 0;
   double brightness_jitter = 0.4;  // image scale factor drawn from [1 - j, 1 + j]
   double contrast_jitter = 0.2;
   bool horizontal_flip = true;
@@ -217,6 +221,8 @@ struct TrainConfig {
       "extra box queries labelled per matched ground truth (one-to-many; 0: off)");
     v("extra_positive_iou", &extra_positive_iou, OpenClosed(0, 1),
       "IoU an extra positive's box needs with its ground truth");
+    v("hard_negatives", &hard_negatives, AtLeast(0),
+      "padding slots per noised box set given a box over two people or part of one (0: off)");
     v("brightness_jitter", &brightness_jitter, Closed(0, 1),
       "image scale factor in [1 - j, 1 + j]");
     v("contrast_jitter", &contrast_jitter, Closed(0, 1), "contrast factor in [1 - j, 1 + j]");

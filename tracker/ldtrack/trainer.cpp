@@ -1,5 +1,6 @@
 #include "tracker/ldtrack/trainer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -10,6 +11,7 @@
 #include "tracker/core/box.h"
 #include "tracker/ldtrack/box_ops.h"
 #include "tracker/ldtrack/diffusion.h"
+#include "tracker/ldtrack/hard_negatives.h"
 #include "tracker/ldtrack/weights.h"
 
 namespace ldt::tracker::ldtrack {
@@ -44,6 +46,10 @@ void CheckFinite(const DecoderOutput& out) {
     }
   }
 }
+
+// a hard-negative box overlaps every person by less than this (a detection at IoU < 0.5 is a
+// false positive in MOTA)
+constexpr double kHardNegativeMaxIou = 0.5;
 
 }  // namespace
 
@@ -140,7 +146,14 @@ LossParts Trainer::PairLoss(const TrainingPair& pair, StepLoss* stats) {
   };
   // noised box queries of one frame: pad GT (eq. 7), diffuse in box-signal space (eq. 8)
   auto noised = [&](const FrameTargets& targets, int s) {
-    auto x0 = BoxesToSignal(PadBoxes(targets.boxes, m.num_boxes, rng_), m.signal_scale);
+    torch::Tensor boxes = targets.boxes;
+    const int room = m.num_boxes - static_cast<int>(boxes.size(0));
+    if (c.hard_negatives > 0 && room > 0) {  // hard negatives take padding slots, never GT's
+      boxes = torch::cat(
+          {boxes.to(torch::kCPU).to(torch::kFloat),
+           HardNegativeBoxes(boxes, std::min(c.hard_negatives, room), kHardNegativeMaxIou, rng_)});
+    }
+    auto x0 = BoxesToSignal(PadBoxes(boxes, m.num_boxes, rng_), m.signal_scale);
     auto xs = schedule.QSample(x0, s, SeededNormal(rng_, {m.num_boxes, 4}));
     return SignalToBoxes(xs, m.signal_scale).unsqueeze(0).to(device_);
   };

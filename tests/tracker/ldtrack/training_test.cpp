@@ -155,6 +155,22 @@ TEST(Training, LossFallsOverFiftyStepsOnATinyFixedBatch) {
   EXPECT_LT(last, 0.7 * first) << "first " << first << " last " << last;
 }
 
+TEST(Training, HardNegativesTakePaddingSlotsAndTrainFinite) {
+  LdTrackConfig c = LdTrackConfig::Profile("tiny");
+  c.train.seed = 3;
+  LdTrackConfig with = c;
+  with.train.hard_negatives = 4;
+  Trainer off(c, torch::kCPU), on(with, torch::kCPU), again(c, torch::kCPU);
+  SyntheticPairSource source(c);
+  std::mt19937_64 rng(5);
+  const TrainingPair pair = source.Sample(rng);
+  ASSERT_LT(pair.current.targets.boxes.size(0), c.model.num_boxes);  // padding slots exist
+  const double loss_off = off.Step({pair}).total, loss_on = on.Step({pair}).total;
+  EXPECT_TRUE(std::isfinite(loss_on));
+  EXPECT_NE(loss_on, loss_off);                          // other box queries
+  EXPECT_DOUBLE_EQ(again.Step({pair}).total, loss_off);  // off: the same seed, the same step
+}
+
 TEST(Training, NonFiniteLossStopsWithAClearMessage) {
   LdTrackConfig c = LdTrackConfig::Profile("tiny");
   Trainer trainer(c, torch::kCPU);
