@@ -127,8 +127,8 @@ void AddRecipeOptions(CLI::App* cmd, TrainArgs* args) {
       ->check(CLI::Range(0.01, 1.0));
   cmd->add_option("--hard-negatives", args->hard_negatives,
                   "hard-negative box queries: up to this many padding slots of each noised box set "
-                  "hold a box over two overlapping people or over part of one (IoU < 0.5 with "
-                  "every person), trained as background (default 0: off)")
+                  "hold a box over two people standing close or over part of one (IoU < 0.5 "
+                  "with every person), trained as background (default 0: off)")
       ->check(CLI::Range(0, 100));
 }
 

@@ -174,8 +174,8 @@ struct TrainConfig {
   int extra_positives = 0;
   double extra_positive_iou = 0.6;
   // hard-negative box queries (not in the paper; hard_negatives.h): up to this many padding slots
-  // of each noised box set hold a box over two overlapping people or over part of one (IoU < 0.5
-  // with every person), so the class head learns to score such boxes low. 0: off
+  // of each noised box set hold a box over two people standing close or over part of one (IoU
+  // < 0.5 with every person), so the class head learns to score such boxes low. 0: off
   int hard_negatives = 0;
   double brightness_jitter = 0.4;  // image scale factor drawn from [1 - j, 1 + j]
   double contrast_jitter = 0.2;
