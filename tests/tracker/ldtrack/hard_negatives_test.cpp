@@ -12,7 +12,7 @@ torch::Tensor Boxes(std::vector<float> v) {
   return torch::tensor(v).view({-1, 4});
 }
 
-TEST(HardNegativeBoxes, AreUnionsOfOverlappingPeopleThenFragments) {
+TEST(HardNegativeBoxes, AreUnionsOfPeopleStandingCloseThenFragments) {
   // two people side by side with a gap of a tenth of their width; a third far away
   const auto gt = Boxes({0.30f, 0.5f, 0.2f, 0.6f, 0.52f, 0.5f, 0.2f, 0.6f, 0.9f, 0.2f, 0.1f, 0.2f});
   std::mt19937_64 rng(7);
