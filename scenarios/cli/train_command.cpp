@@ -39,6 +39,7 @@ struct TrainArgs {
   int extra_positives = -1;
   double extra_positive_iou = -1.0;
   int hard_negatives = -1;
+  double focal_alpha = -1.0;
   bool reset_inference = false;
   std::optional<int> inference_boxes;
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou;
@@ -67,6 +68,7 @@ void RunTrain(const TrainArgs& a) {
   if (a.extra_positives >= 0) o.config.train.extra_positives = a.extra_positives;
   if (a.extra_positive_iou >= 0.0) o.config.train.extra_positive_iou = a.extra_positive_iou;
   if (a.hard_negatives >= 0) o.config.train.hard_negatives = a.hard_negatives;
+  if (a.focal_alpha >= 0.0) o.config.train.focal_alpha = a.focal_alpha;
   o.config.Validate();
   for (const std::string& d : a.data) o.data.emplace_back(d);
   o.synthetic = a.synthetic;
@@ -130,6 +132,10 @@ void AddRecipeOptions(CLI::App* cmd, TrainArgs* args) {
                   "hold a box over two people standing close or over part of one (IoU < 0.5 "
                   "with every person), trained as background (default 0: off)")
       ->check(CLI::Range(0, 100));
+  cmd->add_option("--focal-alpha", args->focal_alpha,
+                  "the class loss's weight of positive queries, 1 - alpha for background ones "
+                  "(default 0.25, RetinaNet's; 0.5 weighs both alike)")
+      ->check(CLI::Range(0.0, 1.0));
 }
 
 // the inference and tracking values written into MODEL.json
