@@ -65,6 +65,12 @@ torch::Tensor InverseSigmoid(const torch::Tensor& x, double eps) {
   return torch::log(y / (1.0 - y));
 }
 
+Box CxcywhToBox(const torch::Tensor& cxcywh) {
+  const auto b = cxcywh.to(torch::kCPU).to(torch::kDouble).contiguous();
+  const double* v = b.data_ptr<double>();
+  return Box{v[0] - 0.5 * v[2], v[1] - 0.5 * v[3], v[2], v[3]};
+}
+
 Box NormalisedBoxToPixels(const float* b, int width, int height) {
   const double x1 = std::clamp(b[0] - 0.5 * b[2], 0.0, 1.0) * width;
   const double y1 = std::clamp(b[1] - 0.5 * b[3], 0.0, 1.0) * height;

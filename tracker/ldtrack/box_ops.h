@@ -24,6 +24,9 @@ torch::Tensor ElementwiseIou(const torch::Tensor& a, const torch::Tensor& b);
 /// logit(x) with x clamped to [eps, 1 - eps].
 torch::Tensor InverseSigmoid(const torch::Tensor& x, double eps = 1e-5);
 
+/// One normalised cxcywh box (a tensor of 4 values, any device and float type) -> the same box as
+/// a Box in normalised units (left, top, width, height), unclipped; computed in double.
+Box CxcywhToBox(const torch::Tensor& cxcywh);
 /// One normalised cxcywh box (4 floats) -> a box in pixels of a width x height image, its corners
 /// clipped to the image. Inference turns every decoder output into a track box this way.
 Box NormalisedBoxToPixels(const float* cxcywh, int width, int height);

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "tracker/core/box.h"
+#include "tracker/ldtrack/box_ops.h"
 
 namespace ldt::tracker::ldtrack {
 namespace {
@@ -42,10 +43,7 @@ torch::Tensor HardNegativeBoxes(const torch::Tensor& gt, int count, double max_i
                                 std::mt19937_64& rng) {
   std::vector<Box> people;
   const auto g = gt.to(torch::kCPU).to(torch::kDouble).contiguous().view({-1, 4});
-  for (int64_t i = 0; i < g.size(0); ++i) {
-    const double* v = g[i].data_ptr<double>();
-    people.push_back(Box{v[0] - 0.5 * v[2], v[1] - 0.5 * v[3], v[2], v[3]});
-  }
+  for (int64_t i = 0; i < g.size(0); ++i) people.push_back(CxcywhToBox(g[i]));
   std::vector<Box> chosen;
   if (count > 0 && !people.empty()) {
     std::vector<Box> unions;

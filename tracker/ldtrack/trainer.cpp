@@ -18,12 +18,6 @@ namespace ldt::tracker::ldtrack {
 namespace fs = std::filesystem;
 namespace {
 
-Box ToBox(const torch::Tensor& cxcywh) {
-  auto b = cxcywh.to(torch::kCPU).to(torch::kFloat).contiguous();
-  const float* v = b.data_ptr<float>();
-  return Box{v[0] - 0.5 * v[2], v[1] - 0.5 * v[3], v[2], v[3]};
-}
-
 torch::Tensor StringToTensor(const std::string& s) {
   auto t = torch::empty({static_cast<int64_t>(s.size())}, torch::kUInt8);
   std::memcpy(t.data_ptr<uint8_t>(), s.data(), s.size());
@@ -109,8 +103,8 @@ TrainingTrackQueries Trainer::SelectTrackQueries(const torch::Tensor& boxes,
       unmatched.push_back(static_cast<int64_t>(q));
       continue;
     }
-    const Box pred = ToBox(boxes[q]);
-    const Box gt = ToBox(targets.boxes[match[q]]);
+    const Box pred = CxcywhToBox(boxes[q]);
+    const Box gt = CxcywhToBox(targets.boxes[match[q]]);
     if (IoU(pred, gt) < c.track_min_iou) continue;
     if (u(rng_) < c.track_drop_prob) continue;  // augmentation: drop a true track
     result.rows.push_back(static_cast<int64_t>(q));

@@ -410,6 +410,17 @@ TEST(TrackAugmentation, TrainerDrawsFalseTracksFromUnmatchedQueriesAfterTheTrueO
   EXPECT_NEAR(false_tracks / (3.0 * calls), 0.3, 0.04);
 }
 
+TEST(BoxOps, CxcywhToBoxKeepsNormalisedUnitsUnclipped) {
+  const Box b = CxcywhToBox(torch::tensor({0.95f, 0.5f, 0.3f, 0.2f}));
+  EXPECT_NEAR(b.left, 0.8, 1e-7);
+  EXPECT_NEAR(b.top, 0.4, 1e-7);
+  EXPECT_NEAR(b.Right(), 1.1, 1e-7);  // past the image edge: not clipped
+  EXPECT_NEAR(b.height, 0.2, 1e-7);
+  const Box d = CxcywhToBox(torch::tensor({0.5, 0.5, 0.25, 0.5}, torch::kDouble));
+  EXPECT_DOUBLE_EQ(d.left, 0.375);
+  EXPECT_DOUBLE_EQ(d.Bottom(), 0.75);
+}
+
 // (e) the reference boxes of training's track queries are clipped to the image as at inference
 TEST(TrackAugmentation, TrackReferenceBoxesAreClippedToTheImageAsAtInference) {
   // the shared function: corners clipped to the image, sizes kept >= 1e-4
