@@ -32,6 +32,7 @@ struct TrainArgs {
   int64_t lr_drop = 0;
   int max_gap = 0;
   int feature_levels = 0;
+  int num_boxes = 0;
   int encoded_levels = -1;
   double high_noise = -1.0;
   double heatmap_weight = -1.0;
@@ -61,6 +62,7 @@ void RunTrain(const TrainArgs& a) {
   o.config.train.lr_drop_step = a.lr_drop;
   if (a.max_gap > 0) o.config.train.max_frame_gap = a.max_gap;
   if (a.feature_levels > 0) o.config.model.feature_levels = a.feature_levels;
+  if (a.num_boxes > 0) o.config.model.num_boxes = a.num_boxes;
   if (a.encoded_levels >= 0) o.config.model.encoded_levels = a.encoded_levels;
   if (a.high_noise >= 0.0) o.config.train.high_noise_fraction = a.high_noise;
   if (a.heatmap_weight >= 0.0) o.config.train.heatmap_weight = a.heatmap_weight;
@@ -107,6 +109,11 @@ void AddRecipeOptions(CLI::App* cmd, TrainArgs* args) {
                   "levels the encoder updates, from the coarsest (default 0 = all); e.g. "
                   "--feature-levels 3 --encoded-levels 2 reads stride 8 without encoding it")
       ->check(CLI::Range(0, 3));
+  cmd->add_option("--num-boxes", args->num_boxes,
+                  "N_bx in training: noised box queries per frame, ground truth padded to it "
+                  "(default: the profile's; small 100). Inference uses model.inference_boxes "
+                  "when set; no weight depends on it, so --init-from may change it")
+      ->check(CLI::Range(1, 5000));
   cmd->add_option("--max-gap", args->max_gap, "largest frame gap between T-1 and T (default 3)");
   cmd->add_option("--high-noise", args->high_noise,
                   "share of pairs with diffusion step from the noisiest 20% (default 0: uniform)")
