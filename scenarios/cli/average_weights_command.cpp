@@ -14,8 +14,9 @@ void RegisterAverageWeightsCommand(CLI::App& app) {
       "average-weights",
       "Average LDTrack weights files element-wise (checkpoint averaging, as SWA does with the\n"
       "snapshots of a run at a constant low learning rate). All inputs need the same model "
-      "config;\n"
-      "OUT.pt gets the mean and OUT.json the first input's config (thresholds included).");
+      "config,\n"
+      "except the box-query counts (num_boxes, inference_boxes), which shape no tensor; OUT.pt\n"
+      "gets the mean and OUT.json the first input's config (thresholds included).");
   auto inputs = std::make_shared<std::vector<std::string>>();
   auto output = std::make_shared<std::string>();
   cmd->add_option("WEIGHTS", *inputs, "Two or more weights files (.pt, each with its .json)")

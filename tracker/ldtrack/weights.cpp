@@ -105,12 +105,36 @@ LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Devic
   return model;
 }
 
+namespace {
+
+// the model section of a config without the box-query counts (num_boxes, inference_boxes): no
+// tensor depends on them, so weights trained with other counts average like any others
+nlohmann::json ArchitectureJson(const LdTrackConfig& config) {
+  nlohmann::json model = ToJson(config)["model"];
+  model.erase("num_boxes");
+  model.erase("inference_boxes");
+  return model;
+}
+
+// "hidden_dim 128 vs 256, ..." for the model keys whose values differ between a and b
+std::string DifferingKeys(const nlohmann::json& a, const nlohmann::json& b) {
+  std::string out;
+  for (const auto& item : a.items()) {
+    if (b.contains(item.key()) && b[item.key()] == item.value()) continue;
+    out += (out.empty() ? "" : ", ") + item.key() + " " + item.value().dump() + " vs " +
+           (b.contains(item.key()) ? b[item.key()].dump() : "(absent)");
+  }
+  return out;
+}
+
+}  // namespace
+
 void AverageWeights(const std::vector<std::filesystem::path>& inputs,
                     const std::filesystem::path& output) {
   if (inputs.size() < 2) throw InputError("averaging weights needs at least two files");
   const torch::Device cpu(torch::kCPU);
   LoadedModel first = LoadWeights(inputs.front(), cpu);
-  const nlohmann::json model_json = ToJson(first.config)["model"];
+  const nlohmann::json model_json = ArchitectureJson(first.config);
   torch::NoGradGuard no_grad;
   auto state_tensors = [](LdTrackNet& net) {
     std::vector<torch::Tensor> t;
@@ -125,9 +149,11 @@ void AverageWeights(const std::vector<std::filesystem::path>& inputs,
     total.push_back(t.is_floating_point() ? t.to(torch::kDouble) : t.clone());
   for (size_t i = 1; i < inputs.size(); ++i) {
     LoadedModel next = LoadWeights(inputs[i], cpu);
-    if (ToJson(next.config)["model"] != model_json) {
+    const nlohmann::json next_json = ArchitectureJson(next.config);
+    if (next_json != model_json) {
       throw InputError(inputs[i].string() + ": trained with another model config than " +
-                       inputs.front().string() + "; only weights of one config can be averaged");
+                       inputs.front().string() + " (" + DifferingKeys(model_json, next_json) +
+                       "); only weights of one config can be averaged");
     }
     std::vector<torch::Tensor> t = state_tensors(next.net);
     for (size_t k = 0; k < t.size(); ++k) {

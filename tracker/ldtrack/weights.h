@@ -31,8 +31,10 @@ LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Devic
 
 /// Checkpoint averaging (as in Polyak averaging / SWA): loads every file of `inputs` (all of the
 /// same model config), averages each parameter and buffer element-wise with equal weights and
-/// writes the result to `output` with the first input's config. InputError naming the file when
-/// one is missing or was trained with another model config; fewer than two inputs is an error.
+/// writes the result to `output` with the first input's config. The box-query counts (model
+/// num_boxes, inference_boxes) may differ, as no tensor depends on them. InputError naming the file
+/// (and the differing model keys) when one is missing or was trained with another model config;
+/// fewer than two inputs is an error.
 void AverageWeights(const std::vector<std::filesystem::path>& inputs,
                     const std::filesystem::path& output);
 

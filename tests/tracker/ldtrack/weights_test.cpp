@@ -164,9 +164,23 @@ TEST(LdTrackWeights, AverageIsTheElementwiseMeanOfSameConfigFiles) {
     EXPECT_NE(std::string(e.what()).find("wider.pt: trained with another model config"),
               std::string::npos)
         << e.what();
+    EXPECT_NE(std::string(e.what()).find("hidden_dim"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(dir / "bad.pt"));
   EXPECT_THROW(AverageWeights({dir / "a.pt"}, dir / "one.pt"), InputError);
+  // the box-query counts shape no tensor: another N_bx averages, the first file's config is kept
+  LdTrackConfig more_boxes = c;
+  more_boxes.model.num_boxes = c.model.num_boxes * 2;
+  more_boxes.model.inference_boxes = c.model.num_boxes * 3;
+  SaveWeights(b, more_boxes, dir / "b_more_boxes.pt");
+  AverageWeights({dir / "a.pt", dir / "b_more_boxes.pt"}, dir / "mean_boxes.pt");
+  LoadedModel mean_boxes = LoadWeights(dir / "mean_boxes.pt", torch::kCPU);
+  EXPECT_EQ(mean_boxes.config.model.num_boxes, c.model.num_boxes);
+  EXPECT_EQ(mean_boxes.config.model.inference_boxes, c.model.inference_boxes);
+  for (const auto& item : mean_boxes.net->named_parameters()) {
+    const torch::Tensor expected = (pa[item.key()] + pb[item.key()]) / 2;
+    EXPECT_TRUE(torch::allclose(item.value(), expected, 1e-6, 1e-7)) << item.key();
+  }
   fs::remove_all(dir);
 }
 
