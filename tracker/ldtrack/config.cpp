@@ -36,6 +36,23 @@ void FieldsFromJson(const nlohmann::json& in, Section* section) {
   section->VisitFields(read);
 }
 
+// "PREFIX.NAME: OLD -> NEW" for each field of `now` whose value differs in `stored` (both from
+// FieldsToJson of one section type), skipping the names in `ignored`
+std::vector<std::string> SectionDifferences(const nlohmann::json& stored, const nlohmann::json& now,
+                                            const std::string& prefix,
+                                            const std::vector<std::string>& ignored) {
+  std::vector<std::string> out;
+  for (const auto& item : now.items()) {
+    if (std::find(ignored.begin(), ignored.end(), item.key()) != ignored.end()) continue;
+    const nlohmann::json& old_value = stored.at(item.key());
+    if (old_value != item.value()) {
+      out.push_back(prefix + "." + item.key() + ": " + old_value.dump() + " -> " +
+                    item.value().dump());
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 void LdTrackConfig::Validate() const {
@@ -166,21 +183,13 @@ const std::vector<std::string>& ResumableTrainOptions() {
 }
 
 std::vector<std::string> TrainOptionConflicts(const TrainConfig& stored, const TrainConfig& now) {
-  LdTrackConfig a, b;
-  a.train = stored;
-  b.train = now;
-  const nlohmann::json old_train = ToJson(a)["train"], new_train = ToJson(b)["train"];
-  const auto& resumable = ResumableTrainOptions();
-  std::vector<std::string> conflicts;
-  for (const auto& item : new_train.items()) {
-    if (std::find(resumable.begin(), resumable.end(), item.key()) != resumable.end()) continue;
-    const nlohmann::json& old_value = old_train.at(item.key());
-    if (old_value != item.value()) {
-      conflicts.push_back("train." + item.key() + ": " + old_value.dump() + " -> " +
-                          item.value().dump());
-    }
-  }
-  return conflicts;
+  return SectionDifferences(FieldsToJson(stored), FieldsToJson(now), "train",
+                            ResumableTrainOptions());
+}
+
+std::vector<std::string> ModelConfigDifferences(const ModelConfig& stored, const ModelConfig& now,
+                                                const std::vector<std::string>& ignored) {
+  return SectionDifferences(FieldsToJson(stored), FieldsToJson(now), "model", ignored);
 }
 
 LdTrackConfig WithInferenceSettingsOf(LdTrackConfig to, const LdTrackConfig& from) {

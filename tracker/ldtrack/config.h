@@ -241,6 +241,10 @@ const std::vector<std::string>& ResumableTrainOptions();
 /// The training options that differ between `stored` (a checkpoint's) and `now` and may not change
 /// on resume, one "train.NAME: OLD -> NEW" entry each (values as JSON); empty when they agree.
 std::vector<std::string> TrainOptionConflicts(const TrainConfig& stored, const TrainConfig& now);
+/// The model settings that differ between `stored` and `now`, except the field names in `ignored`,
+/// one "model.NAME: OLD -> NEW" entry each (values as JSON); empty when they agree.
+std::vector<std::string> ModelConfigDifferences(const ModelConfig& stored, const ModelConfig& now,
+                                                const std::vector<std::string>& ignored);
 
 /// Everything LDTrack needs. Validate() throws ldt::InputError naming the bad field.
 struct LdTrackConfig {

@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/text.h"
 #include "tracker/core/box.h"
 #include "tracker/ldtrack/box_ops.h"
 #include "tracker/ldtrack/diffusion.h"
@@ -299,13 +300,13 @@ int64_t Trainer::LoadCheckpoint(const fs::path& path) {
     const LdTrackConfig stored =
         ConfigFromJson(nlohmann::json::parse(TensorToString(config_bytes)));
     // inference_boxes is an inference setting (RunTraining keeps a tuned MODEL.json's)
-    nlohmann::json stored_model = ToJson(stored)["model"], own_model = ToJson(config_)["model"];
-    stored_model.erase("inference_boxes");
-    own_model.erase("inference_boxes");
-    if (stored.model.profile != config_.model.profile || stored_model != own_model) {
+    const std::vector<std::string> model_differences =
+        ModelConfigDifferences(stored.model, config_.model, {"inference_boxes"});
+    if (stored.model.profile != config_.model.profile || !model_differences.empty()) {
+      const std::string list = Join(model_differences, "; ");
       throw InputError(path.string() + ": checkpoint was written for profile '" +
                        stored.model.profile + "' with another model config, not '" +
-                       config_.model.profile + "'");
+                       config_.model.profile + "'" + (list.empty() ? "" : " (" + list + ")"));
     }
     const std::vector<std::string> conflicts = TrainOptionConflicts(stored.train, config_.train);
     if (!conflicts.empty()) {

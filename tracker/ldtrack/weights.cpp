@@ -7,6 +7,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/text.h"
 
 namespace ldt::tracker::ldtrack {
 
@@ -105,36 +106,11 @@ LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Devic
   return model;
 }
 
-namespace {
-
-// the model section of a config without the box-query counts (num_boxes, inference_boxes): no
-// tensor depends on them, so weights trained with other counts average like any others
-nlohmann::json ArchitectureJson(const LdTrackConfig& config) {
-  nlohmann::json model = ToJson(config)["model"];
-  model.erase("num_boxes");
-  model.erase("inference_boxes");
-  return model;
-}
-
-// "hidden_dim 128 vs 256, ..." for the model keys whose values differ between a and b
-std::string DifferingKeys(const nlohmann::json& a, const nlohmann::json& b) {
-  std::string out;
-  for (const auto& item : a.items()) {
-    if (b.contains(item.key()) && b[item.key()] == item.value()) continue;
-    out += (out.empty() ? "" : ", ") + item.key() + " " + item.value().dump() + " vs " +
-           (b.contains(item.key()) ? b[item.key()].dump() : "(absent)");
-  }
-  return out;
-}
-
-}  // namespace
-
 void AverageWeights(const std::vector<std::filesystem::path>& inputs,
                     const std::filesystem::path& output) {
   if (inputs.size() < 2) throw InputError("averaging weights needs at least two files");
   const torch::Device cpu(torch::kCPU);
   LoadedModel first = LoadWeights(inputs.front(), cpu);
-  const nlohmann::json model_json = ArchitectureJson(first.config);
   torch::NoGradGuard no_grad;
   auto state_tensors = [](LdTrackNet& net) {
     std::vector<torch::Tensor> t;
@@ -149,10 +125,12 @@ void AverageWeights(const std::vector<std::filesystem::path>& inputs,
     total.push_back(t.is_floating_point() ? t.to(torch::kDouble) : t.clone());
   for (size_t i = 1; i < inputs.size(); ++i) {
     LoadedModel next = LoadWeights(inputs[i], cpu);
-    const nlohmann::json next_json = ArchitectureJson(next.config);
-    if (next_json != model_json) {
+    // the box-query counts shape no tensor, so they may differ
+    const std::vector<std::string> differences = ModelConfigDifferences(
+        first.config.model, next.config.model, {"num_boxes", "inference_boxes"});
+    if (!differences.empty()) {
       throw InputError(inputs[i].string() + ": trained with another model config than " +
-                       inputs.front().string() + " (" + DifferingKeys(model_json, next_json) +
+                       inputs.front().string() + " (" + Join(differences, "; ") +
                        "); only weights of one config can be averaged");
     }
     std::vector<torch::Tensor> t = state_tensors(next.net);
