@@ -223,6 +223,18 @@ TEST(Training, CheckpointRestoresModelOptimiserStepAndGenerator) {
               std::string::npos)
         << e.what();
   }
+  // the same profile with another model field is refused, naming the field and both values
+  LdTrackConfig wider = c;
+  wider.model.ffn_dim = c.model.ffn_dim * 2;
+  Trainer w(wider, torch::kCPU);
+  try {
+    w.LoadCheckpoint(dir / "a.ckpt");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string expected = "model.ffn_dim: " + std::to_string(c.model.ffn_dim) + " -> " +
+                                 std::to_string(wider.model.ffn_dim);
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
   fs::remove_all(dir);
 }
 
