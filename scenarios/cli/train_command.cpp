@@ -33,6 +33,7 @@ struct TrainArgs {
   int max_gap = 0;
   int feature_levels = 0;
   int num_boxes = 0;
+  int decoder_layers = 0;
   int encoded_levels = -1;
   double high_noise = -1.0;
   double heatmap_weight = -1.0;
@@ -63,6 +64,7 @@ void RunTrain(const TrainArgs& a) {
   if (a.max_gap > 0) o.config.train.max_frame_gap = a.max_gap;
   if (a.feature_levels > 0) o.config.model.feature_levels = a.feature_levels;
   if (a.num_boxes > 0) o.config.model.num_boxes = a.num_boxes;
+  if (a.decoder_layers > 0) o.config.model.decoder_layers = a.decoder_layers;
   if (a.encoded_levels >= 0) o.config.model.encoded_levels = a.encoded_levels;
   if (a.high_noise >= 0.0) o.config.train.high_noise_fraction = a.high_noise;
   if (a.heatmap_weight >= 0.0) o.config.train.heatmap_weight = a.heatmap_weight;
@@ -114,6 +116,11 @@ void AddRecipeOptions(CLI::App* cmd, TrainArgs* args) {
                   "(default: the profile's; small 100). Inference uses model.inference_boxes "
                   "when set; no weight depends on it, so --init-from may change it")
       ->check(CLI::Range(1, 5000));
+  cmd->add_option("--decoder-layers", args->decoder_layers,
+                  "ITRN decoder layers, each with its class and box head (default: the "
+                  "profile's; small 3, paper 6). With --init-from a model with fewer layers, "
+                  "each added layer starts as a copy of its last one")
+      ->check(CLI::Range(1, 24));
   cmd->add_option("--max-gap", args->max_gap, "largest frame gap between T-1 and T (default 3)");
   cmd->add_option("--high-noise", args->high_noise,
                   "share of pairs with diffusion step from the noisiest 20% (default 0: uniform)")

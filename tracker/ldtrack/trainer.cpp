@@ -393,6 +393,22 @@ bool CopyShiftedLevels(const std::string& name, const std::map<std::string, torc
   return true;
 }
 
+// The source tensor name for target tensor `name` when the source has `source_layers` decoder
+// layers: a decoder layer, class head or box head past the source's last one reads the last one
+// (the heads refine the boxes layer by layer, so a copy continues the refinement); other names
+// are unchanged.
+std::string SourceDecoderName(const std::string& name, int source_layers) {
+  for (const std::string prefix : {"itrn.layers.", "itrn.class_heads.", "itrn.box_heads."}) {
+    if (name.rfind(prefix, 0) != 0) continue;
+    const size_t dot = name.find('.', prefix.size());
+    if (dot == std::string::npos) return name;
+    const int layer = std::stoi(name.substr(prefix.size(), dot - prefix.size()));
+    if (layer < source_layers) return name;
+    return prefix + std::to_string(source_layers - 1) + name.substr(dot);
+  }
+  return name;
+}
+
 }  // namespace
 
 std::pair<int, int> Trainer::InitFrom(const fs::path& weights) {
@@ -403,8 +419,10 @@ std::pair<int, int> Trainer::InitFrom(const fs::path& weights) {
   const int shift = config_.model.feature_levels - source.config.model.feature_levels;
   int copied = 0, total = 0;
   torch::NoGradGuard no_grad;
-  auto take = [&](const std::string& name, torch::Tensor& target) {
+  const int source_layers = source.config.model.decoder_layers;
+  auto take = [&](const std::string& target_name, torch::Tensor& target) {
     ++total;
+    const std::string name = SourceDecoderName(target_name, source_layers);
     const auto it = from.find(name);
     const bool same = it != from.end() && it->second.sizes().equals(target.sizes());
     if (shift > 0 && (name.rfind("sfen.input_proj", 0) == 0 || !same)) {

@@ -81,7 +81,9 @@ class Trainer {
   /// and shape match, leaves the rest as initialised. From a source with fewer feature levels
   /// (e.g. 2 -> 3, adding stride 8) its levels go to the coarsest slots of the level-shaped
   /// tensors (input projections, level embedding, deformable offsets and attention weights) and
-  /// the new finest level starts fresh with a small attention share. Returns {copied, total}.
+  /// the new finest level starts fresh with a small attention share. From a source with fewer
+  /// decoder layers, each added layer (with its class and box head) starts as a copy of the
+  /// source's last one. Returns {copied, total}.
   std::pair<int, int> InitFrom(const std::filesystem::path& weights);
 
   /// Picks the track queries from the T-1 decoder output `boxes` [N_bx, 4] and its matching

@@ -629,5 +629,48 @@ TEST(Training, WarmStartAddsAFinerFeatureLevelAndKeepsTheCoarseOnes) {
   fs::remove_all(dir);
 }
 
+TEST(Training, WarmStartAddsDecoderLayersAsCopiesOfTheLastOne) {
+  const fs::path dir = TempDir("layers");
+  LdTrackConfig two = LdTrackConfig::Profile("tiny");
+  ASSERT_EQ(two.model.decoder_layers, 2);
+  torch::manual_seed(4);
+  LdTrackNet source(two.model);
+  SaveWeights(source, two, dir / "two.pt");
+  LdTrackConfig four = two;
+  four.model.decoder_layers = 4;
+  Trainer trainer(four, torch::Device(torch::kCPU));
+  const auto [copied, total] = trainer.InitFrom(dir / "two.pt");
+  EXPECT_EQ(copied, total);
+  std::map<std::string, torch::Tensor> src, dst;
+  for (const auto& item : source->named_parameters()) src[item.key()] = item.value();
+  for (const auto& item : trainer.Net()->named_parameters()) dst[item.key()] = item.value();
+  int checked = 0;
+  for (const auto& [name, value] : dst) {
+    SCOPED_TRACE(name);
+    std::string from = name;
+    for (const std::string prefix : {"itrn.layers.", "itrn.class_heads.", "itrn.box_heads."}) {
+      if (name.rfind(prefix, 0) != 0) continue;
+      const size_t dot = name.find('.', prefix.size());
+      const int layer = std::stoi(name.substr(prefix.size(), dot - prefix.size()));
+      if (layer >= 2) {
+        from = prefix + "1" + name.substr(dot);
+        ++checked;
+      }
+    }
+    ASSERT_TRUE(src.count(from));
+    EXPECT_TRUE(value.equal(src[from]));
+  }
+  EXPECT_GT(checked, 20);  // both added layers, each with its class and box head
+  // fewer layers than the source: the first ones are copied, the source's last one is dropped
+  LdTrackConfig one = two;
+  one.model.decoder_layers = 1;
+  Trainer shallow(one, torch::Device(torch::kCPU));
+  const auto [copied_one, total_one] = shallow.InitFrom(dir / "two.pt");
+  EXPECT_EQ(copied_one, total_one);
+  EXPECT_TRUE(shallow.Net()->named_parameters()["itrn.box_heads.0.4.weight"].equal(
+      src["itrn.box_heads.0.4.weight"]));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace ldt::tracker::ldtrack
