@@ -54,7 +54,7 @@ expectations:
   sort: {MOTA: ">= 0.56", IDF1: ">= 0.58", HOTA: ">= 0.47", IDSW: "<= 51"}  # measured MOTA 0.663, IDF1 0.680, HOTA 0.572, IDSW 34
   bytetrack: {MOTA: ">= 0.63", IDF1: ">= 0.70", HOTA: ">= 0.52", IDSW: "<= 24"}  # measured MOTA 0.731, IDF1 0.806, HOTA 0.628, IDSW 16
   deepsort: {MOTA: ">= 0.66", IDF1: ">= 0.68", HOTA: ">= 0.53", IDSW: "<= 30"}  # measured MOTA 0.770, IDF1 0.782, HOTA 0.634, IDSW 20
-  ldtrack: {MOTA: ">= 0.12", IDF1: ">= 0.22", HOTA: ">= 0.16", IDSW: "<= 9"}  # measured MOTA 0.223, IDF1 0.325, HOTA 0.269, IDSW 6
+  ldtrack: {MOTA: ">= 0.08", IDF1: ">= 0.21", HOTA: ">= 0.17", IDSW: "<= 8"}  # measured MOTA 0.188, IDF1 0.317, HOTA 0.273, IDSW 5
 tiers:
   short:
     frames: 120
@@ -64,4 +64,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.20", IDF1: ">= 0.28", HOTA: ">= 0.30", IDSW: "<= 50"}  # measured MOTA 0.308, IDF1 0.382, HOTA 0.403, IDSW 33
       bytetrack: {MOTA: ">= 0.36", IDF1: ">= 0.49", HOTA: ">= 0.39", IDSW: "<= 8"}  # measured MOTA 0.461, IDF1 0.598, HOTA 0.499, IDSW 5
-      ldtrack: {MOTA: ">= -0.01", IDF1: ">= 0.11", HOTA: ">= 0.15", IDSW: "<= 5"}  # measured MOTA 0.100, IDF1 0.211, HOTA 0.250, IDSW 2
+      ldtrack: {MOTA: ">= -0.03", IDF1: ">= 0.10", HOTA: ">= 0.15", IDSW: "<= 6"}  # measured MOTA 0.079, IDF1 0.208, HOTA 0.258, IDSW 3

@@ -1,13 +1,16 @@
 #!/bin/bash
-# Reproduces the committed LDTrack `small` weights' last four stages (MODEL_CARD.md, "Stage 5",
-# "Stage 6", "Stage 7" and "Stage 9"): generates the training data (finished parts are skipped),
-# warm-starts from the stage-4 weights in git, adding a stride-8 feature level that the encoder
-# reads without updating (stage 5: STEPS steps, learning rates x0.1 after DROP), continues that run
-# with the learning rates raised again (stage 6: to STEPS6 steps, x0.1 after DROP6), starts a new
-# run from stage 6's weights with the centre-heatmap loss (stage 7: OUT/stage7/small.pt, 14,000
-# steps, x0.1 after 11,750), then a short new run from stage 7's weights with IoU-aware class
+# Reproduces the committed LDTrack `small` weights' last five stages (MODEL_CARD.md, "Stage 5",
+# "Stage 6", "Stage 7", "Stage 9" and "Stage 10"): generates the training data (finished parts are
+# skipped), warm-starts from the stage-4 weights in git, adding a stride-8 feature level that the
+# encoder reads without updating (stage 5: STEPS steps, learning rates x0.1 after DROP), continues
+# that run with the learning rates raised again (stage 6: to STEPS6 steps, x0.1 after DROP6), starts
+# a new run from stage 6's weights with the centre-heatmap loss (stage 7: OUT/stage7/small.pt,
+# 14,000 steps, x0.1 after 11,750), then a short new run from stage 7's weights with IoU-aware class
 # targets (stage 9: OUT/stage9/small.pt, 3,250 steps, x0.1 after 2,500, written with the tuned
-# tracking thresholds; the committed weights). Stage 8 was an experiment that did not pay.
+# tracking thresholds), then stage 10: stage 9's recipe continued for 2,000 steps with another
+# sampling seed (OUT/stage10/run/small.pt, x0.1 after 1,500) and the element-wise mean of stage 9
+# and that continuation (OUT/stage10/small.pt: the committed weights). Stage 8 was an experiment
+# that did not pay.
 # Usage: tracker/ldtrack/weights/train_small.sh DATA OUT [STEPS=14000] [DROP=10500]
 #                                               [STEPS6=25000] [DROP6=21500]
 #   DATA: folder for the generated sequences (about 1.5 GB); OUT: run folder (OUT/small.pt ...)
@@ -66,3 +69,10 @@ train_run "$s7" "$out/small.pt" --seed 7 --heatmap-weight 1.0 --steps 14000 --lr
 train_run "$out/stage9" "$s7/small.pt" --seed 9 --heatmap-weight 1.0 --quality-weight 1.0 \
   --steps 3250 --lr-drop 2500 --inference-boxes 200 --sigma-cls 0.35 --sigma-iou 0.4 --n-reid 5 \
   --detect-nms-iou 0.5
+# stage 10: stage 9's recipe continued from its weights for 2,000 steps with another sampling seed,
+# then the element-wise mean of stage 9 and the continuation (a two-point weight soup)
+train_run "$out/stage10/run" "$out/stage9/small.pt" --seed 10 --heatmap-weight 1.0 \
+  --quality-weight 1.0 --steps 2000 --lr-drop 1500 --inference-boxes 200 --sigma-cls 0.35 \
+  --sigma-iou 0.4 --n-reid 5 --detect-nms-iou 0.5
+"$ldtrack" average-weights "$out/stage9/small.pt" "$out/stage10/run/small.pt" \
+  -o "$out/stage10/small.pt"
