@@ -644,22 +644,24 @@ TEST(Training, WarmStartAddsDecoderLayersAsCopiesOfTheLastOne) {
   std::map<std::string, torch::Tensor> src, dst;
   for (const auto& item : source->named_parameters()) src[item.key()] = item.value();
   for (const auto& item : trainer.Net()->named_parameters()) dst[item.key()] = item.value();
+  // the source's tensors keep their names; each of the last layer's (layer 1: decoder layer,
+  // class head, box head) reappears in added layers 2 and 3
   int checked = 0;
-  for (const auto& [name, value] : dst) {
+  for (const auto& [name, value] : src) {
     SCOPED_TRACE(name);
-    std::string from = name;
+    ASSERT_TRUE(dst.count(name));
+    EXPECT_TRUE(dst[name].equal(value));
     for (const std::string prefix : {"itrn.layers.", "itrn.class_heads.", "itrn.box_heads."}) {
-      if (name.rfind(prefix, 0) != 0) continue;
-      const size_t dot = name.find('.', prefix.size());
-      const int layer = std::stoi(name.substr(prefix.size(), dot - prefix.size()));
-      if (layer >= 2) {
-        from = prefix + "1" + name.substr(dot);
+      if (name.rfind(prefix + "1.", 0) != 0) continue;
+      const std::string rest = name.substr(prefix.size() + 1);
+      for (const std::string added : {"2", "3"}) {
+        ASSERT_TRUE(dst.count(prefix + added + rest));
+        EXPECT_TRUE(dst[prefix + added + rest].equal(value));
         ++checked;
       }
     }
-    ASSERT_TRUE(src.count(from));
-    EXPECT_TRUE(value.equal(src[from]));
   }
+  EXPECT_EQ(dst.size(), src.size() + checked);  // every other tensor is one of the source's
   EXPECT_GT(checked, 20);  // both added layers, each with its class and box head
   // fewer layers than the source: the first ones are copied, the source's last one is dropped
   LdTrackConfig one = two;

@@ -66,13 +66,12 @@ s7=$out/stage7
 train_run "$s7" "$out/small.pt" --seed 7 --heatmap-weight 1.0 --steps 14000 --lr-drop 11750
 # stage 9: a new run from stage 7's weights with the quality focal loss on IoU-aware class targets
 # (--quality-weight 1), another sampling seed, and the thresholds tuned for it on validation seeds
-train_run "$out/stage9" "$s7/small.pt" --seed 9 --heatmap-weight 1.0 --quality-weight 1.0 \
-  --steps 3250 --lr-drop 2500 --inference-boxes 200 --sigma-cls 0.35 --sigma-iou 0.4 --n-reid 5 \
-  --detect-nms-iou 0.5
+stage9_recipe=(--heatmap-weight 1.0 --quality-weight 1.0 --inference-boxes 200 --sigma-cls 0.35
+               --sigma-iou 0.4 --n-reid 5 --detect-nms-iou 0.5)
+train_run "$out/stage9" "$s7/small.pt" "${stage9_recipe[@]}" --seed 9 --steps 3250 --lr-drop 2500
 # stage 10: stage 9's recipe continued from its weights for 2,000 steps with another sampling seed,
 # then the element-wise mean of stage 9 and the continuation (a two-point weight soup)
-train_run "$out/stage10/run" "$out/stage9/small.pt" --seed 10 --heatmap-weight 1.0 \
-  --quality-weight 1.0 --steps 2000 --lr-drop 1500 --inference-boxes 200 --sigma-cls 0.35 \
-  --sigma-iou 0.4 --n-reid 5 --detect-nms-iou 0.5
+train_run "$out/stage10/run" "$out/stage9/small.pt" "${stage9_recipe[@]}" --seed 10 --steps 2000 \
+  --lr-drop 1500
 "$ldtrack" average-weights "$out/stage9/small.pt" "$out/stage10/run/small.pt" \
   -o "$out/stage10/small.pt"
