@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "common/atomic_file.h"
@@ -302,21 +303,20 @@ int64_t Trainer::LoadCheckpoint(const fs::path& path) {
     // inference_boxes is an inference setting (RunTraining keeps a tuned MODEL.json's)
     const std::vector<std::string> model_differences =
         ModelConfigDifferences(stored.model, config_.model, {"inference_boxes"});
-    if (stored.model.profile != config_.model.profile || !model_differences.empty()) {
-      const std::string list = Join(model_differences, "; ");
+    if (stored.model.profile != config_.model.profile) {
       throw InputError(path.string() + ": checkpoint was written for profile '" +
-                       stored.model.profile + "' with another model config, not '" +
-                       config_.model.profile + "'" + (list.empty() ? "" : " (" + list + ")"));
+                       stored.model.profile + "', not '" + config_.model.profile + "'");
+    }
+    if (!model_differences.empty()) {
+      throw InputError(path.string() + ": checkpoint was written with another model config " +
+                       "(checkpoint -> now): " + Join(model_differences, "; ") +
+                       "; to change the model, start a new run with --init-from the weights");
     }
     const std::vector<std::string> conflicts = TrainOptionConflicts(stored.train, config_.train);
     if (!conflicts.empty()) {
-      std::string list;
-      for (const std::string& c : conflicts) list += (list.empty() ? "" : "; ") + c;
-      std::string resumable;
-      for (const std::string& n : ResumableTrainOptions())
-        resumable += (resumable.empty() ? "" : ", ") + n;
       throw InputError(path.string() + ": checkpoint was trained with other training options " +
-                       "(checkpoint -> now): " + list + ". Only " + resumable +
+                       "(checkpoint -> now): " + Join(conflicts, "; ") + ". Only " +
+                       Join(ResumableTrainOptions(), ", ") +
                        " may change on resume; to change the others, start a new run with "
                        "--init-from the weights");
     }
@@ -343,6 +343,25 @@ int64_t Trainer::LoadCheckpoint(const fs::path& path) {
 
 namespace {
 
+// A parameter name of the form PREFIX<K>.rest (e.g. "itrn.layers.2.ffn1.weight" with prefix
+// "itrn.layers."): the index K and the rest from the dot on; `With(j)` names index j instead.
+struct IndexedName {
+  std::string prefix;
+  int index = 0;
+  std::string rest;
+  std::string With(int j) const { return prefix + std::to_string(j) + rest; }
+};
+
+// Splits `name` when it starts with `prefix` followed by a decimal index and a dot.
+std::optional<IndexedName> SplitIndexedName(const std::string& name, const std::string& prefix) {
+  if (name.rfind(prefix, 0) != 0) return std::nullopt;
+  const size_t dot = name.find('.', prefix.size());
+  if (dot == std::string::npos || dot == prefix.size()) return std::nullopt;
+  const std::string digits = name.substr(prefix.size(), dot - prefix.size());
+  if (digits.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  return IndexedName{prefix, std::stoi(digits), name.substr(dot)};
+}
+
 // The source tensor for target tensor `name` when the source has `shift` fewer feature levels
 // (levels finest first, so source level l is target level l + shift): the level-indexed tensors
 // get the source's levels copied into the coarsest slots and keep their fresh values in the new
@@ -353,12 +372,10 @@ bool CopyShiftedLevels(const std::string& name, const std::map<std::string, torc
     return name.size() >= suffix.size() &&
            name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
-  const std::string proj = "sfen.input_proj";
-  if (name.rfind(proj, 0) == 0) {  // sfen.input_projK.rest -> sfen.input_proj(K - shift).rest
-    const size_t dot = name.find('.', proj.size());
-    const int level = std::stoi(name.substr(proj.size(), dot - proj.size()));
-    if (level < shift) return false;
-    const auto it = from.find(proj + std::to_string(level - shift) + name.substr(dot));
+  // sfen.input_projK.rest -> sfen.input_proj(K - shift).rest
+  if (const auto proj = SplitIndexedName(name, "sfen.input_proj")) {
+    if (proj->index < shift) return false;
+    const auto it = from.find(proj->With(proj->index - shift));
     if (it == from.end() || !it->second.sizes().equals(dst.sizes())) return false;
     dst.copy_(it->second);
     return true;
@@ -399,12 +416,9 @@ bool CopyShiftedLevels(const std::string& name, const std::map<std::string, torc
 // are unchanged.
 std::string SourceDecoderName(const std::string& name, int source_layers) {
   for (const std::string prefix : {"itrn.layers.", "itrn.class_heads.", "itrn.box_heads."}) {
-    if (name.rfind(prefix, 0) != 0) continue;
-    const size_t dot = name.find('.', prefix.size());
-    if (dot == std::string::npos) return name;
-    const int layer = std::stoi(name.substr(prefix.size(), dot - prefix.size()));
-    if (layer < source_layers) return name;
-    return prefix + std::to_string(source_layers - 1) + name.substr(dot);
+    if (const auto layer = SplitIndexedName(name, prefix)) {
+      return layer->index < source_layers ? name : layer->With(source_layers - 1);
+    }
   }
   return name;
 }

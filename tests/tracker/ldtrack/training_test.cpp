@@ -234,6 +234,10 @@ TEST(Training, CheckpointRestoresModelOptimiserStepAndGenerator) {
     const std::string expected = "model.ffn_dim: " + std::to_string(c.model.ffn_dim) + " -> " +
                                  std::to_string(wider.model.ffn_dim);
     EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    // the profile is the same, so the message is about the config, not the profile
+    EXPECT_NE(std::string(e.what()).find("written with another model config"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(std::string(e.what()).find("for profile"), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
 }
