@@ -39,6 +39,7 @@ ldtrack_add_library(ldtrack_tracker
   ldtrack/image_input.cpp
   ldtrack/backbone.cpp
   ldtrack/deformable_attention.cpp
+  ldtrack/deformable_sampling_cpu.cpp
   ldtrack/sfen.cpp
   ldtrack/lfen.cpp
   ldtrack/diffusion.cpp

@@ -1,5 +1,6 @@
 #include "tracker/ldtrack/backbone.h"
 
+#include <limits>
 #include <string>
 
 namespace ldt::tracker::ldtrack {
@@ -15,6 +16,26 @@ torch::nn::Conv2d Conv(int in, int out, int kernel, int stride) {
 }
 
 }  // namespace
+
+torch::Tensor MaxPool3x3Stride2(const torch::Tensor& x) {
+  if (torch::GradMode::is_enabled()) return torch::max_pool2d(x, 3, 2, 1);
+  const auto padded =
+      torch::constant_pad_nd(x, {1, 1, 1, 1}, -std::numeric_limits<float>::infinity());
+  const int64_t out_h = (x.size(2) - 1) / 2 + 1, out_w = (x.size(3) - 1) / 2 + 1;
+  torch::Tensor out;
+  for (int64_t dy = 0; dy < 3; ++dy) {
+    for (int64_t dx = 0; dx < 3; ++dx) {
+      const auto window = padded.slice(2, dy, dy + 2 * (out_h - 1) + 1, 2)
+                              .slice(3, dx, dx + 2 * (out_w - 1) + 1, 2);
+      if (out.defined()) {
+        torch::maximum_out(out, out, window);
+      } else {
+        out = window.contiguous();
+      }
+    }
+  }
+  return out;
+}
 
 BasicBlockImpl::BasicBlockImpl(int in_channels, int out_channels, int stride) {
   conv1_ = register_module("conv1", Conv(in_channels, out_channels, 3, stride));
@@ -56,7 +77,7 @@ ResNet18Impl::ResNet18Impl(const std::vector<int>& widths, int levels)
 
 std::vector<torch::Tensor> ResNet18Impl::forward(const torch::Tensor& image) {
   auto x = torch::relu(stem_norm_(stem_conv_(image)));
-  x = torch::max_pool2d(x, 3, 2, 1);
+  x = MaxPool3x3Stride2(x);
   std::vector<torch::Tensor> maps;
   for (int s = 0; s < 4; ++s) {
     x = stages_[s]->forward(x);

@@ -8,6 +8,12 @@
 
 namespace ldt::tracker::ldtrack {
 
+/// The stem's 3x3 / stride 2 / padding 1 max pooling, [B, C, H, W] -> [B, C, ceil(H / 2),
+/// ceil(W / 2)]. Without gradients it is the maximum of nine strided views (the same values as
+/// torch::max_pool2d, about a third of its time on the CPU: no index bookkeeping); with gradients
+/// it is torch::max_pool2d.
+torch::Tensor MaxPool3x3Stride2(const torch::Tensor& x);
+
 /// One basic residual block: two 3x3 convolutions, identity or 1x1 projection shortcut.
 class BasicBlockImpl : public torch::nn::Module {
  public:

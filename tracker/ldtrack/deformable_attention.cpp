@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "tracker/ldtrack/deformable_sampling_cpu.h"
 
 namespace ldt::tracker::ldtrack {
 
@@ -95,6 +96,12 @@ torch::Tensor DeformableAttentionImpl::forward(const torch::Tensor& query,
   auto weights =
       torch::softmax(attention_weights(query).view({batch, queries, heads_, levels_ * points_}), -1)
           .view({batch, queries, heads_, levels_, points_});
+  // inference on the CPU takes the fused loop (the same sum, the locations never stored, a
+  // fraction of the time); training keeps the differentiable grid_sample path
+  if (!torch::GradMode::is_enabled() && value.device().is_cpu() &&
+      value.scalar_type() == torch::kFloat && reference.scalar_type() == torch::kFloat) {
+    return output_proj(DeformableAttentionSampleCpu(value, shapes, reference, offsets, weights));
+  }
   torch::Tensor locations;
   if (reference.size(-1) == 2) {
     std::vector<float> norm;

@@ -1,7 +1,8 @@
 #pragma once
 // Multi-scale deformable attention (Zhu et al. 2021, Deformable DETR) in plain LibTorch: each query
 // samples n_points locations per head and level around its reference point with bilinear
-// grid_sample and sums them with softmax weights. Runs on the CPU without custom kernels.
+// grid_sample and sums them with softmax weights. Without gradients on the CPU the module takes
+// the fused loop of deformable_sampling_cpu.h instead (the same sum, a fraction of the time).
 #include <torch/torch.h>
 
 #include <cstdint>

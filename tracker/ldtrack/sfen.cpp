@@ -1,5 +1,6 @@
 #include "tracker/ldtrack/sfen.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -60,18 +61,39 @@ SfenImpl::SfenImpl(const ModelConfig& c) : dim_(c.hidden_dim), encoded_levels_(c
   for (int i = 0; i < c.encoder_layers; ++i) layers_->push_back(EncoderLayer(c));
 }
 
+std::pair<std::vector<torch::Tensor>, torch::Tensor> SfenImpl::ShapeConstants(
+    const std::vector<LevelShape>& shapes) {
+  std::lock_guard<std::mutex> lock(constants_mutex_);
+  const auto same = [](const LevelShape& a, const LevelShape& b) {
+    return a.height == b.height && a.width == b.width;
+  };
+  if (!token_reference_.defined() ||
+      !std::equal(shapes.begin(), shapes.end(), constants_shapes_.begin(), constants_shapes_.end(),
+                  same)) {
+    torch::NoGradGuard no_grad;
+    sine_.clear();
+    for (const LevelShape& s : shapes) {
+      sine_.push_back(SinePositionalEncoding(s.height, s.width, dim_));
+    }
+    token_reference_ = TokenReferencePoints(shapes);
+    constants_shapes_ = shapes;
+  }
+  return {sine_, token_reference_};
+}
+
 Memory SfenImpl::forward(const torch::Tensor& image) {
   const std::vector<torch::Tensor> maps = backbone(image);
   Memory memory;
   std::vector<torch::Tensor> tokens, positions;
   for (size_t l = 0; l < maps.size(); ++l) {
     auto projected = input_proj_[l]->forward(maps[l]);  // [B, D, H, W]
-    const int64_t h = projected.size(2), w = projected.size(3);
-    memory.shapes.push_back({h, w});
+    memory.shapes.push_back({projected.size(2), projected.size(3)});
     tokens.push_back(projected.flatten(2).transpose(1, 2));
-    positions.push_back((SinePositionalEncoding(h, w, dim_).to(image.device()) +
-                         level_embed_[static_cast<int64_t>(l)])
-                            .unsqueeze(0));
+  }
+  const auto [sine, token_reference] = ShapeConstants(memory.shapes);
+  for (size_t l = 0; l < maps.size(); ++l) {
+    positions.push_back(
+        (sine[l].to(image.device()) + level_embed_[static_cast<int64_t>(l)]).unsqueeze(0));
   }
   // the finest levels beyond encoded_levels are values only: [fixed ; encoded]
   const size_t fixed_levels =
@@ -84,7 +106,7 @@ Memory SfenImpl::forward(const torch::Tensor& image) {
   auto x = split(tokens, true);
   const torch::Tensor fixed = split(tokens, false);
   auto pos = split(positions, true);
-  auto reference = TokenReferencePoints(memory.shapes).to(image.device());
+  auto reference = token_reference.to(image.device());
   if (fixed.defined()) reference = reference.narrow(0, fixed.size(1), x.size(1));
   reference = reference.unsqueeze(0).expand({x.size(0), x.size(1), 2});
   for (const auto& layer : *layers_) {

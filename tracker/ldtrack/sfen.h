@@ -4,6 +4,8 @@
 // level embedding) and refined by a deformable-attention transformer encoder.
 #include <torch/torch.h>
 
+#include <mutex>
+#include <utility>
 #include <vector>
 
 #include "tracker/ldtrack/backbone.h"
@@ -49,11 +51,21 @@ class SfenImpl : public torch::nn::Module {
   ResNet18 backbone{nullptr};
 
  private:
+  /// The constant parts of a frame's encoding for these level shapes: each level's sine encoding
+  /// [H_l * W_l, D] and every token's reference point [S, 2], computed on the first frame of
+  /// each shape (~5 ms a frame otherwise) and reused; safe to call from several threads.
+  std::pair<std::vector<torch::Tensor>, torch::Tensor> ShapeConstants(
+      const std::vector<LevelShape>& shapes);
+
   std::vector<torch::nn::Sequential> input_proj_;
   torch::Tensor level_embed_;  // [L, D]
   torch::nn::ModuleList layers_{nullptr};
   int dim_;
   int encoded_levels_;  // 0 = all
+  std::mutex constants_mutex_;
+  std::vector<LevelShape> constants_shapes_;  // the shapes the cached constants belong to
+  std::vector<torch::Tensor> sine_;           // per level [H_l * W_l, D]
+  torch::Tensor token_reference_;             // [S, 2]
 };
 TORCH_MODULE(Sfen);
 

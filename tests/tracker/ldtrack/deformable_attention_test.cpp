@@ -3,6 +3,7 @@
 #include <torch/torch.h>
 
 #include "tracker/ldtrack/deformable_attention.h"
+#include "tracker/ldtrack/deformable_sampling_cpu.h"
 
 namespace ldt::tracker::ldtrack {
 namespace {
@@ -74,6 +75,70 @@ TEST(DeformableAttention, ModuleShapesForPointAndBoxReferences) {
             (std::vector<int64_t>{1, 6, 16}));
   EXPECT_EQ(attn(query, torch::rand({1, 6, 4}), input, shapes).sizes(),
             (std::vector<int64_t>{1, 6, 16}));
+}
+
+// The fused inference loop against the grid_sample reference, with points inside, on the edges
+// and outside of three levels, two batch items and the model's head layout (8 x 16).
+TEST(DeformableAttention, FusedCpuCoreEqualsTheGridSampleCore) {
+  torch::manual_seed(5);
+  const std::vector<LevelShape> shapes{{6, 8}, {3, 4}, {2, 2}};
+  const int64_t batch = 2, tokens = 48 + 12 + 4, heads = 8, dh = 16, queries = 7, points = 4;
+  auto value = torch::randn({batch, tokens, heads, dh});
+  auto loc = torch::rand({batch, queries, heads, 3, points, 2}) * 1.6 - 0.3;  // [-0.3, 1.3)
+  auto weights = torch::softmax(torch::randn({batch, queries, heads, 3 * points}), -1)
+                     .view({batch, queries, heads, 3, points});
+  auto reference = DeformableAttentionCore(value, shapes, loc, weights);
+  auto fused = DeformableAttentionCoreCpu(value, shapes, loc, weights);
+  ASSERT_EQ(fused.sizes(), reference.sizes());
+  EXPECT_TRUE(torch::allclose(fused, reference, 1e-5, 1e-6))
+      << "max difference " << (fused - reference).abs().max().item<float>();
+  // a non-contiguous view of the same values gives the same result
+  auto strided = value.transpose(0, 1).contiguous().transpose(0, 1);
+  EXPECT_TRUE(torch::allclose(DeformableAttentionCoreCpu(strided, shapes, loc, weights), fused));
+}
+
+TEST(DeformableAttention, FusedCpuCoreGivesZeroForNonFiniteAndFarPoints) {
+  torch::manual_seed(6);
+  auto value = torch::randn({1, 4, 1, 3});  // one 2x2 level
+  auto loc = torch::tensor({0.25f, 0.25f, NAN, 0.5f, 1e30f, -1e30f, INFINITY, 0.5f})
+                 .view({1, 1, 1, 1, 4, 2});
+  auto weights = torch::full({1, 1, 1, 1, 4}, 0.25f);
+  auto out = DeformableAttentionCoreCpu(value, {{2, 2}}, loc, weights);
+  EXPECT_TRUE(torch::allclose(out[0][0], 0.25 * value[0][0][0], 1e-5, 1e-6));
+}
+
+TEST(DeformableAttention, FusedCpuCoreRefusesMismatchedShapes) {
+  auto value = torch::randn({1, 5, 1, 2});
+  auto loc = torch::rand({1, 1, 1, 1, 1, 2});
+  auto weights = torch::ones({1, 1, 1, 1, 1});
+  EXPECT_ANY_THROW(DeformableAttentionCoreCpu(value, {{2, 2}}, loc, weights));  // 4 of 5 tokens
+  EXPECT_ANY_THROW(DeformableAttentionCoreCpu(value, {{2, 2}, {1, 1}}, loc, weights));  // levels
+  EXPECT_ANY_THROW(DeformableAttentionCoreCpu(value.to(torch::kDouble), {{2, 2}, {1, 1}},
+                                              loc.to(torch::kDouble), weights));
+}
+
+// The module takes the fused loop without gradients and grid_sample with them: same output.
+TEST(DeformableAttention, ModuleGivesTheSameOutputWithAndWithoutGradients) {
+  torch::manual_seed(7);
+  DeformableAttention attn(32, 2, 8, 4);
+  {
+    torch::NoGradGuard no_grad;  // non-zero offsets and weights, as after training
+    for (auto& p : attn->parameters()) p.add_(torch::randn_like(p) * 0.1);
+  }
+  auto input = torch::randn({1, 20 + 6, 32});  // 4x5 and 2x3
+  auto query = torch::randn({1, 9, 32});
+  const std::vector<LevelShape> shapes{{4, 5}, {2, 3}};
+  for (const auto& reference : {torch::rand({1, 9, 2}), torch::rand({1, 9, 4}) * 0.5 + 0.2}) {
+    auto with_grad = attn(query, reference, input, shapes);
+    ASSERT_TRUE(with_grad.requires_grad());
+    torch::Tensor without;
+    {
+      torch::NoGradGuard no_grad;
+      without = attn(query, reference, input, shapes);
+    }
+    EXPECT_TRUE(torch::allclose(with_grad.detach(), without, 1e-5, 1e-5))
+        << "max difference " << (with_grad.detach() - without).abs().max().item<float>();
+  }
 }
 
 }  // namespace

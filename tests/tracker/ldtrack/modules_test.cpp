@@ -144,6 +144,17 @@ TEST(LdTrackModules, BackboneReturnsTheLastStagesAtStrides8To32) {
   EXPECT_EQ(maps[2].sizes(), (std::vector<int64_t>{1, 32, 2, 3}));
 }
 
+TEST(LdTrackModules, StemMaxPoolWithoutGradientsEqualsTorchMaxPool) {
+  torch::manual_seed(0);
+  for (const auto& size : {std::vector<int64_t>{1, 3, 8, 10}, std::vector<int64_t>{2, 4, 7, 9}}) {
+    auto x = torch::randn(size) - 1.0;  // negative values: the padding must not win
+    const auto expected = torch::max_pool2d(x, 3, 2, 1);
+    torch::NoGradGuard no_grad;
+    const auto pooled = MaxPool3x3Stride2(x);
+    EXPECT_TRUE(pooled.equal(expected)) << "size " << x.sizes();
+  }
+}
+
 TEST(LdTrackModules, SfenFlattensFeatureMapsIntoTokens) {
   torch::manual_seed(0);
   const ModelConfig c = LdTrackConfig::Profile("tiny").model;  // 64 x 48, levels 2
@@ -156,6 +167,26 @@ TEST(LdTrackModules, SfenFlattensFeatureMapsIntoTokens) {
   EXPECT_EQ(m.shapes[1].width, 2);
   EXPECT_EQ(m.tokens.sizes(), (std::vector<int64_t>{1, 12 + 4, c.hidden_dim}));
   EXPECT_EQ(SinePositionalEncoding(3, 4, 32).sizes(), (std::vector<int64_t>{12, 32}));
+}
+
+// SFEN keeps the sine encodings and reference points of the last level shapes: a second image
+// size replaces them, and the output equals that of a module that only ever saw that size.
+TEST(LdTrackModules, SfenEncodesEachImageSizeAsAFreshModuleWould) {
+  torch::manual_seed(0);
+  const ModelConfig c = LdTrackConfig::Profile("tiny").model;
+  Sfen seen_both(c), fresh(c);
+  {
+    torch::NoGradGuard no_grad;
+    auto from = seen_both->parameters();
+    auto to = fresh->parameters();
+    for (size_t i = 0; i < from.size(); ++i) to[i].copy_(from[i]);
+  }
+  const auto small = torch::randn({1, 3, 48, 64}), large = torch::randn({1, 3, 96, 128});
+  const Memory first = seen_both(small);
+  const Memory second = seen_both(large);
+  EXPECT_NE(first.tokens.size(1), second.tokens.size(1));
+  EXPECT_TRUE(torch::allclose(second.tokens, fresh(large).tokens));
+  EXPECT_TRUE(torch::allclose(seen_both(small).tokens, first.tokens));  // back to the first size
 }
 
 TEST(LdTrackModules, FineLevelsBeyondEncodedLevelsAreReadButNotUpdated) {
