@@ -45,7 +45,6 @@ template <typename LocationFn>
 torch::Tensor SampleAndSum(const torch::Tensor& value_in, const std::vector<LevelShape>& shapes,
                            int64_t queries, int64_t levels, int64_t points,
                            const torch::Tensor& weights_in, LocationFn location) {
-  LDT_CHECK(value_in.dim() == 4, "value needs 4 dimensions, got " << value_in.dim());
   const torch::Tensor value = value_in.contiguous();
   const torch::Tensor weights = weights_in.contiguous();
   const int64_t batch = value.size(0), tokens = value.size(1), heads = value.size(2),
@@ -93,8 +92,10 @@ torch::Tensor SampleAndSum(const torch::Tensor& value_in, const std::vector<Leve
   return out;
 }
 
-void CheckFloatCpu(std::initializer_list<const torch::Tensor*> tensors) {
-  for (const torch::Tensor* t : tensors) {
+// Both entry points' common checks: float CPU tensors, and value [B, S, M, Dh].
+void CheckFloatCpu(const torch::Tensor& value, std::initializer_list<const torch::Tensor*> others) {
+  LDT_CHECK(value.dim() == 4, "value needs 4 dimensions, got " << value.dim());
+  for (const torch::Tensor* t : others) {
     LDT_CHECK(t->device().is_cpu() && t->scalar_type() == torch::kFloat,
               "the fused sampling core takes float CPU tensors");
   }
@@ -106,7 +107,7 @@ torch::Tensor DeformableAttentionCoreCpu(const torch::Tensor& value,
                                          const std::vector<LevelShape>& shapes,
                                          const torch::Tensor& locations_in,
                                          const torch::Tensor& weights) {
-  CheckFloatCpu({&value, &locations_in, &weights});
+  CheckFloatCpu(value, {&value, &locations_in, &weights});
   LDT_CHECK(locations_in.dim() == 6 && locations_in.size(0) == value.size(0) &&
                 locations_in.size(2) == value.size(2) && locations_in.size(5) == 2,
             "locations " << locations_in.sizes() << " for value " << value.sizes());
@@ -126,7 +127,7 @@ torch::Tensor DeformableAttentionSampleCpu(const torch::Tensor& value,
                                            const torch::Tensor& reference_in,
                                            const torch::Tensor& offsets_in,
                                            const torch::Tensor& weights) {
-  CheckFloatCpu({&value, &reference_in, &offsets_in, &weights});
+  CheckFloatCpu(value, {&value, &reference_in, &offsets_in, &weights});
   LDT_CHECK(offsets_in.dim() == 6 && offsets_in.size(0) == value.size(0) &&
                 offsets_in.size(2) == value.size(2) && offsets_in.size(5) == 2,
             "offsets " << offsets_in.sizes() << " for value " << value.sizes());
@@ -136,8 +137,6 @@ torch::Tensor DeformableAttentionSampleCpu(const torch::Tensor& value,
   LDT_CHECK(reference_in.dim() == 3 && reference_in.size(0) == value.size(0) &&
                 reference_in.size(1) == queries && (ref_dim == 2 || ref_dim == 4),
             "reference " << reference_in.sizes() << " for " << queries << " queries");
-  LDT_CHECK(levels == static_cast<int64_t>(shapes.size()),
-            "levels " << levels << ", shapes " << shapes.size());
   const torch::Tensor reference = reference_in.contiguous();
   const torch::Tensor offsets = offsets_in.contiguous();
   const float* ref = reference.data_ptr<float>();

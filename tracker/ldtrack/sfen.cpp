@@ -90,11 +90,6 @@ Memory SfenImpl::forward(const torch::Tensor& image) {
     memory.shapes.push_back({projected.size(2), projected.size(3)});
     tokens.push_back(projected.flatten(2).transpose(1, 2));
   }
-  const auto [sine, token_reference] = ShapeConstants(memory.shapes);
-  for (size_t l = 0; l < maps.size(); ++l) {
-    positions.push_back(
-        (sine[l].to(image.device()) + level_embed_[static_cast<int64_t>(l)]).unsqueeze(0));
-  }
   // the finest levels beyond encoded_levels are values only: [fixed ; encoded]
   const size_t fixed_levels =
       encoded_levels_ > 0 ? maps.size() - static_cast<size_t>(encoded_levels_) : 0;
@@ -105,7 +100,13 @@ Memory SfenImpl::forward(const torch::Tensor& image) {
   };
   auto x = split(tokens, true);
   const torch::Tensor fixed = split(tokens, false);
-  auto pos = split(positions, true);
+  // positions only for the encoded levels (the queries); the fixed ones are values only
+  const auto [sine, token_reference] = ShapeConstants(memory.shapes);
+  for (size_t l = fixed_levels; l < maps.size(); ++l) {
+    positions.push_back(
+        (sine[l].to(image.device()) + level_embed_[static_cast<int64_t>(l)]).unsqueeze(0));
+  }
+  auto pos = torch::cat(positions, 1);
   auto reference = token_reference.to(image.device());
   if (fixed.defined()) reference = reference.narrow(0, fixed.size(1), x.size(1));
   reference = reference.unsqueeze(0).expand({x.size(0), x.size(1), 2});
