@@ -42,6 +42,8 @@ struct TrainArgs {
   double extra_positive_iou = -1.0;
   int hard_negatives = -1;
   double focal_alpha = -1.0;
+  double crop_prob = -1.0;
+  double crop_min_scale = -1.0;
   bool reset_inference = false;
   std::optional<int> inference_boxes;
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou;
@@ -73,6 +75,8 @@ void RunTrain(const TrainArgs& a) {
   if (a.extra_positive_iou >= 0.0) o.config.train.extra_positive_iou = a.extra_positive_iou;
   if (a.hard_negatives >= 0) o.config.train.hard_negatives = a.hard_negatives;
   if (a.focal_alpha >= 0.0) o.config.train.focal_alpha = a.focal_alpha;
+  if (a.crop_prob >= 0.0) o.config.train.crop_prob = a.crop_prob;
+  if (a.crop_min_scale >= 0.0) o.config.train.crop_min_scale = a.crop_min_scale;
   o.config.Validate();
   for (const std::string& d : a.data) o.data.emplace_back(d);
   o.synthetic = a.synthetic;
@@ -150,6 +154,15 @@ void AddRecipeOptions(CLI::App* cmd, TrainArgs* args) {
                   "the class loss's weight of positive queries, 1 - alpha for background ones "
                   "(default 0.25, RetinaNet's; 0.5 weighs both alike)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--crop-prob", args->crop_prob,
+                  "zoom-in crop augmentation: this share of the frame pairs is cut to one window "
+                  "(the same for both frames, aspect kept) before resizing to the input "
+                  "(default 0: off)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--crop-min-scale", args->crop_min_scale,
+                  "the crop window's smallest side, as a fraction of the frame's; each window's "
+                  "is drawn from [this, 1] (default 0.6)")
+      ->check(CLI::Range(0.05, 1.0));
 }
 
 // the inference and tracking values written into MODEL.json

@@ -52,10 +52,13 @@ BasicBlockImpl::BasicBlockImpl(int in_channels, int out_channels, int stride) {
 }
 
 torch::Tensor BasicBlockImpl::forward(const torch::Tensor& x) {
-  auto y = torch::relu(norm1_(conv1_(x)));
+  // In place: neither GroupNorm's nor the sum's backward needs the tensor that is overwritten,
+  // and ReLU's needs only its result, so training's gradients are unchanged and no map is
+  // allocated twice.
+  auto y = norm1_(conv1_(x)).relu_();
   y = norm2_(conv2_(y));
-  auto shortcut = shortcut_conv_ ? shortcut_norm_(shortcut_conv_(x)) : x;
-  return torch::relu(y + shortcut);
+  y.add_(shortcut_conv_ ? shortcut_norm_(shortcut_conv_(x)) : x);
+  return y.relu_();
 }
 
 ResNet18Impl::ResNet18Impl(const std::vector<int>& widths, int levels)
@@ -76,7 +79,7 @@ ResNet18Impl::ResNet18Impl(const std::vector<int>& widths, int levels)
 }
 
 std::vector<torch::Tensor> ResNet18Impl::forward(const torch::Tensor& image) {
-  auto x = torch::relu(stem_norm_(stem_conv_(image)));
+  auto x = stem_norm_(stem_conv_(image)).relu_();
   x = MaxPool3x3Stride2(x);
   std::vector<torch::Tensor> maps;
   for (int s = 0; s < 4; ++s) {

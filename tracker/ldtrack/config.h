@@ -180,6 +180,12 @@ struct TrainConfig {
   double brightness_jitter = 0.4;  // image scale factor drawn from [1 - j, 1 + j]
   double contrast_jitter = 0.2;
   bool horizontal_flip = true;
+  // zoom-in crop augmentation (not in the paper; DETR's random crop, aspect kept): this share of
+  // the pairs is cut to one window, the same for both frames, whose sides are a fraction of the
+  // frame's drawn from [crop_min_scale, 1], placed uniformly, then resized to the input as usual;
+  // a person cut by the window keeps visibility x the share of its box inside it. 0: off
+  double crop_prob = 0.0;
+  double crop_min_scale = 0.6;
   int log_every = 10;
   int checkpoint_every = 200;
   uint64_t seed = 1;
@@ -227,6 +233,9 @@ struct TrainConfig {
       "image scale factor in [1 - j, 1 + j]");
     v("contrast_jitter", &contrast_jitter, Closed(0, 1), "contrast factor in [1 - j, 1 + j]");
     v("horizontal_flip", &horizontal_flip, AnyValue(), "flip pairs horizontally at random");
+    v("crop_prob", &crop_prob, Closed(0, 1), "share of pairs cut to a zoom-in window (0: off)");
+    v("crop_min_scale", &crop_min_scale, OpenClosed(0, 1),
+      "smallest side of the crop window, as a fraction of the frame's");
     v("log_every", &log_every, AtLeast(1), "steps between loss rows");
     v("checkpoint_every", &checkpoint_every, AtLeast(1), "steps between checkpoints");
     v("seed", &seed, AnyValue(), "seed of weights, sampling and noise");

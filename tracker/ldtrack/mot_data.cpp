@@ -1,7 +1,9 @@
 #include "tracker/ldtrack/mot_data.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -83,6 +85,28 @@ TrainingFrame MakeTrainingFrame(const cv::Mat& bgr, const std::vector<GtPerson>&
   return frame;
 }
 
+std::pair<cv::Mat, std::vector<GtPerson>> CropToWindow(const cv::Mat& bgr,
+                                                       const std::vector<GtPerson>& people,
+                                                       const CropWindow& window) {
+  const int w = std::clamp(static_cast<int>(std::lround(window.scale * bgr.cols)), 2, bgr.cols);
+  const int h = std::clamp(static_cast<int>(std::lround(window.scale * bgr.rows)), 2, bgr.rows);
+  const int x0 = std::clamp(static_cast<int>(std::lround(window.left * bgr.cols)), 0, bgr.cols - w);
+  const int y0 = std::clamp(static_cast<int>(std::lround(window.top * bgr.rows)), 0, bgr.rows - h);
+  std::vector<GtPerson> moved;
+  moved.reserve(people.size());
+  for (const GtPerson& p : people) {
+    GtPerson q = p;
+    q.box.left -= x0;
+    q.box.top -= y0;
+    const double iw = std::max(0.0, std::min(q.box.Right(), double(w)) - std::max(q.box.left, 0.0));
+    const double ih = std::max(0.0, std::min(q.box.Bottom(), double(h)) - std::max(q.box.top, 0.0));
+    const double area = p.box.width * p.box.height;
+    q.visibility *= area > 0.0 ? iw * ih / area : 0.0;
+    moved.push_back(q);
+  }
+  return {bgr(cv::Rect(x0, y0, w, h)), std::move(moved)};
+}
+
 MotPairSource::MotPairSource(std::vector<MotSequence> sequences, const LdTrackConfig& config)
     : sequences_(std::move(sequences)), config_(config) {
   LDT_CHECK(!sequences_.empty(), "no sequences");
@@ -105,14 +129,23 @@ TrainingPair MotPairSource::Sample(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> bright(1.0 - c.brightness_jitter,
                                                 1.0 + c.brightness_jitter);
   std::uniform_real_distribution<double> contrast(1.0 - c.contrast_jitter, 1.0 + c.contrast_jitter);
+  std::optional<CropWindow> crop;
+  if (c.crop_prob > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng) < c.crop_prob) {
+    const double scale = std::uniform_real_distribution<double>(c.crop_min_scale, 1.0)(rng);
+    std::uniform_real_distribution<double> place(0.0, 1.0 - scale);
+    const double left = place(rng);
+    crop = CropWindow{left, place(rng), scale};
+  }
   auto load = [&](int f) {
     cv::Mat img = cv::imread(seq.ImagePath(f).string(), cv::IMREAD_COLOR);
     if (img.empty()) throw InputError(seq.ImagePath(f).string() + ": cannot read image");
     auto it = seq.frames.find(f);
     static const std::vector<GtPerson> kNone;
+    const std::vector<GtPerson>& people = it == seq.frames.end() ? kNone : it->second;
     const double b = bright(rng), ct = contrast(rng);
-    return MakeTrainingFrame(img, it == seq.frames.end() ? kNone : it->second, config_, flip, b,
-                             ct);
+    if (!crop) return MakeTrainingFrame(img, people, config_, flip, b, ct);
+    auto [window, moved] = CropToWindow(img, people, *crop);
+    return MakeTrainingFrame(window, moved, config_, flip, b, ct);
   };
   TrainingPair pair;
   pair.previous = load(frame - gap);

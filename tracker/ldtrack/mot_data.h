@@ -66,7 +66,9 @@ class PairSource {
 };
 
 /// Pairs from MOTChallenge sequences: a sequence by length, a gap in [min_gap, max_gap], frame T;
-/// a shared horizontal flip and independent brightness/contrast jitter per frame.
+/// a shared horizontal flip, a shared zoom-in crop for train.crop_prob of the pairs (none drawn
+/// when it is 0, so runs without it draw the same numbers as before it existed), and independent
+/// brightness/contrast jitter per frame.
 class MotPairSource : public PairSource {
  public:
   MotPairSource(std::vector<MotSequence> sequences, const LdTrackConfig& config);
@@ -89,6 +91,18 @@ class SyntheticPairSource : public PairSource {
  private:
   LdTrackConfig config_;
 };
+
+/// A crop window in fractions of the frame: left, top and the side scale (width and height alike).
+struct CropWindow {
+  double left = 0.0, top = 0.0, scale = 1.0;
+};
+
+/// The part of `bgr` inside `window` (px rounded to whole pixels, at least 2 x 2) and `people`
+/// moved into it; a person's visibility is multiplied by the share of its box inside the window
+/// (0 when outside). The image is a view of `bgr`, not a copy.
+std::pair<cv::Mat, std::vector<GtPerson>> CropToWindow(const cv::Mat& bgr,
+                                                       const std::vector<GtPerson>& people,
+                                                       const CropWindow& window);
 
 /// BGR image + px people -> TrainingFrame at the profile's input size (flip: mirror x).
 TrainingFrame MakeTrainingFrame(const cv::Mat& bgr, const std::vector<GtPerson>& people,

@@ -87,15 +87,18 @@ TEST(LdTrackConfig, JsonRecordsEveryTrainingOption) {
   t.brightness_jitter = 0.3;
   t.contrast_jitter = 0.1;
   t.horizontal_flip = false;
+  t.crop_prob = 0.25;
+  t.crop_min_scale = 0.5;
   t.log_every = 5;
   t.checkpoint_every = 20;
   t.seed = 12345678901234ull;
   const nlohmann::json j = ToJson(c);
-  EXPECT_EQ(j["train"].size(), 32u) << j["train"].dump();
+  EXPECT_EQ(j["train"].size(), 34u) << j["train"].dump();
   for (const char* key :
        {"contrast_jitter", "horizontal_flip", "cost_class", "cost_l1", "cost_giou", "focal_alpha",
         "focal_gamma", "aux_loss", "heatmap_weight", "quality_weight", "extra_positives",
-        "extra_positive_iou", "hard_negatives", "log_every", "checkpoint_every"}) {
+        "extra_positive_iou", "hard_negatives", "crop_prob", "crop_min_scale", "log_every",
+        "checkpoint_every"}) {
     EXPECT_TRUE(j["train"].contains(key)) << key;
   }
   const LdTrackConfig back = ConfigFromJson(j);
@@ -107,6 +110,8 @@ TEST(LdTrackConfig, JsonRecordsEveryTrainingOption) {
   EXPECT_EQ(back.train.extra_positives, 2);
   EXPECT_DOUBLE_EQ(back.train.extra_positive_iou, 0.7);
   EXPECT_EQ(back.train.hard_negatives, 6);
+  EXPECT_DOUBLE_EQ(back.train.crop_prob, 0.25);
+  EXPECT_DOUBLE_EQ(back.train.crop_min_scale, 0.5);
   EXPECT_EQ(back.train.seed, 12345678901234ull);
 }
 

@@ -311,6 +311,30 @@ TEST(MotData, ReadsGeneratedSequencesAndSamplesPairs) {
   EXPECT_TRUE(
       MakeTrainingFrame(cv::Mat(120, 160, CV_8UC3), seqs[0].frames.at(3), c, false, 1.0, 1.0)
           .targets.ids.empty());
+  // a zoom-in crop: the same size of input, boxes inside the unit square, and not the uncropped
+  // targets; when crop_prob is 0 the window's scale is never drawn (the old random stream)
+  LdTrackConfig cropped = c;
+  cropped.train.crop_prob = 1.0;
+  cropped.train.crop_min_scale = 0.5;
+  MotPairSource crop_source(seqs, cropped), plain_source(seqs, c);
+  LdTrackConfig off = c;
+  off.train.crop_min_scale = 0.3;
+  MotPairSource off_source(seqs, off);
+  std::mt19937_64 rng_a(5), rng_b(5), rng_c(5);
+  int differ = 0;
+  for (int i = 0; i < 10; ++i) {
+    TrainingPair a = crop_source.Sample(rng_a), b = plain_source.Sample(rng_b);
+    TrainingPair o = off_source.Sample(rng_c);
+    EXPECT_EQ(a.current.image.sizes(), b.current.image.sizes());
+    EXPECT_TRUE(torch::equal(o.current.image, b.current.image));
+    EXPECT_TRUE(torch::equal(o.current.targets.boxes, b.current.targets.boxes));
+    if (a.current.targets.boxes.numel() > 0) {
+      EXPECT_GE(a.current.targets.boxes.min().item<float>(), 0.0f);
+      EXPECT_LE(a.current.targets.boxes.max().item<float>(), 1.0f);
+    }
+    if (!torch::equal(a.current.targets.boxes, b.current.targets.boxes)) ++differ;
+  }
+  EXPECT_GT(differ, 0);
   try {
     FindMotSequences({dir / "seq-a" / "img1"});
     FAIL() << "expected InputError";
@@ -319,6 +343,31 @@ TEST(MotData, ReadsGeneratedSequencesAndSamplesPairs) {
               std::string::npos);
   }
   fs::remove_all(dir);
+}
+
+TEST(Training, CropToWindowMovesPeopleAndScalesVisibility) {
+  cv::Mat img(120, 160, CV_8UC3, cv::Scalar(0, 0, 0));
+  img.at<cv::Vec3b>(65, 45) = cv::Vec3b(1, 2, 3);
+  const std::vector<GtPerson> people = {
+      {1, Box{30, 50, 40, 40}, 1.0}, {2, Box{0, 0, 10, 10}, 1.0}, {3, Box{50, 70, 20, 20}, 0.5}};
+  // left 0.25 and top 0.5 of the frame, sides halved: x 40-120, y 60-120
+  auto [window, moved] = CropToWindow(img, people, CropWindow{0.25, 0.5, 0.5});
+  EXPECT_EQ(window.cols, 80);
+  EXPECT_EQ(window.rows, 60);
+  EXPECT_EQ(window.at<cv::Vec3b>(5, 5), cv::Vec3b(1, 2, 3));
+  ASSERT_EQ(moved.size(), 3u);
+  EXPECT_DOUBLE_EQ(moved[0].box.left, -10.0);
+  EXPECT_DOUBLE_EQ(moved[0].box.top, -10.0);
+  EXPECT_DOUBLE_EQ(moved[0].visibility, 30.0 * 30.0 / (40.0 * 40.0));  // the part inside
+  EXPECT_DOUBLE_EQ(moved[1].visibility, 0.0);                          // outside the window
+  EXPECT_DOUBLE_EQ(moved[2].visibility, 0.5);                          // wholly inside
+  // a window that would reach past the frame is moved inside it: x 80-160, y 60-120
+  img.at<cv::Vec3b>(65, 85) = cv::Vec3b(7, 8, 9);
+  auto [edge, edge_people] = CropToWindow(img, people, CropWindow{0.9, 0.9, 0.5});
+  EXPECT_EQ(edge.cols, 80);
+  EXPECT_EQ(edge.rows, 60);
+  EXPECT_EQ(edge.at<cv::Vec3b>(5, 5), cv::Vec3b(7, 8, 9));
+  EXPECT_DOUBLE_EQ(edge_people[2].box.left, -30.0);
 }
 
 TEST(Training, RunTrainingWritesWeightsLogsAndResumes) {
