@@ -1,0 +1,74 @@
+#!/bin/bash
+# LDTrack's validation protocol (how the model card chose every stage): `ldtrack tune` over the 11
+# validation scenarios (rcpc1-3, iod, isrt, the crossing, furniture, the lighting step, ktp still,
+# similar clothing, the default corridor), front camera, 90 frames, on seeds that are in no
+# scenario's train_seeds or test_seeds list (3, 4, 5; 6 and 8 are free as well; 7 is the README's
+# main job), combined over the scenarios per seed, then averaged over the seeds.
+# Usage: scenarios/suite/validate_ldtrack.sh OUT [SEED...]     (seeds default: 3 4 5)
+#   OUT/s<SEED>/          the `ldtrack tune` output of that seed (tune.md, tune.csv, ...)
+#   OUT/validation.md     per grid point: MOTA per seed, the seed means of MOTA, IDF1 and HOTA,
+#                         the sums of FP, FN and IDSW
+# A seed whose tune.csv exists is kept (delete it, or use a new OUT, to redo), so an interrupted
+# run resumes where it stopped.
+# Environment:
+#   LDTRACK_WEIGHTS  other LDTrack weights (default: the committed ones)
+#   LDTRACK_BIN      the binary (default build/ldtrack)
+#   GRID             tune grid arguments (default: the weights' own sigma_cls and sigma_iou, one
+#                    point), e.g. GRID="--grid sigma_cls=0.3,0.35,0.4 --grid sigma_iou=0.4"
+#   FRAMES           frames per scenario (default 90)
+# One seed takes about 4 minutes on one core of a 2-core machine at one grid point.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+ldtrack=${LDTRACK_BIN:-$here/../../build/ldtrack}
+out=${1:?usage: $0 OUT [SEED...]}
+shift
+seeds=("$@")
+[ ${#seeds[@]} -gt 0 ] || seeds=(3 4 5)
+weights_file=${LDTRACK_WEIGHTS:-$here/../../tracker/ldtrack/weights/small.pt}
+json=${weights_file%.pt}.json
+[ -f "$weights_file" ] || { echo "$0: $weights_file: no such weights file" >&2; exit 2; }
+[ -f "$json" ] || { echo "$0: $json: no such file (the weights' config)" >&2; exit 2; }
+if [ -n "${GRID:-}" ]; then
+  read -r -a grid <<< "$GRID"
+else
+  read -r cls iou < <(python3 -c 'import json,sys; t=json.load(open(sys.argv[1]))["tracking"]
+print(t["sigma_cls"], t["sigma_iou"])' "$json")
+  grid=(--grid "sigma_cls=$cls" --grid "sigma_iou=$iou")
+fi
+yaml=()
+for name in rcpc1_guide_corridor rcpc2_conference_crowd rcpc3_poster_room iod_hallway_groups \
+  isrt_campus_poses focus_crossing_occlusion focus_furniture_occlusion focus_lighting_step \
+  ktp_office_still focus_similar_clothing default; do
+  yaml+=("$here/$name.yaml")
+done
+mkdir -p "$out"
+for seed in "${seeds[@]}"; do
+  [[ "$seed" =~ ^[0-9]+$ ]] || { echo "$0: seed '$seed' is not a whole number" >&2; exit 2; }
+  [ -f "$out/s$seed/tune.csv" ] && continue
+  echo "== seed $seed"
+  OPENBLAS_NUM_THREADS=1 LDTRACK_THREADS=1 "$ldtrack" tune "${yaml[@]}" --tracker ldtrack \
+    "${grid[@]}" --metric MOTA --frames "${FRAMES:-90}" --cameras front --seed "$seed" \
+    --ldtrack-weights "$weights_file" -o "$out/s$seed.tmp"
+  rm -rf "$out/s$seed"
+  mv "$out/s$seed.tmp" "$out/s$seed"
+done
+python3 - "$out" "${seeds[@]}" > "$out/validation.md.tmp" <<'EOF'
+import csv, pathlib, sys
+out, seeds = pathlib.Path(sys.argv[1]), sys.argv[2:]
+runs = {s: list(csv.DictReader(open(out / f"s{s}" / "tune.csv"))) for s in seeds}
+metrics = {"point", "HOTA", "MOTA", "IDF1", "MOTP", "IDSW", "FP", "FN"}
+params = [k for k in runs[seeds[0]][0] if k not in metrics]
+print("| " + " | ".join(params) + " | " + " | ".join(f"MOTA s{s}" for s in seeds) +
+      " | mean MOTA | IDF1 | HOTA | FP | FN | IDSW |")
+print("|" + "---|" * len(params) + "---:|" * (len(seeds) + 6))
+for i, row in enumerate(runs[seeds[0]]):
+    rows = [runs[s][i] for s in seeds]
+    mean = lambda k: sum(float(r[k]) for r in rows) / len(rows)
+    total = lambda k: sum(int(float(r[k])) for r in rows)
+    print("| " + " | ".join(row[p] for p in params) + " | " +
+          " | ".join("%.4f" % float(r["MOTA"]) for r in rows) +
+          " | %.4f | %.4f | %.4f | %d | %d | %d |" % (mean("MOTA"), mean("IDF1"), mean("HOTA"),
+                                                      total("FP"), total("FN"), total("IDSW")))
+EOF
+mv "$out/validation.md.tmp" "$out/validation.md"
+cat "$out/validation.md"
