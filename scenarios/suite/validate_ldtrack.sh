@@ -31,8 +31,15 @@ json=${weights_file%.pt}.json
 if [ -n "${GRID:-}" ]; then
   read -r -a grid <<< "$GRID"
 else
-  read -r cls iou < <(python3 -c 'import json,sys; t=json.load(open(sys.argv[1]))["tracking"]
-print(t["sigma_cls"], t["sigma_iou"])' "$json")
+  # a command substitution, so that set -e stops on a JSON it cannot read
+  thresholds=$(python3 -c 'import json, sys
+try:
+    t = json.load(open(sys.argv[1]))["tracking"]
+    print(float(t["sigma_cls"]), float(t["sigma_iou"]))
+except (OSError, ValueError, KeyError, TypeError) as e:
+    sys.exit("%s: no tracking.sigma_cls / sigma_iou to validate at (%s: %s)"
+             % (sys.argv[1], type(e).__name__, e))' "$json")
+  read -r cls iou <<< "$thresholds"
   grid=(--grid "sigma_cls=$cls" --grid "sigma_iou=$iou")
 fi
 yaml=()
@@ -58,6 +65,13 @@ out, seeds = pathlib.Path(sys.argv[1]), sys.argv[2:]
 runs = {s: list(csv.DictReader(open(out / f"s{s}" / "tune.csv"))) for s in seeds}
 metrics = {"point", "HOTA", "MOTA", "IDF1", "MOTP", "IDSW", "FP", "FN"}
 params = [k for k in runs[seeds[0]][0] if k not in metrics]
+# seeds kept from an earlier run may have another grid: refuse to put their rows side by side
+points = lambda s: [[r.get(p) for p in params] for r in runs[s]]
+for s in seeds[1:]:
+    if points(s) != points(seeds[0]):
+        sys.exit("%s: grid points differ from %s (kept from an earlier run with another GRID?); "
+                 "delete it or use a new OUT" % (out / f"s{s}" / "tune.csv",
+                                                 out / f"s{seeds[0]}" / "tune.csv"))
 print("| " + " | ".join(params) + " | " + " | ".join(f"MOTA s{s}" for s in seeds) +
       " | mean MOTA | IDF1 | HOTA | FP | FN | IDSW |")
 print("|" + "---|" * len(params) + "---:|" * (len(seeds) + 6))

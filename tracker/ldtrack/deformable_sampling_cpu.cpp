@@ -92,13 +92,15 @@ torch::Tensor SampleAndSum(const torch::Tensor& value_in, const std::vector<Leve
   return out;
 }
 
-// Both entry points' common checks: float CPU tensors, and value [B, S, M, Dh].
+// Both entry points' common checks: value [B, S, M, Dh] and the others, all float CPU tensors.
 void CheckFloatCpu(const torch::Tensor& value, std::initializer_list<const torch::Tensor*> others) {
   LDT_CHECK(value.dim() == 4, "value needs 4 dimensions, got " << value.dim());
-  for (const torch::Tensor* t : others) {
-    LDT_CHECK(t->device().is_cpu() && t->scalar_type() == torch::kFloat,
+  auto check = [](const torch::Tensor& t) {
+    LDT_CHECK(t.device().is_cpu() && t.scalar_type() == torch::kFloat,
               "the fused sampling core takes float CPU tensors");
-  }
+  };
+  check(value);
+  for (const torch::Tensor* t : others) check(*t);
 }
 
 }  // namespace
@@ -107,7 +109,7 @@ torch::Tensor DeformableAttentionCoreCpu(const torch::Tensor& value,
                                          const std::vector<LevelShape>& shapes,
                                          const torch::Tensor& locations_in,
                                          const torch::Tensor& weights) {
-  CheckFloatCpu(value, {&value, &locations_in, &weights});
+  CheckFloatCpu(value, {&locations_in, &weights});
   LDT_CHECK(locations_in.dim() == 6 && locations_in.size(0) == value.size(0) &&
                 locations_in.size(2) == value.size(2) && locations_in.size(5) == 2,
             "locations " << locations_in.sizes() << " for value " << value.sizes());
@@ -127,7 +129,7 @@ torch::Tensor DeformableAttentionSampleCpu(const torch::Tensor& value,
                                            const torch::Tensor& reference_in,
                                            const torch::Tensor& offsets_in,
                                            const torch::Tensor& weights) {
-  CheckFloatCpu(value, {&value, &reference_in, &offsets_in, &weights});
+  CheckFloatCpu(value, {&reference_in, &offsets_in, &weights});
   LDT_CHECK(offsets_in.dim() == 6 && offsets_in.size(0) == value.size(0) &&
                 offsets_in.size(2) == value.size(2) && offsets_in.size(5) == 2,
             "offsets " << offsets_in.sizes() << " for value " << value.sizes());
