@@ -1,6 +1,5 @@
 #include "tracker/ldtrack/backbone.h"
 
-#include <limits>
 #include <string>
 
 namespace ldt::tracker::ldtrack {
@@ -18,23 +17,9 @@ torch::nn::Conv2d Conv(int in, int out, int kernel, int stride) {
 }  // namespace
 
 torch::Tensor MaxPool3x3Stride2(const torch::Tensor& x) {
-  if (torch::GradMode::is_enabled()) return torch::max_pool2d(x, 3, 2, 1);
-  const auto padded =
-      torch::constant_pad_nd(x, {1, 1, 1, 1}, -std::numeric_limits<float>::infinity());
-  const int64_t out_h = (x.size(2) - 1) / 2 + 1, out_w = (x.size(3) - 1) / 2 + 1;
-  torch::Tensor out;
-  for (int64_t dy = 0; dy < 3; ++dy) {
-    for (int64_t dx = 0; dx < 3; ++dx) {
-      const auto window = padded.slice(2, dy, dy + 2 * (out_h - 1) + 1, 2)
-                              .slice(3, dx, dx + 2 * (out_w - 1) + 1, 2);
-      if (out.defined()) {
-        torch::maximum_out(out, out, window);
-      } else {
-        out = window.contiguous();
-      }
-    }
-  }
-  return out;
+  if (torch::GradMode::is_enabled() || !x.device().is_cpu()) return torch::max_pool2d(x, 3, 2, 1);
+  const auto pooled = torch::max_pool2d(x.contiguous(torch::MemoryFormat::ChannelsLast), 3, 2, 1);
+  return pooled.contiguous(x.suggest_memory_format());
 }
 
 BasicBlockImpl::BasicBlockImpl(int in_channels, int out_channels, int stride) {
@@ -79,8 +64,19 @@ ResNet18Impl::ResNet18Impl(const std::vector<int>& widths, int levels)
 }
 
 std::vector<torch::Tensor> ResNet18Impl::forward(const torch::Tensor& image) {
-  auto x = stem_norm_(stem_conv_(image)).relu_();
-  x = MaxPool3x3Stride2(x);
+  // CPU inference (eval mode, no gradients) runs the stem channels-last, where oneDNN's 3-channel
+  // 7x7 convolution and the max pooling are several times faster than in NCHW (ImageToInput's
+  // tensor is channels-last already); the four stages are as fast or faster in NCHW. Training,
+  // its no-gradient previous-frame pass included, keeps NCHW throughout, so its steps, and the
+  // committed weights' training run, stay bit-identical.
+  const bool fast = !is_training() && !torch::GradMode::is_enabled() && image.device().is_cpu();
+  torch::Tensor x;
+  if (fast) {
+    x = stem_norm_(stem_conv_(image.contiguous(torch::MemoryFormat::ChannelsLast))).relu_();
+    x = MaxPool3x3Stride2(x).contiguous();
+  } else {
+    x = MaxPool3x3Stride2(stem_norm_(stem_conv_(image.contiguous())).relu_());
+  }
   std::vector<torch::Tensor> maps;
   for (int s = 0; s < 4; ++s) {
     x = stages_[s]->forward(x);

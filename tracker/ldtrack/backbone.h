@@ -9,9 +9,9 @@
 namespace ldt::tracker::ldtrack {
 
 /// The stem's 3x3 / stride 2 / padding 1 max pooling, [B, C, H, W] -> [B, C, ceil(H / 2),
-/// ceil(W / 2)]. Without gradients it is the maximum of nine strided views (the same values as
-/// torch::max_pool2d, about a third of its time on the CPU: no index bookkeeping); with gradients
-/// it is torch::max_pool2d.
+/// ceil(W / 2)]: torch::max_pool2d. Without gradients on the CPU it pools a channels-last copy
+/// (the same values in about a tenth of the NCHW kernel's time there); the result has x's memory
+/// format.
 torch::Tensor MaxPool3x3Stride2(const torch::Tensor& x);
 
 /// One basic residual block: two 3x3 convolutions, identity or 1x1 projection shortcut.
@@ -32,7 +32,10 @@ class ResNet18Impl : public torch::nn::Module {
  public:
   /// widths: channels of the four stages; levels: how many of the last stages to return.
   ResNet18Impl(const std::vector<int>& widths, int levels);
-  /// [B, 3, H, W] -> the last `levels` stage maps, finest first (strides 8/16/32).
+  /// [B, 3, H, W] (any memory format) -> the last `levels` stage maps, finest first (strides
+  /// 8/16/32), contiguous. In eval mode without gradients on the CPU the stem runs channels-last:
+  /// the same function, with floats that differ from the training path's by rounding (~1e-5
+  /// absolute).
   std::vector<torch::Tensor> forward(const torch::Tensor& image);
   /// Channels of each returned map, finest first.
   std::vector<int> OutputChannels() const;

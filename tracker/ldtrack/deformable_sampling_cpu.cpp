@@ -11,11 +11,14 @@ namespace ldt::tracker::ldtrack {
 namespace {
 
 /// Adds weight times the bilinear sample at pixel coordinates (x, y) (pixel centres at integers)
-/// of one level's head slice to out[0, dh). `base` is the level's (0, 0) token of this head;
-/// `pixel_stride` is the float distance between neighbouring tokens.
-inline void AccumulateBilinear(const float* base, int64_t height, int64_t width,
+/// of one level's head slice to acc[0, dh). `base` is the level's (0, 0) token of this head;
+/// `pixel_stride` is the float distance between neighbouring tokens. kDh > 0 fixes dh at compile
+/// time (the inner loop unrolls and vectorises); 0 reads it from `dh`. Every element sees the same
+/// additions in the same order either way, so both give identical floats.
+template <int kDh>
+inline void AccumulateBilinear(const float* __restrict base, int64_t height, int64_t width,
                                int64_t pixel_stride, int64_t dh, float x, float y, float weight,
-                               float* out) {
+                               float* __restrict acc) {
   // all four corners lie outside unless -1 < x < width and -1 < y < height (false for NaN)
   if (!(x > -1.0f && x < static_cast<float>(width) && y > -1.0f &&
         y < static_cast<float>(height))) {
@@ -28,13 +31,52 @@ inline void AccumulateBilinear(const float* base, int64_t height, int64_t width,
                                   fx * fy};
   const int64_t corner_x[4] = {x0, x0 + 1, x0, x0 + 1};
   const int64_t corner_y[4] = {y0, y0, y0 + 1, y0 + 1};
+  const int64_t n = kDh > 0 ? kDh : dh;
   for (int k = 0; k < 4; ++k) {
     if (corner_x[k] < 0 || corner_x[k] >= width || corner_y[k] < 0 || corner_y[k] >= height) {
       continue;
     }
-    const float* src = base + (corner_y[k] * width + corner_x[k]) * pixel_stride;
+    const float* __restrict src = base + (corner_y[k] * width + corner_x[k]) * pixel_stride;
     const float c = weight * corner_weight[k];
-    for (int64_t d = 0; d < dh; ++d) out[d] += c * src[d];
+    for (int64_t d = 0; d < n; ++d) acc[d] += c * src[d];
+  }
+}
+
+/// The per-row work of SampleAndSum for rows [begin, end) of (b * Lq + q): each head's sum over
+/// levels and points is kept in a local accumulator and stored once.
+template <int kDh, typename LocationFn>
+void SampleRows(int64_t begin, int64_t end, const float* v, const float* wt, float* o,
+                const std::vector<LevelShape>& shapes, const std::vector<int64_t>& starts,
+                int64_t queries, int64_t tokens, int64_t heads, int64_t dh, int64_t levels,
+                int64_t points, LocationFn& location) {
+  constexpr int kMaxDh = 64;  // the stack accumulator's size; wider heads use the output row
+  float local[kDh > 0 ? kDh : kMaxDh];
+  const int64_t pixel_stride = heads * dh;
+  for (int64_t bq = begin; bq < end; ++bq) {
+    const int64_t b = bq / queries;
+    for (int64_t m = 0; m < heads; ++m) {
+      const int64_t row = bq * heads + m;
+      const float* row_weight = wt + row * levels * points;
+      float* row_out = o + row * dh;
+      float* acc = (kDh > 0 || dh <= kMaxDh) ? local : row_out;
+      for (int64_t d = 0; d < dh; ++d) acc[d] = 0.0f;
+      for (int64_t l = 0; l < levels; ++l) {
+        const int64_t h = shapes[l].height, w = shapes[l].width;
+        const float* base = v + ((b * tokens + starts[l]) * heads + m) * dh;
+        for (int64_t p = 0; p < points; ++p) {
+          float lx = 0.0f, ly = 0.0f;
+          location(row, l, p, &lx, &ly);
+          // grid_sample, align_corners = false: 0 is the left edge, pixel centres at i + 0.5
+          const float x = lx * static_cast<float>(w) - 0.5f;
+          const float y = ly * static_cast<float>(h) - 0.5f;
+          AccumulateBilinear<kDh>(base, h, w, pixel_stride, dh, x, y, row_weight[l * points + p],
+                                  acc);
+        }
+      }
+      if (acc != row_out) {
+        for (int64_t d = 0; d < dh; ++d) row_out[d] = acc[d];
+      }
+    }
   }
 }
 
@@ -61,32 +103,19 @@ torch::Tensor SampleAndSum(const torch::Tensor& value_in, const std::vector<Leve
   }
   LDT_CHECK(start == tokens, "value has " << tokens << " tokens, shapes " << start);
 
-  torch::Tensor out = torch::zeros({batch, queries, heads * dh}, value.options());
+  torch::Tensor out = torch::empty({batch, queries, heads * dh}, value.options());
   const float* v = value.data_ptr<float>();
   const float* wt = weights.data_ptr<float>();
   float* o = out.data_ptr<float>();
-  const int64_t pixel_stride = heads * dh;
   at::parallel_for(0, batch * queries, 16, [&](int64_t begin, int64_t end) {
-    for (int64_t bq = begin; bq < end; ++bq) {
-      const int64_t b = bq / queries;
-      for (int64_t m = 0; m < heads; ++m) {
-        const int64_t row = bq * heads + m;
-        const float* row_weight = wt + row * levels * points;
-        float* row_out = o + row * dh;
-        for (int64_t l = 0; l < levels; ++l) {
-          const int64_t h = shapes[l].height, w = shapes[l].width;
-          const float* base = v + ((b * tokens + starts[l]) * heads + m) * dh;
-          for (int64_t p = 0; p < points; ++p) {
-            float lx = 0.0f, ly = 0.0f;
-            location(row, l, p, &lx, &ly);
-            // grid_sample, align_corners = false: 0 is the left edge, pixel centres at i + 0.5
-            const float x = lx * static_cast<float>(w) - 0.5f;
-            const float y = ly * static_cast<float>(h) - 0.5f;
-            AccumulateBilinear(base, h, w, pixel_stride, dh, x, y, row_weight[l * points + p],
-                               row_out);
-          }
-        }
-      }
+    // the small profile's head width (128 / 8) gets an unrolled inner loop; the paper's (288 / 8)
+    // and the tiny test profile's (32 / 4) take the generic one
+    if (dh == 16) {
+      SampleRows<16>(begin, end, v, wt, o, shapes, starts, queries, tokens, heads, dh, levels,
+                     points, location);
+    } else {
+      SampleRows<0>(begin, end, v, wt, o, shapes, starts, queries, tokens, heads, dh, levels,
+                    points, location);
     }
   });
   return out;

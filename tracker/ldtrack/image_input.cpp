@@ -27,7 +27,8 @@ torch::Tensor ImageToInput(const cv::Mat& bgr, int width, int height,
   }
   const auto mean = torch::tensor({0.485f, 0.456f, 0.406f}).view({3, 1, 1});
   const auto std = torch::tensor({0.229f, 0.224f, 0.225f}).view({3, 1, 1});
-  return ((t - mean) / std).unsqueeze(0).contiguous();
+  // HWC pixels are channels-last already: no copy into NCHW (the ResNet makes what it needs)
+  return ((t - mean) / std).unsqueeze(0).contiguous(torch::MemoryFormat::ChannelsLast);
 }
 
 }  // namespace ldt::tracker::ldtrack

@@ -19,8 +19,8 @@ struct ImageAugmentation {
 /// The network input for a BGR 8-bit image: resized to width x height pixels (INTER_AREA), RGB
 /// scaled to [0, 1], with `augmentation` (if any: flip, then contrast around the mean and
 /// brightness, clamped to [0, 1]), normalised by the ImageNet mean and standard deviation.
-/// Returns a float32 tensor [1, 3, height, width] on the CPU. Throws ldt::InternalError for an
-/// empty or non-BGR image.
+/// Returns a float32 tensor [1, 3, height, width] on the CPU, channels-last in memory. Throws
+/// ldt::InternalError for an empty or non-BGR image.
 torch::Tensor ImageToInput(const cv::Mat& bgr, int width, int height,
                            const std::optional<ImageAugmentation>& augmentation = std::nullopt);
 

@@ -97,6 +97,23 @@ TEST(DeformableAttention, FusedCpuCoreEqualsTheGridSampleCore) {
   EXPECT_TRUE(torch::allclose(DeformableAttentionCoreCpu(strided, shapes, loc, weights), fused));
 }
 
+// The model's head width (16) takes an unrolled loop: it must give exactly the generic loop's
+// floats. Each output element depends only on its own channel, so a 17-wide copy of the values
+// (the generic loop) must agree bit for bit on the first 16 channels.
+TEST(DeformableAttention, FusedCpuCoreUnrolledWidthEqualsTheGenericLoopExactly) {
+  torch::manual_seed(8);
+  const std::vector<LevelShape> shapes{{6, 8}, {3, 4}, {2, 2}};
+  const int64_t tokens = 48 + 12 + 4, heads = 8, queries = 11, points = 4;
+  auto value = torch::randn({1, tokens, heads, 16});
+  auto wider = torch::cat({value, torch::randn({1, tokens, heads, 1})}, -1);
+  auto loc = torch::rand({1, queries, heads, 3, points, 2}) * 1.6 - 0.3;
+  auto weights = torch::rand({1, queries, heads, 3, points});
+  auto unrolled =
+      DeformableAttentionCoreCpu(value, shapes, loc, weights).view({queries, heads, 16});
+  auto generic = DeformableAttentionCoreCpu(wider, shapes, loc, weights).view({queries, heads, 17});
+  EXPECT_TRUE(unrolled.equal(generic.slice(-1, 0, 16)));
+}
+
 TEST(DeformableAttention, FusedCpuCoreGivesZeroForNonFiniteAndFarPoints) {
   torch::manual_seed(6);
   auto value = torch::randn({1, 4, 1, 3});  // one 2x2 level

@@ -30,6 +30,8 @@ TEST(ImageInput, InferenceAndTrainingSeeTheSameInput) {
                            ImageToInput(img, config.model.input_width, config.model.input_height)));
   ASSERT_EQ(inference.sizes(),
             (std::vector<int64_t>{1, 3, config.model.input_height, config.model.input_width}));
+  // the pixels' own HWC order: the ResNet's channels-last stem reads it without a copy
+  EXPECT_TRUE(inference.is_contiguous(torch::MemoryFormat::ChannelsLast));
   // a training frame without flip and with neutral jitter: the same input up to float rounding
   const TrainingFrame frame = MakeTrainingFrame(img, {}, config, false, 1.0, 1.0);
   EXPECT_TRUE(torch::allclose(frame.image, inference, 0.0, 1e-5));

@@ -157,6 +157,33 @@ TEST(LdTrackModules, StemMaxPoolWithoutGradientsEqualsTorchMaxPool) {
     torch::NoGradGuard no_grad;
     const auto pooled = MaxPool3x3Stride2(x);
     EXPECT_TRUE(pooled.equal(expected)) << "size " << x.sizes();
+    EXPECT_TRUE(pooled.is_contiguous()) << "size " << x.sizes();
+    const auto channels_last = x.contiguous(torch::MemoryFormat::ChannelsLast);
+    const auto pooled_cl = MaxPool3x3Stride2(channels_last);
+    EXPECT_TRUE(pooled_cl.equal(expected)) << "size " << x.sizes();
+    EXPECT_TRUE(pooled_cl.is_contiguous(torch::MemoryFormat::ChannelsLast));
+  }
+}
+
+// Eval-mode CPU inference runs the stem channels-last: the same maps as the training path to
+// rounding, contiguous. A training-mode pass without gradients (training's previous-frame step)
+// keeps the training path's floats exactly.
+TEST(LdTrackModules, BackboneInferencePathMatchesTheTrainingPath) {
+  torch::manual_seed(0);
+  ResNet18 net(std::vector<int>{8, 16, 16, 32}, 3);
+  const auto image = torch::randn({1, 64, 96, 3}).permute({0, 3, 1, 2});  // as ImageToInput's
+  const auto with_grad = net(image);
+  torch::NoGradGuard no_grad;
+  const auto train_no_grad = net(image);
+  net->eval();
+  const auto inference = net(image);
+  ASSERT_EQ(inference.size(), 3u);
+  for (size_t i = 0; i < inference.size(); ++i) {
+    EXPECT_TRUE(train_no_grad[i].equal(with_grad[i].detach())) << "level " << i;
+    EXPECT_TRUE(inference[i].is_contiguous()) << "level " << i;
+    EXPECT_TRUE(torch::allclose(inference[i], with_grad[i].detach(), 1e-4, 1e-4))
+        << "level " << i << ": max difference "
+        << (inference[i] - with_grad[i].detach()).abs().max().item<float>();
   }
 }
 
