@@ -42,15 +42,15 @@ inline void AccumulateBilinear(const float* __restrict base, int64_t height, int
   }
 }
 
-/// The per-row work of SampleAndSum for rows [begin, end) of (b * Lq + q): each head's sum over
-/// levels and points is kept in a local accumulator and stored once.
+/// The per-row work of SampleAndSum for rows [begin, end) of (b * Lq + q). With a fixed width
+/// (kDh > 0) each head's sum over levels and points is kept in a local array and stored once;
+/// the generic width sums into the output row itself.
 template <int kDh, typename LocationFn>
 void SampleRows(int64_t begin, int64_t end, const float* v, const float* wt, float* o,
                 const std::vector<LevelShape>& shapes, const std::vector<int64_t>& starts,
                 int64_t queries, int64_t tokens, int64_t heads, int64_t dh, int64_t levels,
                 int64_t points, LocationFn& location) {
-  constexpr int kMaxDh = 64;  // the stack accumulator's size; wider heads use the output row
-  float local[kDh > 0 ? kDh : kMaxDh];
+  float local[kDh > 0 ? kDh : 1];
   const int64_t pixel_stride = heads * dh;
   for (int64_t bq = begin; bq < end; ++bq) {
     const int64_t b = bq / queries;
@@ -58,7 +58,7 @@ void SampleRows(int64_t begin, int64_t end, const float* v, const float* wt, flo
       const int64_t row = bq * heads + m;
       const float* row_weight = wt + row * levels * points;
       float* row_out = o + row * dh;
-      float* acc = (kDh > 0 || dh <= kMaxDh) ? local : row_out;
+      float* acc = kDh > 0 ? local : row_out;
       for (int64_t d = 0; d < dh; ++d) acc[d] = 0.0f;
       for (int64_t l = 0; l < levels; ++l) {
         const int64_t h = shapes[l].height, w = shapes[l].width;
@@ -73,8 +73,8 @@ void SampleRows(int64_t begin, int64_t end, const float* v, const float* wt, flo
                                   acc);
         }
       }
-      if (acc != row_out) {
-        for (int64_t d = 0; d < dh; ++d) row_out[d] = acc[d];
+      if constexpr (kDh > 0) {
+        for (int64_t d = 0; d < kDh; ++d) row_out[d] = acc[d];
       }
     }
   }
