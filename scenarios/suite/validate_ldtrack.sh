@@ -16,6 +16,8 @@
 #   GRID             tune grid arguments (default: the weights' own sigma_cls and sigma_iou, one
 #                    point), e.g. GRID="--grid sigma_cls=0.3,0.35,0.4 --grid sigma_iou=0.4"
 #   FRAMES           frames per scenario (default 90)
+#   CAMERAS          camera subset, comma-separated (default front; "all": every camera of each
+#                    scenario, about four times as long)
 # One seed takes about 4 minutes on one core of a 2-core machine at one grid point.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -42,6 +44,8 @@ except (OSError, ValueError, KeyError, TypeError) as e:
   read -r cls iou <<< "$thresholds"
   grid=(--grid "sigma_cls=$cls" --grid "sigma_iou=$iou")
 fi
+cameras=(--cameras "${CAMERAS:-front}")
+[ "${CAMERAS:-front}" = all ] && cameras=()
 yaml=()
 for name in rcpc1_guide_corridor rcpc2_conference_crowd rcpc3_poster_room iod_hallway_groups \
   isrt_campus_poses focus_crossing_occlusion focus_furniture_occlusion focus_lighting_step \
@@ -54,7 +58,7 @@ for seed in "${seeds[@]}"; do
   [ -f "$out/s$seed/tune.csv" ] && continue
   echo "== seed $seed"
   OPENBLAS_NUM_THREADS=1 LDTRACK_THREADS=1 "$ldtrack" tune "${yaml[@]}" --tracker ldtrack \
-    "${grid[@]}" --metric MOTA --frames "${FRAMES:-90}" --cameras front --seed "$seed" \
+    "${grid[@]}" --metric MOTA --frames "${FRAMES:-90}" "${cameras[@]}" --seed "$seed" \
     --ldtrack-weights "$weights_file" -o "$out/s$seed.tmp"
   rm -rf "$out/s$seed"
   mv "$out/s$seed.tmp" "$out/s$seed"

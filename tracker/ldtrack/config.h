@@ -34,6 +34,15 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
   v("birth_frames", &s.birth_frames, AtLeast(1),
     "a new track is reported once active in this many consecutive frames; a tentative track that "
     "turns inactive before that is dropped (1: reported from its first frame)");
+  // Track-box association (TransTrack's matching of track boxes to detection boxes; not in the
+  // paper, whose rule both 0 defaults keep): a track whose query lags a moving person keeps its id
+  // on the box query that found the person, instead of that box query starting a new track.
+  v("adopt_iou", &s.adopt_iou, ClosedOpen(0, 1),
+    "an active track takes the box of the box query it overlaps best at IoU >= this (one to one, "
+    "among those that could start a track), and that box query starts no track (0: off)");
+  v("reid_iou", &s.reid_iou, ClosedOpen(0, 1),
+    "an inactive track whose last box overlaps an unclaimed box query (one that could start a "
+    "track) at IoU >= this is reactivated on it, keeping its id (0: off)");
 }
 
 /// Track management thresholds (paper Sec. 3.1.2; TrackFormer's re-id configuration); the fields
@@ -46,6 +55,8 @@ struct TrackManagementConfig {
   double sigma_birth = 0.0;
   double motion_prior = 0.0;
   int birth_frames = 1;
+  double adopt_iou = 0.0;
+  double reid_iou = 0.0;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);
@@ -55,7 +66,8 @@ struct TrackManagementConfig {
 /// Track-management values a user gave (a run config's ldtrack section, a tuning grid point):
 /// each set field replaces the weights' value, the unset ones keep it.
 struct TrackManagementOverrides {
-  std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior;
+  std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
+      reid_iou;
   std::optional<int> n_reid, birth_frames;
   template <class Visitor>
   void VisitFields(Visitor& v) {

@@ -5,6 +5,7 @@
 
 #include "common/error.h"
 #include "tracker/core/greedy_nms.h"
+#include "tracker/core/hungarian.h"
 
 namespace ldt::tracker::ldtrack {
 
@@ -52,16 +53,89 @@ std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs,
   return candidate;
 }
 
-// 4. new tracks from the box queries, suppressed by active tracks and by each other; appended to
-// *next (whose first `existing` entries are the continuing tracks) with their scores
-void BirthTracks(const std::vector<QueryOutput>& boxes, const TrackManagementConfig& config,
-                 int* next_id, std::vector<TrackQuery>* next, std::vector<double>* next_scores) {
+// The box queries that could start a track: score above the birth threshold.
+std::vector<bool> BirthCandidates(const std::vector<QueryOutput>& boxes,
+                                  const TrackManagementConfig& config) {
+  const double birth_threshold = std::max(config.sigma_cls, config.sigma_birth);
+  std::vector<bool> candidate(boxes.size());
+  for (size_t j = 0; j < boxes.size(); ++j) candidate[j] = boxes[j].score > birth_threshold;
+  return candidate;
+}
+
+// One-to-one matching of tracks to box queries by IoU (Hungarian on 1 - IoU), pairs with IoU >=
+// min_iou only: (index into `tracks`, index into `queries`) pairs.
+Assignment MatchByIou(const std::vector<Box>& tracks, const std::vector<Box>& queries,
+                      double min_iou) {
+  if (tracks.empty() || queries.empty()) return {};
+  std::vector<double> cost = IoUMatrix(tracks, queries);
+  for (double& c : cost) c = 1.0 - c;
+  return MatchBelowCost(cost, static_cast<int>(tracks.size()), static_cast<int>(queries.size()),
+                        1.0 - min_iou);
+}
+
+// Track-box association (adopt_iou, reid_iou): the birth candidates are reduced by NMS among
+// themselves; active tracks in *next take the box of their best match (keeping their embedding and
+// score), then inactive ones are reactivated on a remaining match (taking its box, embedding and
+// score). Matched box queries are cleared in *candidate, so they start no track.
+void AssociateBoxQueries(const std::vector<QueryOutput>& boxes, const TrackManagementConfig& config,
+                         std::vector<bool>* candidate, std::vector<TrackQuery>* next,
+                         std::vector<double>* next_scores) {
+  std::vector<size_t> rows;
+  std::vector<Box> row_boxes;
+  std::vector<double> row_scores;
+  for (size_t j = 0; j < boxes.size(); ++j) {
+    if (!(*candidate)[j]) continue;
+    rows.push_back(j);
+    row_boxes.push_back(boxes[j].box);
+    row_scores.push_back(boxes[j].score);
+  }
+  std::vector<size_t> free;  // indices into boxes, after NMS among the candidates
+  for (size_t k : GreedyNms(row_boxes, row_scores, config.sigma_iou)) free.push_back(rows[k]);
+  auto match = [&](bool active, double min_iou) {
+    if (min_iou <= 0.0) return;
+    std::vector<size_t> tracks;
+    std::vector<Box> track_boxes, query_boxes;
+    for (size_t i = 0; i < next->size(); ++i) {
+      const TrackQuery& t = (*next)[i];
+      if (t.active != active) continue;
+      tracks.push_back(i);
+      track_boxes.push_back(t.box);
+    }
+    for (size_t j : free) query_boxes.push_back(boxes[j].box);
+    std::vector<bool> used(free.size(), false);
+    for (const auto& [r, c] : MatchByIou(track_boxes, query_boxes, min_iou)) {
+      TrackQuery& t = (*next)[tracks[r]];
+      const QueryOutput& q = boxes[free[c]];
+      t.box = q.box;
+      if (!active) {
+        t.active = true;
+        t.inactive_frames = 0;
+        t.embedding = q.embedding;
+        (*next_scores)[tracks[r]] = q.score;
+      }
+      used[c] = true;
+      (*candidate)[free[c]] = false;
+    }
+    std::vector<size_t> rest;
+    for (size_t c = 0; c < free.size(); ++c) {
+      if (!used[c]) rest.push_back(free[c]);
+    }
+    free = std::move(rest);
+  };
+  match(true, config.adopt_iou);
+  match(false, config.reid_iou);
+}
+
+// 4. new tracks from the box queries marked in `candidate`, suppressed by active tracks and by
+// each other; appended to *next (after the continuing tracks) with their scores
+void BirthTracks(const std::vector<QueryOutput>& boxes, const std::vector<bool>& candidate,
+                 const TrackManagementConfig& config, int* next_id, std::vector<TrackQuery>* next,
+                 std::vector<double>* next_scores) {
   std::vector<size_t> fresh;
   std::vector<Box> fresh_boxes;
   std::vector<double> fresh_scores;
-  const double birth_threshold = std::max(config.sigma_cls, config.sigma_birth);
   for (size_t j = 0; j < boxes.size(); ++j) {
-    if (!(boxes[j].score > birth_threshold)) continue;
+    if (!candidate[j]) continue;
     fresh.push_back(j);
     fresh_boxes.push_back(boxes[j].box);
     fresh_scores.push_back(boxes[j].score);
@@ -115,7 +189,10 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
     next.push_back(std::move(t));
     next_scores.push_back(outputs.tracks[i].score);
   }
-  BirthTracks(outputs.boxes, config_, &next_id_, &next, &next_scores);
+  std::vector<bool> birth = BirthCandidates(outputs.boxes, config_);
+  if (config_.adopt_iou > 0.0 || config_.reid_iou > 0.0)
+    AssociateBoxQueries(outputs.boxes, config_, &birth, &next, &next_scores);
+  BirthTracks(outputs.boxes, birth, config_, &next_id_, &next, &next_scores);
   tracks_ = std::move(next);
   scores_ = std::move(next_scores);
 

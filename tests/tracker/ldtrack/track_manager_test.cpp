@@ -239,6 +239,121 @@ TEST(TrackManager, TracksKeepTheirImageVelocityForTheReferenceBox) {
   EXPECT_DOUBLE_EQ(m.Queries()[0].vx, 0.5 * 3.0 + 0.5 * 4.0);
 }
 
+// Boxes 20 px wide: a shift of d px gives IoU (20 - d) / (20 + d).
+TrackManagementConfig Associating(double adopt_iou, double reid_iou) {
+  TrackManagementConfig c = Config();
+  c.adopt_iou = adopt_iou;
+  c.reid_iou = reid_iou;
+  return c;
+}
+
+// A manager with one track (id 1) born on a box query at `left`.
+TrackManager WithOneTrackAt(double left, const TrackManagementConfig& config) {
+  TrackManager m(config);
+  FrameOutputs f;
+  f.boxes = {Out(left, 0.9, 1.0f)};
+  m.Step(f);
+  return m;
+}
+
+TEST(TrackManager, TrackBoxAssociationIsOffByDefault) {
+  const TrackManagementConfig c;
+  EXPECT_EQ(c.adopt_iou, 0.0);
+  EXPECT_EQ(c.reid_iou, 0.0);
+  // a lagging track and the box query on its person (IoU 12 / 28) give two tracks, as in the paper
+  TrackManager m = WithOneTrackAt(0, Config());
+  FrameOutputs g;
+  g.tracks = {Out(0, 0.7)};
+  g.boxes = {Out(8, 0.9)};
+  EXPECT_EQ(m.Step(g).size(), 2u);
+}
+
+TEST(TrackManager, ActiveTrackAdoptsTheBoxQueryItOverlapsAndKeepsItsEmbedding) {
+  TrackManager m = WithOneTrackAt(0, Associating(0.3, 0.0));
+  FrameOutputs g;
+  g.tracks = {Out(0, 0.7, 7.0f)};
+  g.boxes = {Out(8, 0.9, 3.0f), Out(200, 0.8)};  // IoU 0.43 with the track; one far away
+  const auto tracks = m.Step(g);
+  ASSERT_EQ(tracks.size(), 2u);
+  EXPECT_EQ(tracks[0].id, 1);
+  EXPECT_DOUBLE_EQ(tracks[0].box.left, 8.0);
+  EXPECT_DOUBLE_EQ(tracks[0].score, 0.7);
+  EXPECT_EQ(tracks[1].id, 2);
+  EXPECT_DOUBLE_EQ(tracks[1].box.left, 200.0);
+  EXPECT_EQ(m.Queries()[0].embedding, std::vector<float>{7.0f});
+  EXPECT_DOUBLE_EQ(m.Queries()[0].box.left, 8.0);  // the next frame's reference box
+}
+
+TEST(TrackManager, AdoptionIsOneToOneByBestOverlap) {
+  TrackManager m(Associating(0.3, 0.0));
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9), Out(60, 0.9)};
+  m.Step(f);
+  FrameOutputs g;
+  g.tracks = {Out(0, 0.7), Out(60, 0.7)};
+  // to track 1: IoU 0.33 (at 10) and 0.67 (at 4); to track 2: 0.6 (at 65)
+  g.boxes = {Out(10, 0.95), Out(4, 0.5), Out(65, 0.6)};
+  const auto tracks = m.Step(g);
+  ASSERT_EQ(tracks.size(), 3u);
+  EXPECT_DOUBLE_EQ(tracks[0].box.left, 4.0);
+  EXPECT_DOUBLE_EQ(tracks[1].box.left, 65.0);
+  EXPECT_EQ(tracks[2].id, 3);  // the unmatched box query at 10 (IoU 0.54 < 0.9 with track 1)
+  EXPECT_DOUBLE_EQ(tracks[2].box.left, 10.0);
+}
+
+TEST(TrackManager, BoxQueriesBelowAdoptIouOrBelowTheBirthThresholdAreNotAdopted) {
+  TrackManager m = WithOneTrackAt(0, Associating(0.3, 0.0));
+  FrameOutputs g;
+  g.tracks = {Out(0, 0.7)};
+  g.boxes = {Out(12, 0.9), Out(2, 0.35)};  // IoU 0.25 < 0.3; score 0.35 < sigma_cls
+  const auto tracks = m.Step(g);
+  ASSERT_EQ(tracks.size(), 2u);
+  EXPECT_DOUBLE_EQ(tracks[0].box.left, 0.0);
+  EXPECT_EQ(tracks[1].id, 2);
+  EXPECT_DOUBLE_EQ(tracks[1].box.left, 12.0);
+}
+
+TEST(TrackManager, InactiveTrackIsReactivatedOnABoxQueryOverItsLastBox) {
+  for (double reid_iou : {0.0, 0.5}) {
+    TrackManager m = WithOneTrackAt(0, Associating(0.0, reid_iou));
+    EXPECT_TRUE(m.Step(TracksAt(m, 0.1)).empty());  // inactive, last box at 0
+    FrameOutputs g = TracksAt(m, 0.1);
+    g.boxes = {Out(6, 0.8, 5.0f)};  // IoU 14 / 26 = 0.54 with the last box
+    const auto tracks = m.Step(g);
+    ASSERT_EQ(tracks.size(), 1u);
+    if (reid_iou == 0.0) {
+      EXPECT_EQ(tracks[0].id, 2);  // the paper's rule: a new id
+      continue;
+    }
+    EXPECT_EQ(tracks[0].id, 1);
+    EXPECT_DOUBLE_EQ(tracks[0].box.left, 6.0);
+    EXPECT_DOUBLE_EQ(tracks[0].score, 0.8);
+    ASSERT_EQ(m.Queries().size(), 1u);
+    EXPECT_TRUE(m.Queries()[0].active);
+    EXPECT_EQ(m.Queries()[0].inactive_frames, 0);
+    EXPECT_EQ(m.Queries()[0].embedding, std::vector<float>{5.0f});
+  }
+}
+
+TEST(TrackManager, ActiveTracksClaimBoxQueriesBeforeInactiveOnes) {
+  TrackManager m(Associating(0.3, 0.3));
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9), Out(8, 0.9)};  // IoU 0.43 < sigma_iou: two tracks
+  ASSERT_EQ(m.Step(f).size(), 2u);
+  FrameOutputs lose;  // track 2 turns inactive, its last box at 8
+  lose.tracks = {Out(0, 0.9), Out(30, 0.1)};
+  m.Step(lose);
+  FrameOutputs g;
+  g.tracks = {Out(0, 0.9), Out(30, 0.1)};
+  g.boxes = {Out(4, 0.9)};  // IoU 0.67 with both track 1's box and track 2's last box
+  const auto tracks = m.Step(g);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_EQ(tracks[0].id, 1);
+  EXPECT_DOUBLE_EQ(tracks[0].box.left, 4.0);
+  ASSERT_EQ(m.Queries().size(), 2u);
+  EXPECT_FALSE(m.Queries()[1].active);
+}
+
 TEST(TrackManagementOverrides, ApplyToReplacesOnlyTheSetFields) {
   TrackManagementOverrides o;
   EXPECT_FALSE(o.Any());
