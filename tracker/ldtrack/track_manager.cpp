@@ -27,6 +27,25 @@ void TrackManager::Reset() {
 
 namespace {
 
+// Greedy NMS at iou_threshold among the outputs marked in `marked` (and against `keepers`): the
+// survivors as indices into `outputs`, by descending score (GreedyNms's order).
+std::vector<size_t> MarkedSurvivors(const std::vector<QueryOutput>& outputs,
+                                    const std::vector<bool>& marked, double iou_threshold,
+                                    const std::vector<Box>& keepers = {}) {
+  std::vector<size_t> rows;
+  std::vector<Box> boxes;
+  std::vector<double> scores;
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    if (!marked[i]) continue;
+    rows.push_back(i);
+    boxes.push_back(outputs[i].box);
+    scores.push_back(outputs[i].score);
+  }
+  std::vector<size_t> survivors;
+  for (size_t k : GreedyNms(boxes, scores, iou_threshold, keepers)) survivors.push_back(rows[k]);
+  return survivors;
+}
+
 // 1. classification threshold on the track queries (deactivation / reactivation), then
 // 2. NMS among the surviving tracks at sigma_iou (higher score wins; ties: older track).
 // Returns which tracks continue (active this frame).
@@ -39,18 +58,9 @@ std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs,
     candidate[i] = tracks[i].active ? outputs[i].score >= config.sigma_cls
                                     : outputs[i].score > config.sigma_cls;
   }
-  std::vector<size_t> rows;  // the candidates, then their boxes and scores for the NMS
-  std::vector<Box> boxes;
-  std::vector<double> scores;
-  for (size_t i = 0; i < n; ++i) {
-    if (!candidate[i]) continue;
-    rows.push_back(i);
-    boxes.push_back(outputs[i].box);
-    scores.push_back(outputs[i].score);
-    candidate[i] = false;
-  }
-  for (size_t k : GreedyNms(boxes, scores, config.sigma_iou)) candidate[rows[k]] = true;
-  return candidate;
+  std::vector<bool> survives(n, false);
+  for (size_t i : MarkedSurvivors(outputs, candidate, config.sigma_iou)) survives[i] = true;
+  return survives;
 }
 
 // The box queries that could start a track: score above the birth threshold.
@@ -80,17 +90,8 @@ Assignment MatchByIou(const std::vector<Box>& tracks, const std::vector<Box>& qu
 void AssociateBoxQueries(const std::vector<QueryOutput>& boxes, const TrackManagementConfig& config,
                          std::vector<bool>* candidate, std::vector<TrackQuery>* next,
                          std::vector<double>* next_scores) {
-  std::vector<size_t> rows;
-  std::vector<Box> row_boxes;
-  std::vector<double> row_scores;
-  for (size_t j = 0; j < boxes.size(); ++j) {
-    if (!(*candidate)[j]) continue;
-    rows.push_back(j);
-    row_boxes.push_back(boxes[j].box);
-    row_scores.push_back(boxes[j].score);
-  }
-  std::vector<size_t> free;  // indices into boxes, after NMS among the candidates
-  for (size_t k : GreedyNms(row_boxes, row_scores, config.sigma_iou)) free.push_back(rows[k]);
+  // indices into boxes, after NMS among the candidates
+  std::vector<size_t> free = MarkedSurvivors(boxes, *candidate, config.sigma_iou);
   auto match = [&](bool active, double min_iou) {
     if (min_iou <= 0.0) return;
     std::vector<size_t> tracks;
@@ -131,21 +132,12 @@ void AssociateBoxQueries(const std::vector<QueryOutput>& boxes, const TrackManag
 void BirthTracks(const std::vector<QueryOutput>& boxes, const std::vector<bool>& candidate,
                  const TrackManagementConfig& config, int* next_id, std::vector<TrackQuery>* next,
                  std::vector<double>* next_scores) {
-  std::vector<size_t> fresh;
-  std::vector<Box> fresh_boxes;
-  std::vector<double> fresh_scores;
-  for (size_t j = 0; j < boxes.size(); ++j) {
-    if (!candidate[j]) continue;
-    fresh.push_back(j);
-    fresh_boxes.push_back(boxes[j].box);
-    fresh_scores.push_back(boxes[j].score);
-  }
   std::vector<Box> active;  // the continuing tracks hold their place
   for (const TrackQuery& t : *next) {
     if (t.active) active.push_back(t.box);
   }
-  for (size_t k : GreedyNms(fresh_boxes, fresh_scores, config.sigma_iou, active)) {
-    const QueryOutput& out = boxes[fresh[k]];
+  for (size_t j : MarkedSurvivors(boxes, candidate, config.sigma_iou, active)) {
+    const QueryOutput& out = boxes[j];
     TrackQuery t;
     t.id = (*next_id)++;
     t.box = out.box;

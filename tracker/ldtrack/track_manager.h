@@ -10,11 +10,6 @@
 //     higher-scoring one becomes inactive.
 //  3. inactive tracks count their inactive frames; a track inactive for more than n_reid frames
 //     is removed.
-//  4. box queries with score > max(sigma_cls, sigma_birth), by descending score, start new tracks
-//     unless their box has IoU >= sigma_iou with an active track or an already accepted new box.
-//  5. a new track is tentative until it has been active in birth_frames consecutive frames; a
-//     tentative track that turns inactive is removed at once; only confirmed tracks are reported.
-//     (sigma_birth 0 and birth_frames 1, the defaults, are the paper's rule.)
 //  3b. with adopt_iou > 0 (TransTrack's track-to-detection matching; off by default, as in the
 //     paper) the box queries that could start a track, after NMS among them at sigma_iou, are
 //     matched one to one to the active tracks by IoU (>= adopt_iou): a matched track takes the box
@@ -22,6 +17,11 @@
 //     last boxes are then matched to the remaining ones (>= reid_iou): a matched track is
 //     reactivated with the box query's box, embedding and score. A matched box query starts no
 //     track. This keeps the id of a person whose track query lags behind a fast image motion.
+//  4. box queries with score > max(sigma_cls, sigma_birth), by descending score, start new tracks
+//     unless their box has IoU >= sigma_iou with an active track or an already accepted new box.
+//  5. a new track is tentative until it has been active in birth_frames consecutive frames; a
+//     tentative track that turns inactive is removed at once; only confirmed tracks are reported.
+//     (sigma_birth 0 and birth_frames 1, the defaults, are the paper's rule.)
 //  6. with motion_prior > 0 each track keeps its image velocity (an EMA of the centre's
 //     displacement per frame) and its next track query is placed ahead of its last box
 //     (ReferenceBox); 0, the default, feeds the last box as the paper does.
