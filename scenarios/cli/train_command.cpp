@@ -46,7 +46,7 @@ struct TrainArgs {
   double crop_min_scale = -1.0;
   bool reset_inference = false;
   std::optional<int> inference_boxes;
-  std::optional<double> sigma_cls, sigma_iou, detect_nms_iou;
+  std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, adopt_iou, reid_iou;
   std::optional<int> n_reid;
   bool quiet = false;
 };
@@ -92,6 +92,8 @@ void RunTrain(const TrainArgs& a) {
   o.inference_overrides.sigma_iou = a.sigma_iou;
   o.inference_overrides.detect_nms_iou = a.detect_nms_iou;
   o.inference_overrides.n_reid = a.n_reid;
+  o.inference_overrides.adopt_iou = a.adopt_iou;
+  o.inference_overrides.reid_iou = a.reid_iou;
   o.threads = a.threads;
   o.quiet = a.quiet;
   try {
@@ -178,6 +180,13 @@ void AddInferenceSettingOptions(CLI::App* cmd, TrainArgs* args) {
   cmd->add_option("--n-reid", args->n_reid, "tracking.n_reid to write")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--detect-nms-iou", args->detect_nms_iou, "tracking.detect_nms_iou to write");
+  cmd->add_option("--adopt-iou", args->adopt_iou,
+                  "tracking.adopt_iou to write (track-box association; 0: off)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--reid-iou", args->reid_iou,
+                  "tracking.reid_iou to write (re-activation on a box over an inactive track's "
+                  "last box; 0: off)")
+      ->check(CLI::Range(0.0, 1.0));
 }
 
 }  // namespace
@@ -193,11 +202,13 @@ void RegisterTrainCommand(CLI::App& app) {
       "6+6 layers) and one feature level (the last ResNet-18 block, Sec. 3.1.1).\n"
       "\n"
       "MODEL.json holds the whole config, every training option included. Its inference and\n"
-      "tracking settings (model.inference_boxes, tracking.sigma_cls, sigma_iou, n_reid,\n"
-      "detect_nms_iou), which are tuned after training, are kept from the first of: an existing\n"
+      "tracking settings (model.inference_boxes and the whole tracking section: sigma_cls,\n"
+      "sigma_iou, n_reid, detect_nms_iou, adopt_iou, reid_iou, ...), which are tuned after\n"
+      "training, are kept from the first of: an existing\n"
       "MODEL.json, the JSON beside --init-from's weights, the JSON beside --resume's checkpoint\n"
       "(same profile only); --reset-inference writes the profile's defaults instead, and\n"
-      "--inference-boxes, --sigma-cls, --sigma-iou, --n-reid, --detect-nms-iou set single values.\n"
+      "--inference-boxes, --sigma-cls, --sigma-iou, --n-reid, --detect-nms-iou, --adopt-iou,\n"
+      "--reid-iou set single values.\n"
       "The line 'wrote MODEL.json: ...' says what was written.\n"
       "\n"
       "--resume continues a checkpoint with the same model and training options. Only these may\n"

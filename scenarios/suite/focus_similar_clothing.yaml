@@ -41,7 +41,7 @@ expectations:
   sort: {MOTA: ">= 0.79", IDF1: ">= 0.84", HOTA: ">= 0.70", IDSW: "<= 3"}  # measured MOTA 0.894, IDF1 0.944, HOTA 0.809, IDSW 0
   bytetrack: {MOTA: ">= 0.84", IDF1: ">= 0.87", HOTA: ">= 0.74", IDSW: "<= 3"}  # measured MOTA 0.946, IDF1 0.973, HOTA 0.846, IDSW 0
   deepsort: {MOTA: ">= 0.86", IDF1: ">= 0.88", HOTA: ">= 0.75", IDSW: "<= 3"}  # measured MOTA 0.963, IDF1 0.981, HOTA 0.855, IDSW 0
-  ldtrack: {MOTA: ">= 0.63", IDF1: ">= 0.74", HOTA: ">= 0.59", IDSW: "<= 4"}  # measured MOTA 0.738, IDF1 0.844, HOTA 0.695, IDSW 1
+  ldtrack: {MOTA: ">= 0.64", IDF1: ">= 0.72", HOTA: ">= 0.58", IDSW: "<= 7"}  # measured MOTA 0.743, IDF1 0.822, HOTA 0.681, IDSW 4
 tiers:
   short:
     frames: 120
@@ -53,5 +53,6 @@ tiers:
       bytetrack: {MOTA: ">= 0.42", IDF1: ">= 0.59", HOTA: ">= 0.39", IDSW: "<= 3"}  # measured MOTA 0.528, IDF1 0.691, HOTA 0.497, IDSW 0
       # ldtrack's line only detects change: 2 people about 26 px tall, and one box a few pixels
       # off on one of them moves MOTA by 0.5 (the stage-9 weights measured 0.595 here, the
-      # stage-10 weights 0.067 but 0.738 on the full tier; MODEL_CARD.md, "Stage 10")
-      ldtrack: {MOTA: ">= -0.04", IDF1: ">= 0.35", HOTA: ">= 0.36", IDSW: "<= 3"}  # measured MOTA 0.067, IDF1 0.452, HOTA 0.463, IDSW 0
+      # stage-10 weights 0.067 but 0.738 on the full tier, and 0.318 with the track-box
+      # association on; MODEL_CARD.md, "Stage 10" and "track-box association on")
+      ldtrack: {MOTA: ">= 0.21", IDF1: ">= 0.34", HOTA: ">= 0.30", IDSW: "<= 7"}  # measured MOTA 0.318, IDF1 0.449, HOTA 0.401, IDSW 4

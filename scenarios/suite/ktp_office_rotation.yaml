@@ -58,4 +58,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.67", IDSW: "<= 3"}  # measured MOTA 0.842, IDF1 0.914, HOTA 0.772, IDSW 0
       bytetrack: {MOTA: ">= 0.81", IDF1: ">= 0.85", HOTA: ">= 0.67", IDSW: "<= 3"}  # measured MOTA 0.912, IDF1 0.954, HOTA 0.771, IDSW 0
-      ldtrack: {MOTA: ">= 0.89", IDF1: ">= 0.89", HOTA: ">= 0.80", IDSW: "<= 3"}  # measured MOTA 0.994, IDF1 0.997, HOTA 0.906, IDSW 0
+      ldtrack: {MOTA: ">= 0.89", IDF1: ">= 0.89", HOTA: ">= 0.80", IDSW: "<= 3"}  # measured MOTA 0.994, IDF1 0.997, HOTA 0.905, IDSW 0

@@ -54,7 +54,9 @@ expectations:
   sort: {MOTA: ">= 0.56", IDF1: ">= 0.58", HOTA: ">= 0.47", IDSW: "<= 51"}  # measured MOTA 0.663, IDF1 0.680, HOTA 0.572, IDSW 34
   bytetrack: {MOTA: ">= 0.63", IDF1: ">= 0.70", HOTA: ">= 0.52", IDSW: "<= 24"}  # measured MOTA 0.731, IDF1 0.806, HOTA 0.628, IDSW 16
   deepsort: {MOTA: ">= 0.66", IDF1: ">= 0.68", HOTA: ">= 0.53", IDSW: "<= 30"}  # measured MOTA 0.770, IDF1 0.782, HOTA 0.634, IDSW 20
-  ldtrack: {MOTA: ">= 0.08", IDF1: ">= 0.21", HOTA: ">= 0.17", IDSW: "<= 8"}  # measured MOTA 0.188, IDF1 0.317, HOTA 0.273, IDSW 5
+  # ldtrack's lines, here and in tiers.short, only detect change: at MOTA 0.1-0.2 they say
+  # nothing about quality (its detector misses most of the poster room's crowd; MODEL_CARD.md)
+  ldtrack: {MOTA: ">= 0.09", IDF1: ">= 0.21", HOTA: ">= 0.17", IDSW: "<= 8"}  # measured MOTA 0.192, IDF1 0.319, HOTA 0.275, IDSW 5
 tiers:
   short:
     frames: 120
@@ -64,4 +66,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.20", IDF1: ">= 0.28", HOTA: ">= 0.30", IDSW: "<= 50"}  # measured MOTA 0.308, IDF1 0.382, HOTA 0.403, IDSW 33
       bytetrack: {MOTA: ">= 0.36", IDF1: ">= 0.49", HOTA: ">= 0.39", IDSW: "<= 8"}  # measured MOTA 0.461, IDF1 0.598, HOTA 0.499, IDSW 5
-      ldtrack: {MOTA: ">= -0.03", IDF1: ">= 0.10", HOTA: ">= 0.15", IDSW: "<= 6"}  # measured MOTA 0.079, IDF1 0.208, HOTA 0.258, IDSW 3
+      ldtrack: {MOTA: ">= -0.01", IDF1: ">= 0.12", HOTA: ">= 0.16", IDSW: "<= 5"}  # measured MOTA 0.096, IDF1 0.224, HOTA 0.263, IDSW 2

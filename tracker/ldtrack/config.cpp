@@ -202,7 +202,8 @@ std::string InferenceSettingsSummary(const LdTrackConfig& c) {
   const nlohmann::json t = ToJson(c)["tracking"];
   return "inference_boxes " + std::to_string(c.model.inference_boxes) + ", sigma_cls " +
          t.at("sigma_cls").dump() + ", sigma_iou " + t.at("sigma_iou").dump() + ", n_reid " +
-         t.at("n_reid").dump() + ", detect_nms_iou " + t.at("detect_nms_iou").dump();
+         t.at("n_reid").dump() + ", detect_nms_iou " + t.at("detect_nms_iou").dump() +
+         ", adopt_iou " + t.at("adopt_iou").dump() + ", reid_iou " + t.at("reid_iou").dump();
 }
 
 LdTrackConfig ConfigFromJson(const nlohmann::json& j) {

@@ -282,7 +282,7 @@ struct LdTrackConfig {
 /// (model.inference_boxes and the tracking section): `to` with those of `from`.
 LdTrackConfig WithInferenceSettingsOf(LdTrackConfig to, const LdTrackConfig& from);
 /// Those settings in one line: "inference_boxes 200, sigma_cls 0.35, sigma_iou 0.4, n_reid 5,
-/// detect_nms_iou 0.5".
+/// detect_nms_iou 0.5, adopt_iou 0.5, reid_iou 0.3".
 std::string InferenceSettingsSummary(const LdTrackConfig& config);
 
 /// JSON round trip of the whole config (written beside the weights and into checkpoints): the

@@ -588,11 +588,13 @@ TEST(Training, RunTrainingKeepsTunedInferenceSettingsAndSaysWhatItWrote) {
   EXPECT_TRUE(first.settings_source.empty());
   EXPECT_EQ(first.written, "wrote " + (dir / "tiny.json").string() +
                                ": inference_boxes 0, sigma_cls 0.4, sigma_iou 0.9, n_reid 5, "
-                               "detect_nms_iou 0.5 (profile 'tiny' defaults)");
+                               "detect_nms_iou 0.5, adopt_iou 0.0, reid_iou 0.0 (profile 'tiny' "
+                               "defaults)");
   // tune the settings by hand, as the model card did
   nlohmann::json j = nlohmann::json::parse(ReadFile(dir / "tiny.json"));
   j["model"]["inference_boxes"] = 20;
-  j["tracking"] = {{"sigma_cls", 0.3}, {"sigma_iou", 0.45}, {"n_reid", 7}, {"detect_nms_iou", 0.6}};
+  j["tracking"] = {{"sigma_cls", 0.3},      {"sigma_iou", 0.45}, {"n_reid", 7},
+                   {"detect_nms_iou", 0.6}, {"adopt_iou", 0.5},  {"reid_iou", 0.3}};
   WriteFileAtomic(dir / "tiny.json", j.dump(2));
   auto expect_tuned = [](const fs::path& json) {
     const LdTrackConfig c = ConfigFromJson(nlohmann::json::parse(ReadFile(json)));
@@ -601,9 +603,12 @@ TEST(Training, RunTrainingKeepsTunedInferenceSettingsAndSaysWhatItWrote) {
     EXPECT_DOUBLE_EQ(c.tracking.sigma_iou, 0.45) << json;
     EXPECT_EQ(c.tracking.n_reid, 7) << json;
     EXPECT_DOUBLE_EQ(c.tracking.detect_nms_iou, 0.6) << json;
+    EXPECT_DOUBLE_EQ(c.tracking.adopt_iou, 0.5) << json;
+    EXPECT_DOUBLE_EQ(c.tracking.reid_iou, 0.3) << json;
   };
   const std::string tuned =
-      "inference_boxes 20, sigma_cls 0.3, sigma_iou 0.45, n_reid 7, detect_nms_iou 0.6";
+      "inference_boxes 20, sigma_cls 0.3, sigma_iou 0.45, n_reid 7, detect_nms_iou 0.6, "
+      "adopt_iou 0.5, reid_iou 0.3";
   // 1. MODEL.json exists: training again into it keeps them
   TrainRunResult again = RunTraining(o);
   expect_tuned(dir / "tiny.json");
@@ -625,11 +630,14 @@ TEST(Training, RunTrainingKeepsTunedInferenceSettingsAndSaysWhatItWrote) {
   // 4. the user asks otherwise: single values, or the profile's defaults
   TrainRunOptions one = warm;
   one.inference_overrides.sigma_cls = 0.25;
+  one.inference_overrides.reid_iou = 0.2;
   one.inference_boxes = 24;
   const LdTrackConfig c1 = RunTraining(one).config;
   EXPECT_DOUBLE_EQ(c1.tracking.sigma_cls, 0.25);
   EXPECT_EQ(c1.model.inference_boxes, 24);
   EXPECT_DOUBLE_EQ(c1.tracking.sigma_iou, 0.45);
+  EXPECT_DOUBLE_EQ(c1.tracking.reid_iou, 0.2);
+  EXPECT_DOUBLE_EQ(c1.tracking.adopt_iou, 0.5);
   TrainRunOptions reset = o;
   reset.keep_inference_settings = false;
   const TrainRunResult r = RunTraining(reset);

@@ -66,8 +66,10 @@ s7=$out/stage7
 train_run "$s7" "$out/small.pt" --seed 7 --heatmap-weight 1.0 --steps 14000 --lr-drop 11750
 # stage 9: a new run from stage 7's weights with the quality focal loss on IoU-aware class targets
 # (--quality-weight 1), another sampling seed, and the thresholds tuned for it on validation seeds
+# (the track-box association, --adopt-iou and --reid-iou, was chosen after stage 10 on validation;
+# like the thresholds it only goes into the JSON, which stage 10's average takes from stage 9)
 stage9_recipe=(--heatmap-weight 1.0 --quality-weight 1.0 --inference-boxes 200 --sigma-cls 0.35
-               --sigma-iou 0.4 --n-reid 5 --detect-nms-iou 0.5)
+               --sigma-iou 0.4 --n-reid 5 --detect-nms-iou 0.5 --adopt-iou 0.5 --reid-iou 0.3)
 train_run "$out/stage9" "$s7/small.pt" "${stage9_recipe[@]}" --seed 9 --steps 3250 --lr-drop 2500
 # stage 10: stage 9's recipe continued from its weights for 2,000 steps with another sampling seed,
 # then the element-wise mean of stage 9 and the continuation (a two-point weight soup)
