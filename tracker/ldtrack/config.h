@@ -43,6 +43,12 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
   v("reid_iou", &s.reid_iou, ClosedOpen(0, 1),
     "an inactive track whose last box overlaps an unclaimed box query (one that could start a "
     "track) at IoU >= this is reactivated on it, keeping its id (0: off)");
+  // Reactivation after the active tracks (not in the paper, whose NMS ranks all tracks by score):
+  // an inactive track whose own query finds a person again cannot take that person from the
+  // active track that holds it.
+  v("active_first", &s.active_first, Closed(0, 1),
+    "1: the NMS among tracks keeps the active tracks first (by score) and reactivates an inactive "
+    "track only where no kept active track overlaps it at IoU >= sigma_iou; 0: all by score");
 }
 
 /// Track management thresholds (paper Sec. 3.1.2; TrackFormer's re-id configuration); the fields
@@ -57,6 +63,7 @@ struct TrackManagementConfig {
   int birth_frames = 1;
   double adopt_iou = 0.0;
   double reid_iou = 0.0;
+  int active_first = 0;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);
@@ -68,7 +75,7 @@ struct TrackManagementConfig {
 struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
       reid_iou;
-  std::optional<int> n_reid, birth_frames;
+  std::optional<int> n_reid, birth_frames, active_first;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);

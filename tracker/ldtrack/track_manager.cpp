@@ -47,7 +47,8 @@ std::vector<size_t> MarkedSurvivors(const std::vector<QueryOutput>& outputs,
 }
 
 // 1. classification threshold on the track queries (deactivation / reactivation), then
-// 2. NMS among the surviving tracks at sigma_iou (higher score wins; ties: older track).
+// 2. NMS among the surviving tracks at sigma_iou (higher score wins; ties: older track; with
+// active_first, the active tracks first, then the reactivated ones against those kept).
 // Returns which tracks continue (active this frame).
 std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs,
                                   const std::vector<TrackQuery>& tracks,
@@ -59,7 +60,21 @@ std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs,
                                     : outputs[i].score > config.sigma_cls;
   }
   std::vector<bool> survives(n, false);
-  for (size_t i : MarkedSurvivors(outputs, candidate, config.sigma_iou)) survives[i] = true;
+  if (config.active_first == 0) {
+    for (size_t i : MarkedSurvivors(outputs, candidate, config.sigma_iou)) survives[i] = true;
+    return survives;
+  }
+  std::vector<bool> active(n), reactivated(n);
+  for (size_t i = 0; i < n; ++i) {
+    active[i] = candidate[i] && tracks[i].active;
+    reactivated[i] = candidate[i] && !tracks[i].active;
+  }
+  std::vector<Box> kept;
+  for (size_t i : MarkedSurvivors(outputs, active, config.sigma_iou)) {
+    survives[i] = true;
+    kept.push_back(outputs[i].box);
+  }
+  for (size_t i : MarkedSurvivors(outputs, reactivated, config.sigma_iou, kept)) survives[i] = true;
   return survives;
 }
 

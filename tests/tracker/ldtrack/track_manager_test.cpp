@@ -354,6 +354,65 @@ TEST(TrackManager, ActiveTracksClaimBoxQueriesBeforeInactiveOnes) {
   EXPECT_FALSE(m.Queries()[1].active);
 }
 
+// Two tracks, 1 at left 0 and 2 at left 100; then track 2 turns inactive and its own query finds
+// track 1's person (a crossing: the occluded person's track drifts onto the one in front).
+// Returns the tracks reported when that query scores higher than track 1's.
+std::vector<ManagedTrack> InactiveTrackQueryOnAnActiveTracksPerson(TrackManager& m) {
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9), Out(100, 0.9)};
+  EXPECT_EQ(m.Step(f).size(), 2u);
+  FrameOutputs lose;
+  lose.tracks = {Out(0, 0.6), Out(100, 0.1)};
+  EXPECT_EQ(m.Step(lose).size(), 1u);
+  FrameOutputs g;
+  g.tracks = {Out(1, 0.6), Out(0, 0.8)};  // IoU 19/21 >= sigma_iou 0.9
+  return m.Step(g);
+}
+
+TEST(TrackManager, ByDefaultAReactivatedTrackCanTakeAnActiveTracksPlace) {
+  EXPECT_EQ(TrackManagementConfig().active_first, 0);
+  TrackManager m(Config());
+  const auto tracks = InactiveTrackQueryOnAnActiveTracksPerson(m);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_EQ(tracks[0].id, 2);  // the paper's NMS: by score
+  EXPECT_FALSE(m.Queries()[0].active);
+}
+
+TEST(TrackManager, ActiveFirstKeepsTheActiveTrackAndLeavesTheOtherInactive) {
+  TrackManagementConfig c = Config();
+  c.active_first = 1;
+  TrackManager m(c);
+  const auto tracks = InactiveTrackQueryOnAnActiveTracksPerson(m);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_EQ(tracks[0].id, 1);
+  EXPECT_DOUBLE_EQ(tracks[0].box.left, 1.0);
+  ASSERT_EQ(m.Queries().size(), 2u);
+  EXPECT_FALSE(m.Queries()[1].active);
+  EXPECT_EQ(m.Queries()[1].inactive_frames, 2);
+  EXPECT_DOUBLE_EQ(m.Queries()[1].box.left, 100.0);  // keeps its last box
+  // where no active track overlaps it, it is reactivated as usual
+  FrameOutputs h;
+  h.tracks = {Out(1, 0.6), Out(60, 0.8)};
+  const auto again = m.Step(h);
+  ASSERT_EQ(again.size(), 2u);
+  EXPECT_EQ(again[1].id, 2);
+  EXPECT_DOUBLE_EQ(again[1].box.left, 60.0);
+}
+
+TEST(TrackManager, ActiveFirstStillSuppressesTheWeakerOfTwoActiveTracks) {
+  TrackManagementConfig c = Config();
+  c.active_first = 1;
+  TrackManager m(c);
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9), Out(100, 0.8)};
+  m.Step(f);
+  FrameOutputs g;
+  g.tracks = {Out(101, 0.5), Out(100, 0.8)};
+  const auto tracks = m.Step(g);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_EQ(tracks[0].id, 2);
+}
+
 TEST(TrackManagementOverrides, ApplyToReplacesOnlyTheSetFields) {
   TrackManagementOverrides o;
   EXPECT_FALSE(o.Any());

@@ -42,6 +42,7 @@ ldtrack:
   # birth_frames:   # >= 1; a new track is reported once active in this many consecutive frames; a tentative track that turns inactive before that is dropped (1: reported from its first frame)
   # adopt_iou:   # in [0, 1); an active track takes the box of the box query it overlaps best at IoU >= this (one to one, among those that could start a track), and that box query starts no track (0: off)
   # reid_iou:   # in [0, 1); an inactive track whose last box overlaps an unclaimed box query (one that could start a track) at IoU >= this is reactivated on it, keeping its id (0: off)
+  # active_first:   # in [0, 1]; 1: the NMS among tracks keeps the active tracks first (by score) and reactivates an inactive track only where no kept active track overlaps it at IoU >= sigma_iou; 0: all by score
   weights: ""  # LDTrack tracker and detector weights (.pt with its .json); empty: the committed weights
 sim_detector:
   p_max: 0.98  # in [0, 1]; detection probability of an ideal person
