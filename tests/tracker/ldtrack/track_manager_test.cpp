@@ -117,21 +117,27 @@ TEST(TrackManager, NReidZeroRemovesAtOnce) {
   EXPECT_TRUE(m.Queries().empty());
 }
 
+// the same with active_first: two active tracks still suppress each other by score
 TEST(TrackManager, NmsAtSigmaIouDeactivatesTheWeakerTrack) {
-  TrackManager m(Config());
-  FrameOutputs f;
-  f.boxes = {Out(0, 0.9), Out(100, 0.8)};
-  m.Step(f);
-  FrameOutputs g;
-  g.tracks = {Out(101, 0.5), Out(100, 0.8)};  // track 1 moves onto track 2: IoU = 19/21 >= 0.9
-  const auto tracks = m.Step(g);
-  ASSERT_EQ(tracks.size(), 1u);
-  EXPECT_EQ(tracks[0].id, 2);
-  EXPECT_FALSE(m.Queries()[0].active);
-  // below sigma_iou both stay
-  FrameOutputs h;
-  h.tracks = {Out(0, 0.7), Out(100, 0.8)};
-  EXPECT_EQ(m.Step(h).size(), 2u);
+  for (int active_first : {0, 1}) {
+    SCOPED_TRACE(active_first);
+    TrackManagementConfig c = Config();
+    c.active_first = active_first;
+    TrackManager m(c);
+    FrameOutputs f;
+    f.boxes = {Out(0, 0.9), Out(100, 0.8)};
+    m.Step(f);
+    FrameOutputs g;
+    g.tracks = {Out(101, 0.5), Out(100, 0.8)};  // track 1 moves onto track 2: IoU = 19/21 >= 0.9
+    const auto tracks = m.Step(g);
+    ASSERT_EQ(tracks.size(), 1u);
+    EXPECT_EQ(tracks[0].id, 2);
+    EXPECT_FALSE(m.Queries()[0].active);
+    // below sigma_iou both stay
+    FrameOutputs h;
+    h.tracks = {Out(0, 0.7), Out(100, 0.8)};
+    EXPECT_EQ(m.Step(h).size(), 2u);
+  }
 }
 
 TEST(TrackManager, NewBoxesSuppressEachOther) {
@@ -397,20 +403,6 @@ TEST(TrackManager, ActiveFirstKeepsTheActiveTrackAndLeavesTheOtherInactive) {
   ASSERT_EQ(again.size(), 2u);
   EXPECT_EQ(again[1].id, 2);
   EXPECT_DOUBLE_EQ(again[1].box.left, 60.0);
-}
-
-TEST(TrackManager, ActiveFirstStillSuppressesTheWeakerOfTwoActiveTracks) {
-  TrackManagementConfig c = Config();
-  c.active_first = 1;
-  TrackManager m(c);
-  FrameOutputs f;
-  f.boxes = {Out(0, 0.9), Out(100, 0.8)};
-  m.Step(f);
-  FrameOutputs g;
-  g.tracks = {Out(101, 0.5), Out(100, 0.8)};
-  const auto tracks = m.Step(g);
-  ASSERT_EQ(tracks.size(), 1u);
-  EXPECT_EQ(tracks[0].id, 2);
 }
 
 TEST(TrackManagementOverrides, ApplyToReplacesOnlyTheSetFields) {
