@@ -1,13 +1,17 @@
 // LDTrack speed: inference frames/s per profile at its resolution (SFEN + ITRN + track manager,
 // N_bx box queries and 10 track queries; and the committed small weights on 640x480 frames), peak
 // resident memory, and training iterations/s.
-// Run: ldtrack_benchmark [--benchmark_filter=Small] ; threads from LDTRACK_THREADS (default 2).
+// Run: ldtrack_benchmark [--benchmark_filter=Small] ; threads from LDTRACK_THREADS (default 2);
+// the *Committed benchmarks time LDTRACK_WEIGHTS (a .pt with its .json) when it is set, else the
+// committed weights (so a candidate is timed without swapping files).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <torch/torch.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 #include <opencv2/imgproc.hpp>
 
@@ -23,6 +27,18 @@ namespace {
 
 int Threads() {
   return ComputeThreadsFromEnv(2);
+}
+
+/// The weights the *Committed benchmarks load: $LDTRACK_WEIGHTS when set and not empty, else the
+/// committed tracker/ldtrack/weights/small.pt.
+std::filesystem::path BenchWeights() {
+  const char* env = std::getenv("LDTRACK_WEIGHTS");
+  if (env == nullptr || *env == '\0') return DefaultWeightsPath();
+  if (!std::filesystem::is_regular_file(env)) {
+    std::fprintf(stderr, "ldtrack_benchmark: LDTRACK_WEIGHTS=%s: no such weights file\n", env);
+    std::exit(2);
+  }
+  return env;
 }
 
 double PeakRssMb() {
@@ -59,11 +75,11 @@ void BM_Inference(benchmark::State& state, const std::string& profile) {
   state.counters["threads"] = Threads();
 }
 
-// the committed small weights with their config (200 inference boxes, sigma_cls 0.4): the cost
-// of `ldtrack run --tracker ldtrack` per camera frame, without rendering
+// the committed small weights (or $LDTRACK_WEIGHTS) with their config (inference boxes,
+// thresholds): the cost of `ldtrack run --tracker ldtrack` per camera frame, without rendering
 void BM_InferenceCommitted(benchmark::State& state) {
   SetComputeThreads(Threads());
-  LdTracker tracker(WeightsOrDefault(""), torch::kCPU, 1);
+  LdTracker tracker(BenchWeights(), torch::kCPU, 1);
   int frame = 0;
   for (auto _ : state) {
     const cv::Mat img = Frame(640, 480, frame % 7);
@@ -81,7 +97,7 @@ void BM_InferenceCommitted(benchmark::State& state) {
 // Infer, on one 640x480 frame (counters are means over the iterations).
 void BM_InferenceStagesCommitted(benchmark::State& state) {
   SetComputeThreads(Threads());
-  LoadedModel model = LoadWeights(DefaultWeightsPath(), torch::kCPU);
+  LoadedModel model = LoadWeights(BenchWeights(), torch::kCPU);
   LdTrackNet& net = model.net;
   net->eval();
   torch::NoGradGuard no_grad;
