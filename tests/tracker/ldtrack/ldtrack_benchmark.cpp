@@ -12,9 +12,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include <opencv2/imgproc.hpp>
 
+#include "common/error.h"
 #include "tracker/ldtrack/ld_tracker.h"
 #include "tracker/ldtrack/mot_data.h"
 #include "tracker/ldtrack/trainer.h"
@@ -33,12 +35,19 @@ int Threads() {
 /// committed tracker/ldtrack/weights/small.pt.
 std::filesystem::path BenchWeights() {
   const char* env = std::getenv("LDTRACK_WEIGHTS");
-  if (env == nullptr || *env == '\0') return DefaultWeightsPath();
-  if (!std::filesystem::is_regular_file(env)) {
-    std::fprintf(stderr, "ldtrack_benchmark: LDTRACK_WEIGHTS=%s: no such weights file\n", env);
+  return (env == nullptr || *env == '\0') ? DefaultWeightsPath() : std::filesystem::path(env);
+}
+
+/// Runs `load` (which reads BenchWeights()); bad weights (a missing .pt or .json, or one that does
+/// not fit) end the program with exit 2 and the loader's message, which names the file.
+template <class Load>
+void LoadOrExit(Load load) {
+  try {
+    load();
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "ldtrack_benchmark: %s\n", e.what());
     std::exit(2);
   }
-  return env;
 }
 
 double PeakRssMb() {
@@ -79,12 +88,13 @@ void BM_Inference(benchmark::State& state, const std::string& profile) {
 // thresholds): the cost of `ldtrack run --tracker ldtrack` per camera frame, without rendering
 void BM_InferenceCommitted(benchmark::State& state) {
   SetComputeThreads(Threads());
-  LdTracker tracker(BenchWeights(), torch::kCPU, 1);
+  std::optional<LdTracker> tracker;
+  LoadOrExit([&] { tracker.emplace(BenchWeights(), torch::kCPU, 1); });
   int frame = 0;
   for (auto _ : state) {
     const cv::Mat img = Frame(640, 480, frame % 7);
     FrameInput in{&img, {}, frame++};
-    benchmark::DoNotOptimize(tracker.Update(in));
+    benchmark::DoNotOptimize(tracker->Update(in));
   }
   state.counters["frames_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -97,7 +107,8 @@ void BM_InferenceCommitted(benchmark::State& state) {
 // Infer, on one 640x480 frame (counters are means over the iterations).
 void BM_InferenceStagesCommitted(benchmark::State& state) {
   SetComputeThreads(Threads());
-  LoadedModel model = LoadWeights(BenchWeights(), torch::kCPU);
+  LoadedModel model;
+  LoadOrExit([&] { model = LoadWeights(BenchWeights(), torch::kCPU); });
   LdTrackNet& net = model.net;
   net->eval();
   torch::NoGradGuard no_grad;
