@@ -117,7 +117,7 @@ TEST(TrackManager, NReidZeroRemovesAtOnce) {
   EXPECT_TRUE(m.Queries().empty());
 }
 
-// the same with active_first: two active tracks still suppress each other by score
+// with active_first 0 and 1: two active tracks suppress each other by score either way
 TEST(TrackManager, NmsAtSigmaIouDeactivatesTheWeakerTrack) {
   for (int active_first : {0, 1}) {
     SCOPED_TRACE(active_first);
