@@ -5,6 +5,7 @@ add_executable(ldtrack
   train_command.cpp
   train_reid_command.cpp
   average_weights_command.cpp
+  convert_weights_command.cpp
   run_command.cpp
   regress_command.cpp tune_command.cpp merge_command.cpp
   generate_command.cpp

@@ -24,9 +24,15 @@ void RegisterAverageWeightsCommand(CLI::App& app) {
       ->expected(2, -1);
   cmd->add_option("-o,--output", *output, "Weights file to write (OUT.pt; OUT.json beside)")
       ->required();
+  auto precision = std::make_shared<std::string>("float32");
+  cmd->add_option("--precision", *precision,
+                  "How OUT.pt stores its tensors: float32, or float16 (half the file)")
+      ->check(CLI::IsMember({"float16", "float32"}))
+      ->capture_default_str();
   cmd->callback([=]() {
     std::vector<std::filesystem::path> paths(inputs->begin(), inputs->end());
-    tracker::ldtrack::AverageWeights(paths, *output);
+    tracker::ldtrack::AverageWeights(paths, *output,
+                                     tracker::ldtrack::WeightsPrecisionFromText(*precision));
     std::cout << "averaged " << paths.size() << " weights files into " << *output << "\n";
   });
 }

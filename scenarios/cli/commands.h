@@ -47,4 +47,8 @@ void RegisterMergeCommand(CLI::App& app);
 /// `ldtrack average-weights WEIGHTS... -o OUT`: checkpoint averaging of LDTrack weights.
 void RegisterAverageWeightsCommand(CLI::App& app);
 
+/// `ldtrack convert-weights WEIGHTS -o OUT [--precision float16|float32]`: LDTrack weights in
+/// another precision.
+void RegisterConvertWeightsCommand(CLI::App& app);
+
 }  // namespace ldt::cli

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   ldt::cli::RegisterTuneCommand(app);
   ldt::cli::RegisterMergeCommand(app);
   ldt::cli::RegisterAverageWeightsCommand(app);
+  ldt::cli::RegisterConvertWeightsCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 #include "tracker/ldtrack/weights.h"
 
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -32,7 +33,61 @@ std::string FirstLine(const std::string& text) {
   return text.substr(0, text.find('\n'));
 }
 
+// The dtype in which the archive stores the tensor `name` ("sfen.backbone.stem.weight": one nested
+// archive per module, as Module::save writes them); nullopt if it holds no such tensor.
+std::optional<torch::Dtype> StoredDtype(torch::serialize::InputArchive& archive,
+                                        const std::string& name) {
+  const size_t dot = name.find('.');
+  if (dot == std::string::npos) {
+    torch::Tensor t;
+    if (!archive.try_read(name, t)) return std::nullopt;
+    return t.scalar_type();
+  }
+  torch::serialize::InputArchive child;
+  if (!archive.try_read(name.substr(0, dot), child)) return std::nullopt;
+  return StoredDtype(child, name.substr(dot + 1));
+}
+
+// The one floating-point dtype the serialised state `bytes` stores the floating-point tensors of
+// `module` in. Module::load copies a tensor's bytes into a parameter of another dtype without
+// converting them (a float16 file would load as garbage into float32 parameters), so the
+// precision has to be known before loading. InputError (naming `file`) for mixed or other dtypes.
+torch::Dtype StoredFloatDtype(torch::nn::Module& module, const std::string& bytes,
+                              const std::string& file) {
+  std::istringstream is(bytes);
+  torch::serialize::InputArchive archive;
+  archive.load_from(is, torch::Device(torch::kCPU));
+  std::optional<torch::Dtype> found;
+  std::string first;
+  auto check = [&](const std::string& name, const torch::Tensor& t) {
+    if (!t.is_floating_point()) return;
+    const std::optional<torch::Dtype> stored = StoredDtype(archive, name);
+    if (!stored) return;  // missing: Module::load reports it
+    if (*stored != torch::kFloat && *stored != torch::kHalf) {
+      throw InputError(file + ": tensor " + name + " is stored as " +
+                       std::string(c10::toString(*stored)) + "; LDTrack weights are float32 or " +
+                       "float16");
+    }
+    if (!found) {
+      found = stored;
+      first = name;
+    } else if (*found != *stored) {
+      throw InputError(file + ": mixed precision: tensor " + first + " is stored as " +
+                       c10::toString(*found) + " and " + name + " as " + c10::toString(*stored));
+    }
+  };
+  for (const auto& p : module.named_parameters()) check(p.key(), p.value());
+  for (const auto& b : module.named_buffers()) check(b.key(), b.value());
+  return found.value_or(torch::kFloat);
+}
+
 }  // namespace
+
+WeightsPrecision WeightsPrecisionFromText(const std::string& text) {
+  if (text == "float32") return WeightsPrecision::kFloat32;
+  if (text == "float16") return WeightsPrecision::kFloat16;
+  throw InputError("precision '" + text + "': expected float32 or float16");
+}
 
 std::filesystem::path ConfigPathFor(const std::filesystem::path& weights) {
   std::filesystem::path p = weights;
@@ -55,9 +110,17 @@ void ModuleFromBytes(torch::nn::Module& module, const std::string& bytes,
   module.load(archive);
 }
 
-void SaveWeights(LdTrackNet& net, const LdTrackConfig& config,
-                 const std::filesystem::path& weights) {
-  WriteFileAtomic(weights, ModuleToBytes(*net));
+void SaveWeights(LdTrackNet& net, const LdTrackConfig& config, const std::filesystem::path& weights,
+                 WeightsPrecision precision) {
+  std::string bytes = ModuleToBytes(*net);
+  if (precision == WeightsPrecision::kFloat16) {
+    // a copy of the network, rounded: `net` keeps its float32 values
+    LdTrackNet half(config.model);
+    ModuleFromBytes(*half, bytes, torch::Device(torch::kCPU));
+    half->to(torch::kHalf);
+    bytes = ModuleToBytes(*half);
+  }
+  WriteFileAtomic(weights, bytes);
   WriteFileAtomic(ConfigPathFor(weights), ToJson(config).dump(2) + "\n");
 }
 
@@ -86,7 +149,13 @@ LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Devic
   if (bytes.empty())
     throw InputError(weights.string() + ": an empty file (0 bytes), not LDTrack weights");
   try {
-    ModuleFromBytes(*model.net, bytes, device);
+    if (StoredFloatDtype(*model.net, bytes, weights.string()) == torch::kHalf) {
+      model.net->to(torch::kHalf);
+      ModuleFromBytes(*model.net, bytes, device);
+      model.net->to(torch::kFloat);
+    } else {
+      ModuleFromBytes(*model.net, bytes, device);
+    }
   } catch (const c10::Error& e) {
     throw InputError(weights.string() + ": weights do not fit " + json_path.string() +
                      " (profile '" + model.config.model.profile +
@@ -107,7 +176,7 @@ LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Devic
 }
 
 void AverageWeights(const std::vector<std::filesystem::path>& inputs,
-                    const std::filesystem::path& output) {
+                    const std::filesystem::path& output, WeightsPrecision precision) {
   if (inputs.size() < 2) throw InputError("averaging weights needs at least two files");
   const torch::Device cpu(torch::kCPU);
   LoadedModel first = LoadWeights(inputs.front(), cpu);
@@ -142,7 +211,13 @@ void AverageWeights(const std::vector<std::filesystem::path>& inputs,
   for (size_t k = 0; k < acc.size(); ++k) {
     if (acc[k].is_floating_point()) acc[k].copy_((total[k] / n).to(acc[k].scalar_type()));
   }
-  SaveWeights(first.net, first.config, output);
+  SaveWeights(first.net, first.config, output, precision);
+}
+
+void ConvertWeights(const std::filesystem::path& input, const std::filesystem::path& output,
+                    WeightsPrecision precision) {
+  LoadedModel model = LoadWeights(input, torch::Device(torch::kCPU));
+  SaveWeights(model.net, model.config, output, precision);
 }
 
 }  // namespace ldt::tracker::ldtrack

@@ -184,6 +184,60 @@ TEST(LdTrackWeights, AverageIsTheElementwiseMeanOfSameConfigFiles) {
   fs::remove_all(dir);
 }
 
+// a float16 file is half the size and loads as float32 parameters equal to the rounded originals
+// (a plain Module::load would copy its bytes into float32 parameters unconverted); the network
+// that was saved keeps its float32 values; a mixed-precision file is refused, naming the tensors
+TEST(LdTrackWeights, Float16FilesLoadAsTheRoundedFloat32Weights) {
+  const fs::path dir = fs::temp_directory_path() / ("ldtrack_half_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const LdTrackConfig c = TinyConfig();
+  torch::manual_seed(5);
+  LdTrackNet net(c.model);
+  auto before = net->named_parameters();
+  const torch::Tensor probe = before[before.keys().front()].clone();
+  SaveWeights(net, c, dir / "full.pt");
+  SaveWeights(net, c, dir / "half.pt", WeightsPrecision::kFloat16);
+  EXPECT_TRUE(torch::equal(net->named_parameters()[before.keys().front()], probe));
+  // (the tiny profile's file is mostly archive overhead; the small profile's halves, 20.9 -> 10.5
+  // MB, see the model card)
+  LoadedModel half = LoadWeights(dir / "half.pt", torch::kCPU);
+  size_t compared = 0, changed_by_rounding = 0;
+  for (const auto& item : half.net->named_parameters()) {
+    EXPECT_EQ(item.value().scalar_type(), torch::kFloat) << item.key();
+    const torch::Tensor rounded = before[item.key()].to(torch::kHalf).to(torch::kFloat);
+    EXPECT_TRUE(torch::equal(item.value(), rounded)) << item.key();
+    if (!torch::equal(item.value(), before[item.key()])) ++changed_by_rounding;
+    ++compared;
+  }
+  EXPECT_EQ(compared, before.size());
+  // the file holds the rounded values (norm weights 1 and zero biases round to themselves)
+  EXPECT_GT(changed_by_rounding, compared / 4);
+  // converting back and forth: float16 -> float32 file keeps the rounded values exactly
+  ConvertWeights(dir / "half.pt", dir / "back.pt", WeightsPrecision::kFloat32);
+  LoadedModel back = LoadWeights(dir / "back.pt", torch::kCPU);
+  for (const auto& item : back.net->named_parameters())
+    EXPECT_TRUE(torch::equal(item.value(), half.net->named_parameters()[item.key()])) << item.key();
+  // a file with one tensor in float16 and the rest in float32
+  LdTrackNet mixed(c.model);
+  {
+    torch::NoGradGuard no_grad;
+    auto p = mixed->named_parameters();
+    p[p.keys().back()].set_data(p[p.keys().back()].to(torch::kHalf));
+  }
+  WriteFileAtomic(dir / "mixed.pt", ModuleToBytes(*mixed));
+  fs::copy_file(dir / "full.json", dir / "mixed.json");
+  try {
+    LoadWeights(dir / "mixed.pt", torch::kCPU);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mixed.pt: mixed precision"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(WeightsPrecisionFromText("float16"), WeightsPrecision::kFloat16);
+  EXPECT_THROW(WeightsPrecisionFromText("fp16"), InputError);
+  fs::remove_all(dir);
+}
+
 TEST(LdTracker, SameFramesAndSeedGiveTheSameTracks) {
   const LdTrackConfig c = TinyConfig();
   torch::manual_seed(1);
