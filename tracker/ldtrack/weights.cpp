@@ -48,15 +48,12 @@ std::optional<torch::Dtype> StoredDtype(torch::serialize::InputArchive& archive,
   return StoredDtype(child, name.substr(dot + 1));
 }
 
-// The one floating-point dtype the serialised state `bytes` stores the floating-point tensors of
-// `module` in. Module::load copies a tensor's bytes into a parameter of another dtype without
-// converting them (a float16 file would load as garbage into float32 parameters), so the
-// precision has to be known before loading. InputError (naming `file`) for mixed or other dtypes.
-torch::Dtype StoredFloatDtype(torch::nn::Module& module, const std::string& bytes,
+// The one floating-point dtype `archive` stores the floating-point tensors of `module` in.
+// Module::load copies a tensor's bytes into a parameter of another dtype without converting them
+// (a float16 file would load as garbage into float32 parameters), so the precision has to be known
+// before loading. InputError (naming `file`) for mixed or other dtypes.
+torch::Dtype StoredFloatDtype(torch::nn::Module& module, torch::serialize::InputArchive& archive,
                               const std::string& file) {
-  std::istringstream is(bytes);
-  torch::serialize::InputArchive archive;
-  archive.load_from(is, torch::Device(torch::kCPU));
   std::optional<torch::Dtype> found;
   std::string first;
   auto check = [&](const std::string& name, const torch::Tensor& t) {
@@ -102,11 +99,22 @@ std::string ModuleToBytes(torch::nn::Module& module) {
   return os.str();
 }
 
-void ModuleFromBytes(torch::nn::Module& module, const std::string& bytes,
-                     const torch::Device& device) {
+namespace {
+
+// The archive a serialised module state parses to, its tensors on `device`.
+torch::serialize::InputArchive ArchiveFromBytes(const std::string& bytes,
+                                                const torch::Device& device) {
   std::istringstream is(bytes);
   torch::serialize::InputArchive archive;
   archive.load_from(is, device);
+  return archive;
+}
+
+}  // namespace
+
+void ModuleFromBytes(torch::nn::Module& module, const std::string& bytes,
+                     const torch::Device& device) {
+  torch::serialize::InputArchive archive = ArchiveFromBytes(bytes, device);
   module.load(archive);
 }
 
@@ -149,13 +157,12 @@ LoadedModel LoadWeights(const std::filesystem::path& weights, const torch::Devic
   if (bytes.empty())
     throw InputError(weights.string() + ": an empty file (0 bytes), not LDTrack weights");
   try {
-    if (StoredFloatDtype(*model.net, bytes, weights.string()) == torch::kHalf) {
-      model.net->to(torch::kHalf);
-      ModuleFromBytes(*model.net, bytes, device);
-      model.net->to(torch::kFloat);
-    } else {
-      ModuleFromBytes(*model.net, bytes, device);
-    }
+    // one parse of the file serves the dtype check and the load
+    torch::serialize::InputArchive archive = ArchiveFromBytes(bytes, device);
+    const bool half = StoredFloatDtype(*model.net, archive, weights.string()) == torch::kHalf;
+    if (half) model.net->to(torch::kHalf);
+    model.net->load(archive);
+    if (half) model.net->to(torch::kFloat);
   } catch (const c10::Error& e) {
     throw InputError(weights.string() + ": weights do not fit " + json_path.string() +
                      " (profile '" + model.config.model.profile +

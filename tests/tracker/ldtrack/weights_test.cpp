@@ -184,9 +184,9 @@ TEST(LdTrackWeights, AverageIsTheElementwiseMeanOfSameConfigFiles) {
   fs::remove_all(dir);
 }
 
-// a float16 file is half the size and loads as float32 parameters equal to the rounded originals
-// (a plain Module::load would copy its bytes into float32 parameters unconverted); the network
-// that was saved keeps its float32 values; a mixed-precision file is refused, naming the tensors
+// a float16 file loads as float32 parameters equal to the rounded originals (a plain Module::load
+// would copy its bytes into float32 parameters unconverted); the network that was saved keeps its
+// float32 values; a mixed-precision file is refused, naming the tensors
 TEST(LdTrackWeights, Float16FilesLoadAsTheRoundedFloat32Weights) {
   const fs::path dir = fs::temp_directory_path() / ("ldtrack_half_" + std::to_string(::getpid()));
   fs::remove_all(dir);
