@@ -44,6 +44,8 @@ struct TrainArgs {
   double focal_alpha = -1.0;
   double crop_prob = -1.0;
   double crop_min_scale = -1.0;
+  double overlap_weight = -1.0;
+  double overlap_iou = -1.0;
   bool reset_inference = false;
   std::optional<int> inference_boxes;
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, adopt_iou, reid_iou;
@@ -77,6 +79,8 @@ void RunTrain(const TrainArgs& a) {
   if (a.focal_alpha >= 0.0) o.config.train.focal_alpha = a.focal_alpha;
   if (a.crop_prob >= 0.0) o.config.train.crop_prob = a.crop_prob;
   if (a.crop_min_scale >= 0.0) o.config.train.crop_min_scale = a.crop_min_scale;
+  if (a.overlap_weight >= 0.0) o.config.train.overlap_weight = a.overlap_weight;
+  if (a.overlap_iou >= 0.0) o.config.train.overlap_iou = a.overlap_iou;
   o.config.Validate();
   for (const std::string& d : a.data) o.data.emplace_back(d);
   o.synthetic = a.synthetic;
@@ -165,6 +169,14 @@ void AddRecipeOptions(CLI::App* cmd, TrainArgs* args) {
                   "the crop window's smallest side, as a fraction of the frame's; each window's "
                   "is drawn from [this, 1] (default 0.6)")
       ->check(CLI::Range(0.05, 1.0));
+  cmd->add_option("--overlap-weight", args->overlap_weight,
+                  "draw frames where two people overlap (IoU >= --overlap-iou) with weight 1 + W, "
+                  "other frames with weight 1 (default 0: a sequence by length, then a frame "
+                  "uniformly)")
+      ->check(CLI::Range(0.0, 1000.0));
+  cmd->add_option("--overlap-iou", args->overlap_iou,
+                  "IoU of two people's boxes that makes a frame an overlap frame (default 0.3)")
+      ->check(CLI::Range(0.01, 1.0));
 }
 
 // the inference and tracking values written into MODEL.json

@@ -205,6 +205,12 @@ struct TrainConfig {
   // a person cut by the window keeps visibility x the share of its box inside it. 0: off
   double crop_prob = 0.0;
   double crop_min_scale = 0.6;
+  // frames with people who overlap drawn more often (not in the paper): a frame T whose ground
+  // truth holds two people (visibility >= min_visibility) whose boxes overlap at IoU >= overlap_iou
+  // is drawn with weight 1 + overlap_weight, any other frame with weight 1. 0: off (a sequence by
+  // its length, then a frame uniformly, the random stream of runs before the option)
+  double overlap_weight = 0.0;
+  double overlap_iou = 0.3;
   int log_every = 10;
   int checkpoint_every = 200;
   uint64_t seed = 1;
@@ -255,6 +261,10 @@ struct TrainConfig {
     v("crop_prob", &crop_prob, Closed(0, 1), "share of pairs cut to a zoom-in window (0: off)");
     v("crop_min_scale", &crop_min_scale, OpenClosed(0, 1),
       "smallest side of the crop window, as a fraction of the frame's");
+    v("overlap_weight", &overlap_weight, AtLeast(0),
+      "extra sampling weight of frames where two people overlap (0: off)");
+    v("overlap_iou", &overlap_iou, OpenClosed(0, 1),
+      "IoU at which two people's boxes count as overlapping for overlap_weight");
     v("log_every", &log_every, AtLeast(1), "steps between loss rows");
     v("checkpoint_every", &checkpoint_every, AtLeast(1), "steps between checkpoints");
     v("seed", &seed, AnyValue(), "seed of weights, sampling and noise");

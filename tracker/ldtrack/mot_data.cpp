@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <tuple>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -107,24 +108,66 @@ std::pair<cv::Mat, std::vector<GtPerson>> CropToWindow(const cv::Mat& bgr,
   return {bgr(cv::Rect(x0, y0, w, h)), std::move(moved)};
 }
 
+bool HasOverlappingPeople(const std::vector<GtPerson>& people, double min_visibility,
+                          double min_iou) {
+  for (size_t i = 0; i < people.size(); ++i) {
+    if (people[i].visibility < min_visibility) continue;
+    for (size_t j = 0; j < i; ++j) {
+      if (people[j].visibility >= min_visibility && IoU(people[i].box, people[j].box) >= min_iou)
+        return true;
+    }
+  }
+  return false;
+}
+
 MotPairSource::MotPairSource(std::vector<MotSequence> sequences, const LdTrackConfig& config)
     : sequences_(std::move(sequences)), config_(config) {
   LDT_CHECK(!sequences_.empty(), "no sequences");
   for (const MotSequence& s : sequences_) total_frames_ += s.length;
+  const TrainConfig& c = config_.train;
+  if (c.overlap_weight <= 0.0) return;
+  double sum = 0.0;
+  for (size_t si = 0; si < sequences_.size(); ++si) {
+    const MotSequence& seq = sequences_[si];
+    for (int f = 2; f <= seq.length; ++f) {
+      auto it = seq.frames.find(f);
+      const bool overlap = it != seq.frames.end() &&
+                           HasOverlappingPeople(it->second, c.min_visibility, c.overlap_iou);
+      overlap_frames_ += overlap ? 1 : 0;
+      sum += overlap ? 1.0 + c.overlap_weight : 1.0;
+      weighted_frames_.emplace_back(si, f);
+      cumulative_weight_.push_back(sum);
+    }
+  }
 }
 
 TrainingPair MotPairSource::Sample(std::mt19937_64& rng) {
   const TrainConfig& c = config_.train;
-  // a sequence chosen proportionally to its length
-  std::uniform_int_distribution<int64_t> pick(0, total_frames_ - 1);
-  int64_t k = pick(rng);
   size_t si = 0;
-  while (k >= sequences_[si].length) k -= sequences_[si++].length;
+  int gap = 0, frame = 0;
+  if (cumulative_weight_.empty()) {
+    // a sequence chosen proportionally to its length, then the gap, then frame T
+    std::uniform_int_distribution<int64_t> pick(0, total_frames_ - 1);
+    int64_t k = pick(rng);
+    while (k >= sequences_[si].length) k -= sequences_[si++].length;
+    const MotSequence& seq = sequences_[si];
+    const int max_gap = std::min(c.max_frame_gap, seq.length - 1);
+    const int min_gap = std::min(c.min_frame_gap, max_gap);
+    gap = std::uniform_int_distribution<int>(min_gap, max_gap)(rng);
+    frame = std::uniform_int_distribution<int>(1 + gap, seq.length)(rng);
+  } else {
+    // frame T by its overlap weight, then a gap that fits before it
+    const double x = std::uniform_real_distribution<double>(0.0, cumulative_weight_.back())(rng);
+    const size_t k =
+        std::min<size_t>(std::upper_bound(cumulative_weight_.begin(), cumulative_weight_.end(), x) -
+                             cumulative_weight_.begin(),
+                         cumulative_weight_.size() - 1);
+    std::tie(si, frame) = weighted_frames_[k];
+    const int max_gap = std::min(c.max_frame_gap, frame - 1);
+    const int min_gap = std::min(c.min_frame_gap, max_gap);
+    gap = std::uniform_int_distribution<int>(min_gap, max_gap)(rng);
+  }
   const MotSequence& seq = sequences_[si];
-  const int max_gap = std::min(c.max_frame_gap, seq.length - 1);
-  const int min_gap = std::min(c.min_frame_gap, max_gap);
-  const int gap = std::uniform_int_distribution<int>(min_gap, max_gap)(rng);
-  const int frame = std::uniform_int_distribution<int>(1 + gap, seq.length)(rng);
   const bool flip = c.horizontal_flip && std::uniform_int_distribution<int>(0, 1)(rng) == 1;
   std::uniform_real_distribution<double> bright(1.0 - c.brightness_jitter,
                                                 1.0 + c.brightness_jitter);

@@ -65,20 +65,34 @@ class PairSource {
   virtual TrainingPair Sample(std::mt19937_64& rng) = 0;
 };
 
-/// Pairs from MOTChallenge sequences: a sequence by length, a gap in [min_gap, max_gap], frame T;
-/// a shared horizontal flip, a shared zoom-in crop for train.crop_prob of the pairs (none drawn
-/// when it is 0, so runs without it draw the same numbers as before it existed), and independent
+/// True when two of `people` with visibility >= min_visibility have boxes overlapping at IoU >=
+/// min_iou (the frames train.overlap_weight draws more often).
+bool HasOverlappingPeople(const std::vector<GtPerson>& people, double min_visibility,
+                          double min_iou);
+
+/// Pairs from MOTChallenge sequences: a sequence by length, a gap in [min_gap, max_gap], frame T
+/// (with train.overlap_weight > 0: frame T from every sequence's frames 2.. at once, a frame where
+/// people overlap with weight 1 + overlap_weight, then the gap, at most T - 1); a shared
+/// horizontal flip, a shared zoom-in crop for train.crop_prob of the pairs (none drawn when it is
+/// 0, so runs without it draw the same numbers as before it existed), and independent
 /// brightness/contrast jitter per frame.
 class MotPairSource : public PairSource {
  public:
   MotPairSource(std::vector<MotSequence> sequences, const LdTrackConfig& config);
   TrainingPair Sample(std::mt19937_64& rng) override;
   int64_t FrameCount() const { return total_frames_; }
+  /// With train.overlap_weight > 0: how many candidate frames T count as overlap frames (0 off).
+  int64_t OverlapFrameCount() const { return overlap_frames_; }
 
  private:
   std::vector<MotSequence> sequences_;
   LdTrackConfig config_;
   int64_t total_frames_ = 0;
+  // overlap_weight > 0 only: the candidate frames T (sequence index, frame) and the cumulative
+  // sampling weight up to and including each
+  std::vector<std::pair<size_t, int>> weighted_frames_;
+  std::vector<double> cumulative_weight_;
+  int64_t overlap_frames_ = 0;
 };
 
 /// Synthetic pairs: 1-4 bright rectangles ("people") moving a few px between the frames on a

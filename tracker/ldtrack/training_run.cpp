@@ -87,7 +87,14 @@ std::unique_ptr<PairSource> OpenTrainingData(const TrainRunOptions& options,
   if (options.synthetic) return std::make_unique<SyntheticPairSource>(config);
   if (options.data.empty()) throw InputError("ldtrack train: --data needs at least one folder");
   auto mot = std::make_unique<MotPairSource>(FindMotSequences(options.data), config);
-  if (!options.quiet) std::cerr << "training data: " << mot->FrameCount() << " frames\n";
+  if (!options.quiet) {
+    std::cerr << "training data: " << mot->FrameCount() << " frames";
+    if (config.train.overlap_weight > 0.0)
+      std::cerr << " (" << mot->OverlapFrameCount()
+                << " with people overlapping at IoU >= " << config.train.overlap_iou
+                << ", drawn with weight " << 1.0 + config.train.overlap_weight << ")";
+    std::cerr << "\n";
+  }
   return mot;
 }
 

@@ -89,16 +89,18 @@ TEST(LdTrackConfig, JsonRecordsEveryTrainingOption) {
   t.horizontal_flip = false;
   t.crop_prob = 0.25;
   t.crop_min_scale = 0.5;
+  t.overlap_weight = 2.5;
+  t.overlap_iou = 0.45;
   t.log_every = 5;
   t.checkpoint_every = 20;
   t.seed = 12345678901234ull;
   const nlohmann::json j = ToJson(c);
-  EXPECT_EQ(j["train"].size(), 34u) << j["train"].dump();
+  EXPECT_EQ(j["train"].size(), 36u) << j["train"].dump();
   for (const char* key :
        {"contrast_jitter", "horizontal_flip", "cost_class", "cost_l1", "cost_giou", "focal_alpha",
         "focal_gamma", "aux_loss", "heatmap_weight", "quality_weight", "extra_positives",
-        "extra_positive_iou", "hard_negatives", "crop_prob", "crop_min_scale", "log_every",
-        "checkpoint_every"}) {
+        "extra_positive_iou", "hard_negatives", "crop_prob", "crop_min_scale", "overlap_weight",
+        "overlap_iou", "log_every", "checkpoint_every"}) {
     EXPECT_TRUE(j["train"].contains(key)) << key;
   }
   const LdTrackConfig back = ConfigFromJson(j);
@@ -112,6 +114,8 @@ TEST(LdTrackConfig, JsonRecordsEveryTrainingOption) {
   EXPECT_EQ(back.train.hard_negatives, 6);
   EXPECT_DOUBLE_EQ(back.train.crop_prob, 0.25);
   EXPECT_DOUBLE_EQ(back.train.crop_min_scale, 0.5);
+  EXPECT_DOUBLE_EQ(back.train.overlap_weight, 2.5);
+  EXPECT_DOUBLE_EQ(back.train.overlap_iou, 0.45);
   EXPECT_EQ(back.train.seed, 12345678901234ull);
 }
 

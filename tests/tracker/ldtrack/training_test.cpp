@@ -345,6 +345,70 @@ TEST(MotData, ReadsGeneratedSequencesAndSamplesPairs) {
   fs::remove_all(dir);
 }
 
+TEST(MotData, HasOverlappingPeopleCountsVisiblePairsAtTheIou) {
+  const GtPerson a{1, Box{0, 0, 10, 20}, 1.0}, b{2, Box{5, 0, 10, 20}, 1.0};  // IoU 1/3
+  const GtPerson far{3, Box{50, 0, 10, 20}, 1.0}, hidden{4, Box{5, 0, 10, 20}, 0.05};
+  EXPECT_TRUE(HasOverlappingPeople({a, far, b}, 0.1, 0.3));
+  EXPECT_FALSE(HasOverlappingPeople({a, b}, 0.1, 0.4));
+  EXPECT_FALSE(HasOverlappingPeople({a, far}, 0.1, 0.3));
+  EXPECT_FALSE(HasOverlappingPeople({a, hidden}, 0.1, 0.3));  // below min_visibility
+  EXPECT_FALSE(HasOverlappingPeople({a}, 0.1, 0.3));
+}
+
+// frames 1-20 hold one person, frames 21-40 two who overlap: with overlap_weight 3 the frames T
+// from 21 on carry 20 x 4 of the weight 19 x 1 + 20 x 4 (frames 2-40), ~81 % of the draws instead
+// of ~51 %; at weight 0 the sampler draws exactly what the unweighted one does
+TEST(MotData, OverlapWeightDrawsFramesWithOverlappingPeopleMoreOften) {
+  const fs::path dir = TempDir("overlap");
+  const fs::path seq = dir / "seq-o";
+  fs::create_directories(seq / "img1");
+  fs::create_directories(seq / "gt");
+  std::ofstream gt((seq / "gt" / "gt.txt").string());
+  for (int f = 1; f <= 40; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "%06d.jpg", f);
+    cv::imwrite((seq / "img1" / name).string(), cv::Mat(48, 64, CV_8UC3, cv::Scalar(40, 40, 40)));
+    gt << f << ",1,10,10,10,20,1,1,1.0\n";
+    if (f > 20) gt << f << ",2,14,10,10,20,1,1,1.0\n";  // IoU 0.43 with person 1
+  }
+  gt.close();
+  std::ofstream((seq / "seqinfo.ini").string())
+      << "[Sequence]\nname=seq-o\nimDir=img1\nframeRate=10\nseqLength=40\nimWidth=64\n"
+         "imHeight=48\nimExt=.jpg\n";
+  const auto seqs = FindMotSequences({dir});
+  LdTrackConfig c = LdTrackConfig::Profile("tiny");
+  auto share_of_pairs = [&](const LdTrackConfig& config, int draws) {
+    MotPairSource source(seqs, config);
+    std::mt19937_64 rng(11);
+    int both = 0;
+    for (int i = 0; i < draws; ++i) {
+      if (source.Sample(rng).current.targets.ids.size() == 2u) ++both;
+    }
+    return static_cast<double>(both) / draws;
+  };
+  LdTrackConfig weighted = c;
+  weighted.train.overlap_weight = 3.0;
+  EXPECT_EQ(MotPairSource(seqs, weighted).OverlapFrameCount(), 20);
+  EXPECT_EQ(MotPairSource(seqs, c).OverlapFrameCount(), 0);
+  EXPECT_NEAR(share_of_pairs(weighted, 400), 80.0 / 99.0, 0.07);
+  EXPECT_NEAR(share_of_pairs(c, 400), 0.51, 0.08);
+  LdTrackConfig strict = weighted;
+  strict.train.overlap_iou = 0.5;  // no frame qualifies: every frame has weight 1
+  EXPECT_EQ(MotPairSource(seqs, strict).OverlapFrameCount(), 0);
+  // weight 0 with another overlap_iou: the unweighted stream, pair for pair
+  LdTrackConfig off = c;
+  off.train.overlap_iou = 0.9;
+  MotPairSource off_source(seqs, off), plain_source(seqs, c);
+  std::mt19937_64 rng_a(3), rng_b(3);
+  for (int i = 0; i < 10; ++i) {
+    TrainingPair a = off_source.Sample(rng_a), b = plain_source.Sample(rng_b);
+    EXPECT_TRUE(torch::equal(a.current.image, b.current.image));
+    EXPECT_TRUE(torch::equal(a.current.targets.boxes, b.current.targets.boxes));
+    EXPECT_TRUE(torch::equal(a.previous.targets.boxes, b.previous.targets.boxes));
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Training, CropToWindowMovesPeopleAndScalesVisibility) {
   cv::Mat img(120, 160, CV_8UC3, cv::Scalar(0, 0, 0));
   img.at<cv::Vec3b>(65, 45) = cv::Vec3b(1, 2, 3);
