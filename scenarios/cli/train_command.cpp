@@ -113,14 +113,15 @@ void RunTrain(const TrainArgs& a) {
 // the recipe's model and training options beyond the learning rates
 void AddRecipeOptions(CLI::App* cmd, TrainArgs* args) {
   cmd->add_option("--feature-levels", args->feature_levels,
-                  "ResNet levels fed to the encoder, 1-3, counted from the last (default: the "
-                  "profile's; small 2 = strides 16, 32; 3 adds stride 8). With --init-from a "
-                  "model with fewer levels, its levels are kept and the finest one is added")
-      ->check(CLI::Range(1, 3));
+                  "ResNet levels fed to the encoder, 1-4, counted from the last (default: the "
+                  "profile's; small 2 = strides 16, 32; 3 adds stride 8, 4 stride 4). With "
+                  "--init-from a model with fewer levels, its levels are kept and the finer "
+                  "ones are added")
+      ->check(CLI::Range(1, 4));
   cmd->add_option("--encoded-levels", args->encoded_levels,
                   "levels the encoder updates, from the coarsest (default 0 = all); e.g. "
                   "--feature-levels 3 --encoded-levels 2 reads stride 8 without encoding it")
-      ->check(CLI::Range(0, 3));
+      ->check(CLI::Range(0, 4));
   cmd->add_option("--num-boxes", args->num_boxes,
                   "N_bx in training: noised box queries per frame, ground truth padded to it "
                   "(default: the profile's; small 100). Inference uses model.inference_boxes "

@@ -33,9 +33,9 @@ class ResNet18Impl : public torch::nn::Module {
   /// widths: channels of the four stages; levels: how many of the last stages to return.
   ResNet18Impl(const std::vector<int>& widths, int levels);
   /// [B, 3, H, W] (any memory format) -> the last `levels` stage maps, finest first (strides
-  /// 8/16/32), contiguous. In eval mode without gradients on the CPU the stem runs channels-last:
-  /// the same function, with floats that differ from the training path's by rounding (a few
-  /// 1e-5 absolute).
+  /// 4/8/16/32 for levels 4), contiguous. In eval mode without gradients on the CPU the stem runs
+  /// channels-last: the same function, with floats that differ from the training path's by rounding
+  /// (a few 1e-5 absolute).
   std::vector<torch::Tensor> forward(const torch::Tensor& image);
   /// Channels of each returned map, finest first.
   std::vector<int> OutputChannels() const;

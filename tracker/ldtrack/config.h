@@ -102,7 +102,8 @@ struct ModelConfig {
   std::vector<int> backbone_widths{32, 64, 128, 256};  // ResNet-18 stage widths
   int feature_levels = 2;  // backbone stages fed to the encoder, counted from the last one
                            // (small: strides 16 and 32; one level of 10 x 8 tokens at 320 x 240
-                           // was too coarse for 10 px wide people; paper: 1, the last block)
+                           // was too coarse for 10 px wide people; paper: 1, the last block;
+                           // 4 adds stage 1, stride 4, 80 x 60 tokens at 320 x 240)
   // levels whose tokens the encoder updates, counted from the coarsest (0 = all). Finer levels are
   // then values only: the encoder's queries read them and the decoder samples their projected
   // features, at a fraction of the cost of encoding them (stride 8 at 320 x 240 is 1200 tokens).
@@ -130,7 +131,7 @@ struct ModelConfig {
     v("input_height", &input_height, Closed(32, 4096), "px");
     v("backbone_widths", &backbone_widths, AnyValue(),
       "ResNet-18 stage widths (4, multiples of 8)");
-    v("feature_levels", &feature_levels, Closed(1, 3), "backbone stages fed to the encoder");
+    v("feature_levels", &feature_levels, Closed(1, 4), "backbone stages fed to the encoder");
     v("encoded_levels", &encoded_levels, AtLeast(0), "levels the encoder updates (0: all)");
     v("hidden_dim", &hidden_dim, Closed(4, 2048), "D (a multiple of 4)");
     v("ffn_dim", &ffn_dim, Closed(1, 8192), "transformer feed-forward width");

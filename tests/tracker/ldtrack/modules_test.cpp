@@ -255,6 +255,24 @@ TEST(LdTrackModules, FineLevelsBeyondEncodedLevelsAreReadButNotUpdated) {
   EXPECT_THROW(bad.Validate(), InputError);
 }
 
+TEST(LdTrackModules, AFourthLevelAddsStageOneAtStrideFour) {
+  torch::manual_seed(0);
+  LdTrackConfig config = LdTrackConfig::Profile("tiny");
+  config.model.feature_levels = 4;  // strides 4, 8, 16, 32 at 64 x 48
+  config.model.encoded_levels = 2;
+  config.Validate();
+  LdTrackNet net(config.model);
+  torch::NoGradGuard no_grad;
+  net->eval();
+  const Memory memory = net->Encode(torch::randn({1, 3, 48, 64}));
+  ASSERT_EQ(memory.shapes.size(), 4u);
+  EXPECT_EQ(memory.shapes.front().height, 12);
+  EXPECT_EQ(memory.shapes.front().width, 16);
+  EXPECT_EQ(memory.tokens.size(1), 192 + 48 + 12 + 4);
+  config.model.feature_levels = 5;  // ResNet-18 has four stages
+  EXPECT_THROW(config.Validate(), InputError);
+}
+
 TEST(LdTrackModules, LfenMapsBoxesToLatents) {
   torch::manual_seed(0);
   Lfen lfen(32);
