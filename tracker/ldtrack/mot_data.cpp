@@ -145,16 +145,19 @@ TrainingPair MotPairSource::Sample(std::mt19937_64& rng) {
   const TrainConfig& c = config_.train;
   size_t si = 0;
   int gap = 0, frame = 0;
+  // a gap in [min_frame_gap, max_frame_gap], both capped at `before` (the frames that precede T)
+  auto draw_gap = [&](int before) {
+    const int max_gap = std::min(c.max_frame_gap, before);
+    const int min_gap = std::min(c.min_frame_gap, max_gap);
+    return std::uniform_int_distribution<int>(min_gap, max_gap)(rng);
+  };
   if (cumulative_weight_.empty()) {
     // a sequence chosen proportionally to its length, then the gap, then frame T
     std::uniform_int_distribution<int64_t> pick(0, total_frames_ - 1);
     int64_t k = pick(rng);
     while (k >= sequences_[si].length) k -= sequences_[si++].length;
-    const MotSequence& seq = sequences_[si];
-    const int max_gap = std::min(c.max_frame_gap, seq.length - 1);
-    const int min_gap = std::min(c.min_frame_gap, max_gap);
-    gap = std::uniform_int_distribution<int>(min_gap, max_gap)(rng);
-    frame = std::uniform_int_distribution<int>(1 + gap, seq.length)(rng);
+    gap = draw_gap(sequences_[si].length - 1);
+    frame = std::uniform_int_distribution<int>(1 + gap, sequences_[si].length)(rng);
   } else {
     // frame T by its overlap weight, then a gap that fits before it
     const double x = std::uniform_real_distribution<double>(0.0, cumulative_weight_.back())(rng);
@@ -163,9 +166,7 @@ TrainingPair MotPairSource::Sample(std::mt19937_64& rng) {
                              cumulative_weight_.begin(),
                          cumulative_weight_.size() - 1);
     std::tie(si, frame) = weighted_frames_[k];
-    const int max_gap = std::min(c.max_frame_gap, frame - 1);
-    const int min_gap = std::min(c.min_frame_gap, max_gap);
-    gap = std::uniform_int_distribution<int>(min_gap, max_gap)(rng);
+    gap = draw_gap(frame - 1);
   }
   const MotSequence& seq = sequences_[si];
   const bool flip = c.horizontal_flip && std::uniform_int_distribution<int>(0, 1)(rng) == 1;
