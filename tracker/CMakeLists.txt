@@ -48,6 +48,7 @@ ldtrack_add_library(ldtrack_tracker
   ldtrack/network.cpp
   ldtrack/weights.cpp
   ldtrack/track_manager.cpp
+  ldtrack/zoom_crop.cpp
   ldtrack/ld_tracker.cpp
   ldtrack/set_loss.cpp
   ldtrack/centre_heatmap.cpp

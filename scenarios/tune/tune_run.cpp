@@ -212,7 +212,11 @@ TuneResult RunTune(const TuneOptions& o) {
   const LdModel model = o.tracker == "ldtrack" ? LoadLdModel(o) : LdModel{};
   if (o.cache) {
     cached = CaptureAll(o, defaults, capture, &r.capture_seconds);
-    if (o.tracker == "ldtrack") {
+    // the zoomed-crop pass detects in a crop of each image, so those points keep the images
+    const bool zoom = model.config.tracking.zoom_crop > 0.0 ||
+                      std::any_of(o.axes.begin(), o.axes.end(),
+                                  [](const GridAxis& a) { return a.name == "zoom_crop"; });
+    if (o.tracker == "ldtrack" && !zoom) {
       const auto start = Clock::now();
       EncodeFrames(model, &cached);
       r.encode_seconds = Since(start);

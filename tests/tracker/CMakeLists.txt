@@ -8,7 +8,7 @@ if(NOT LDTRACK_WITH_TORCH)
   return()
 endif()
 # the LibTorch layer
-ldtrack_add_test(tracker_ldtrack_test SOURCES ldtrack/modules_test.cpp ldtrack/deformable_attention_test.cpp ldtrack/diffusion_test.cpp ldtrack/track_manager_test.cpp ldtrack/training_test.cpp ldtrack/weights_test.cpp ldtrack/image_input_test.cpp ldtrack/centre_heatmap_test.cpp ldtrack/hard_negatives_test.cpp LIBS ldtrack_tracker)
+ldtrack_add_test(tracker_ldtrack_test SOURCES ldtrack/modules_test.cpp ldtrack/deformable_attention_test.cpp ldtrack/diffusion_test.cpp ldtrack/track_manager_test.cpp ldtrack/training_test.cpp ldtrack/weights_test.cpp ldtrack/image_input_test.cpp ldtrack/centre_heatmap_test.cpp ldtrack/hard_negatives_test.cpp ldtrack/zoom_crop_test.cpp LIBS ldtrack_tracker)
 ldtrack_add_test(tracker_factory_test SOURCES factory/tracker_factory_test.cpp LIBS ldtrack_tracker)
 ldtrack_add_test(tracker_runtime_test SOURCES runtime/compute_threads_test.cpp runtime/compute_device_test.cpp LIBS ldtrack_tracker)
 ldtrack_add_test(tracker_reid_test SOURCES reid/color_histogram_test.cpp reid/reid_net_test.cpp reid/reid_dataset_test.cpp reid/embedding_separation_test.cpp LIBS ldtrack_tracker)

@@ -49,6 +49,20 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
   v("active_first", &s.active_first, Closed(0, 1),
     "1: the NMS among tracks keeps the active tracks first (by score) and reactivates an inactive "
     "track only where no kept active track overlaps it at IoU >= sigma_iou; 0: all by score");
+  // Continuity in the track NMS (not in the paper): of two track queries that found one person,
+  // the one that was already there keeps it, so a passer-by's track does not take the id of the
+  // person it walks in front of.
+  v("continuity_first", &s.continuity_first, Closed(0, 1),
+    "1: the NMS among tracks ranks each track by the IoU of its new box with its reference box "
+    "(its last box, moved by motion_prior), not by score; 0: by score");
+  // Zoomed crop at inference (not in the paper): people far down a corridor or a room are a few
+  // px wide at the network's input size; a second pass over the frame's centre, magnified, finds
+  // more of them, at the cost of a second network pass per frame.
+  v("zoom_crop", &s.zoom_crop, ClosedOpen(0, 1),
+    "share of the frame's width and height of a centred crop that the network also detects in, "
+    "magnified to its input size (box queries only; boxes touching the crop's edge are dropped; "
+    "about twice the inference time; ldtrack tune then runs the whole network at each grid "
+    "point; 0: off)");
 }
 
 /// Track management thresholds (paper Sec. 3.1.2; TrackFormer's re-id configuration); the fields
@@ -64,6 +78,8 @@ struct TrackManagementConfig {
   double adopt_iou = 0.0;
   double reid_iou = 0.0;
   int active_first = 0;
+  int continuity_first = 0;
+  double zoom_crop = 0.0;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);
@@ -74,8 +90,8 @@ struct TrackManagementConfig {
 /// each set field replaces the weights' value, the unset ones keep it.
 struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
-      reid_iou;
-  std::optional<int> n_reid, birth_frames, active_first;
+      reid_iou, zoom_crop;
+  std::optional<int> n_reid, birth_frames, active_first, continuity_first;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);

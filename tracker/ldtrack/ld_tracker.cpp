@@ -6,6 +6,7 @@
 #include "tracker/core/greedy_nms.h"
 #include "tracker/ldtrack/box_ops.h"
 #include "tracker/ldtrack/weights.h"
+#include "tracker/ldtrack/zoom_crop.h"
 
 namespace ldt::tracker::ldtrack {
 namespace {
@@ -78,6 +79,11 @@ Memory LdTracker::Encode(const cv::Mat& image) {
 }
 
 std::vector<Track> LdTracker::UpdateFromMemory(const Memory& memory, int width, int height) {
+  if (config_.tracking.zoom_crop > 0.0) {
+    throw InputError(
+        "ldtrack: tracking.zoom_crop detects in a crop of each image, which an encoded frame does "
+        "not hold; track from the images (Update)");
+  }
   FrameOutputs outputs = InferFromMemory(memory, width, height, manager_.Queries());
   std::vector<Track> tracks;
   for (const ManagedTrack& t : manager_.Step(outputs)) tracks.push_back({t.id, t.box, t.score});
@@ -118,13 +124,24 @@ std::vector<Track> LdTracker::Update(const FrameInput& frame) {
                      " has no image (LDTrack tracks from RGB images)");
   }
   FrameOutputs outputs = Infer(*frame.image, manager_.Queries());
+  if (config_.tracking.zoom_crop > 0.0) AddZoomedCropBoxes(*frame.image, &outputs);
   std::vector<Track> tracks;
   for (const ManagedTrack& t : manager_.Step(outputs)) tracks.push_back({t.id, t.box, t.score});
   return tracks;
 }
 
+void LdTracker::AddZoomedCropBoxes(const cv::Mat& image, FrameOutputs* outputs) {
+  const CropRect crop = CentredCrop(image.cols, image.rows, config_.tracking.zoom_crop);
+  const cv::Mat part = image(cv::Rect(crop.left, crop.top, crop.width, crop.height)).clone();
+  FrameOutputs zoomed = InferFromMemory(Encode(part), crop.width, crop.height, {});
+  constexpr double kEdgePx = 2.0;  // boxes this near the crop's sides are cut by it
+  for (QueryOutput& q : CropBoxesInFrame(std::move(zoomed.boxes), crop, kEdgePx))
+    outputs->boxes.push_back(std::move(q));
+}
+
 std::vector<Detection> LdTracker::Detect(const cv::Mat& image) {
   FrameOutputs outputs = Infer(image, {});
+  if (config_.tracking.zoom_crop > 0.0) AddZoomedCropBoxes(image, &outputs);
   std::vector<Box> boxes;
   std::vector<double> scores;
   std::vector<const QueryOutput*> candidates;

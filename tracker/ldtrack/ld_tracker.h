@@ -37,8 +37,9 @@ class LdTracker : public Tracker {
   std::string Name() const override { return "ldtrack"; }
   void Reset() override;
 
-  /// LDTrack as a detector: the network without track queries; boxes with p > sigma_cls after
-  /// NMS at detect_nms_iou, by descending score, in px of `image`. Does not touch the tracks.
+  /// LDTrack as a detector: the network without track queries (and the zoomed-crop pass with
+  /// tracking.zoom_crop); boxes with p > sigma_cls after NMS at detect_nms_iou, by descending
+  /// score, in px of `image`. Does not touch the tracks.
   std::vector<Detection> Detect(const cv::Mat& image);
   /// The raw per-frame outputs for the given track queries (what TrackManager::Step consumes),
   /// boxes in px of `image`. Advances the noise generator like Update.
@@ -56,6 +57,10 @@ class LdTracker : public Tracker {
   const TrackManager& Manager() const { return manager_; }
 
  private:
+  /// tracking.zoom_crop: the box queries of a pass over the centred crop of `image`, in px of
+  /// `image`, appended to outputs->boxes.
+  void AddZoomedCropBoxes(const cv::Mat& image, FrameOutputs* outputs);
+
   LdTrackConfig config_;
   LdTrackNet net_{nullptr};
   torch::Device device_;

@@ -28,10 +28,12 @@ void TrackManager::Reset() {
 namespace {
 
 // Greedy NMS at iou_threshold among the outputs marked in `marked` (and against `keepers`): the
-// survivors as indices into `outputs`, by descending score (GreedyNms's order).
+// survivors as indices into `outputs`, by descending rank (GreedyNms's order). The rank of output
+// i is `ranks[i]` where `ranks` is given, else its score.
 std::vector<size_t> MarkedSurvivors(const std::vector<QueryOutput>& outputs,
                                     const std::vector<bool>& marked, double iou_threshold,
-                                    const std::vector<Box>& keepers = {}) {
+                                    const std::vector<Box>& keepers = {},
+                                    const std::vector<double>& ranks = {}) {
   std::vector<size_t> rows;
   std::vector<Box> boxes;
   std::vector<double> scores;
@@ -39,17 +41,30 @@ std::vector<size_t> MarkedSurvivors(const std::vector<QueryOutput>& outputs,
     if (!marked[i]) continue;
     rows.push_back(i);
     boxes.push_back(outputs[i].box);
-    scores.push_back(outputs[i].score);
+    scores.push_back(ranks.empty() ? outputs[i].score : ranks[i]);
   }
   std::vector<size_t> survivors;
   for (size_t k : GreedyNms(boxes, scores, iou_threshold, keepers)) survivors.push_back(rows[k]);
   return survivors;
 }
 
+// The NMS rank of each track output with continuity_first: the IoU of its new box with the
+// track's reference box (the box its query was placed at); empty (rank by score) without it.
+std::vector<double> ContinuityRanks(const std::vector<QueryOutput>& outputs,
+                                    const std::vector<TrackQuery>& tracks,
+                                    const TrackManagementConfig& config) {
+  std::vector<double> ranks;
+  if (config.continuity_first == 0) return ranks;
+  for (size_t i = 0; i < tracks.size(); ++i)
+    ranks.push_back(IoU(outputs[i].box, ReferenceBox(tracks[i], config.motion_prior)));
+  return ranks;
+}
+
 // 1. classification threshold on the track queries (deactivation / reactivation), then
-// 2. NMS among the surviving tracks at sigma_iou (higher score wins; ties: older track; with
-// active_first, the active tracks first, then the reactivated ones against those kept).
-// Returns which tracks continue (active this frame).
+// 2. NMS among the surviving tracks at sigma_iou (higher score wins, or with continuity_first the
+// box nearer its reference box; ties: older track; with active_first, the active tracks first,
+// then the reactivated ones against those kept). Returns which tracks continue (active this
+// frame).
 std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs,
                                   const std::vector<TrackQuery>& tracks,
                                   const TrackManagementConfig& config) {
@@ -59,9 +74,11 @@ std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs,
     candidate[i] = tracks[i].active ? outputs[i].score >= config.sigma_cls
                                     : outputs[i].score > config.sigma_cls;
   }
+  const std::vector<double> ranks = ContinuityRanks(outputs, tracks, config);
   std::vector<bool> survives(n, false);
   if (config.active_first == 0) {
-    for (size_t i : MarkedSurvivors(outputs, candidate, config.sigma_iou)) survives[i] = true;
+    for (size_t i : MarkedSurvivors(outputs, candidate, config.sigma_iou, {}, ranks))
+      survives[i] = true;
     return survives;
   }
   std::vector<bool> active(n), reactivated(n);
@@ -70,11 +87,12 @@ std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs,
     reactivated[i] = candidate[i] && !tracks[i].active;
   }
   std::vector<Box> kept;
-  for (size_t i : MarkedSurvivors(outputs, active, config.sigma_iou)) {
+  for (size_t i : MarkedSurvivors(outputs, active, config.sigma_iou, {}, ranks)) {
     survives[i] = true;
     kept.push_back(outputs[i].box);
   }
-  for (size_t i : MarkedSurvivors(outputs, reactivated, config.sigma_iou, kept)) survives[i] = true;
+  for (size_t i : MarkedSurvivors(outputs, reactivated, config.sigma_iou, kept, ranks))
+    survives[i] = true;
   return survives;
 }
 

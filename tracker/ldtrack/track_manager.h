@@ -9,7 +9,10 @@
 //  2. NMS among the (re)activated tracks: a track whose box has IoU >= sigma_iou with a
 //     higher-scoring one becomes inactive. With active_first = 1 (off by default, as in the
 //     paper) the tracks active in the last frame go first, and a reactivated track survives only
-//     where none of the kept active tracks overlaps it at IoU >= sigma_iou.
+//     where none of the kept active tracks overlaps it at IoU >= sigma_iou. With
+//     continuity_first = 1 (off by default) the NMS ranks tracks by the IoU of the new box with
+//     the track's reference box instead of by score: of two tracks on one person, the one whose
+//     query stayed in place keeps it, and the one that jumped onto that person is deactivated.
 //  3. inactive tracks count their inactive frames; a track inactive for more than n_reid frames
 //     is removed.
 //  3b. with adopt_iou > 0 (TransTrack's track-to-detection matching; off by default, as in the

@@ -84,12 +84,11 @@ void BM_Inference(benchmark::State& state, const std::string& profile) {
   state.counters["threads"] = Threads();
 }
 
-// the committed small weights (or $LDTRACK_WEIGHTS) with their config (inference boxes,
-// thresholds): the cost of `ldtrack run --tracker ldtrack` per camera frame, without rendering
-void BM_InferenceCommitted(benchmark::State& state) {
+// LdTracker::Update on the committed weights, `overrides` replacing their tracking values
+void RunCommitted(benchmark::State& state, const TrackManagementOverrides* overrides) {
   SetComputeThreads(Threads());
   std::optional<LdTracker> tracker;
-  LoadOrExit([&] { tracker.emplace(BenchWeights(), torch::kCPU, 1); });
+  LoadOrExit([&] { tracker.emplace(BenchWeights(), torch::kCPU, 1, overrides); });
   int frame = 0;
   for (auto _ : state) {
     const cv::Mat img = Frame(640, 480, frame % 7);
@@ -100,6 +99,19 @@ void BM_InferenceCommitted(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["peak_rss_MB"] = PeakRssMb();
   state.counters["threads"] = Threads();
+}
+
+// the committed small weights (or $LDTRACK_WEIGHTS) with their config (inference boxes,
+// thresholds): the cost of `ldtrack run --tracker ldtrack` per camera frame, without rendering
+void BM_InferenceCommitted(benchmark::State& state) {
+  RunCommitted(state, nullptr);
+}
+
+// the same with tracking.zoom_crop 0.5: a second network pass over the frame's centre
+void BM_InferenceCommittedZoomCrop(benchmark::State& state) {
+  TrackManagementOverrides zoom;
+  zoom.zoom_crop = 0.5;
+  RunCommitted(state, &zoom);
 }
 
 // Where a committed-weights frame goes: milliseconds per frame in the ResNet, the rest of SFEN
@@ -169,6 +181,10 @@ BENCHMARK_CAPTURE(BM_Inference, Small, std::string("small"))
     ->UseRealTime()
     ->MinTime(3.0);
 BENCHMARK(BM_InferenceCommitted)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_InferenceCommittedZoomCrop)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 BENCHMARK(BM_InferenceStagesCommitted)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK_CAPTURE(BM_Inference, Paper, std::string("paper"))
     ->Unit(benchmark::kMillisecond)

@@ -405,6 +405,79 @@ TEST(TrackManager, ActiveFirstKeepsTheActiveTrackAndLeavesTheOtherInactive) {
   EXPECT_DOUBLE_EQ(again[1].box.left, 60.0);
 }
 
+// A standing person (track 1, left 100) and a passer-by (track 2, left 92) who walks in front:
+// track 1's query jumps onto the passer-by (left 96, scoring higher) while track 2's follows them
+// (left 95); the two new boxes overlap at IoU 19/21 >= sigma_iou 0.9. Returns the tracks reported.
+std::vector<ManagedTrack> StandingTrackJumpsOntoAPasserBy(TrackManager& m) {
+  FrameOutputs f;
+  f.boxes = {Out(100, 0.9), Out(92, 0.9)};  // IoU 12/28: both born
+  EXPECT_EQ(m.Step(f).size(), 2u);
+  FrameOutputs g;
+  g.tracks = {Out(96, 0.9), Out(95, 0.8)};
+  return m.Step(g);
+}
+
+TEST(TrackManager, ByDefaultTheHigherScoringTrackTakesAPasserBy) {
+  EXPECT_EQ(TrackManagementConfig().continuity_first, 0);
+  TrackManager m(Config());
+  const auto tracks = StandingTrackJumpsOntoAPasserBy(m);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_EQ(tracks[0].id, 1);  // the paper's NMS: by score; the passer-by's id is lost
+  EXPECT_DOUBLE_EQ(tracks[0].box.left, 96.0);
+  EXPECT_FALSE(m.Queries()[1].active);
+}
+
+TEST(TrackManager, ContinuityFirstKeepsEachIdWhereItWas) {
+  for (int active_first : {0, 1}) {
+    SCOPED_TRACE(active_first);
+    TrackManagementConfig c = Config();
+    c.continuity_first = 1;
+    c.active_first = active_first;
+    TrackManager m(c);
+    // IoU with the reference box: track 2 17/23 (moved 3 px), track 1 16/24 (jumped 4 px)
+    const auto tracks = StandingTrackJumpsOntoAPasserBy(m);
+    ASSERT_EQ(tracks.size(), 1u);
+    EXPECT_EQ(tracks[0].id, 2);
+    EXPECT_DOUBLE_EQ(tracks[0].box.left, 95.0);
+    ASSERT_EQ(m.Queries().size(), 2u);
+    EXPECT_FALSE(m.Queries()[0].active);
+    EXPECT_DOUBLE_EQ(m.Queries()[0].box.left, 100.0);  // keeps its place for re-identification
+    // when the standing person shows again, track 1's own query finds them and it is reactivated
+    FrameOutputs h;
+    h.tracks = {Out(100, 0.7), Out(85, 0.8)};
+    const auto again = m.Step(h);
+    ASSERT_EQ(again.size(), 2u);
+    EXPECT_EQ(again[0].id, 1);
+    EXPECT_DOUBLE_EQ(again[0].box.left, 100.0);
+  }
+}
+
+// the rank is the overlap with the reference box, so with a motion prior a walking track is
+// measured where its query was placed, ahead of its last box
+TEST(TrackManager, ContinuityFirstMeasuresAgainstTheMotionPriorsReferenceBox) {
+  for (double motion_prior : {0.0, 1.0}) {
+    SCOPED_TRACE(motion_prior);
+    TrackManagementConfig c = Config();
+    c.continuity_first = 1;
+    c.motion_prior = motion_prior;
+    TrackManager m(c);
+    FrameOutputs f;
+    f.boxes = {Out(100, 0.9), Out(50, 0.9)};
+    m.Step(f);
+    FrameOutputs g;  // track 2 walks right 20 px: velocity EMA 10 px/frame
+    g.tracks = {Out(100, 0.9), Out(70, 0.9)};
+    ASSERT_EQ(m.Step(g).size(), 2u);
+    ASSERT_DOUBLE_EQ(m.Queries()[1].vx, 10.0);
+    // both find the walker: track 1 at 88 (IoU 8/32 with 100), track 2 at 89 (IoU 1/39 with its
+    // last box at 70, 11/29 with its reference box at 80)
+    FrameOutputs h;
+    h.tracks = {Out(88, 0.9), Out(89, 0.8)};
+    const auto tracks = m.Step(h);
+    ASSERT_EQ(tracks.size(), 1u);
+    EXPECT_EQ(tracks[0].id, motion_prior > 0 ? 2 : 1);
+  }
+}
+
 TEST(TrackManagementOverrides, ApplyToReplacesOnlyTheSetFields) {
   TrackManagementOverrides o;
   EXPECT_FALSE(o.Any());

@@ -1,8 +1,10 @@
 // Save / load give identical outputs; LdTracker is deterministic for a seed; file errors; warm
 // start from weights of another config.
 #include <gtest/gtest.h>
+
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include <opencv2/imgproc.hpp>
@@ -299,6 +301,43 @@ TEST(LdTracker, DetectReturnsScoredBoxesAndNeedsNoTracks) {
     EXPECT_STREQ(e.what(),
                  "ldtrack tracker: frame 0 has no image (LDTrack tracks from RGB images)");
   }
+}
+
+// tracking.zoom_crop adds the boxes of a pass over the frame's centre to the frame's own: the
+// first pass draws the same noise, so every box of the plain detector is there, and each added box
+// lies inside the crop, clear of its edges
+TEST(LdTracker, ZoomCropAddsBoxesFromInsideTheCentredCrop) {
+  LdTrackConfig c = TinyConfig();
+  c.tracking.detect_nms_iou = 1.0;  // only identical boxes suppress each other
+  torch::manual_seed(3);
+  LdTrackNet net(c.model);
+  LdTrackConfig zoomed = c;
+  zoomed.tracking.zoom_crop = 0.5;
+  LdTracker plain(net, c, torch::kCPU, 1), zoom(net, zoomed, torch::kCPU, 1);
+  const cv::Mat frame = TestImage(0);  // 128 x 96: the crop is [32, 96) x [24, 72)
+  const auto a = plain.Detect(frame), b = zoom.Detect(frame);
+  ASSERT_FALSE(a.empty());
+  size_t found = 0, added = 0;
+  for (const Detection& d : b) {
+    const bool plain_box = std::any_of(a.begin(), a.end(), [&](const Detection& p) {
+      return p.box.left == d.box.left && p.box.top == d.box.top && p.score == d.score;
+    });
+    if (plain_box) {
+      ++found;
+      continue;
+    }
+    ++added;
+    EXPECT_GE(d.box.left, 32 + 2 - 1e-6);
+    EXPECT_GE(d.box.top, 24 + 2 - 1e-6);
+    EXPECT_LE(d.box.Right(), 96 - 2 + 1e-6);
+    EXPECT_LE(d.box.Bottom(), 72 - 2 + 1e-6);
+  }
+  EXPECT_EQ(found, a.size());
+  EXPECT_GT(added, 0u);
+  // tracking with it runs from the images; an encoded frame holds no crop and is refused
+  const auto tracks = zoom.Update(FrameInput{&frame, {}, 0});
+  EXPECT_FALSE(tracks.empty());
+  EXPECT_THROW(zoom.UpdateFromMemory(zoom.Encode(frame), frame.cols, frame.rows), InputError);
 }
 
 }  // namespace

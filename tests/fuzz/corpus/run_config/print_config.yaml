@@ -43,6 +43,8 @@ ldtrack:
   # adopt_iou:   # in [0, 1); an active track takes the box of the box query it overlaps best at IoU >= this (one to one, among those that could start a track), and that box query starts no track (0: off)
   # reid_iou:   # in [0, 1); an inactive track whose last box overlaps an unclaimed box query (one that could start a track) at IoU >= this is reactivated on it, keeping its id (0: off)
   # active_first:   # in [0, 1]; 1: the NMS among tracks keeps the active tracks first (by score) and reactivates an inactive track only where no kept active track overlaps it at IoU >= sigma_iou; 0: all by score
+  # continuity_first:   # in [0, 1]; 1: the NMS among tracks ranks each track by the IoU of its new box with its reference box (its last box, moved by motion_prior), not by score; 0: by score
+  # zoom_crop:   # in [0, 1); share of the frame's width and height of a centred crop that the network also detects in, magnified to its input size (box queries only; boxes touching the crop's edge are dropped; about twice the inference time; ldtrack tune then runs the whole network at each grid point; 0: off)
   weights: ""  # LDTrack tracker and detector weights (.pt with its .json); empty: the committed weights
 sim_detector:
   p_max: 0.98  # in [0, 1]; detection probability of an ideal person
