@@ -3,7 +3,8 @@
 # the input size, finds the people far down a corridor or a room that the full frame misses; its
 # boxes join the frame's box queries. The added boxes need a higher birth threshold. Chosen on the
 # five validation seeds (front camera, 11 scenarios): MOTA 0.473 -> 0.579 over the committed
-# weights' own settings, at about half the frame rate (a second network pass per frame).
+# weights' own settings (every camera, seeds 3-4: +0.05-0.07), at about half the frame rate (a
+# second network pass per frame). Not yet the default: two test-seed crowd rows of Table 1 lose.
 # Use: ldtrack run ... --config scenarios/configs/ldtrack_zoom_crop.yaml
 ldtrack:
   zoom_crop: 0.4
