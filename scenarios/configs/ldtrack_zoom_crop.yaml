@@ -4,7 +4,7 @@
 # boxes join the frame's box queries. The added boxes need a higher birth threshold. Chosen on the
 # five validation seeds (front camera, 11 scenarios): MOTA 0.473 -> 0.579 over the committed
 # weights' own settings (every camera, seeds 3-4: +0.05-0.07), at about half the frame rate (a
-# second network pass per frame). Not yet the default: three of six Table 1 test-seed rows lose.
+# second network pass per frame). Not yet the default: 9 of 14 Table 1 test-seed rows lose MOTA.
 # Use: ldtrack run ... --config scenarios/configs/ldtrack_zoom_crop.yaml
 ldtrack:
   zoom_crop: 0.4
