@@ -132,8 +132,8 @@ std::vector<Track> LdTracker::Update(const FrameInput& frame) {
 
 void LdTracker::AddZoomedCropBoxes(const cv::Mat& image, FrameOutputs* outputs) {
   const CropRect crop = CentredCrop(image.cols, image.rows, config_.tracking.zoom_crop);
-  const cv::Mat part = image(cv::Rect(crop.left, crop.top, crop.width, crop.height)).clone();
-  FrameOutputs zoomed = InferFromMemory(Encode(part), crop.width, crop.height, {});
+  // a view into the frame: the input resize reads it in place
+  FrameOutputs zoomed = Infer(image(cv::Rect(crop.left, crop.top, crop.width, crop.height)), {});
   constexpr double kEdgePx = 2.0;  // boxes this near the crop's sides are cut by it
   for (QueryOutput& q : CropBoxesInFrame(std::move(zoomed.boxes), crop, kEdgePx))
     outputs->boxes.push_back(std::move(q));
