@@ -63,6 +63,14 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
     "magnified to its input size (box queries only; boxes touching the crop's edge are dropped; "
     "about twice the inference time; ldtrack tune then runs the whole network at each grid "
     "point; 0: off)");
+  v("zoom_sigma", &s.zoom_sigma, ClosedOpen(0, 1),
+    "score a box of the zoomed crop needs to be kept: the crop's boxes at or below it are dropped "
+    "before track management and Detect, so the crop has its own birth threshold while the frame's "
+    "boxes and the tracks keep sigma_cls (0: no extra threshold)");
+  v("zoom_every", &s.zoom_every, AtLeast(1),
+    "the zoomed crop is detected in frames whose index is a multiple of this (1: every frame; 2: "
+    "every other frame, about 1.5 network passes per frame instead of 2); Detect, which has no "
+    "frame index, always detects in it");
 }
 
 /// Track management thresholds (paper Sec. 3.1.2; TrackFormer's re-id configuration); the fields
@@ -80,6 +88,8 @@ struct TrackManagementConfig {
   int active_first = 0;
   int continuity_first = 0;
   double zoom_crop = 0.0;
+  double zoom_sigma = 0.0;
+  int zoom_every = 1;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);
@@ -90,8 +100,8 @@ struct TrackManagementConfig {
 /// each set field replaces the weights' value, the unset ones keep it.
 struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
-      reid_iou, zoom_crop;
-  std::optional<int> n_reid, birth_frames, active_first, continuity_first;
+      reid_iou, zoom_crop, zoom_sigma;
+  std::optional<int> n_reid, birth_frames, active_first, continuity_first, zoom_every;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);

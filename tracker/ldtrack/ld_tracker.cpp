@@ -124,7 +124,8 @@ std::vector<Track> LdTracker::Update(const FrameInput& frame) {
                      " has no image (LDTrack tracks from RGB images)");
   }
   FrameOutputs outputs = Infer(*frame.image, manager_.Queries());
-  if (config_.tracking.zoom_crop > 0.0) AddZoomedCropBoxes(*frame.image, &outputs);
+  if (config_.tracking.zoom_crop > 0.0 && frame.frame_index % config_.tracking.zoom_every == 0)
+    AddZoomedCropBoxes(*frame.image, &outputs);
   std::vector<Track> tracks;
   for (const ManagedTrack& t : manager_.Step(outputs)) tracks.push_back({t.id, t.box, t.score});
   return tracks;
@@ -135,7 +136,8 @@ void LdTracker::AddZoomedCropBoxes(const cv::Mat& image, FrameOutputs* outputs) 
   // a view into the frame: the input resize reads it in place
   FrameOutputs zoomed = Infer(image(cv::Rect(crop.left, crop.top, crop.width, crop.height)), {});
   constexpr double kEdgePx = 2.0;  // boxes this near the crop's sides are cut by it
-  for (QueryOutput& q : CropBoxesInFrame(std::move(zoomed.boxes), crop, kEdgePx))
+  for (QueryOutput& q :
+       CropBoxesInFrame(std::move(zoomed.boxes), crop, kEdgePx, config_.tracking.zoom_sigma))
     outputs->boxes.push_back(std::move(q));
 }
 

@@ -19,10 +19,11 @@ CropRect CentredCrop(int width, int height, double share) {
 }
 
 std::vector<QueryOutput> CropBoxesInFrame(std::vector<QueryOutput> boxes, const CropRect& crop,
-                                          double edge_px) {
+                                          double edge_px, double min_score) {
   std::vector<QueryOutput> kept;
   kept.reserve(boxes.size());
   for (QueryOutput& q : boxes) {
+    if (!(q.score > min_score)) continue;
     const Box& b = q.box;
     if (b.left < edge_px || b.top < edge_px || b.left + b.width > crop.width - edge_px ||
         b.top + b.height > crop.height - edge_px)

@@ -18,9 +18,10 @@ struct CropRect {
 CropRect CentredCrop(int width, int height, double share);
 
 /// The box queries of a pass over `crop` (boxes in px of the crop) in px of the frame. A box
-/// within `edge_px` of any side of the crop is dropped (a person the crop cuts in two); the
-/// others keep their score and embedding.
+/// within `edge_px` of any side of the crop is dropped (a person the crop cuts in two), and so is
+/// a box with score <= `min_score` (tracking.zoom_sigma); the others keep their score and
+/// embedding.
 std::vector<QueryOutput> CropBoxesInFrame(std::vector<QueryOutput> boxes, const CropRect& crop,
-                                          double edge_px);
+                                          double edge_px, double min_score = 0.0);
 
 }  // namespace ldt::tracker::ldtrack

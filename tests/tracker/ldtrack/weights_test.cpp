@@ -340,6 +340,50 @@ TEST(LdTracker, ZoomCropAddsBoxesFromInsideTheCentredCrop) {
   EXPECT_THROW(zoom.UpdateFromMemory(zoom.Encode(frame), frame.cols, frame.rows), InputError);
 }
 
+// Two tracks lists are equal: ids, boxes and scores.
+void ExpectSameTracks(const std::vector<Track>& a, const std::vector<Track>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].id, b[i].id);
+    EXPECT_EQ(a[i].box.left, b[i].box.left);
+    EXPECT_EQ(a[i].box.top, b[i].box.top);
+    EXPECT_EQ(a[i].score, b[i].score);
+  }
+}
+
+// tracking.zoom_every skips the crop in frames whose index is no multiple of it, and
+// tracking.zoom_sigma drops the crop's boxes at or below it: with every box dropped, the zoomed
+// tracker detects what the plain one does
+TEST(LdTracker, ZoomEveryAndZoomSigmaLimitTheCropsBoxes) {
+  LdTrackConfig c = TinyConfig();
+  c.tracking.detect_nms_iou = 1.0;
+  torch::manual_seed(3);
+  LdTrackNet net(c.model);
+  LdTrackConfig every1 = c, every2 = c, strict = c;
+  every1.tracking.zoom_crop = every2.tracking.zoom_crop = strict.tracking.zoom_crop = 0.5;
+  every2.tracking.zoom_every = 2;
+  strict.tracking.zoom_sigma = 0.999;
+  const cv::Mat frame = TestImage(0);
+  for (int index : {1, 2}) {  // each on fresh trackers: frame `index` is the first they see
+    LdTracker plain(net, c, torch::kCPU, 1), a(net, every1, torch::kCPU, 1),
+        b(net, every2, torch::kCPU, 1);
+    const auto zoomed = a.Update(FrameInput{&frame, {}, index});
+    const auto skipped = b.Update(FrameInput{&frame, {}, index});
+    if (index == 1) {
+      const auto unzoomed = plain.Update(FrameInput{&frame, {}, index});
+      EXPECT_GT(zoomed.size(), unzoomed.size());  // so skipping the crop shows
+      ExpectSameTracks(skipped, unzoomed);
+    }
+    if (index == 2) ExpectSameTracks(skipped, zoomed);
+  }
+  LdTracker plain(net, c, torch::kCPU, 1), zoom(net, every1, torch::kCPU, 1),
+      none(net, strict, torch::kCPU, 1);
+  const auto a = plain.Detect(frame), b = none.Detect(frame);
+  EXPECT_GT(zoom.Detect(frame).size(), a.size());  // the crop adds boxes, unless all are dropped
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].box.left, b[i].box.left);
+}
+
 }  // namespace
 }  // namespace ldt::tracker::ldtrack
 

@@ -45,5 +45,16 @@ TEST(ZoomCrop, BoxesMoveIntoTheFrameAndThoseAtTheCropsEdgeAreDropped) {
   EXPECT_DOUBLE_EQ(kept[1].box.top, 122.0);
 }
 
+TEST(ZoomCrop, BoxesAtOrBelowTheCropsOwnScoreThresholdAreDropped) {
+  const CropRect c = CentredCrop(640, 480, 0.5);
+  std::vector<QueryOutput> boxes = {{Box{10, 20, 30, 60}, 0.5, {1.0f}},   // above
+                                    {Box{50, 20, 30, 60}, 0.45, {2.0f}},  // at the threshold
+                                    {Box{90, 20, 30, 60}, 0.3, {3.0f}}};  // below
+  const std::vector<QueryOutput> kept = CropBoxesInFrame(boxes, c, 2.0, 0.45);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_DOUBLE_EQ(kept[0].score, 0.5);
+  EXPECT_EQ(CropBoxesInFrame(boxes, c, 2.0).size(), 3u);  // 0: every score kept
+}
+
 }  // namespace
 }  // namespace ldt::tracker::ldtrack

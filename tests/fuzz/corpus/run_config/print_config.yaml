@@ -45,6 +45,8 @@ ldtrack:
   # active_first:   # in [0, 1]; 1: the NMS among tracks keeps the active tracks first (by score) and reactivates an inactive track only where no kept active track overlaps it at IoU >= sigma_iou; 0: all by score
   # continuity_first:   # in [0, 1]; 1: the NMS among tracks ranks each track by the IoU of its new box with its reference box (its last box, moved by motion_prior), not by score; 0: by score
   # zoom_crop:   # in [0, 1); share of the frame's width and height of a centred crop that the network also detects in, magnified to its input size (box queries only; boxes touching the crop's edge are dropped; about twice the inference time; ldtrack tune then runs the whole network at each grid point; 0: off)
+  # zoom_sigma:   # in [0, 1); score a box of the zoomed crop needs to be kept: the crop's boxes at or below it are dropped before track management and Detect, so the crop has its own birth threshold while the frame's boxes and the tracks keep sigma_cls (0: no extra threshold)
+  # zoom_every:   # >= 1; the zoomed crop is detected in frames whose index is a multiple of this (1: every frame; 2: every other frame, about 1.5 network passes per frame instead of 2); Detect, which has no frame index, always detects in it
   weights: ""  # LDTrack tracker and detector weights (.pt with its .json); empty: the committed weights
 sim_detector:
   p_max: 0.98  # in [0, 1]; detection probability of an ideal person
