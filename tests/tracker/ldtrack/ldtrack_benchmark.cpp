@@ -114,6 +114,15 @@ void BM_InferenceCommittedZoomCrop(benchmark::State& state) {
   RunCommitted(state, &zoom);
 }
 
+// the zoomed crop of scenarios/configs/ldtrack_zoom_crop.yaml (0.4 of the frame, in every other
+// frame: zoom_every 2), which averages 1.5 network passes per frame
+void BM_InferenceCommittedZoomEvery2(benchmark::State& state) {
+  TrackManagementOverrides zoom;
+  zoom.zoom_crop = 0.4;
+  zoom.zoom_every = 2;
+  RunCommitted(state, &zoom);
+}
+
 // Where a committed-weights frame goes: milliseconds per frame in the ResNet, the rest of SFEN
 // (input projections and the encoder), ITRN with 200 box and 10 track queries, and the whole
 // Infer, on one 640x480 frame (counters are means over the iterations).
@@ -182,6 +191,10 @@ BENCHMARK_CAPTURE(BM_Inference, Small, std::string("small"))
     ->MinTime(3.0);
 BENCHMARK(BM_InferenceCommitted)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_InferenceCommittedZoomCrop)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
+BENCHMARK(BM_InferenceCommittedZoomEvery2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(3.0);
