@@ -55,6 +55,18 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
   v("continuity_first", &s.continuity_first, Closed(0, 1),
     "1: the NMS among tracks ranks each track by the IoU of its new box with its reference box "
     "(its last box, moved by motion_prior), not by score; 0: by score");
+  // Detection support (not in the paper, whose tracks live while their own query scores): a track
+  // query that drifted onto the background, or stayed where a person left, keeps scoring while
+  // a plain detection finds no one there; SORT and ByteTrack end such a track for want of
+  // detections. (The tracking pass's box queries cannot tell: trained on new people only, they
+  // stay silent on tracked ones.)
+  v("support_iou", &s.support_iou, ClosedOpen(0, 1),
+    "a track counts as supported in a frame when a box of a second decoder pass without track "
+    "queries (a plain detection of the frame, its encoding reused) with score > sigma_cls "
+    "overlaps its box at IoU >= this; one unsupported for support_frames consecutive frames "
+    "becomes inactive (and is not reactivated by its own query until supported again) (0: off)");
+  v("support_frames", &s.support_frames, AtLeast(1),
+    "consecutive unsupported frames after which a track becomes inactive (with support_iou > 0)");
   // Zoomed crop at inference (not in the paper): people far down a corridor or a room are a few
   // px wide at the network's input size; a second pass over the frame's centre, magnified, finds
   // more of them, at the cost of a second network pass per frame.
@@ -90,6 +102,8 @@ struct TrackManagementConfig {
   double zoom_crop = 0.0;
   double zoom_sigma = 0.0;
   int zoom_every = 1;
+  double support_iou = 0.0;
+  int support_frames = 1;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);
@@ -100,8 +114,9 @@ struct TrackManagementConfig {
 /// each set field replaces the weights' value, the unset ones keep it.
 struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
-      reid_iou, zoom_crop, zoom_sigma;
-  std::optional<int> n_reid, birth_frames, active_first, continuity_first, zoom_every;
+      reid_iou, zoom_crop, zoom_sigma, support_iou;
+  std::optional<int> n_reid, birth_frames, active_first, continuity_first, zoom_every,
+      support_frames;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);

@@ -84,7 +84,17 @@ std::vector<Track> LdTracker::UpdateFromMemory(const Memory& memory, int width, 
         "ldtrack: tracking.zoom_crop detects in a crop of each image, which an encoded frame does "
         "not hold; track from the images (Update)");
   }
+  return Step(TrackingOutputs(memory, width, height));
+}
+
+FrameOutputs LdTracker::TrackingOutputs(const Memory& memory, int width, int height) {
   FrameOutputs outputs = InferFromMemory(memory, width, height, manager_.Queries());
+  if (config_.tracking.support_iou > 0.0)
+    outputs.support = InferFromMemory(memory, width, height, {}).boxes;
+  return outputs;
+}
+
+std::vector<Track> LdTracker::Step(const FrameOutputs& outputs) {
   std::vector<Track> tracks;
   for (const ManagedTrack& t : manager_.Step(outputs)) tracks.push_back({t.id, t.box, t.score});
   return tracks;
@@ -123,12 +133,11 @@ std::vector<Track> LdTracker::Update(const FrameInput& frame) {
     throw InputError("ldtrack tracker: frame " + std::to_string(frame.frame_index) +
                      " has no image (LDTrack tracks from RGB images)");
   }
-  FrameOutputs outputs = Infer(*frame.image, manager_.Queries());
+  FrameOutputs outputs =
+      TrackingOutputs(Encode(*frame.image), frame.image->cols, frame.image->rows);
   if (config_.tracking.zoom_crop > 0.0 && frame.frame_index % config_.tracking.zoom_every == 0)
     AddZoomedCropBoxes(*frame.image, &outputs);
-  std::vector<Track> tracks;
-  for (const ManagedTrack& t : manager_.Step(outputs)) tracks.push_back({t.id, t.box, t.score});
-  return tracks;
+  return Step(outputs);
 }
 
 void LdTracker::AddZoomedCropBoxes(const cv::Mat& image, FrameOutputs* outputs) {
@@ -137,8 +146,10 @@ void LdTracker::AddZoomedCropBoxes(const cv::Mat& image, FrameOutputs* outputs) 
   FrameOutputs zoomed = Infer(image(cv::Rect(crop.left, crop.top, crop.width, crop.height)), {});
   constexpr double kEdgePx = 2.0;  // boxes this near the crop's sides are cut by it
   for (QueryOutput& q :
-       CropBoxesInFrame(std::move(zoomed.boxes), crop, kEdgePx, config_.tracking.zoom_sigma))
+       CropBoxesInFrame(std::move(zoomed.boxes), crop, kEdgePx, config_.tracking.zoom_sigma)) {
+    if (config_.tracking.support_iou > 0.0) outputs->support.push_back(q);  // a detection too
     outputs->boxes.push_back(std::move(q));
+  }
 }
 
 std::vector<Detection> LdTracker::Detect(const cv::Mat& image) {

@@ -58,8 +58,13 @@ class LdTracker : public Tracker {
 
  private:
   /// tracking.zoom_crop: the box queries of a pass over the centred crop of `image`, in px of
-  /// `image`, appended to outputs->boxes.
+  /// `image`, appended to outputs->boxes (and, with tracking.support_iou, to outputs->support).
   void AddZoomedCropBoxes(const cv::Mat& image, FrameOutputs* outputs);
+  /// The tracking pass over an encoded frame (the live tracks' queries), and with
+  /// tracking.support_iou a detection pass without track queries into its `support`.
+  FrameOutputs TrackingOutputs(const Memory& memory, int width, int height);
+  /// One track-management step on `outputs`: the reported tracks.
+  std::vector<Track> Step(const FrameOutputs& outputs);
 
   LdTrackConfig config_;
   LdTrackNet net_{nullptr};

@@ -182,6 +182,39 @@ void BirthTracks(const std::vector<QueryOutput>& boxes, const std::vector<bool>&
   }
 }
 
+// 5b. detection support: active tracks in *next that no support box with score > sigma_cls overlaps
+// at IoU >= support_iou count one more unsupported frame, the others restart at 0. Those
+// unsupported for support_frames frames become inactive, as if since the frame the limit was
+// reached (so a track whose own query keeps reactivating it still ages out after n_reid frames).
+void ApplyDetectionSupport(const std::vector<QueryOutput>& boxes,
+                           const TrackManagementConfig& config, std::vector<TrackQuery>* next,
+                           std::vector<double>* next_scores) {
+  std::vector<Box> found;
+  for (const QueryOutput& q : boxes) {
+    if (q.score > config.sigma_cls) found.push_back(q.box);
+  }
+  std::vector<TrackQuery> kept;
+  std::vector<double> kept_scores;
+  for (size_t i = 0; i < next->size(); ++i) {
+    TrackQuery& t = (*next)[i];
+    if (t.active) {
+      const bool supported = std::any_of(found.begin(), found.end(), [&](const Box& b) {
+        return IoU(t.box, b) >= config.support_iou;
+      });
+      t.unsupported_frames = supported ? 0 : t.unsupported_frames + 1;
+      if (t.unsupported_frames >= config.support_frames) {
+        t.active = false;
+        t.inactive_frames = t.unsupported_frames - config.support_frames + 1;
+      }
+    }
+    if (!t.active && (!t.confirmed || t.inactive_frames > config.n_reid)) continue;
+    kept.push_back(std::move(t));
+    kept_scores.push_back((*next_scores)[i]);
+  }
+  *next = std::move(kept);
+  *next_scores = std::move(kept_scores);
+}
+
 }  // namespace
 
 std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
@@ -217,6 +250,8 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
   std::vector<bool> birth = BirthCandidates(outputs.boxes, config_);
   if (config_.adopt_iou > 0.0 || config_.reid_iou > 0.0)
     AssociateBoxQueries(outputs.boxes, config_, &birth, &next, &next_scores);
+  if (config_.support_iou > 0.0)
+    ApplyDetectionSupport(outputs.support, config_, &next, &next_scores);
   BirthTracks(outputs.boxes, birth, config_, &next_id_, &next, &next_scores);
   tracks_ = std::move(next);
   scores_ = std::move(next_scores);

@@ -27,6 +27,12 @@
 //  5. a new track is tentative until it has been active in birth_frames consecutive frames; a
 //     tentative track that turns inactive is removed at once; only confirmed tracks are reported.
 //     (sigma_birth 0 and birth_frames 1, the defaults, are the paper's rule.)
+//  5b. with support_iou > 0, an active track that no support box (FrameOutputs::support, a
+//     detection pass without track queries) with score > sigma_cls overlaps at
+//     IoU >= support_iou in support_frames consecutive frames (counted across inactive spells,
+//     reset by support) becomes inactive; so a track query that drifted onto the background or
+//     stayed where a person left ends as a detector-fed track would. (0, the default: the
+//     paper's rule.)
 //  6. with motion_prior > 0 each track keeps its image velocity (an EMA of the centre's
 //     displacement per frame) and its next track query is placed ahead of its last box
 //     (ReferenceBox); 0, the default, feeds the last box as the paper does.
@@ -51,6 +57,9 @@ struct QueryOutput {
 struct FrameOutputs {
   std::vector<QueryOutput> boxes;
   std::vector<QueryOutput> tracks;
+  /// With support_iou > 0: the box queries of a detection pass without track queries (they find
+  /// every person, where the tracking pass's box queries find only new ones), in image px.
+  std::vector<QueryOutput> support;
 };
 
 /// A live track (active or inactive) as fed to the next frame's decoder.
@@ -59,10 +68,11 @@ struct TrackQuery {
   Box box;                       // last box, px
   std::vector<float> embedding;  // last output embedding
   bool active = true;
-  int inactive_frames = 0;    // consecutive frames spent inactive
-  int active_frames = 1;      // consecutive frames active since birth (tentative tracks)
-  bool confirmed = true;      // reported (active for birth_frames frames)
-  double vx = 0.0, vy = 0.0;  // box centre velocity, px/frame (EMA over its active frames)
+  int inactive_frames = 0;     // consecutive frames spent inactive
+  int active_frames = 1;       // consecutive frames active since birth (tentative tracks)
+  bool confirmed = true;       // reported (active for birth_frames frames)
+  double vx = 0.0, vy = 0.0;   // box centre velocity, px/frame (EMA over its active frames)
+  int unsupported_frames = 0;  // consecutive frames no box query overlapped it (support_iou)
 };
 
 /// The reference box of a track query for the next frame: its last box moved by motion_prior times

@@ -478,6 +478,55 @@ TEST(TrackManager, ContinuityFirstMeasuresAgainstTheMotionPriorsReferenceBox) {
   }
 }
 
+// support_iou: a track that no support box above sigma_cls overlaps for support_frames frames
+// becomes inactive, its own query cannot bring it back while unsupported, and it ages out
+TEST(TrackManager, AnUnsupportedTrackEndsAfterSupportFrames) {
+  TrackManagementConfig c = Config(/*n_reid=*/2);
+  c.support_iou = 0.5;
+  c.support_frames = 2;
+  TrackManager m(c);
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9), Out(200, 0.9)};
+  ASSERT_EQ(m.Step(f).size(), 2u);
+  // track 1's query keeps scoring 0.8; only track 2 has a support box over it (and one at 0.3
+  // near track 1, below sigma_cls, which does not count)
+  auto frame = [&] {
+    FrameOutputs g = TracksAt(m, 0.8);
+    g.support = {Out(201, 0.9), Out(1, 0.3)};
+    return m.Step(g);
+  };
+  EXPECT_EQ(frame().size(), 2u);  // track 1: 1 unsupported frame
+  const auto third = frame();     // 2: inactive
+  ASSERT_EQ(third.size(), 1u);
+  EXPECT_EQ(third[0].id, 2);
+  ASSERT_EQ(m.Queries().size(), 2u);
+  EXPECT_FALSE(m.Queries()[0].active);
+  EXPECT_EQ(frame().size(), 1u);  // its query scores again: still unsupported, still inactive
+  frame();
+  ASSERT_EQ(m.Queries().size(), 1u);  // inactive past n_reid: removed
+  EXPECT_EQ(m.Queries()[0].id, 2);
+}
+
+// a supported frame restarts the count; off (support_iou 0) a track lives on its query alone
+TEST(TrackManager, SupportRestartsTheCountAndIsOffByDefault) {
+  TrackManagementConfig c = Config();
+  c.support_iou = 0.5;
+  c.support_frames = 2;
+  for (const bool on : {true, false}) {
+    TrackManager m(on ? c : Config());
+    FrameOutputs f;
+    f.boxes = {Out(0, 0.9)};
+    m.Step(f);
+    for (int k = 0; k < 6; ++k) {
+      FrameOutputs g = TracksAt(m, 0.8);
+      if (k % 2 == 1) g.support = {Out(1, 0.5)};  // supported every other frame
+      ASSERT_EQ(m.Step(g).size(), 1u) << "frame " << k;
+    }
+    m.Step(TracksAt(m, 0.8));  // two unsupported frames in a row
+    EXPECT_EQ(m.Step(TracksAt(m, 0.8)).size(), on ? 0u : 1u);
+  }
+}
+
 TEST(TrackManagementOverrides, ApplyToReplacesOnlyTheSetFields) {
   TrackManagementOverrides o;
   EXPECT_FALSE(o.Any());

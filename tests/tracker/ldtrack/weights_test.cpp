@@ -351,6 +351,22 @@ void ExpectSameTracks(const std::vector<Track>& a, const std::vector<Track>& b) 
   }
 }
 
+// tracking.support_iou runs a detection pass beside the tracking pass, from the same encoding:
+// tracking from images and from encoded frames gives the same tracks
+TEST(LdTracker, SupportPassTracksTheSameFromImagesAndFromEncodings) {
+  LdTrackConfig c = TinyConfig();
+  c.tracking.support_iou = 0.5;
+  c.tracking.support_frames = 2;
+  torch::manual_seed(3);
+  LdTrackNet net(c.model);
+  LdTracker a(net, c, torch::kCPU, 1), b(net, c, torch::kCPU, 1);
+  for (int f = 0; f < 3; ++f) {
+    const cv::Mat frame = TestImage(f);
+    ExpectSameTracks(a.Update(FrameInput{&frame, {}, f}),
+                     b.UpdateFromMemory(b.Encode(frame), frame.cols, frame.rows));
+  }
+}
+
 // tracking.zoom_every skips the crop in frames whose index is no multiple of it, and
 // tracking.zoom_sigma drops the crop's boxes at or below it: with every box dropped, the zoomed
 // tracker detects what the plain one does
