@@ -123,6 +123,15 @@ void BM_InferenceCommittedZoomEvery2(benchmark::State& state) {
   RunCommitted(state, &zoom);
 }
 
+// detection support (support_iou 0.5, support_frames 15): a second decoder pass per frame, without
+// track queries, from the frame's encoding
+void BM_InferenceCommittedSupport(benchmark::State& state) {
+  TrackManagementOverrides support;
+  support.support_iou = 0.5;
+  support.support_frames = 15;
+  RunCommitted(state, &support);
+}
+
 // Where a committed-weights frame goes: milliseconds per frame in the ResNet, the rest of SFEN
 // (input projections and the encoder), ITRN with 200 box and 10 track queries, and the whole
 // Infer, on one 640x480 frame (counters are means over the iterations).
@@ -198,6 +207,7 @@ BENCHMARK(BM_InferenceCommittedZoomEvery2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(3.0);
+BENCHMARK(BM_InferenceCommittedSupport)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_InferenceStagesCommitted)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK_CAPTURE(BM_Inference, Paper, std::string("paper"))
     ->Unit(benchmark::kMillisecond)
