@@ -210,7 +210,22 @@ LdTrackConfig ConfigFromJson(const nlohmann::json& j) {
   const std::string profile = j.at("model").value("profile", std::string("small"));
   LdTrackConfig c = LdTrackConfig::Profile(profile);
   FieldsFromJson(j.at("model"), &c.model);
-  if (j.contains("tracking")) FieldsFromJson(j.at("tracking"), &c.tracking);
+  if (j.contains("tracking")) {
+    // a key this binary does not know (an option of a newer build) would otherwise be ignored, and
+    // the weights would track without it
+    std::vector<std::string> known;
+    auto name = [&known](const char* n, auto*, const Limits&, const char*) { known.push_back(n); };
+    c.tracking.VisitFields(name);
+    for (const auto& item : j.at("tracking").items()) {
+      if (std::find(known.begin(), known.end(), item.key()) != known.end()) continue;
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError(
+          "tracking." + item.key() +
+          ": not a tracking option of this build (a newer build's weights?); known: " + list);
+    }
+    FieldsFromJson(j.at("tracking"), &c.tracking);
+  }
   if (j.contains("train")) FieldsFromJson(j.at("train"), &c.train);
   c.Validate();
   return c;

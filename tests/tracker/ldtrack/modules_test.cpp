@@ -143,6 +143,25 @@ TEST(LdTrackConfig, OlderJsonWithoutTrainingOptionsLoadsWithDefaults) {
   EXPECT_EQ(ToJson(m), ToJson(LdTrackConfig::Profile("tiny")));
 }
 
+// a tracking key this build does not know (a newer build's option) is refused by name, so weights
+// never track silently without an option their JSON sets
+TEST(LdTrackModules, ConfigFromJsonRefusesAnUnknownTrackingKey) {
+  nlohmann::json j = ToJson(LdTrackConfig::Profile("tiny"));
+  j["tracking"]["support_threshold"] = 0.5;
+  try {
+    ConfigFromJson(j);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tracking.support_threshold: not a tracking option"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("sigma_cls"), std::string::npos) << e.what();
+  }
+  j["tracking"].erase("support_threshold");
+  j["tracking"].erase("zoom_every");  // a missing key keeps its default
+  EXPECT_EQ(ConfigFromJson(j).tracking.zoom_every, 1);
+}
+
 TEST(LdTrackModules, BackboneReturnsTheLastStagesAtStrides8To32) {
   torch::manual_seed(0);
   ResNet18 net(std::vector<int>{8, 16, 16, 32}, 3);
