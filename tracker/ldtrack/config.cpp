@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "common/error.h"
+#include "common/text.h"
 
 namespace ldt::tracker::ldtrack {
 namespace {
@@ -214,15 +215,12 @@ LdTrackConfig ConfigFromJson(const nlohmann::json& j) {
     // a key this binary does not know (an option of a newer build) would otherwise be ignored, and
     // the weights would track without it
     std::vector<std::string> known;
-    auto name = [&known](const char* n, auto*, const Limits&, const char*) { known.push_back(n); };
-    c.tracking.VisitFields(name);
+    for (const FieldDoc& d : FieldDocs(c.tracking)) known.push_back(d.name);
     for (const auto& item : j.at("tracking").items()) {
       if (std::find(known.begin(), known.end(), item.key()) != known.end()) continue;
-      std::string list;
-      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw InputError(
-          "tracking." + item.key() +
-          ": not a tracking option of this build (a newer build's weights?); known: " + list);
+      throw InputError("tracking." + item.key() +
+                       ": not a tracking option of this build (a newer build's weights?); known: " +
+                       Join(known, ", "));
     }
     FieldsFromJson(j.at("tracking"), &c.tracking);
   }

@@ -72,7 +72,7 @@ struct TrackQuery {
   int active_frames = 1;       // consecutive frames active since birth (tentative tracks)
   bool confirmed = true;       // reported (active for birth_frames frames)
   double vx = 0.0, vy = 0.0;   // box centre velocity, px/frame (EMA over its active frames)
-  int unsupported_frames = 0;  // consecutive frames no box query overlapped it (support_iou)
+  int unsupported_frames = 0;  // consecutive active frames no support box overlapped it
 };
 
 /// The reference box of a track query for the next frame: its last box moved by motion_prior times
