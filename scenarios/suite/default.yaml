@@ -45,7 +45,7 @@ expectations:
   sort: {MOTA: ">= 0.73", IDF1: ">= 0.80", HOTA: ">= 0.70", IDSW: "<= 3"}  # measured MOTA 0.830, IDF1 0.908, HOTA 0.802, IDSW 0
   bytetrack: {MOTA: ">= 0.79", IDF1: ">= 0.81", HOTA: ">= 0.70", IDSW: "<= 6"}  # measured MOTA 0.894, IDF1 0.913, HOTA 0.805, IDSW 3
   deepsort: {MOTA: ">= 0.80", IDF1: ">= 0.85", HOTA: ">= 0.74", IDSW: "<= 3"}  # measured MOTA 0.908, IDF1 0.952, HOTA 0.842, IDSW 0
-  ldtrack: {MOTA: ">= 0.62", IDF1: ">= 0.69", HOTA: ">= 0.56", IDSW: "<= 4"}  # measured MOTA 0.724, IDF1 0.799, HOTA 0.666, IDSW 1
+  ldtrack: {MOTA: ">= 0.65", IDF1: ">= 0.75", HOTA: ">= 0.61", IDSW: "<= 4"}  # measured MOTA 0.758, IDF1 0.859, HOTA 0.712, IDSW 1
 tiers:
   short:
     frames: 120
@@ -55,4 +55,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.39", IDF1: ">= 0.51", HOTA: ">= 0.43", IDSW: "<= 6"}  # measured MOTA 0.492, IDF1 0.619, HOTA 0.537, IDSW 3
       bytetrack: {MOTA: ">= 0.57", IDF1: ">= 0.66", HOTA: ">= 0.53", IDSW: "<= 4"}  # measured MOTA 0.675, IDF1 0.766, HOTA 0.639, IDSW 1
-      ldtrack: {MOTA: ">= 0.62", IDF1: ">= 0.66", HOTA: ">= 0.50", IDSW: "<= 3"}  # measured MOTA 0.728, IDF1 0.769, HOTA 0.604, IDSW 0
+      ldtrack: {MOTA: ">= 0.64", IDF1: ">= 0.73", HOTA: ">= 0.55", IDSW: "<= 4"}  # measured MOTA 0.744, IDF1 0.832, HOTA 0.659, IDSW 1

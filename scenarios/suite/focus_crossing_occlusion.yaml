@@ -47,7 +47,7 @@ expectations:
   sort: {MOTA: ">= 0.78", IDF1: ">= 0.56", HOTA: ">= 0.53", IDSW: "<= 6"}  # measured MOTA 0.880, IDF1 0.668, HOTA 0.633, IDSW 3
   bytetrack: {MOTA: ">= 0.85", IDF1: ">= 0.87", HOTA: ">= 0.74", IDSW: "<= 3"}  # measured MOTA 0.957, IDF1 0.978, HOTA 0.847, IDSW 0
   deepsort: {MOTA: ">= 0.87", IDF1: ">= 0.88", HOTA: ">= 0.76", IDSW: "<= 3"}  # measured MOTA 0.978, IDF1 0.989, HOTA 0.865, IDSW 0
-  ldtrack: {MOTA: ">= 0.89", IDF1: ">= 0.89", HOTA: ">= 0.80", IDSW: "<= 3"}  # measured MOTA 0.991, IDF1 0.995, HOTA 0.910, IDSW 0
+  ldtrack: {MOTA: ">= 0.88", IDF1: ">= 0.89", HOTA: ">= 0.81", IDSW: "<= 3"}  # measured MOTA 0.989, IDF1 0.994, HOTA 0.910, IDSW 0
 tiers:
   short:
     frames: 120
@@ -57,4 +57,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.83", IDF1: ">= 0.59", HOTA: ">= 0.63", IDSW: "<= 4"}  # measured MOTA 0.932, IDF1 0.695, HOTA 0.731, IDSW 1
       bytetrack: {MOTA: ">= 0.87", IDF1: ">= 0.88", HOTA: ">= 0.75", IDSW: "<= 3"}  # measured MOTA 0.976, IDF1 0.988, HOTA 0.856, IDSW 0
-      ldtrack: {MOTA: ">= 0.90", IDF1: ">= 0.90", HOTA: ">= 0.82", IDSW: "<= 3"}  # measured MOTA 1.000, IDF1 1.000, HOTA 0.923, IDSW 0
+      ldtrack: {MOTA: ">= 0.90", IDF1: ">= 0.90", HOTA: ">= 0.82", IDSW: "<= 3"}  # measured MOTA 1.000, IDF1 1.000, HOTA 0.922, IDSW 0

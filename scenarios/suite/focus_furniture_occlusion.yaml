@@ -44,7 +44,7 @@ expectations:
   sort: {MOTA: ">= 0.76", IDF1: ">= 0.68", HOTA: ">= 0.59", IDSW: "<= 8"}  # measured MOTA 0.867, IDF1 0.784, HOTA 0.693, IDSW 5
   bytetrack: {MOTA: ">= 0.82", IDF1: ">= 0.86", HOTA: ">= 0.65", IDSW: "<= 3"}  # measured MOTA 0.926, IDF1 0.962, HOTA 0.754, IDSW 0
   deepsort: {MOTA: ">= 0.83", IDF1: ">= 0.72", HOTA: ">= 0.55", IDSW: "<= 6"}  # measured MOTA 0.930, IDF1 0.821, HOTA 0.657, IDSW 3
-  ldtrack: {MOTA: ">= 0.61", IDF1: ">= 0.67", HOTA: ">= 0.51", IDSW: "<= 6"}  # measured MOTA 0.713, IDF1 0.773, HOTA 0.617, IDSW 3
+  ldtrack: {MOTA: ">= 0.64", IDF1: ">= 0.68", HOTA: ">= 0.53", IDSW: "<= 7"}  # measured MOTA 0.746, IDF1 0.790, HOTA 0.633, IDSW 4
 tiers:
   short:
     frames: 120
@@ -54,4 +54,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.56", IDF1: ">= 0.55", HOTA: ">= 0.47", IDSW: "<= 8"}  # measured MOTA 0.667, IDF1 0.653, HOTA 0.580, IDSW 5
       bytetrack: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.59", IDSW: "<= 3"}  # measured MOTA 0.845, IDF1 0.916, HOTA 0.694, IDSW 0
-      ldtrack: {MOTA: ">= 0.76", IDF1: ">= 0.82", HOTA: ">= 0.54", IDSW: "<= 3"}  # measured MOTA 0.866, IDF1 0.928, HOTA 0.646, IDSW 0
+      ldtrack: {MOTA: ">= 0.76", IDF1: ">= 0.83", HOTA: ">= 0.57", IDSW: "<= 3"}  # measured MOTA 0.869, IDF1 0.930, HOTA 0.671, IDSW 0

@@ -45,7 +45,7 @@ expectations:
   sort: {MOTA: ">= 0.74", IDF1: ">= 0.73", HOTA: ">= 0.63", IDSW: "<= 5"}  # measured MOTA 0.843, IDF1 0.837, HOTA 0.732, IDSW 2
   bytetrack: {MOTA: ">= 0.77", IDF1: ">= 0.81", HOTA: ">= 0.68", IDSW: "<= 4"}  # measured MOTA 0.877, IDF1 0.911, HOTA 0.783, IDSW 1
   deepsort: {MOTA: ">= 0.78", IDF1: ">= 0.81", HOTA: ">= 0.69", IDSW: "<= 4"}  # measured MOTA 0.881, IDF1 0.914, HOTA 0.792, IDSW 1
-  ldtrack: {MOTA: ">= 0.75", IDF1: ">= 0.74", HOTA: ">= 0.63", IDSW: "<= 4"}  # measured MOTA 0.852, IDF1 0.841, HOTA 0.736, IDSW 1
+  ldtrack: {MOTA: ">= 0.72", IDF1: ">= 0.73", HOTA: ">= 0.63", IDSW: "<= 6"}  # measured MOTA 0.830, IDF1 0.832, HOTA 0.731, IDSW 3
 tiers:
   short:
     frames: 120
@@ -55,4 +55,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.80", IDF1: ">= 0.84", HOTA: ">= 0.73", IDSW: "<= 3"}  # measured MOTA 0.903, IDF1 0.949, HOTA 0.838, IDSW 0
       bytetrack: {MOTA: ">= 0.83", IDF1: ">= 0.86", HOTA: ">= 0.75", IDSW: "<= 3"}  # measured MOTA 0.939, IDF1 0.968, HOTA 0.855, IDSW 0
-      ldtrack: {MOTA: ">= 0.82", IDF1: ">= 0.86", HOTA: ">= 0.77", IDSW: "<= 3"}  # measured MOTA 0.922, IDF1 0.961, HOTA 0.873, IDSW 0
+      ldtrack: {MOTA: ">= 0.82", IDF1: ">= 0.86", HOTA: ">= 0.77", IDSW: "<= 3"}  # measured MOTA 0.928, IDF1 0.964, HOTA 0.874, IDSW 0

@@ -41,7 +41,7 @@ expectations:
   sort: {MOTA: ">= 0.79", IDF1: ">= 0.84", HOTA: ">= 0.70", IDSW: "<= 3"}  # measured MOTA 0.894, IDF1 0.944, HOTA 0.809, IDSW 0
   bytetrack: {MOTA: ">= 0.84", IDF1: ">= 0.87", HOTA: ">= 0.74", IDSW: "<= 3"}  # measured MOTA 0.946, IDF1 0.973, HOTA 0.846, IDSW 0
   deepsort: {MOTA: ">= 0.86", IDF1: ">= 0.88", HOTA: ">= 0.75", IDSW: "<= 3"}  # measured MOTA 0.963, IDF1 0.981, HOTA 0.855, IDSW 0
-  ldtrack: {MOTA: ">= 0.64", IDF1: ">= 0.72", HOTA: ">= 0.58", IDSW: "<= 7"}  # measured MOTA 0.743, IDF1 0.822, HOTA 0.681, IDSW 4
+  ldtrack: {MOTA: ">= 0.75", IDF1: ">= 0.67", HOTA: ">= 0.59", IDSW: "<= 20"}  # measured MOTA 0.854, IDF1 0.772, HOTA 0.694, IDSW 13
 tiers:
   short:
     frames: 120
@@ -55,4 +55,4 @@ tiers:
       # off on one of them moves MOTA by 0.5 (the stage-9 weights measured 0.595 here, the
       # stage-10 weights 0.067 but 0.738 on the full tier, and 0.318 with the track-box
       # association on; MODEL_CARD.md, "Stage 10" and "track-box association on")
-      ldtrack: {MOTA: ">= 0.21", IDF1: ">= 0.34", HOTA: ">= 0.30", IDSW: "<= 7"}  # measured MOTA 0.318, IDF1 0.449, HOTA 0.401, IDSW 4
+      ldtrack: {MOTA: ">= 0.90", IDF1: ">= 0.90", HOTA: ">= 0.74", IDSW: "<= 3"}  # measured MOTA 1.000, IDF1 1.000, HOTA 0.844, IDSW 0

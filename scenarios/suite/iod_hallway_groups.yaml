@@ -61,7 +61,7 @@ expectations:
   sort: {MOTA: ">= 0.67", IDF1: ">= 0.70", HOTA: ">= 0.58", IDSW: "<= 24"}  # measured MOTA 0.779, IDF1 0.810, HOTA 0.689, IDSW 16
   bytetrack: {MOTA: ">= 0.74", IDF1: ">= 0.79", HOTA: ">= 0.62", IDSW: "<= 8"}  # measured MOTA 0.844, IDF1 0.891, HOTA 0.724, IDSW 5
   deepsort: {MOTA: ">= 0.77", IDF1: ">= 0.78", HOTA: ">= 0.63", IDSW: "<= 24"}  # measured MOTA 0.875, IDF1 0.887, HOTA 0.738, IDSW 16
-  ldtrack: {MOTA: ">= 0.43", IDF1: ">= 0.56", HOTA: ">= 0.40", IDSW: "<= 21"}  # measured MOTA 0.537, IDF1 0.665, HOTA 0.506, IDSW 14
+  ldtrack: {MOTA: ">= 0.49", IDF1: ">= 0.58", HOTA: ">= 0.44", IDSW: "<= 29"}  # measured MOTA 0.594, IDF1 0.682, HOTA 0.543, IDSW 19
 tiers:
   short:
     frames: 120
@@ -71,4 +71,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.38", IDF1: ">= 0.40", HOTA: ">= 0.29", IDSW: "<= 29"}  # measured MOTA 0.482, IDF1 0.509, HOTA 0.400, IDSW 19
       bytetrack: {MOTA: ">= 0.60", IDF1: ">= 0.66", HOTA: ">= 0.48", IDSW: "<= 7"}  # measured MOTA 0.700, IDF1 0.767, HOTA 0.581, IDSW 4
-      ldtrack: {MOTA: ">= 0.27", IDF1: ">= 0.42", HOTA: ">= 0.34", IDSW: "<= 4"}  # measured MOTA 0.374, IDF1 0.525, HOTA 0.445, IDSW 1
+      ldtrack: {MOTA: ">= 0.43", IDF1: ">= 0.58", HOTA: ">= 0.43", IDSW: "<= 4"}  # measured MOTA 0.533, IDF1 0.682, HOTA 0.539, IDSW 1

@@ -50,7 +50,7 @@ expectations:
   sort: {MOTA: ">= 0.70", IDF1: ">= 0.45", HOTA: ">= 0.50", IDSW: "<= 9"}  # measured MOTA 0.805, IDF1 0.560, HOTA 0.600, IDSW 6
   bytetrack: {MOTA: ">= 0.76", IDF1: ">= 0.82", HOTA: ">= 0.68", IDSW: "<= 3"}  # measured MOTA 0.868, IDF1 0.930, HOTA 0.780, IDSW 0
   deepsort: {MOTA: ">= 0.79", IDF1: ">= 0.72", HOTA: ">= 0.63", IDSW: "<= 5"}  # measured MOTA 0.892, IDF1 0.820, HOTA 0.739, IDSW 2
-  ldtrack: {MOTA: ">= 0.28", IDF1: ">= 0.35", HOTA: ">= 0.35", IDSW: "<= 12"}  # measured MOTA 0.389, IDF1 0.455, HOTA 0.451, IDSW 8
+  ldtrack: {MOTA: ">= 0.38", IDF1: ">= 0.35", HOTA: ">= 0.34", IDSW: "<= 14"}  # measured MOTA 0.490, IDF1 0.458, HOTA 0.442, IDSW 9
 tiers:
   short:
     frames: 120
@@ -60,4 +60,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.83", IDF1: ">= 0.86", HOTA: ">= 0.73", IDSW: "<= 3"}  # measured MOTA 0.933, IDF1 0.966, HOTA 0.837, IDSW 0
       bytetrack: {MOTA: ">= 0.87", IDF1: ">= 0.88", HOTA: ">= 0.76", IDSW: "<= 3"}  # measured MOTA 0.978, IDF1 0.989, HOTA 0.863, IDSW 0
-      ldtrack: {MOTA: ">= 0.90", IDF1: ">= 0.90", HOTA: ">= 0.83", IDSW: "<= 3"}  # measured MOTA 1.000, IDF1 1.000, HOTA 0.934, IDSW 0
+      ldtrack: {MOTA: ">= 0.90", IDF1: ">= 0.90", HOTA: ">= 0.83", IDSW: "<= 3"}  # measured MOTA 1.000, IDF1 1.000, HOTA 0.937, IDSW 0

@@ -47,7 +47,7 @@ expectations:
   sort: {MOTA: ">= 0.74", IDF1: ">= 0.57", HOTA: ">= 0.52", IDSW: "<= 7"}  # measured MOTA 0.843, IDF1 0.672, HOTA 0.621, IDSW 4
   bytetrack: {MOTA: ">= 0.79", IDF1: ">= 0.84", HOTA: ">= 0.66", IDSW: "<= 3"}  # measured MOTA 0.892, IDF1 0.944, HOTA 0.768, IDSW 0
   deepsort: {MOTA: ">= 0.81", IDF1: ">= 0.85", HOTA: ">= 0.68", IDSW: "<= 3"}  # measured MOTA 0.914, IDF1 0.956, HOTA 0.789, IDSW 0
-  ldtrack: {MOTA: ">= 0.70", IDF1: ">= 0.59", HOTA: ">= 0.51", IDSW: "<= 9"}  # measured MOTA 0.802, IDF1 0.692, HOTA 0.614, IDSW 6
+  ldtrack: {MOTA: ">= 0.72", IDF1: ">= 0.59", HOTA: ">= 0.52", IDSW: "<= 12"}  # measured MOTA 0.828, IDF1 0.692, HOTA 0.624, IDSW 8
 tiers:
   short:
     frames: 120
@@ -57,4 +57,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.75", IDF1: ">= 0.82", HOTA: ">= 0.70", IDSW: "<= 3"}  # measured MOTA 0.853, IDF1 0.921, HOTA 0.807, IDSW 0
       bytetrack: {MOTA: ">= 0.82", IDF1: ">= 0.85", HOTA: ">= 0.70", IDSW: "<= 3"}  # measured MOTA 0.920, IDF1 0.958, HOTA 0.809, IDSW 0
-      ldtrack: {MOTA: ">= 0.86", IDF1: ">= 0.88", HOTA: ">= 0.78", IDSW: "<= 3"}  # measured MOTA 0.967, IDF1 0.983, HOTA 0.889, IDSW 0
+      ldtrack: {MOTA: ">= 0.86", IDF1: ">= 0.87", HOTA: ">= 0.78", IDSW: "<= 3"}  # measured MOTA 0.960, IDF1 0.980, HOTA 0.887, IDSW 0

@@ -50,7 +50,7 @@ expectations:
   sort: {MOTA: ">= 0.65", IDF1: ">= 0.52", HOTA: ">= 0.44", IDSW: "<= 20"}  # measured MOTA 0.755, IDF1 0.626, HOTA 0.547, IDSW 13
   bytetrack: {MOTA: ">= 0.72", IDF1: ">= 0.58", HOTA: ">= 0.46", IDSW: "<= 11"}  # measured MOTA 0.823, IDF1 0.687, HOTA 0.570, IDSW 7
   deepsort: {MOTA: ">= 0.74", IDF1: ">= 0.76", HOTA: ">= 0.58", IDSW: "<= 6"}  # measured MOTA 0.849, IDF1 0.867, HOTA 0.686, IDSW 3
-  ldtrack: {MOTA: ">= 0.61", IDF1: ">= 0.67", HOTA: ">= 0.50", IDSW: "<= 15"}  # measured MOTA 0.715, IDF1 0.776, HOTA 0.604, IDSW 10
+  ldtrack: {MOTA: ">= 0.62", IDF1: ">= 0.59", HOTA: ">= 0.45", IDSW: "<= 12"}  # measured MOTA 0.726, IDF1 0.694, HOTA 0.559, IDSW 8
 tiers:
   short:
     frames: 120
@@ -60,4 +60,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.80", IDF1: ">= 0.84", HOTA: ">= 0.72", IDSW: "<= 4"}  # measured MOTA 0.900, IDF1 0.945, HOTA 0.829, IDSW 1
       bytetrack: {MOTA: ">= 0.84", IDF1: ">= 0.87", HOTA: ">= 0.73", IDSW: "<= 4"}  # measured MOTA 0.948, IDF1 0.971, HOTA 0.833, IDSW 1
-      ldtrack: {MOTA: ">= 0.90", IDF1: ">= 0.90", HOTA: ">= 0.77", IDSW: "<= 3"}  # measured MOTA 1.000, IDF1 1.000, HOTA 0.872, IDSW 0
+      ldtrack: {MOTA: ">= 0.90", IDF1: ">= 0.90", HOTA: ">= 0.77", IDSW: "<= 3"}  # measured MOTA 1.000, IDF1 1.000, HOTA 0.878, IDSW 0

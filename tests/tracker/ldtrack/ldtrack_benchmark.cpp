@@ -102,31 +102,46 @@ void RunCommitted(benchmark::State& state, const TrackManagementOverrides* overr
 }
 
 // the committed small weights (or $LDTRACK_WEIGHTS) with their config (inference boxes,
-// thresholds): the cost of `ldtrack run --tracker ldtrack` per camera frame, without rendering
+// thresholds, the zoomed crop in every other frame and detection support): the cost of
+// `ldtrack run --tracker ldtrack` per camera frame, without rendering
 void BM_InferenceCommitted(benchmark::State& state) {
   RunCommitted(state, nullptr);
 }
 
-// the same with tracking.zoom_crop 0.5: a second network pass over the frame's centre
+// the same network in one pass per frame: no zoomed crop, no detection support
+// (scenarios/configs/ldtrack_single_pass.yaml)
+void BM_InferenceCommittedSinglePass(benchmark::State& state) {
+  TrackManagementOverrides plain;
+  plain.zoom_crop = 0.0;
+  plain.support_iou = 0.0;
+  RunCommitted(state, &plain);
+}
+
+// one pass plus tracking.zoom_crop 0.5 in every frame: a second network pass over the frame's
+// centre
 void BM_InferenceCommittedZoomCrop(benchmark::State& state) {
   TrackManagementOverrides zoom;
   zoom.zoom_crop = 0.5;
+  zoom.zoom_every = 1;
+  zoom.support_iou = 0.0;
   RunCommitted(state, &zoom);
 }
 
-// the zoomed crop of scenarios/configs/ldtrack_zoom_crop.yaml (0.4 of the frame, in every other
-// frame: zoom_every 2), which averages 1.5 network passes per frame
+// one pass plus the zoomed crop 0.4 in every other frame (zoom_every 2), which averages 1.5
+// network passes per frame
 void BM_InferenceCommittedZoomEvery2(benchmark::State& state) {
   TrackManagementOverrides zoom;
   zoom.zoom_crop = 0.4;
   zoom.zoom_every = 2;
+  zoom.support_iou = 0.0;
   RunCommitted(state, &zoom);
 }
 
-// detection support (support_iou 0.5, support_frames 15): a second decoder pass per frame, without
-// track queries, from the frame's encoding
+// one pass plus detection support (support_iou 0.5, support_frames 15): a second decoder pass per
+// frame, without track queries, from the frame's encoding
 void BM_InferenceCommittedSupport(benchmark::State& state) {
   TrackManagementOverrides support;
+  support.zoom_crop = 0.0;
   support.support_iou = 0.5;
   support.support_frames = 15;
   RunCommitted(state, &support);
@@ -199,6 +214,10 @@ BENCHMARK_CAPTURE(BM_Inference, Small, std::string("small"))
     ->UseRealTime()
     ->MinTime(3.0);
 BENCHMARK(BM_InferenceCommitted)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_InferenceCommittedSinglePass)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 BENCHMARK(BM_InferenceCommittedZoomCrop)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()

@@ -9,8 +9,9 @@
 # targets (stage 9: OUT/stage9/small.pt, 3,250 steps, x0.1 after 2,500, written with the tuned
 # tracking thresholds), then stage 10: stage 9's recipe continued for 2,000 steps with another
 # sampling seed (OUT/stage10/run/small.pt, x0.1 after 1,500) and the element-wise mean of stage 9
-# and that continuation (OUT/stage10/small.pt: the committed weights). Stage 8 was an experiment
-# that did not pay.
+# and that continuation (OUT/stage10/small.pt: the committed weights; its JSON gets the inference
+# settings chosen on validation afterwards: the zoomed crop and detection support). Stage 8 was an
+# experiment that did not pay.
 # Usage: tracker/ldtrack/weights/train_small.sh DATA OUT [STEPS=14000] [DROP=10500]
 #                                               [STEPS6=25000] [DROP6=21500]
 #   DATA: folder for the generated sequences (about 1.5 GB); OUT: run folder (OUT/small.pt ...)
@@ -77,3 +78,16 @@ train_run "$out/stage10/run" "$out/stage9/small.pt" "${stage9_recipe[@]}" --seed
   --lr-drop 1500
 "$ldtrack" average-weights "$out/stage9/small.pt" "$out/stage10/run/small.pt" \
   -o "$out/stage10/small.pt"
+# the inference settings chosen after stage 10 on validation seeds, which live only in the JSON
+# (MODEL_CARD.md, "eleventh session"): the zoomed centre crop in every other frame with its own
+# threshold, and detection support
+python3 - "$out/stage10/small.json" <<'EOF'
+import json, os, sys
+path = sys.argv[1]
+config = json.load(open(path))
+config["tracking"].update(zoom_crop=0.4, zoom_every=2, zoom_sigma=0.45, support_iou=0.5,
+                          support_frames=15)
+with open(path + ".tmp", "w") as f:
+    f.write(json.dumps(config, indent=2, sort_keys=True) + "\n")
+os.replace(path + ".tmp", path)
+EOF

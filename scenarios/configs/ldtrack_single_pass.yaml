@@ -1,0 +1,8 @@
+# LDTrack in one network pass per frame: no zoomed centre crop and no detection support, the
+# committed defaults until the eleventh session (MODEL_CARD.md, "eleventh session"). About 29
+# frames/s on one thread against about 16 for the defaults (ldtrack_benchmark,
+# BM_InferenceCommittedSinglePass against BM_InferenceCommitted), for lower MOTA in the crowds.
+# Use: ldtrack run ... --config scenarios/configs/ldtrack_single_pass.yaml
+ldtrack:
+  zoom_crop: 0
+  support_iou: 0
