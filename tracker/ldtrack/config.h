@@ -67,6 +67,10 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
     "becomes inactive (and is not reactivated by its own query until supported again) (0: off)");
   v("support_frames", &s.support_frames, AtLeast(1),
     "consecutive unsupported frames after which a track becomes inactive (with support_iou > 0)");
+  v("support_hold", &s.support_hold, Closed(0, 1),
+    "1: a track that support made inactive is kept, unreported, for as long as its own query keeps "
+    "scoring, and is reported again with its id once a support box overlaps it (it ages towards "
+    "n_reid only in frames its own query misses); 0: it ages from the frame support ended it");
   // Zoomed crop at inference (not in the paper): people far down a corridor or a room are a few
   // px wide at the network's input size; a second pass over the frame's centre, magnified, finds
   // more of them, at the cost of a second network pass per frame.
@@ -104,6 +108,7 @@ struct TrackManagementConfig {
   int zoom_every = 1;
   double support_iou = 0.0;
   int support_frames = 1;
+  int support_hold = 0;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);
@@ -116,7 +121,7 @@ struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
       reid_iou, zoom_crop, zoom_sigma, support_iou;
   std::optional<int> n_reid, birth_frames, active_first, continuity_first, zoom_every,
-      support_frames;
+      support_frames, support_hold;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);

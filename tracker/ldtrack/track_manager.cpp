@@ -185,7 +185,9 @@ void BirthTracks(const std::vector<QueryOutput>& boxes, const std::vector<bool>&
 // 5b. detection support: active tracks in *next that no support box with score > sigma_cls overlaps
 // at IoU >= support_iou count one more unsupported frame, the others restart at 0. Those
 // unsupported for support_frames frames become inactive, as if since the frame the limit was
-// reached (so a track whose own query keeps reactivating it still ages out after n_reid frames).
+// reached (so a track whose own query keeps reactivating it still ages out after n_reid frames);
+// with support_hold, as if inactive for this frame only (so it ages only in the frames its own
+// query misses, and is reported again once supported).
 void ApplyDetectionSupport(const std::vector<QueryOutput>& boxes,
                            const TrackManagementConfig& config, std::vector<TrackQuery>* next,
                            std::vector<double>* next_scores) {
@@ -204,7 +206,8 @@ void ApplyDetectionSupport(const std::vector<QueryOutput>& boxes,
       t.unsupported_frames = supported ? 0 : t.unsupported_frames + 1;
       if (t.unsupported_frames >= config.support_frames) {
         t.active = false;
-        t.inactive_frames = t.unsupported_frames - config.support_frames + 1;
+        t.inactive_frames =
+            config.support_hold ? 1 : t.unsupported_frames - config.support_frames + 1;
       }
     }
     if (!t.active && (!t.confirmed || t.inactive_frames > config.n_reid)) continue;

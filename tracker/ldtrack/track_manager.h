@@ -32,7 +32,8 @@
 //     IoU >= support_iou in support_frames consecutive frames (counted across inactive spells,
 //     reset by support) becomes inactive; so a track query that drifted onto the background or
 //     stayed where a person left ends as a detector-fed track would. (0, the default: the
-//     paper's rule.)
+//     paper's rule.) With support_hold such a track is kept, unreported, while its own query
+//     scores, and is reported again with its id once supported.
 //  6. with motion_prior > 0 each track keeps its image velocity (an EMA of the centre's
 //     displacement per frame) and its next track query is placed ahead of its last box
 //     (ReferenceBox); 0, the default, feeds the last box as the paper does.

@@ -507,6 +507,44 @@ TEST(TrackManager, AnUnsupportedTrackEndsAfterSupportFrames) {
   EXPECT_EQ(m.Queries()[0].id, 2);
 }
 
+// support_hold: the unsupported track stays, unreported, while its own query scores (past n_reid),
+// comes back with its id once a support box overlaps it, and ages out once its query misses
+TEST(TrackManager, SupportHoldKeepsAnEndedTrackUntilItIsSupportedAgain) {
+  TrackManagementConfig c = Config(/*n_reid=*/2);
+  c.support_iou = 0.5;
+  c.support_frames = 2;
+  c.support_hold = 1;
+  TrackManager m(c);
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9), Out(200, 0.9)};
+  ASSERT_EQ(m.Step(f).size(), 2u);
+  // track 2's query scores 0.8 and has a support box; track 1's query scores score_1
+  auto frame = [&](bool support_track_1, double score_1) {
+    FrameOutputs g = TracksAt(m, 0.8);
+    for (size_t i = 0; i < g.tracks.size(); ++i) {
+      if (m.Queries()[i].id == 1) g.tracks[i].score = score_1;
+    }
+    g.support = {Out(201, 0.9)};
+    if (support_track_1) g.support.push_back(Out(1, 0.9));
+    return m.Step(g);
+  };
+  EXPECT_EQ(frame(false, 0.8).size(), 2u);  // track 1: 1 unsupported frame
+  for (int k = 0; k < 5; ++k) {             // from the 2nd on: hidden, for more than n_reid frames
+    const auto tracks = frame(false, 0.8);
+    ASSERT_EQ(tracks.size(), 1u) << "frame " << k;
+    EXPECT_EQ(tracks[0].id, 2);
+    ASSERT_EQ(m.Queries().size(), 2u) << "frame " << k;
+  }
+  const auto back = frame(true, 0.8);  // supported again: reported with its id
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].id, 1);
+  frame(false, 0.8);
+  frame(false, 0.8);                              // hidden again
+  for (int k = 0; k < 3; ++k) frame(false, 0.1);  // its query misses: ages past n_reid
+  ASSERT_EQ(m.Queries().size(), 1u);
+  EXPECT_EQ(m.Queries()[0].id, 2);
+}
+
 // a supported frame restarts the count; off (support_iou 0) a track lives on its query alone
 TEST(TrackManager, SupportRestartsTheCountAndIsOffByDefault) {
   TrackManagementConfig c = Config();
