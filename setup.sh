@@ -16,7 +16,7 @@ $SUDO apt-get install -y --no-install-recommends \
   libtorch-dev libopenblas0-pthread \
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
-  ffmpeg slurm-wlm \
+  ffmpeg slurm-wlm python3 \
   clang libclang-rt-14-dev llvm
 if [ "${1:-}" != "--no-build" ]; then
   # shellcheck disable=SC2086  # LDTRACK_CMAKE_ARGS holds several words
