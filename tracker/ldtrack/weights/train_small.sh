@@ -79,14 +79,14 @@ train_run "$out/stage10/run" "$out/stage9/small.pt" "${stage9_recipe[@]}" --seed
 "$ldtrack" average-weights "$out/stage9/small.pt" "$out/stage10/run/small.pt" \
   -o "$out/stage10/small.pt"
 # the inference settings chosen after stage 10 on validation seeds, which live only in the JSON
-# (MODEL_CARD.md, "eleventh session"): the zoomed centre crop in every other frame with its own
-# threshold, and detection support
-python3 - "$out/stage10/small.json" <<'EOF'
+# (MODEL_CARD.md, "eleventh session": the zoomed centre crop in every other frame with its own
+# threshold, and detection support): the committed small.json's tracking section, so they cannot
+# drift from what is committed
+python3 - "$out/stage10/small.json" "$here/small.json" <<'EOF'
 import json, os, sys
-path = sys.argv[1]
+path, committed = sys.argv[1], sys.argv[2]
 config = json.load(open(path))
-config["tracking"].update(zoom_crop=0.4, zoom_every=2, zoom_sigma=0.45, support_iou=0.5,
-                          support_frames=15)
+config["tracking"].update(json.load(open(committed))["tracking"])
 with open(path + ".tmp", "w") as f:
     f.write(json.dumps(config, indent=2, sort_keys=True) + "\n")
 os.replace(path + ".tmp", path)
