@@ -25,6 +25,9 @@ struct CachedSequence {
   std::vector<std::vector<tracker::Detection>> detections;  // [frame][detection], px
   std::vector<cv::Mat> images;                              // [frame] BGR, only when kept
   std::vector<tracker::ldtrack::Memory> memories;           // [frame] LDTrack's SFEN output H_T
+  // [frame] SFEN on the zoomed crop (tracking.zoom_crop): undefined tokens in frames no grid
+  // point zooms, and empty without the crop
+  std::vector<tracker::ldtrack::Memory> crop_memories;
 };
 
 /// One scenario's cached inputs.

@@ -60,9 +60,14 @@ std::vector<metrics::SequenceInput> TrackScenario(const CachedScenario& c, const
       input.image = seq.images.empty() ? nullptr : &seq.images[f];
       input.detections = seq.detections[f];
       input.frame_index = static_cast<int>(f);
+      const tracker::ldtrack::Memory* crop =
+          f < seq.crop_memories.size() && seq.crop_memories[f].tokens.defined()
+              ? &seq.crop_memories[f]
+              : nullptr;
       const std::vector<tracker::Track> tracks =
           ld != nullptr && !seq.memories.empty()
-              ? ld->UpdateFromMemory(seq.memories[f], seq.desc.width, seq.desc.height)
+              ? ld->UpdateFromMemory(seq.memories[f], seq.desc.width, seq.desc.height,
+                                     static_cast<int>(f), crop)
               : t->Update(input);
       for (const tracker::Track& track : tracks)
         mot::AppendResultRow(&rows, static_cast<int>(f) + 1, track.id, track.box, track.score);
@@ -159,13 +164,28 @@ LdModel LoadLdModel(const TuneOptions& o) {
   return model;
 }
 
-// LDTrack: SFEN once per frame (the images are replaced by their memories); the decoder and the
-// track manager re-run per grid point
-void EncodeFrames(const LdModel& model, std::vector<CachedScenario>* cached) {
+// whether the grid gives parameter `name` more than one value
+bool Varies(const std::vector<GridAxis>& axes, const std::string& name) {
+  return std::any_of(axes.begin(), axes.end(),
+                     [&](const GridAxis& a) { return a.name == name && a.values.size() > 1; });
+}
+
+// LDTrack: SFEN once per frame (the images are replaced by their memories), and with
+// tracking.zoom_crop once more on the crop of every frame that `model`'s zoom_every zooms (of
+// every frame with `every_frame`, when the grid varies zoom_every); the decoder and the track
+// manager run per point
+void EncodeFrames(const LdModel& model, bool every_frame, std::vector<CachedScenario>* cached) {
+  const bool crop = model.config.tracking.zoom_crop > 0.0;
   for (CachedScenario& c : *cached) {
     tracker::ldtrack::LdTracker encoder(model.net, model.config, tracker::ComputeDevice(), c.seed);
     for (CachedSequence& seq : c.sequences) {
-      for (const cv::Mat& image : seq.images) seq.memories.push_back(encoder.Encode(image));
+      for (size_t f = 0; f < seq.images.size(); ++f) {
+        seq.memories.push_back(encoder.Encode(seq.images[f]));
+        if (!crop) continue;
+        const bool zoomed = every_frame || encoder.ZoomsFrame(static_cast<int>(f));
+        seq.crop_memories.push_back(zoomed ? encoder.EncodeZoomedCrop(seq.images[f])
+                                           : tracker::ldtrack::Memory{});
+      }
       seq.images.clear();
     }
   }
@@ -212,13 +232,15 @@ TuneResult RunTune(const TuneOptions& o) {
   const LdModel model = o.tracker == "ldtrack" ? LoadLdModel(o) : LdModel{};
   if (o.cache) {
     cached = CaptureAll(o, defaults, capture, &r.capture_seconds);
-    // the zoomed-crop pass detects in a crop of each image, so those points keep the images
-    const bool zoom = model.config.tracking.zoom_crop > 0.0 ||
-                      std::any_of(o.axes.begin(), o.axes.end(),
-                                  [](const GridAxis& a) { return a.name == "zoom_crop"; });
-    if (o.tracker == "ldtrack" && !zoom) {
+    // a grid over several zoom_crop values cuts a different crop per point, so those points
+    // keep the images; otherwise every point crops as point 0 does
+    if (o.tracker == "ldtrack" && !Varies(o.axes, "zoom_crop")) {
       const auto start = Clock::now();
-      EncodeFrames(model, &cached);
+      LdModel encoder = model;
+      encoder.config.tracking =
+          ApplyGridPoint(defaults, o.tracker, o.axes, GridPointValues(o.axes, points.front()))
+              .ldtrack.ApplyTo(model.config.tracking);
+      EncodeFrames(encoder, Varies(o.axes, "zoom_every"), &cached);
       r.encode_seconds = Since(start);
     }
   }

@@ -2,9 +2,11 @@
 // `ldtrack tune`: every grid point (scenarios/tune/grid.h) of one tracker on one or more
 // scenarios, scored together (all their sequences combined) by the project's evaluator.
 // With the cache (default) each scenario is rendered and detected once (tune_cache.h) and only the
-// tracker re-runs per grid point; without it every point renders and detects again (the
-// reference for the cache's saving). Grid points are the shard items (--shard K/N, key = point
-// index), so shards of one grid can run on different machines and `ldtrack merge` joins them.
+// tracker re-runs per grid point (for LDTrack its encoder's outputs are cached too: the frame's,
+// and with tracking.zoom_crop the crop's, unless the grid varies zoom_crop); without it every
+// point renders and detects again (the reference for the cache's saving). Grid points are the shard
+// items (--shard K/N, key = point index), so shards of one grid can run on different machines and
+// `ldtrack merge` joins them.
 #include <filesystem>
 #include <map>
 #include <string>
@@ -53,7 +55,7 @@ struct TuneResult {
   // timings of this process (not part of the merged result)
   double capture_seconds = 0;   // rendering + detection
   double tracking_seconds = 0;  // tracker + evaluation over all points
-  double encode_seconds = 0;    // LDTrack: SFEN on every cached frame (once)
+  double encode_seconds = 0;    // LDTrack: SFEN on every cached frame and crop (once)
 };
 
 /// Metrics --metric accepts.

@@ -78,13 +78,28 @@ Memory LdTracker::Encode(const cv::Mat& image) {
   return net_->Encode(net_->Preprocess(image, device_));
 }
 
-std::vector<Track> LdTracker::UpdateFromMemory(const Memory& memory, int width, int height) {
-  if (config_.tracking.zoom_crop > 0.0) {
-    throw InputError(
-        "ldtrack: tracking.zoom_crop detects in a crop of each image, which an encoded frame does "
-        "not hold; track from the images (Update)");
+Memory LdTracker::EncodeZoomedCrop(const cv::Mat& image) {
+  LDT_CHECK(config_.tracking.zoom_crop > 0.0, "EncodeZoomedCrop needs tracking.zoom_crop > 0");
+  const CropRect crop = CentredCrop(image.cols, image.rows, config_.tracking.zoom_crop);
+  // a view into the frame: the input resize reads it in place
+  return Encode(image(cv::Rect(crop.left, crop.top, crop.width, crop.height)));
+}
+
+bool LdTracker::ZoomsFrame(int frame_index) const {
+  return config_.tracking.zoom_crop > 0.0 && frame_index % config_.tracking.zoom_every == 0;
+}
+
+std::vector<Track> LdTracker::UpdateFromMemory(const Memory& memory, int width, int height,
+                                               int frame_index, const Memory* crop_memory) {
+  const bool zoom = ZoomsFrame(frame_index);
+  if (zoom && crop_memory == nullptr) {
+    throw InputError("ldtrack: tracking.zoom_crop detects in a crop of frame " +
+                     std::to_string(frame_index) +
+                     ", and no encoding of that crop was given (EncodeZoomedCrop)");
   }
-  return Step(TrackingOutputs(memory, width, height));
+  FrameOutputs outputs = TrackingOutputs(memory, width, height);
+  if (zoom) AddZoomedCropBoxes(*crop_memory, width, height, &outputs);
+  return Step(outputs);
 }
 
 FrameOutputs LdTracker::TrackingOutputs(const Memory& memory, int width, int height) {
@@ -133,17 +148,17 @@ std::vector<Track> LdTracker::Update(const FrameInput& frame) {
     throw InputError("ldtrack tracker: frame " + std::to_string(frame.frame_index) +
                      " has no image (LDTrack tracks from RGB images)");
   }
-  FrameOutputs outputs =
-      TrackingOutputs(Encode(*frame.image), frame.image->cols, frame.image->rows);
-  if (config_.tracking.zoom_crop > 0.0 && frame.frame_index % config_.tracking.zoom_every == 0)
-    AddZoomedCropBoxes(*frame.image, &outputs);
+  const int width = frame.image->cols, height = frame.image->rows;
+  FrameOutputs outputs = TrackingOutputs(Encode(*frame.image), width, height);
+  if (ZoomsFrame(frame.frame_index))
+    AddZoomedCropBoxes(EncodeZoomedCrop(*frame.image), width, height, &outputs);
   return Step(outputs);
 }
 
-void LdTracker::AddZoomedCropBoxes(const cv::Mat& image, FrameOutputs* outputs) {
-  const CropRect crop = CentredCrop(image.cols, image.rows, config_.tracking.zoom_crop);
-  // a view into the frame: the input resize reads it in place
-  FrameOutputs zoomed = Infer(image(cv::Rect(crop.left, crop.top, crop.width, crop.height)), {});
+void LdTracker::AddZoomedCropBoxes(const Memory& crop_memory, int width, int height,
+                                   FrameOutputs* outputs) {
+  const CropRect crop = CentredCrop(width, height, config_.tracking.zoom_crop);
+  FrameOutputs zoomed = InferFromMemory(crop_memory, crop.width, crop.height, {});
   constexpr double kEdgePx = 2.0;  // boxes this near the crop's sides are cut by it
   for (QueryOutput& q :
        CropBoxesInFrame(std::move(zoomed.boxes), crop, kEdgePx, config_.tracking.zoom_sigma)) {
@@ -154,7 +169,8 @@ void LdTracker::AddZoomedCropBoxes(const cv::Mat& image, FrameOutputs* outputs) 
 
 std::vector<Detection> LdTracker::Detect(const cv::Mat& image) {
   FrameOutputs outputs = Infer(image, {});
-  if (config_.tracking.zoom_crop > 0.0) AddZoomedCropBoxes(image, &outputs);
+  if (config_.tracking.zoom_crop > 0.0)
+    AddZoomedCropBoxes(EncodeZoomedCrop(image), image.cols, image.rows, &outputs);
   std::vector<Box> boxes;
   std::vector<double> scores;
   std::vector<const QueryOutput*> candidates;

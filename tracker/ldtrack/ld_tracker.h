@@ -50,16 +50,28 @@ class LdTracker : public Tracker {
   /// Infer from an encoded frame of a `width` x `height` px image (identical outputs to Infer).
   FrameOutputs InferFromMemory(const Memory& memory, int width, int height,
                                const std::vector<TrackQuery>& queries);
-  /// Update from an encoded frame (identical tracks to Update on the image it came from).
-  std::vector<Track> UpdateFromMemory(const Memory& memory, int width, int height);
+  /// SFEN on the centred crop of `image` that tracking.zoom_crop cuts out (no gradients): the
+  /// zoomed-crop pass's encoding, so a tuning run can compute it once per frame too. Requires
+  /// tracking.zoom_crop > 0.
+  Memory EncodeZoomedCrop(const cv::Mat& image);
+  /// Whether the frame with index `frame_index` gets the zoomed-crop pass (tracking.zoom_crop >
+  /// 0 and frame_index a multiple of tracking.zoom_every).
+  bool ZoomsFrame(int frame_index) const;
+  /// Update from an encoded frame (identical tracks to Update on the image it came from):
+  /// `memory` = Encode(image) of a `width` x `height` px image with index `frame_index`, and, in
+  /// frames that ZoomsFrame, `crop_memory` = EncodeZoomedCrop(image) (ignored elsewhere; nullptr
+  /// where it is needed throws ldt::InputError before any state changes).
+  std::vector<Track> UpdateFromMemory(const Memory& memory, int width, int height,
+                                      int frame_index = 0, const Memory* crop_memory = nullptr);
 
   const LdTrackConfig& Config() const { return config_; }
   const TrackManager& Manager() const { return manager_; }
 
  private:
-  /// tracking.zoom_crop: the box queries of a pass over the centred crop of `image`, in px of
-  /// `image`, appended to outputs->boxes (and, with tracking.support_iou, to outputs->support).
-  void AddZoomedCropBoxes(const cv::Mat& image, FrameOutputs* outputs);
+  /// tracking.zoom_crop: the box queries of a pass over `crop_memory` (EncodeZoomedCrop of a
+  /// `width` x `height` px image), in px of the image, appended to outputs->boxes (and, with
+  /// tracking.support_iou, to outputs->support).
+  void AddZoomedCropBoxes(const Memory& crop_memory, int width, int height, FrameOutputs* outputs);
   /// The tracking pass over an encoded frame (the live tracks' queries), and with
   /// tracking.support_iou a detection pass without track queries into its `support`.
   FrameOutputs TrackingOutputs(const Memory& memory, int width, int height);

@@ -129,6 +129,13 @@ TEST(TuneMergeTest, CachedAndUncachedRunsAgree) {
   fs::remove_all(dir);
 }
 
+// Every point of `r` reported tracks (FP or matches), so comparing its rows says something.
+void ExpectSomeTracks(const TuneResult& r, const std::string& what) {
+  for (const TuneRow& row : r.rows)
+    EXPECT_GT(row.metrics.at("FP") + row.metrics.at("MOTP"), 0.0)
+        << what << ", point " << row.point << ": no tracks at all";
+}
+
 // LDTrack: SFEN cached once per frame, decoder + track manager per point == the full network
 // per point (a randomly initialised "tiny" network, so no committed weights are needed)
 TEST(TuneMergeTest, LdTrackEncoderCacheGivesTheSameResults) {
@@ -136,20 +143,53 @@ TEST(TuneMergeTest, LdTrackEncoderCacheGivesTheSameResults) {
   fs::remove_all(dir);
   torch::manual_seed(3);
   tracker::ldtrack::LdTrackConfig config = tracker::ldtrack::LdTrackConfig::Profile("tiny");
-  config.tracking.sigma_cls = 0.05;  // an untrained network scores low; keep some tracks alive
+  config.tracking.sigma_cls = 0.005;  // an untrained network scores ~0.01; keep tracks alive
   tracker::ldtrack::LdTrackNet net(config.model);
   tracker::ldtrack::SaveWeights(net, config, dir / "tiny.pt");
   TuneOptions o = Options(dir / "cached", ShardSpec{1, 1});
   o.tracker = "ldtrack";
-  o.axes = {ParseGridArg("n_reid=0,5"), ParseGridArg("sigma_cls=0.02,0.05")};
+  o.axes = {ParseGridArg("n_reid=0,5"), ParseGridArg("sigma_cls=0.004,0.006")};
   o.ldtrack_weights = dir / "tiny.pt";
   const TuneResult cached = RunTune(o);
   o.cache = false;
   o.out = dir / "uncached";
   const TuneResult uncached = RunTune(o);
   ASSERT_EQ(cached.rows.size(), 4u);
+  ExpectSomeTracks(cached, "n_reid x sigma_cls");
   EXPECT_EQ(TuneCsv(cached), TuneCsv(uncached));
   EXPECT_GT(cached.encode_seconds, 0.0);
+  fs::remove_all(dir);
+}
+
+// the same with tracking.zoom_crop: the crops are encoded once as well, in the frames zoom_every
+// zooms (in all of them where the grid varies zoom_every, or sets zoom_crop to one value)
+TEST(TuneMergeTest, LdTrackEncoderCacheWithTheZoomedCropGivesTheSameResults) {
+  const fs::path dir = fs::temp_directory_path() / "ldtrack_tune_ld_zoom_cache_test";
+  fs::remove_all(dir);
+  torch::manual_seed(3);
+  tracker::ldtrack::LdTrackConfig config = tracker::ldtrack::LdTrackConfig::Profile("tiny");
+  config.tracking.sigma_cls = 0.005;
+  config.tracking.zoom_crop = 0.5;
+  config.tracking.zoom_every = 2;
+  tracker::ldtrack::LdTrackNet net(config.model);
+  tracker::ldtrack::SaveWeights(net, config, dir / "tiny.pt");
+  for (const std::vector<std::string>& grid :
+       {std::vector<std::string>{"n_reid=0,5"}, std::vector<std::string>{"zoom_every=1,2"},
+        std::vector<std::string>{"zoom_crop=0.4", "sigma_cls=0.004,0.006"}}) {
+    TuneOptions o = Options(dir / "cached", ShardSpec{1, 1});
+    o.tracker = "ldtrack";
+    o.axes.clear();
+    for (const std::string& g : grid) o.axes.push_back(ParseGridArg(g));
+    o.ldtrack_weights = dir / "tiny.pt";
+    const TuneResult cached = RunTune(o);
+    o.cache = false;
+    o.out = dir / "uncached";
+    const TuneResult uncached = RunTune(o);
+    ASSERT_EQ(cached.rows.size(), 2u) << grid[0];
+    EXPECT_EQ(TuneCsv(cached), TuneCsv(uncached)) << grid[0];
+    EXPECT_GT(cached.encode_seconds, 0.0) << grid[0];
+    ExpectSomeTracks(cached, grid[0]);
+  }
   fs::remove_all(dir);
 }
 

@@ -367,6 +367,32 @@ TEST(LdTracker, SupportPassTracksTheSameFromImagesAndFromEncodings) {
   }
 }
 
+// tracking.zoom_crop from encodings: the frame's and its crop's (EncodeZoomedCrop, in the frames
+// that are zoomed) give the same tracks as Update on the images; a zoomed frame without its crop's
+// encoding is refused before any state changes
+TEST(LdTracker, ZoomCropTracksTheSameFromImagesAndFromEncodings) {
+  LdTrackConfig c = TinyConfig();
+  c.tracking.zoom_crop = 0.5;
+  c.tracking.zoom_every = 2;
+  c.tracking.support_iou = 0.5;
+  torch::manual_seed(3);
+  LdTrackNet net(c.model);
+  LdTracker a(net, c, torch::kCPU, 1), b(net, c, torch::kCPU, 1);
+  EXPECT_TRUE(b.ZoomsFrame(0));
+  EXPECT_FALSE(b.ZoomsFrame(1));
+  size_t tracks = 0;
+  for (int f = 0; f < 4; ++f) {
+    const cv::Mat frame = TestImage(f);
+    const Memory crop = b.EncodeZoomedCrop(frame);
+    EXPECT_THROW(b.UpdateFromMemory(b.Encode(frame), frame.cols, frame.rows, 0), InputError);
+    const auto from_images = a.Update(FrameInput{&frame, {}, f});
+    tracks += from_images.size();
+    ExpectSameTracks(from_images, b.UpdateFromMemory(b.Encode(frame), frame.cols, frame.rows, f,
+                                                     b.ZoomsFrame(f) ? &crop : nullptr));
+  }
+  EXPECT_GT(tracks, 0u);
+}
+
 // tracking.zoom_every skips the crop in frames whose index is no multiple of it, and
 // tracking.zoom_sigma drops the crop's boxes at or below it: with every box dropped, the zoomed
 // tracker detects what the plain one does
