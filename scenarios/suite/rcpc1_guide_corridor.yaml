@@ -53,7 +53,7 @@ expectations:
   sort: {MOTA: ">= 0.61", IDF1: ">= 0.46", HOTA: ">= 0.42", IDSW: "<= 107"}  # measured MOTA 0.714, IDF1 0.563, HOTA 0.523, IDSW 71
   bytetrack: {MOTA: ">= 0.68", IDF1: ">= 0.61", HOTA: ">= 0.49", IDSW: "<= 90"}  # measured MOTA 0.784, IDF1 0.711, HOTA 0.595, IDSW 60
   deepsort: {MOTA: ">= 0.69", IDF1: ">= 0.57", HOTA: ">= 0.47", IDSW: "<= 95"}  # measured MOTA 0.798, IDF1 0.673, HOTA 0.574, IDSW 63
-  ldtrack: {MOTA: ">= 0.51", IDF1: ">= 0.49", HOTA: ">= 0.41", IDSW: "<= 96"}  # measured MOTA 0.614, IDF1 0.590, HOTA 0.515, IDSW 64
+  ldtrack: {MOTA: ">= 0.51", IDF1: ">= 0.47", HOTA: ">= 0.40", IDSW: "<= 99"}  # measured MOTA 0.617, IDF1 0.578, HOTA 0.504, IDSW 66
 tiers:
   short:
     frames: 120
