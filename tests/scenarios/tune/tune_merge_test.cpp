@@ -162,7 +162,8 @@ TEST(TuneMergeTest, LdTrackEncoderCacheGivesTheSameResults) {
 }
 
 // the same with tracking.zoom_crop: the crops are encoded once as well, in the frames zoom_every
-// zooms (in all of them where the grid varies zoom_every, or sets zoom_crop to one value)
+// zooms (in all of them where the grid varies zoom_every); a grid that sets zoom_crop to one value
+// encodes the crop of that value
 TEST(TuneMergeTest, LdTrackEncoderCacheWithTheZoomedCropGivesTheSameResults) {
   const fs::path dir = fs::temp_directory_path() / "ldtrack_tune_ld_zoom_cache_test";
   fs::remove_all(dir);
