@@ -71,14 +71,17 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
     "1: a track that support made inactive is kept, unreported, for as long as its own query keeps "
     "scoring, and is reported again with its id once a support box overlaps it (it ages towards "
     "n_reid only in frames its own query misses); 0: it ages from the frame support ended it");
+  v("support_score", &s.support_score, ClosedOpen(0, 1),
+    "with support_iou > 0, a track whose own query scores above this in a frame counts as "
+    "supported in that frame, support box or not (0: only support boxes support)");
   // Zoomed crop at inference (not in the paper): people far down a corridor or a room are a few
   // px wide at the network's input size; a second pass over the frame's centre, magnified, finds
   // more of them, at the cost of a second network pass per frame.
   v("zoom_crop", &s.zoom_crop, ClosedOpen(0, 1),
     "share of the frame's width and height of a centred crop that the network also detects in, "
     "magnified to its input size (box queries only; boxes touching the crop's edge are dropped; "
-    "about twice the inference time; ldtrack tune then runs the whole network at each grid "
-    "point; 0: off)");
+    "about twice the inference time; ldtrack tune encodes each crop once, unless its grid varies "
+    "zoom_crop; 0: off)");
   v("zoom_sigma", &s.zoom_sigma, ClosedOpen(0, 1),
     "score a box of the zoomed crop needs to be kept: the crop's boxes at or below it are dropped "
     "before track management and Detect, so the crop has its own birth threshold while the frame's "
@@ -109,6 +112,7 @@ struct TrackManagementConfig {
   double support_iou = 0.0;
   int support_frames = 1;
   int support_hold = 0;
+  double support_score = 0.0;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);
@@ -119,7 +123,7 @@ struct TrackManagementConfig {
 /// each set field replaces the weights' value, the unset ones keep it.
 struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
-      reid_iou, zoom_crop, zoom_sigma, support_iou;
+      reid_iou, zoom_crop, zoom_sigma, support_iou, support_score;
   std::optional<int> n_reid, birth_frames, active_first, continuity_first, zoom_every,
       support_frames, support_hold;
   template <class Visitor>

@@ -187,7 +187,8 @@ void BirthTracks(const std::vector<QueryOutput>& boxes, const std::vector<bool>&
 // unsupported for support_frames frames become inactive, as if since the frame the limit was
 // reached (so a track whose own query keeps reactivating it still ages out after n_reid frames);
 // with support_hold, as if inactive for this frame only (so it ages only in the frames its own
-// query misses, and is reported again once supported).
+// query misses, and is reported again once supported). With support_score, a track whose own
+// score this frame is above it counts as supported too.
 void ApplyDetectionSupport(const std::vector<QueryOutput>& boxes,
                            const TrackManagementConfig& config, std::vector<TrackQuery>* next,
                            std::vector<double>* next_scores) {
@@ -200,9 +201,10 @@ void ApplyDetectionSupport(const std::vector<QueryOutput>& boxes,
   for (size_t i = 0; i < next->size(); ++i) {
     TrackQuery& t = (*next)[i];
     if (t.active) {
-      const bool supported = std::any_of(found.begin(), found.end(), [&](const Box& b) {
-        return IoU(t.box, b) >= config.support_iou;
-      });
+      const bool supported =
+          (config.support_score > 0.0 && (*next_scores)[i] > config.support_score) ||
+          std::any_of(found.begin(), found.end(),
+                      [&](const Box& b) { return IoU(t.box, b) >= config.support_iou; });
       t.unsupported_frames = supported ? 0 : t.unsupported_frames + 1;
       if (t.unsupported_frames >= config.support_frames) {
         t.active = false;

@@ -33,7 +33,8 @@
 //     reset by support) becomes inactive; so a track query that drifted onto the background or
 //     stayed where a person left ends as a detector-fed track would. (0, the default: the
 //     paper's rule.) With support_hold such a track is kept, unreported, while its own query
-//     scores, and is reported again with its id once supported.
+//     scores, and is reported again with its id once supported; with support_score a track
+//     whose own query scores above it supports itself in that frame.
 //  6. with motion_prior > 0 each track keeps its image velocity (an EMA of the centre's
 //     displacement per frame) and its next track query is placed ahead of its last box
 //     (ReferenceBox); 0, the default, feeds the last box as the paper does.

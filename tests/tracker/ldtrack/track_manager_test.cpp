@@ -545,6 +545,33 @@ TEST(TrackManager, SupportHoldKeepsAnEndedTrackUntilItIsSupportedAgain) {
   EXPECT_EQ(m.Queries()[0].id, 2);
 }
 
+// support_score: a track whose own query scores above it supports itself; one that scores at or
+// below it still needs a support box
+TEST(TrackManager, SupportScoreLetsAConfidentTrackSupportItself) {
+  TrackManagementConfig c = Config(/*n_reid=*/2);
+  c.support_iou = 0.5;
+  c.support_frames = 2;
+  c.support_score = 0.7;
+  TrackManager m(c);
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9), Out(200, 0.9)};
+  ASSERT_EQ(m.Step(f).size(), 2u);
+  // no support boxes at all; track 1's query scores 0.8 (above 0.7), track 2's 0.6 (at or below)
+  auto frame = [&] {
+    FrameOutputs g = TracksAt(m, 0.8);
+    for (size_t i = 0; i < g.tracks.size(); ++i) {
+      if (m.Queries()[i].id == 2) g.tracks[i].score = 0.6;
+    }
+    return m.Step(g);
+  };
+  EXPECT_EQ(frame().size(), 2u);  // track 2: 1 unsupported frame
+  for (int k = 0; k < 4; ++k) {   // track 2 ends; track 1 lives on its own score
+    const auto tracks = frame();
+    ASSERT_EQ(tracks.size(), 1u) << "frame " << k;
+    EXPECT_EQ(tracks[0].id, 1);
+  }
+}
+
 // a supported frame restarts the count; off (support_iou 0) a track lives on its query alone
 TEST(TrackManager, SupportRestartsTheCountAndIsOffByDefault) {
   TrackManagementConfig c = Config();
