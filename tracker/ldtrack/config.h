@@ -31,6 +31,11 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
     "share of a track's image velocity (px/frame, smoothed over its active frames) by which its "
     "track query's reference box leads its last box, per frame since that box (0: the last box, "
     "the paper's rule)");
+  // Part detections (not in the paper): a box query that fires on a part of a near person (a leg,
+  // an arm) starts a small track inside that person's box, which IoU-based NMS lets through.
+  v("birth_ioa", &s.birth_ioa, ClosedOpen(0, 1),
+    "a box query does not start a track when at least this share of its area lies inside the box "
+    "of an active track (0: off; IoU against the active tracks, sigma_iou, applies either way)");
   v("birth_frames", &s.birth_frames, AtLeast(1),
     "a new track is reported once active in this many consecutive frames; a tentative track that "
     "turns inactive before that is dropped (1: reported from its first frame)");
@@ -102,6 +107,7 @@ struct TrackManagementConfig {
   double sigma_birth = 0.0;
   double motion_prior = 0.0;
   int birth_frames = 1;
+  double birth_ioa = 0.0;
   double adopt_iou = 0.0;
   double reid_iou = 0.0;
   int active_first = 0;
@@ -123,7 +129,7 @@ struct TrackManagementConfig {
 /// each set field replaces the weights' value, the unset ones keep it.
 struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
-      reid_iou, zoom_crop, zoom_sigma, support_iou, support_score;
+      reid_iou, zoom_crop, zoom_sigma, support_iou, support_score, birth_ioa;
   std::optional<int> n_reid, birth_frames, active_first, continuity_first, zoom_every,
       support_frames, support_hold;
   template <class Visitor>

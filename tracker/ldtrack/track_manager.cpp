@@ -160,8 +160,20 @@ void AssociateBoxQueries(const std::vector<QueryOutput>& boxes, const TrackManag
   match(false, config.reid_iou);
 }
 
+// Whether at least `share` of `box`'s area lies inside one of `others` (a box of no area: false).
+bool InsideAny(const Box& box, const std::vector<Box>& others, double share) {
+  const double area = box.Area();
+  if (!(area > 0.0)) return false;
+  return std::any_of(others.begin(), others.end(), [&](const Box& o) {
+    const double w = std::min(box.Right(), o.Right()) - std::max(box.left, o.left);
+    const double h = std::min(box.Bottom(), o.Bottom()) - std::max(box.top, o.top);
+    return w > 0.0 && h > 0.0 && w * h >= share * area;
+  });
+}
+
 // 4. new tracks from the box queries marked in `candidate`, suppressed by active tracks and by
-// each other; appended to *next (after the continuing tracks) with their scores
+// each other (and, with birth_ioa, by lying inside an active track's box); appended to *next
+// (after the continuing tracks) with their scores
 void BirthTracks(const std::vector<QueryOutput>& boxes, const std::vector<bool>& candidate,
                  const TrackManagementConfig& config, int* next_id, std::vector<TrackQuery>* next,
                  std::vector<double>* next_scores) {
@@ -171,6 +183,7 @@ void BirthTracks(const std::vector<QueryOutput>& boxes, const std::vector<bool>&
   }
   for (size_t j : MarkedSurvivors(boxes, candidate, config.sigma_iou, active)) {
     const QueryOutput& out = boxes[j];
+    if (config.birth_ioa > 0.0 && InsideAny(out.box, active, config.birth_ioa)) continue;
     TrackQuery t;
     t.id = (*next_id)++;
     t.box = out.box;

@@ -545,6 +545,24 @@ TEST(TrackManager, SupportHoldKeepsAnEndedTrackUntilItIsSupportedAgain) {
   EXPECT_EQ(m.Queries()[0].id, 2);
 }
 
+// birth_ioa: a box query lying mostly inside an active track's box (a part of a near person)
+// starts no track, though its IoU with that box is far below sigma_iou; off, it does
+TEST(TrackManager, BirthIoaStopsABoxInsideAnActiveTrackFromStartingATrack) {
+  for (const double ioa : {0.8, 0.0}) {
+    TrackManagementConfig c = Config();
+    c.birth_ioa = ioa;
+    TrackManager m(c);
+    FrameOutputs f;
+    f.boxes = {QueryOutput{Box{0.0, 0.0, 100.0, 200.0}, 0.9, {0.0f}}};  // a near person
+    ASSERT_EQ(m.Step(f).size(), 1u);
+    FrameOutputs g = TracksAt(m, 0.9);
+    g.boxes = {QueryOutput{Box{60.0, 100.0, 20.0, 50.0}, 0.9, {1.0f}},   // inside it: IoU 0.05
+               QueryOutput{Box{90.0, 100.0, 20.0, 50.0}, 0.9, {2.0f}}};  // half outside it
+    const auto tracks = m.Step(g);
+    EXPECT_EQ(tracks.size(), ioa > 0.0 ? 2u : 3u) << "birth_ioa " << ioa;
+  }
+}
+
 // support_score: a track whose own query scores above it supports itself; one that scores at or
 // below it still needs a support box
 TEST(TrackManager, SupportScoreLetsAConfidentTrackSupportItself) {

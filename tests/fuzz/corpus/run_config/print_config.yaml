@@ -39,6 +39,7 @@ ldtrack:
   # detect_nms_iou:   # in (0, 1]; NMS among boxes when LDTrack is used as a plain detector
   # sigma_birth:   # in [0, 1); a box query starts a track only with score > max(sigma_cls, sigma_birth) (0: sigma_cls)
   # motion_prior:   # in [0, 1]; share of a track's image velocity (px/frame, smoothed over its active frames) by which its track query's reference box leads its last box, per frame since that box (0: the last box, the paper's rule)
+  # birth_ioa:   # in [0, 1); a box query does not start a track when at least this share of its area lies inside the box of an active track (0: off; IoU against the active tracks, sigma_iou, applies either way)
   # birth_frames:   # >= 1; a new track is reported once active in this many consecutive frames; a tentative track that turns inactive before that is dropped (1: reported from its first frame)
   # adopt_iou:   # in [0, 1); an active track takes the box of the box query it overlaps best at IoU >= this (one to one, among those that could start a track), and that box query starts no track (0: off)
   # reid_iou:   # in [0, 1); an inactive track whose last box overlaps an unclaimed box query (one that could start a track) at IoU >= this is reactivated on it, keeping its id (0: off)
