@@ -18,12 +18,36 @@ FrameOutputs TracksAt(const TrackManager& m, double score) {
   return f;
 }
 
+// TracksAt(m, score), except that the track with id `id` scores `id_score`
+FrameOutputs TracksAtExcept(const TrackManager& m, double score, int id, double id_score) {
+  FrameOutputs f = TracksAt(m, score);
+  for (size_t i = 0; i < f.tracks.size(); ++i) {
+    if (m.Queries()[i].id == id) f.tracks[i].score = id_score;
+  }
+  return f;
+}
+
 TrackManagementConfig Config(int n_reid = 2) {
   TrackManagementConfig c;
   c.sigma_cls = 0.4;
   c.sigma_iou = 0.9;
   c.n_reid = n_reid;
   return c;
+}
+
+// Config() with detection support: a track unsupported for 2 frames becomes inactive
+TrackManagementConfig SupportConfig() {
+  TrackManagementConfig c = Config(/*n_reid=*/2);
+  c.support_iou = 0.5;
+  c.support_frames = 2;
+  return c;
+}
+
+// two tracks, ids 1 and 2, born 200 px apart; both reported
+void BirthTwoTracks(TrackManager* m) {
+  FrameOutputs f;
+  f.boxes = {Out(0, 0.9), Out(200, 0.9)};
+  ASSERT_EQ(m->Step(f).size(), 2u);
 }
 
 TEST(TrackManager, NewTracksComeFromBoxQueriesAboveSigmaCls) {
@@ -481,13 +505,10 @@ TEST(TrackManager, ContinuityFirstMeasuresAgainstTheMotionPriorsReferenceBox) {
 // support_iou: a track that no support box above sigma_cls overlaps for support_frames frames
 // becomes inactive, its own query cannot bring it back while unsupported, and it ages out
 TEST(TrackManager, AnUnsupportedTrackEndsAfterSupportFrames) {
-  TrackManagementConfig c = Config(/*n_reid=*/2);
-  c.support_iou = 0.5;
-  c.support_frames = 2;
+  const TrackManagementConfig c = SupportConfig();
   TrackManager m(c);
-  FrameOutputs f;
-  f.boxes = {Out(0, 0.9), Out(200, 0.9)};
-  ASSERT_EQ(m.Step(f).size(), 2u);
+  BirthTwoTracks(&m);
+  if (HasFatalFailure()) return;
   // track 1's query keeps scoring 0.8; only track 2 has a support box over it (and one at 0.3
   // near track 1, below sigma_cls, which does not count)
   auto frame = [&] {
@@ -510,20 +531,14 @@ TEST(TrackManager, AnUnsupportedTrackEndsAfterSupportFrames) {
 // support_hold: the unsupported track stays, unreported, while its own query scores (past n_reid),
 // comes back with its id once a support box overlaps it, and ages out once its query misses
 TEST(TrackManager, SupportHoldKeepsAnEndedTrackUntilItIsSupportedAgain) {
-  TrackManagementConfig c = Config(/*n_reid=*/2);
-  c.support_iou = 0.5;
-  c.support_frames = 2;
+  TrackManagementConfig c = SupportConfig();
   c.support_hold = 1;
   TrackManager m(c);
-  FrameOutputs f;
-  f.boxes = {Out(0, 0.9), Out(200, 0.9)};
-  ASSERT_EQ(m.Step(f).size(), 2u);
+  BirthTwoTracks(&m);
+  if (HasFatalFailure()) return;
   // track 2's query scores 0.8 and has a support box; track 1's query scores score_1
   auto frame = [&](bool support_track_1, double score_1) {
-    FrameOutputs g = TracksAt(m, 0.8);
-    for (size_t i = 0; i < g.tracks.size(); ++i) {
-      if (m.Queries()[i].id == 1) g.tracks[i].score = score_1;
-    }
+    FrameOutputs g = TracksAtExcept(m, 0.8, /*id=*/1, score_1);
     g.support = {Out(201, 0.9)};
     if (support_track_1) g.support.push_back(Out(1, 0.9));
     return m.Step(g);
@@ -566,22 +581,13 @@ TEST(TrackManager, BirthIoaStopsABoxInsideAnActiveTrackFromStartingATrack) {
 // support_score: a track whose own query scores above it supports itself; one that scores at or
 // below it still needs a support box
 TEST(TrackManager, SupportScoreLetsAConfidentTrackSupportItself) {
-  TrackManagementConfig c = Config(/*n_reid=*/2);
-  c.support_iou = 0.5;
-  c.support_frames = 2;
+  TrackManagementConfig c = SupportConfig();
   c.support_score = 0.7;
   TrackManager m(c);
-  FrameOutputs f;
-  f.boxes = {Out(0, 0.9), Out(200, 0.9)};
-  ASSERT_EQ(m.Step(f).size(), 2u);
+  BirthTwoTracks(&m);
+  if (HasFatalFailure()) return;
   // no support boxes at all; track 1's query scores 0.8 (above 0.7), track 2's 0.6 (at or below)
-  auto frame = [&] {
-    FrameOutputs g = TracksAt(m, 0.8);
-    for (size_t i = 0; i < g.tracks.size(); ++i) {
-      if (m.Queries()[i].id == 2) g.tracks[i].score = 0.6;
-    }
-    return m.Step(g);
-  };
+  auto frame = [&] { return m.Step(TracksAtExcept(m, 0.8, /*id=*/2, 0.6)); };
   EXPECT_EQ(frame().size(), 2u);  // track 2: 1 unsupported frame
   for (int k = 0; k < 4; ++k) {   // track 2 ends; track 1 lives on its own score
     const auto tracks = frame();
