@@ -79,6 +79,11 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
   v("support_score", &s.support_score, ClosedOpen(0, 1),
     "with support_iou > 0, a track whose own query scores above this in a frame counts as "
     "supported in that frame, support box or not (0: only support boxes support)");
+  v("support_every", &s.support_every, AtLeast(1),
+    "with support_iou > 0, the support pass runs in frames whose index is a multiple of this "
+    "(1: every frame; 2: every other frame, the ones zoom_every 2 zooms, so the crop's boxes "
+    "support too); a failed check counts as this many unsupported frames, and in the frames "
+    "between, a track's count and state stay as the last check left them");
   // Zoomed crop at inference (not in the paper): people far down a corridor or a room are a few
   // px wide at the network's input size; a second pass over the frame's centre, magnified, finds
   // more of them, at the cost of a second network pass per frame.
@@ -119,6 +124,7 @@ struct TrackManagementConfig {
   int support_frames = 1;
   int support_hold = 0;
   double support_score = 0.0;
+  int support_every = 1;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);
@@ -131,7 +137,7 @@ struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
       reid_iou, zoom_crop, zoom_sigma, support_iou, support_score, birth_ioa;
   std::optional<int> n_reid, birth_frames, active_first, continuity_first, zoom_every,
-      support_frames, support_hold;
+      support_frames, support_hold, support_every;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);

@@ -89,6 +89,11 @@ bool LdTracker::ZoomsFrame(int frame_index) const {
   return config_.tracking.zoom_crop > 0.0 && frame_index % config_.tracking.zoom_every == 0;
 }
 
+bool LdTracker::SupportsFrame(int frame_index) const {
+  const int every = config_.tracking.support_every;
+  return config_.tracking.support_iou > 0.0 && frame_index % every == 0;
+}
+
 std::vector<Track> LdTracker::UpdateFromMemory(const Memory& memory, int width, int height,
                                                int frame_index, const Memory* crop_memory) {
   const bool zoom = ZoomsFrame(frame_index);
@@ -97,15 +102,16 @@ std::vector<Track> LdTracker::UpdateFromMemory(const Memory& memory, int width, 
                      std::to_string(frame_index) +
                      ", and no encoding of that crop was given (EncodeZoomedCrop)");
   }
-  FrameOutputs outputs = TrackingOutputs(memory, width, height);
+  FrameOutputs outputs = TrackingOutputs(memory, width, height, frame_index);
   if (zoom) AddZoomedCropBoxes(*crop_memory, width, height, &outputs);
   return Step(outputs);
 }
 
-FrameOutputs LdTracker::TrackingOutputs(const Memory& memory, int width, int height) {
+FrameOutputs LdTracker::TrackingOutputs(const Memory& memory, int width, int height,
+                                        int frame_index) {
   FrameOutputs outputs = InferFromMemory(memory, width, height, manager_.Queries());
-  if (config_.tracking.support_iou > 0.0)
-    outputs.support = InferFromMemory(memory, width, height, {}).boxes;
+  outputs.support_skipped = !SupportsFrame(frame_index);
+  if (!outputs.support_skipped) outputs.support = InferFromMemory(memory, width, height, {}).boxes;
   return outputs;
 }
 
@@ -149,7 +155,7 @@ std::vector<Track> LdTracker::Update(const FrameInput& frame) {
                      " has no image (LDTrack tracks from RGB images)");
   }
   const int width = frame.image->cols, height = frame.image->rows;
-  FrameOutputs outputs = TrackingOutputs(Encode(*frame.image), width, height);
+  FrameOutputs outputs = TrackingOutputs(Encode(*frame.image), width, height, frame.frame_index);
   if (ZoomsFrame(frame.frame_index))
     AddZoomedCropBoxes(EncodeZoomedCrop(*frame.image), width, height, &outputs);
   return Step(outputs);
@@ -162,7 +168,8 @@ void LdTracker::AddZoomedCropBoxes(const Memory& crop_memory, int width, int hei
   constexpr double kEdgePx = 2.0;  // boxes this near the crop's sides are cut by it
   for (QueryOutput& q :
        CropBoxesInFrame(std::move(zoomed.boxes), crop, kEdgePx, config_.tracking.zoom_sigma)) {
-    if (config_.tracking.support_iou > 0.0) outputs->support.push_back(q);  // a detection too
+    if (config_.tracking.support_iou > 0.0 && !outputs->support_skipped)
+      outputs->support.push_back(q);  // a detection too
     outputs->boxes.push_back(std::move(q));
   }
 }

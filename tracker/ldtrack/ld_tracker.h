@@ -57,6 +57,9 @@ class LdTracker : public Tracker {
   /// Whether the frame with index `frame_index` gets the zoomed-crop pass (tracking.zoom_crop >
   /// 0 and frame_index a multiple of tracking.zoom_every).
   bool ZoomsFrame(int frame_index) const;
+  /// Whether the frame with index `frame_index` gets the detection-support pass
+  /// (tracking.support_iou > 0 and frame_index a multiple of tracking.support_every).
+  bool SupportsFrame(int frame_index) const;
   /// Update from an encoded frame (identical tracks to Update on the image it came from):
   /// `memory` = Encode(image) of a `width` x `height` px image with index `frame_index`, and, in
   /// frames that ZoomsFrame, `crop_memory` = EncodeZoomedCrop(image) (ignored elsewhere; nullptr
@@ -74,7 +77,7 @@ class LdTracker : public Tracker {
   void AddZoomedCropBoxes(const Memory& crop_memory, int width, int height, FrameOutputs* outputs);
   /// The tracking pass over an encoded frame (the live tracks' queries), and with
   /// tracking.support_iou a detection pass without track queries into its `support`.
-  FrameOutputs TrackingOutputs(const Memory& memory, int width, int height);
+  FrameOutputs TrackingOutputs(const Memory& memory, int width, int height, int frame_index);
   /// One track-management step on `outputs`: the reported tracks.
   std::vector<Track> Step(const FrameOutputs& outputs);
 

@@ -201,12 +201,13 @@ void BirthTracks(const std::vector<QueryOutput>& boxes, const std::vector<bool>&
 // reached (so a track whose own query keeps reactivating it still ages out after n_reid frames);
 // with support_hold, as if inactive for this frame only (so it ages only in the frames its own
 // query misses, and is reported again once supported). With support_score, a track whose own
-// score this frame is above it counts as supported too.
-void ApplyDetectionSupport(const std::vector<QueryOutput>& boxes,
-                           const TrackManagementConfig& config, std::vector<TrackQuery>* next,
-                           std::vector<double>* next_scores) {
+// score this frame is above it counts as supported too. In a frame whose support pass was skipped
+// (support_every > 1) no track is checked: each keeps its count, and one at the limit stays
+// inactive; a failed check counts support_every frames.
+void ApplyDetectionSupport(const FrameOutputs& outputs, const TrackManagementConfig& config,
+                           std::vector<TrackQuery>* next, std::vector<double>* next_scores) {
   std::vector<Box> found;
-  for (const QueryOutput& q : boxes) {
+  for (const QueryOutput& q : outputs.support) {
     if (q.score > config.sigma_cls) found.push_back(q.box);
   }
   std::vector<TrackQuery> kept;
@@ -214,11 +215,13 @@ void ApplyDetectionSupport(const std::vector<QueryOutput>& boxes,
   for (size_t i = 0; i < next->size(); ++i) {
     TrackQuery& t = (*next)[i];
     if (t.active) {
-      const bool supported =
-          (config.support_score > 0.0 && (*next_scores)[i] > config.support_score) ||
-          std::any_of(found.begin(), found.end(),
-                      [&](const Box& b) { return IoU(t.box, b) >= config.support_iou; });
-      t.unsupported_frames = supported ? 0 : t.unsupported_frames + 1;
+      if (!outputs.support_skipped) {
+        const bool supported =
+            (config.support_score > 0.0 && (*next_scores)[i] > config.support_score) ||
+            std::any_of(found.begin(), found.end(),
+                        [&](const Box& b) { return IoU(t.box, b) >= config.support_iou; });
+        t.unsupported_frames = supported ? 0 : t.unsupported_frames + config.support_every;
+      }
       if (t.unsupported_frames >= config.support_frames) {
         t.active = false;
         t.inactive_frames =
@@ -268,8 +271,7 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
   std::vector<bool> birth = BirthCandidates(outputs.boxes, config_);
   if (config_.adopt_iou > 0.0 || config_.reid_iou > 0.0)
     AssociateBoxQueries(outputs.boxes, config_, &birth, &next, &next_scores);
-  if (config_.support_iou > 0.0)
-    ApplyDetectionSupport(outputs.support, config_, &next, &next_scores);
+  if (config_.support_iou > 0.0) ApplyDetectionSupport(outputs, config_, &next, &next_scores);
   BirthTracks(outputs.boxes, birth, config_, &next_id_, &next, &next_scores);
   tracks_ = std::move(next);
   scores_ = std::move(next_scores);

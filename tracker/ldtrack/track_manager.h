@@ -35,7 +35,9 @@
 //     stayed where a person left ends as a detector-fed track would. (0, the default: the
 //     paper's rule.) With support_hold such a track is kept, unreported, while its own query
 //     scores, and is reported again with its id once supported; with support_score a track
-//     whose own query scores above it supports itself in that frame.
+//     whose own query scores above it supports itself in that frame. With support_every N > 1
+//     support is checked in every Nth frame only (FrameOutputs::support_skipped in the others),
+//     a failed check counting N frames.
 //  6. with motion_prior > 0 each track keeps its image velocity (an EMA of the centre's
 //     displacement per frame) and its next track query is placed ahead of its last box
 //     (ReferenceBox); 0, the default, feeds the last box as the paper does.
@@ -63,6 +65,9 @@ struct FrameOutputs {
   /// With support_iou > 0: the box queries of a detection pass without track queries (they find
   /// every person, where the tracking pass's box queries find only new ones), in image px.
   std::vector<QueryOutput> support;
+  /// With support_iou > 0: true in a frame the support pass did not run (support_every > 1), so
+  /// support is not checked and every track keeps its unsupported count.
+  bool support_skipped = false;
 };
 
 /// A live track (active or inactive) as fed to the next frame's decoder.

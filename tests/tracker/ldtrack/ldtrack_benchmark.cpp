@@ -147,6 +147,14 @@ void BM_InferenceCommittedSupport(benchmark::State& state) {
   RunCommitted(state, &support);
 }
 
+// the committed settings with the support pass in every other frame only (support_every 2: the
+// frames zoom_every 2 zooms)
+void BM_InferenceCommittedSupportEvery2(benchmark::State& state) {
+  TrackManagementOverrides every2;
+  every2.support_every = 2;
+  RunCommitted(state, &every2);
+}
+
 // Where a committed-weights frame goes: milliseconds per frame in the ResNet, the rest of SFEN
 // (input projections and the encoder), ITRN with 200 box and 10 track queries, and the whole
 // Infer, on one 640x480 frame (counters are means over the iterations).
@@ -227,6 +235,10 @@ BENCHMARK(BM_InferenceCommittedZoomEvery2)
     ->UseRealTime()
     ->MinTime(3.0);
 BENCHMARK(BM_InferenceCommittedSupport)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_InferenceCommittedSupportEvery2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 BENCHMARK(BM_InferenceStagesCommitted)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK_CAPTURE(BM_Inference, Paper, std::string("paper"))
     ->Unit(benchmark::kMillisecond)

@@ -596,6 +596,37 @@ TEST(TrackManager, SupportScoreLetsAConfidentTrackSupportItself) {
   }
 }
 
+// support_every: support is checked in every other frame only, a failed check counting 2 frames;
+// in the skipped frames no track is checked (track 2's support box comes only with the checks)
+// and a held track stays hidden though its query scores
+TEST(TrackManager, SupportEveryChecksEveryNthFrameAndCountsTheFramesBetween) {
+  TrackManagementConfig c = SupportConfig();
+  c.support_frames = 4;
+  c.support_every = 2;
+  c.support_hold = 1;
+  TrackManager m(c);
+  BirthTwoTracks(&m);
+  if (HasFatalFailure()) return;
+  // both queries score 0.8; in a checked frame track 2 has a support box, track 1 only when asked
+  auto frame = [&](bool checked, bool support_track_1 = false) {
+    FrameOutputs g = TracksAt(m, 0.8);
+    g.support_skipped = !checked;
+    if (checked) g.support = {Out(201, 0.9)};
+    if (support_track_1) g.support.push_back(Out(1, 0.9));
+    return m.Step(g);
+  };
+  EXPECT_EQ(frame(false).size(), 2u);  // skipped: no one checked
+  EXPECT_EQ(frame(true).size(), 2u);   // track 1 fails: 2 unsupported frames
+  EXPECT_EQ(frame(false).size(), 2u);  // skipped: still 2
+  const auto ended = frame(true);      // fails again: 4, so held
+  ASSERT_EQ(ended.size(), 1u);
+  EXPECT_EQ(ended[0].id, 2);
+  const auto between = frame(false);  // skipped: held, though its query scores
+  ASSERT_EQ(between.size(), 1u);
+  EXPECT_EQ(between[0].id, 2);
+  EXPECT_EQ(frame(true, /*support_track_1=*/true).size(), 2u);  // supported: back
+}
+
 // a supported frame restarts the count; off (support_iou 0) a track lives on its query alone
 TEST(TrackManager, SupportRestartsTheCountAndIsOffByDefault) {
   TrackManagementConfig c = Config();

@@ -351,19 +351,25 @@ void ExpectSameTracks(const std::vector<Track>& a, const std::vector<Track>& b) 
   }
 }
 
-// tracking.support_iou runs a detection pass beside the tracking pass, from the same encoding:
-// tracking from images and from encoded frames gives the same tracks
+// tracking.support_iou runs a detection pass beside the tracking pass, from the same encoding
+// (with support_every 2, in the even frames only): tracking from images and from encoded frames
+// gives the same tracks
 TEST(LdTracker, SupportPassTracksTheSameFromImagesAndFromEncodings) {
-  LdTrackConfig c = TinyConfig();
-  c.tracking.support_iou = 0.5;
-  c.tracking.support_frames = 2;
-  torch::manual_seed(3);
-  LdTrackNet net(c.model);
-  LdTracker a(net, c, torch::kCPU, 1), b(net, c, torch::kCPU, 1);
-  for (int f = 0; f < 3; ++f) {
-    const cv::Mat frame = TestImage(f);
-    ExpectSameTracks(a.Update(FrameInput{&frame, {}, f}),
-                     b.UpdateFromMemory(b.Encode(frame), frame.cols, frame.rows));
+  for (const int every : {1, 2}) {
+    LdTrackConfig c = TinyConfig();
+    c.tracking.support_iou = 0.5;
+    c.tracking.support_frames = 2;
+    c.tracking.support_every = every;
+    torch::manual_seed(3);
+    LdTrackNet net(c.model);
+    LdTracker a(net, c, torch::kCPU, 1), b(net, c, torch::kCPU, 1);
+    EXPECT_TRUE(b.SupportsFrame(0));
+    EXPECT_EQ(b.SupportsFrame(1), every == 1);
+    for (int f = 0; f < 4; ++f) {
+      const cv::Mat frame = TestImage(f);
+      ExpectSameTracks(a.Update(FrameInput{&frame, {}, f}),
+                       b.UpdateFromMemory(b.Encode(frame), frame.cols, frame.rows, f));
+    }
   }
 }
 
