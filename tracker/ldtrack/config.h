@@ -36,6 +36,10 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
   v("birth_ioa", &s.birth_ioa, ClosedOpen(0, 1),
     "a box query does not start a track when at least this share of its area lies inside the box "
     "of an active track (0: off; IoU against the active tracks, sigma_iou, applies either way)");
+  v("birth_support", &s.birth_support, Closed(0, 1),
+    "1 (with support_iou > 0): a box query that birth_ioa stops, or with birth_ioa 0 every box "
+    "query, starts a track only when a support box (score > sigma_cls) overlaps it at IoU >= "
+    "support_iou in that frame: the plain detection sees a person there too (0: off)");
   v("birth_frames", &s.birth_frames, AtLeast(1),
     "a new track is reported once active in this many consecutive frames; a tentative track that "
     "turns inactive before that is dropped (1: reported from its first frame)");
@@ -113,6 +117,7 @@ struct TrackManagementConfig {
   double motion_prior = 0.0;
   int birth_frames = 1;
   double birth_ioa = 0.0;
+  int birth_support = 0;
   double adopt_iou = 0.0;
   double reid_iou = 0.0;
   int active_first = 0;
@@ -137,7 +142,7 @@ struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
       reid_iou, zoom_crop, zoom_sigma, support_iou, support_score, birth_ioa;
   std::optional<int> n_reid, birth_frames, active_first, continuity_first, zoom_every,
-      support_frames, support_hold, support_every;
+      support_frames, support_hold, support_every, birth_support;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);

@@ -171,19 +171,45 @@ bool InsideAny(const Box& box, const std::vector<Box>& others, double share) {
   });
 }
 
+// The boxes of the support pass that count as support: score > sigma_cls.
+std::vector<Box> SupportBoxes(const FrameOutputs& outputs, const TrackManagementConfig& config) {
+  std::vector<Box> found;
+  for (const QueryOutput& q : outputs.support) {
+    if (q.score > config.sigma_cls) found.push_back(q.box);
+  }
+  return found;
+}
+
+// Whether a support box overlaps `box` at IoU >= support_iou.
+bool Supported(const Box& box, const std::vector<Box>& support,
+               const TrackManagementConfig& config) {
+  return std::any_of(support.begin(), support.end(),
+                     [&](const Box& b) { return IoU(box, b) >= config.support_iou; });
+}
+
 // 4. new tracks from the box queries marked in `candidate`, suppressed by active tracks and by
-// each other (and, with birth_ioa, by lying inside an active track's box); appended to *next
-// (after the continuing tracks) with their scores
-void BirthTracks(const std::vector<QueryOutput>& boxes, const std::vector<bool>& candidate,
+// each other (and, with birth_ioa, by lying inside an active track's box; with birth_support, such
+// a box, or every box when birth_ioa is 0, needs a support box over it); appended to *next (after
+// the continuing tracks) with their scores
+void BirthTracks(const FrameOutputs& outputs, const std::vector<bool>& candidate,
                  const TrackManagementConfig& config, int* next_id, std::vector<TrackQuery>* next,
                  std::vector<double>* next_scores) {
+  const std::vector<QueryOutput>& boxes = outputs.boxes;
   std::vector<Box> active;  // the continuing tracks hold their place
   for (const TrackQuery& t : *next) {
     if (t.active) active.push_back(t.box);
   }
+  const bool need_support = config.birth_support && config.support_iou > 0.0;
+  const std::vector<Box> support =
+      need_support ? SupportBoxes(outputs, config) : std::vector<Box>{};
   for (size_t j : MarkedSurvivors(boxes, candidate, config.sigma_iou, active)) {
     const QueryOutput& out = boxes[j];
-    if (config.birth_ioa > 0.0 && InsideAny(out.box, active, config.birth_ioa)) continue;
+    const bool inside = config.birth_ioa > 0.0 && InsideAny(out.box, active, config.birth_ioa);
+    if (need_support) {
+      if ((inside || config.birth_ioa <= 0.0) && !Supported(out.box, support, config)) continue;
+    } else if (inside) {
+      continue;
+    }
     TrackQuery t;
     t.id = (*next_id)++;
     t.box = out.box;
@@ -206,10 +232,7 @@ void BirthTracks(const std::vector<QueryOutput>& boxes, const std::vector<bool>&
 // inactive; a failed check counts support_every frames.
 void ApplyDetectionSupport(const FrameOutputs& outputs, const TrackManagementConfig& config,
                            std::vector<TrackQuery>* next, std::vector<double>* next_scores) {
-  std::vector<Box> found;
-  for (const QueryOutput& q : outputs.support) {
-    if (q.score > config.sigma_cls) found.push_back(q.box);
-  }
+  const std::vector<Box> found = SupportBoxes(outputs, config);
   std::vector<TrackQuery> kept;
   std::vector<double> kept_scores;
   for (size_t i = 0; i < next->size(); ++i) {
@@ -218,8 +241,7 @@ void ApplyDetectionSupport(const FrameOutputs& outputs, const TrackManagementCon
       if (!outputs.support_skipped) {
         const bool supported =
             (config.support_score > 0.0 && (*next_scores)[i] > config.support_score) ||
-            std::any_of(found.begin(), found.end(),
-                        [&](const Box& b) { return IoU(t.box, b) >= config.support_iou; });
+            Supported(t.box, found, config);
         t.unsupported_frames = supported ? 0 : t.unsupported_frames + config.support_every;
       }
       if (t.unsupported_frames >= config.support_frames) {
@@ -272,7 +294,7 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
   if (config_.adopt_iou > 0.0 || config_.reid_iou > 0.0)
     AssociateBoxQueries(outputs.boxes, config_, &birth, &next, &next_scores);
   if (config_.support_iou > 0.0) ApplyDetectionSupport(outputs, config_, &next, &next_scores);
-  BirthTracks(outputs.boxes, birth, config_, &next_id_, &next, &next_scores);
+  BirthTracks(outputs, birth, config_, &next_id_, &next, &next_scores);
   tracks_ = std::move(next);
   scores_ = std::move(next_scores);
 

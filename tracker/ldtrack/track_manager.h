@@ -24,7 +24,9 @@
 //     track. This keeps the id of a person whose track query lags behind a fast image motion.
 //  4. box queries with score > max(sigma_cls, sigma_birth), by descending score, start new tracks
 //     unless their box has IoU >= sigma_iou with an active track or an already accepted new box,
-//     or (birth_ioa > 0) has at least that share of its area inside an active track's box.
+//     or (birth_ioa > 0) has at least that share of its area inside an active track's box; with
+//     birth_support such a box (every box, when birth_ioa is 0) starts a track after all when a
+//     support box overlaps it at IoU >= support_iou.
 //  5. a new track is tentative until it has been active in birth_frames consecutive frames; a
 //     tentative track that turns inactive is removed at once; only confirmed tracks are reported.
 //     (sigma_birth 0 and birth_frames 1, the defaults, are the paper's rule.)

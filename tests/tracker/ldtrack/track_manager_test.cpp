@@ -578,6 +578,40 @@ TEST(TrackManager, BirthIoaStopsABoxInsideAnActiveTrackFromStartingATrack) {
   }
 }
 
+// birth_support: a box inside an active track's box starts a track after all when a support box
+// (score > sigma_cls, IoU >= support_iou) is over it; with birth_ioa 0 every birth needs one
+TEST(TrackManager, BirthSupportLetsOnlySupportedBoxesStartTracks) {
+  const QueryOutput near{Box{0.0, 0.0, 100.0, 200.0}, 0.9, {0.0f}};
+  const QueryOutput part{Box{60.0, 100.0, 20.0, 50.0}, 0.9, {1.0f}};    // inside near: IoU 0.05
+  const QueryOutput apart{Box{300.0, 100.0, 20.0, 50.0}, 0.9, {2.0f}};  // outside every track
+  const QueryOutput weak{Box{61.0, 100.0, 20.0, 50.0}, 0.3, {3.0f}};    // over part, below sigma
+  const QueryOutput strong{Box{61.0, 100.0, 20.0, 50.0}, 0.8, {4.0f}};  // over part
+  struct Case {
+    double birth_ioa;
+    std::vector<QueryOutput> support;
+    size_t tracks;
+  };
+  for (const Case& k : {Case{0.8, {}, 2u}, Case{0.8, {weak}, 2u}, Case{0.8, {strong}, 3u},
+                        Case{0.0, {strong}, 2u}, Case{0.0, {}, 1u}}) {
+    TrackManagementConfig c = Config();
+    c.birth_ioa = k.birth_ioa;
+    c.birth_support = 1;
+    c.support_iou = 0.5;
+    c.support_frames = 5;
+    TrackManager m(c);
+    FrameOutputs f;
+    f.boxes = {near};
+    f.support = {near};
+    ASSERT_EQ(m.Step(f).size(), 1u);
+    FrameOutputs g = TracksAt(m, 0.9);
+    g.boxes = {part, apart};
+    g.support = k.support;
+    g.support.push_back(near);
+    EXPECT_EQ(m.Step(g).size(), k.tracks)
+        << "birth_ioa " << k.birth_ioa << ", " << k.support.size() << " support boxes";
+  }
+}
+
 // support_score: a track whose own query scores above it supports itself; one that scores at or
 // below it still needs a support box
 TEST(TrackManager, SupportScoreLetsAConfidentTrackSupportItself) {
