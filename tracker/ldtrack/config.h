@@ -39,7 +39,8 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
   v("birth_support", &s.birth_support, Closed(0, 1),
     "1 (with support_iou > 0): a box query that birth_ioa stops, or with birth_ioa 0 every box "
     "query, starts a track only when a support box (score > sigma_cls) overlaps it at IoU >= "
-    "support_iou in that frame: the plain detection sees a person there too (0: off)");
+    "support_iou in that frame: the plain detection sees a person there too (0: off; with "
+    "support_iou 0 there are no support boxes, and birth_ioa stops such boxes)");
   v("birth_frames", &s.birth_frames, AtLeast(1),
     "a new track is reported once active in this many consecutive frames; a tentative track that "
     "turns inactive before that is dropped (1: reported from its first frame)");

@@ -114,6 +114,7 @@ void BM_InferenceCommittedSinglePass(benchmark::State& state) {
   TrackManagementOverrides plain;
   plain.zoom_crop = 0.0;
   plain.support_iou = 0.0;
+  plain.birth_ioa = 0.0;  // as the config: its birth rule needs support
   RunCommitted(state, &plain);
 }
 
