@@ -21,6 +21,12 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
   v("sigma_iou", &s.sigma_iou, OpenClosed(0, 1),
     "IoU at or above which the weaker of two boxes is suppressed");
   v("n_reid", &s.n_reid, AtLeast(0), "frames an inactive track is kept for re-identification");
+  // Small boxes (not in the paper): a few px of offset between two boxes on one far person 12 px
+  // wide give an IoU far below sigma_iou, so duplicate tracks on that person survive the NMS.
+  v("nms_min_px", &s.nms_min_px, AtLeast(0),
+    "for the NMS at sigma_iou (tracks among themselves, new boxes against tracks and each "
+    "other), every box is grown about its centre to at least this many px wide and tall (0: the "
+    "boxes as they are)");
   v("detect_nms_iou", &s.detect_nms_iou, OpenClosed(0, 1),
     "NMS among boxes when LDTrack is used as a plain detector");
   // Birth rule for crowds (not in the paper; the defaults are the paper's rule): suppresses
@@ -113,6 +119,7 @@ struct TrackManagementConfig {
   double sigma_cls = 0.4;
   double sigma_iou = 0.9;
   int n_reid = 5;
+  double nms_min_px = 0.0;
   double detect_nms_iou = 0.5;
   double sigma_birth = 0.0;
   double motion_prior = 0.0;
@@ -141,7 +148,7 @@ struct TrackManagementConfig {
 /// each set field replaces the weights' value, the unset ones keep it.
 struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
-      reid_iou, zoom_crop, zoom_sigma, support_iou, support_score, birth_ioa;
+      reid_iou, zoom_crop, zoom_sigma, support_iou, support_score, birth_ioa, nms_min_px;
   std::optional<int> n_reid, birth_frames, active_first, continuity_first, zoom_every,
       support_frames, support_hold, support_every, birth_support;
   template <class Visitor>

@@ -27,11 +27,26 @@ void TrackManager::Reset() {
 
 namespace {
 
-// Greedy NMS at iou_threshold among the outputs marked in `marked` (and against `keepers`): the
-// survivors as indices into `outputs`, by descending rank (GreedyNms's order). The rank of output
-// i is `ranks[i]` where `ranks` is given, else its score.
+// `box` grown about its centre to at least `min_px` wide and tall (unchanged when it already is).
+Box GrownTo(const Box& box, double min_px) {
+  Box b = box;
+  if (b.width < min_px) {
+    b.left -= 0.5 * (min_px - b.width);
+    b.width = min_px;
+  }
+  if (b.height < min_px) {
+    b.top -= 0.5 * (min_px - b.height);
+    b.height = min_px;
+  }
+  return b;
+}
+
+// Greedy NMS at sigma_iou among the outputs marked in `marked` (and against `keepers`), on boxes
+// grown to at least nms_min_px: the survivors as indices into `outputs`, by descending rank
+// (GreedyNms's order). The rank of output i is `ranks[i]` where `ranks` is given, else its score.
 std::vector<size_t> MarkedSurvivors(const std::vector<QueryOutput>& outputs,
-                                    const std::vector<bool>& marked, double iou_threshold,
+                                    const std::vector<bool>& marked,
+                                    const TrackManagementConfig& config,
                                     const std::vector<Box>& keepers = {},
                                     const std::vector<double>& ranks = {}) {
   std::vector<size_t> rows;
@@ -40,11 +55,14 @@ std::vector<size_t> MarkedSurvivors(const std::vector<QueryOutput>& outputs,
   for (size_t i = 0; i < outputs.size(); ++i) {
     if (!marked[i]) continue;
     rows.push_back(i);
-    boxes.push_back(outputs[i].box);
+    boxes.push_back(GrownTo(outputs[i].box, config.nms_min_px));
     scores.push_back(ranks.empty() ? outputs[i].score : ranks[i]);
   }
+  std::vector<Box> grown_keepers;
+  for (const Box& k : keepers) grown_keepers.push_back(GrownTo(k, config.nms_min_px));
   std::vector<size_t> survivors;
-  for (size_t k : GreedyNms(boxes, scores, iou_threshold, keepers)) survivors.push_back(rows[k]);
+  for (size_t k : GreedyNms(boxes, scores, config.sigma_iou, grown_keepers))
+    survivors.push_back(rows[k]);
   return survivors;
 }
 
@@ -77,8 +95,7 @@ std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs,
   const std::vector<double> ranks = ContinuityRanks(outputs, tracks, config);
   std::vector<bool> survives(n, false);
   if (config.active_first == 0) {
-    for (size_t i : MarkedSurvivors(outputs, candidate, config.sigma_iou, {}, ranks))
-      survives[i] = true;
+    for (size_t i : MarkedSurvivors(outputs, candidate, config, {}, ranks)) survives[i] = true;
     return survives;
   }
   std::vector<bool> active(n), reactivated(n);
@@ -87,12 +104,11 @@ std::vector<bool> SurvivingTracks(const std::vector<QueryOutput>& outputs,
     reactivated[i] = candidate[i] && !tracks[i].active;
   }
   std::vector<Box> kept;
-  for (size_t i : MarkedSurvivors(outputs, active, config.sigma_iou, {}, ranks)) {
+  for (size_t i : MarkedSurvivors(outputs, active, config, {}, ranks)) {
     survives[i] = true;
     kept.push_back(outputs[i].box);
   }
-  for (size_t i : MarkedSurvivors(outputs, reactivated, config.sigma_iou, kept, ranks))
-    survives[i] = true;
+  for (size_t i : MarkedSurvivors(outputs, reactivated, config, kept, ranks)) survives[i] = true;
   return survives;
 }
 
@@ -124,7 +140,7 @@ void AssociateBoxQueries(const std::vector<QueryOutput>& boxes, const TrackManag
                          std::vector<bool>* candidate, std::vector<TrackQuery>* next,
                          std::vector<double>* next_scores) {
   // indices into boxes, after NMS among the candidates
-  std::vector<size_t> free = MarkedSurvivors(boxes, *candidate, config.sigma_iou);
+  std::vector<size_t> free = MarkedSurvivors(boxes, *candidate, config);
   auto match = [&](bool active, double min_iou) {
     if (min_iou <= 0.0) return;
     std::vector<size_t> tracks;
@@ -202,7 +218,7 @@ void BirthTracks(const FrameOutputs& outputs, const std::vector<bool>& candidate
   const bool need_support = config.birth_support && config.support_iou > 0.0;
   const std::vector<Box> support =
       need_support ? SupportBoxes(outputs, config) : std::vector<Box>{};
-  for (size_t j : MarkedSurvivors(boxes, candidate, config.sigma_iou, active)) {
+  for (size_t j : MarkedSurvivors(boxes, candidate, config, active)) {
     const QueryOutput& out = boxes[j];
     const bool inside = config.birth_ioa > 0.0 && InsideAny(out.box, active, config.birth_ioa);
     if (need_support) {

@@ -578,6 +578,28 @@ TEST(TrackManager, BirthIoaStopsABoxInsideAnActiveTrackFromStartingATrack) {
   }
 }
 
+// nms_min_px: two tracks on one far person 12 px wide, 6 px apart (IoU 0.33), both survive the
+// NMS at sigma_iou 0.4; with the boxes grown to 24 px before it (IoU 0.6) the weaker one goes
+// inactive, and a new box 6 px from the kept one starts no track
+TEST(TrackManager, NmsMinPxSuppressesDuplicatesOnASmallPerson) {
+  for (const double min_px : {0.0, 24.0}) {
+    TrackManagementConfig c = Config();
+    c.sigma_iou = 0.4;
+    c.nms_min_px = min_px;
+    TrackManager m(c);
+    FrameOutputs f;
+    f.boxes = {QueryOutput{Box{100.0, 50.0, 12.0, 34.0}, 0.9, {0.0f}},
+               QueryOutput{Box{200.0, 50.0, 12.0, 34.0}, 0.8, {1.0f}}};
+    ASSERT_EQ(m.Step(f).size(), 2u);
+    FrameOutputs g;  // both tracks move onto one person, 6 px apart
+    g.tracks = {QueryOutput{Box{100.0, 50.0, 12.0, 34.0}, 0.9, {0.0f}},
+                QueryOutput{Box{106.0, 50.0, 12.0, 34.0}, 0.8, {1.0f}}};
+    g.boxes = {QueryOutput{Box{94.0, 50.0, 12.0, 34.0}, 0.9, {2.0f}}};
+    const auto tracks = m.Step(g);
+    EXPECT_EQ(tracks.size(), min_px > 0.0 ? 1u : 3u) << "nms_min_px " << min_px;
+  }
+}
+
 // birth_support: a box inside an active track's box starts a track after all when a support box
 // (score > sigma_cls, IoU >= support_iou) is over it; with birth_ioa 0 every birth needs one
 TEST(TrackManager, BirthSupportLetsOnlySupportedBoxesStartTracks) {

@@ -36,6 +36,7 @@ ldtrack:
   # sigma_cls:   # in (0, 1); score below which a track becomes inactive / above which it is born
   # sigma_iou:   # in (0, 1]; IoU at or above which the weaker of two boxes is suppressed
   # n_reid:   # >= 0; frames an inactive track is kept for re-identification
+  # nms_min_px:   # >= 0; for the NMS at sigma_iou (tracks among themselves, new boxes against tracks and each other), every box is grown about its centre to at least this many px wide and tall (0: the boxes as they are)
   # detect_nms_iou:   # in (0, 1]; NMS among boxes when LDTrack is used as a plain detector
   # sigma_birth:   # in [0, 1); a box query starts a track only with score > max(sigma_cls, sigma_birth) (0: sigma_cls)
   # motion_prior:   # in [0, 1]; share of a track's image velocity (px/frame, smoothed over its active frames) by which its track query's reference box leads its last box, per frame since that box (0: the last box, the paper's rule)
