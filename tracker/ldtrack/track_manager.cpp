@@ -187,7 +187,8 @@ bool InsideAny(const Box& box, const std::vector<Box>& others, double share) {
   });
 }
 
-// The boxes of the support pass that count as support: score > sigma_cls.
+// The boxes of the support pass that count as support: score > sigma_cls (computed once per frame
+// for both detection support and birth_support).
 std::vector<Box> SupportBoxes(const FrameOutputs& outputs, const TrackManagementConfig& config) {
   std::vector<Box> found;
   for (const QueryOutput& q : outputs.support) {
@@ -205,27 +206,22 @@ bool Supported(const Box& box, const std::vector<Box>& support,
 
 // 4. new tracks from the box queries marked in `candidate`, suppressed by active tracks and by
 // each other (and, with birth_ioa, by lying inside an active track's box; with birth_support, such
-// a box, or every box when birth_ioa is 0, needs a support box over it); appended to *next (after
-// the continuing tracks) with their scores
-void BirthTracks(const FrameOutputs& outputs, const std::vector<bool>& candidate,
-                 const TrackManagementConfig& config, int* next_id, std::vector<TrackQuery>* next,
-                 std::vector<double>* next_scores) {
-  const std::vector<QueryOutput>& boxes = outputs.boxes;
+// a box, or every box when birth_ioa is 0, needs one of `support`, the SupportBoxes, over it);
+// appended to *next (after the continuing tracks) with their scores
+void BirthTracks(const std::vector<QueryOutput>& boxes, const std::vector<Box>& support,
+                 const std::vector<bool>& candidate, const TrackManagementConfig& config,
+                 int* next_id, std::vector<TrackQuery>* next, std::vector<double>* next_scores) {
   std::vector<Box> active;  // the continuing tracks hold their place
   for (const TrackQuery& t : *next) {
     if (t.active) active.push_back(t.box);
   }
   const bool need_support = config.birth_support && config.support_iou > 0.0;
-  const std::vector<Box> support =
-      need_support ? SupportBoxes(outputs, config) : std::vector<Box>{};
   for (size_t j : MarkedSurvivors(boxes, candidate, config, active)) {
     const QueryOutput& out = boxes[j];
-    const bool inside = config.birth_ioa > 0.0 && InsideAny(out.box, active, config.birth_ioa);
-    if (need_support) {
-      if ((inside || config.birth_ioa <= 0.0) && !Supported(out.box, support, config)) continue;
-    } else if (inside) {
-      continue;
-    }
+    // stopped by birth_ioa, or (birth_support with birth_ioa 0) any birth, unless supported
+    const bool gated =
+        config.birth_ioa > 0.0 ? InsideAny(out.box, active, config.birth_ioa) : need_support;
+    if (gated && !(need_support && Supported(out.box, support, config))) continue;
     TrackQuery t;
     t.id = (*next_id)++;
     t.box = out.box;
@@ -243,18 +239,18 @@ void BirthTracks(const FrameOutputs& outputs, const std::vector<bool>& candidate
 // reached (so a track whose own query keeps reactivating it still ages out after n_reid frames);
 // with support_hold, as if inactive for this frame only (so it ages only in the frames its own
 // query misses, and is reported again once supported). With support_score, a track whose own
-// score this frame is above it counts as supported too. In a frame whose support pass was skipped
-// (support_every > 1) no track is checked: each keeps its count, and one at the limit stays
-// inactive; a failed check counts support_every frames.
-void ApplyDetectionSupport(const FrameOutputs& outputs, const TrackManagementConfig& config,
-                           std::vector<TrackQuery>* next, std::vector<double>* next_scores) {
-  const std::vector<Box> found = SupportBoxes(outputs, config);
+// score this frame is above it counts as supported too. `found` are the frame's SupportBoxes. In a
+// frame whose support pass was `skipped` (support_every > 1) no track is checked: each keeps its
+// count, and one at the limit stays inactive; a failed check counts support_every frames.
+void ApplyDetectionSupport(const std::vector<Box>& found, bool skipped,
+                           const TrackManagementConfig& config, std::vector<TrackQuery>* next,
+                           std::vector<double>* next_scores) {
   std::vector<TrackQuery> kept;
   std::vector<double> kept_scores;
   for (size_t i = 0; i < next->size(); ++i) {
     TrackQuery& t = (*next)[i];
     if (t.active) {
-      if (!outputs.support_skipped) {
+      if (!skipped) {
         const bool supported =
             (config.support_score > 0.0 && (*next_scores)[i] > config.support_score) ||
             Supported(t.box, found, config);
@@ -309,8 +305,11 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
   std::vector<bool> birth = BirthCandidates(outputs.boxes, config_);
   if (config_.adopt_iou > 0.0 || config_.reid_iou > 0.0)
     AssociateBoxQueries(outputs.boxes, config_, &birth, &next, &next_scores);
-  if (config_.support_iou > 0.0) ApplyDetectionSupport(outputs, config_, &next, &next_scores);
-  BirthTracks(outputs, birth, config_, &next_id_, &next, &next_scores);
+  const std::vector<Box> support =
+      config_.support_iou > 0.0 ? SupportBoxes(outputs, config_) : std::vector<Box>{};
+  if (config_.support_iou > 0.0)
+    ApplyDetectionSupport(support, outputs.support_skipped, config_, &next, &next_scores);
+  BirthTracks(outputs.boxes, support, birth, config_, &next_id_, &next, &next_scores);
   tracks_ = std::move(next);
   scores_ = std::move(next_scores);
 
