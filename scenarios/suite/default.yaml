@@ -45,7 +45,7 @@ expectations:
   sort: {MOTA: ">= 0.73", IDF1: ">= 0.80", HOTA: ">= 0.70", IDSW: "<= 3"}  # measured MOTA 0.830, IDF1 0.908, HOTA 0.802, IDSW 0
   bytetrack: {MOTA: ">= 0.79", IDF1: ">= 0.81", HOTA: ">= 0.70", IDSW: "<= 6"}  # measured MOTA 0.894, IDF1 0.913, HOTA 0.805, IDSW 3
   deepsort: {MOTA: ">= 0.80", IDF1: ">= 0.85", HOTA: ">= 0.74", IDSW: "<= 3"}  # measured MOTA 0.908, IDF1 0.952, HOTA 0.842, IDSW 0
-  ldtrack: {MOTA: ">= 0.65", IDF1: ">= 0.75", HOTA: ">= 0.61", IDSW: "<= 4"}  # measured MOTA 0.755, IDF1 0.857, HOTA 0.712, IDSW 1
+  ldtrack: {MOTA: ">= 0.65", IDF1: ">= 0.75", HOTA: ">= 0.61", IDSW: "<= 4"}  # measured MOTA 0.752, IDF1 0.855, HOTA 0.711, IDSW 1
 tiers:
   short:
     frames: 120

@@ -45,7 +45,7 @@ expectations:
   sort: {MOTA: ">= 0.74", IDF1: ">= 0.73", HOTA: ">= 0.63", IDSW: "<= 5"}  # measured MOTA 0.843, IDF1 0.837, HOTA 0.732, IDSW 2
   bytetrack: {MOTA: ">= 0.77", IDF1: ">= 0.81", HOTA: ">= 0.68", IDSW: "<= 4"}  # measured MOTA 0.877, IDF1 0.911, HOTA 0.783, IDSW 1
   deepsort: {MOTA: ">= 0.78", IDF1: ">= 0.81", HOTA: ">= 0.69", IDSW: "<= 4"}  # measured MOTA 0.881, IDF1 0.914, HOTA 0.792, IDSW 1
-  ldtrack: {MOTA: ">= 0.74", IDF1: ">= 0.73", HOTA: ">= 0.63", IDSW: "<= 5"}  # measured MOTA 0.848, IDF1 0.838, HOTA 0.736, IDSW 2
+  ldtrack: {MOTA: ">= 0.74", IDF1: ">= 0.73", HOTA: ">= 0.63", IDSW: "<= 5"}  # measured MOTA 0.844, IDF1 0.839, HOTA 0.733, IDSW 2
 tiers:
   short:
     frames: 120

@@ -43,7 +43,7 @@ expectations:
   sort: {MOTA: ">= 0.69", IDF1: ">= 0.73", HOTA: ">= 0.63", IDSW: "<= 6"}  # measured MOTA 0.798, IDF1 0.833, HOTA 0.733, IDSW 3
   bytetrack: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.62", IDSW: "<= 3"}  # measured MOTA 0.842, IDF1 0.915, HOTA 0.724, IDSW 0
   deepsort: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.62", IDSW: "<= 4"}  # measured MOTA 0.842, IDF1 0.914, HOTA 0.728, IDSW 1
-  ldtrack: {MOTA: ">= 0.78", IDF1: ">= 0.82", HOTA: ">= 0.63", IDSW: "<= 5"}  # measured MOTA 0.890, IDF1 0.920, HOTA 0.738, IDSW 2
+  ldtrack: {MOTA: ">= 0.78", IDF1: ">= 0.81", HOTA: ">= 0.63", IDSW: "<= 5"}  # measured MOTA 0.885, IDF1 0.920, HOTA 0.737, IDSW 2
 tiers:
   short:
     frames: 120
@@ -53,4 +53,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.53", IDF1: ">= 0.67", HOTA: ">= 0.60", IDSW: "<= 5"}  # measured MOTA 0.639, IDF1 0.778, HOTA 0.706, IDSW 2
       bytetrack: {MOTA: ">= 0.57", IDF1: ">= 0.70", HOTA: ">= 0.59", IDSW: "<= 3"}  # measured MOTA 0.677, IDF1 0.808, HOTA 0.694, IDSW 0
-      ldtrack: {MOTA: ">= 0.78", IDF1: ">= 0.83", HOTA: ">= 0.64", IDSW: "<= 3"}  # measured MOTA 0.882, IDF1 0.939, HOTA 0.748, IDSW 0
+      ldtrack: {MOTA: ">= 0.77", IDF1: ">= 0.83", HOTA: ">= 0.64", IDSW: "<= 3"}  # measured MOTA 0.875, IDF1 0.934, HOTA 0.745, IDSW 0

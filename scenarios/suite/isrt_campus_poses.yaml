@@ -54,7 +54,7 @@ expectations:
   sort: {MOTA: ">= 0.66", IDF1: ">= 0.66", HOTA: ">= 0.53", IDSW: "<= 15"}  # measured MOTA 0.764, IDF1 0.760, HOTA 0.637, IDSW 10
   bytetrack: {MOTA: ">= 0.73", IDF1: ">= 0.78", HOTA: ">= 0.60", IDSW: "<= 7"}  # measured MOTA 0.836, IDF1 0.886, HOTA 0.706, IDSW 4
   deepsort: {MOTA: ">= 0.74", IDF1: ">= 0.68", HOTA: ">= 0.53", IDSW: "<= 18"}  # measured MOTA 0.846, IDF1 0.787, HOTA 0.633, IDSW 12
-  ldtrack: {MOTA: ">= 0.57", IDF1: ">= 0.65", HOTA: ">= 0.54", IDSW: "<= 11"}  # measured MOTA 0.679, IDF1 0.759, HOTA 0.645, IDSW 7
+  ldtrack: {MOTA: ">= 0.58", IDF1: ">= 0.66", HOTA: ">= 0.54", IDSW: "<= 7"}  # measured MOTA 0.690, IDF1 0.763, HOTA 0.648, IDSW 4
 tiers:
   short:
     frames: 120
@@ -64,4 +64,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.43", IDF1: ">= 0.59", HOTA: ">= 0.50", IDSW: "<= 4"}  # measured MOTA 0.533, IDF1 0.698, HOTA 0.604, IDSW 1
       bytetrack: {MOTA: ">= 0.53", IDF1: ">= 0.64", HOTA: ">= 0.54", IDSW: "<= 5"}  # measured MOTA 0.634, IDF1 0.741, HOTA 0.649, IDSW 2
-      ldtrack: {MOTA: ">= 0.64", IDF1: ">= 0.73", HOTA: ">= 0.60", IDSW: "<= 4"}  # measured MOTA 0.740, IDF1 0.830, HOTA 0.705, IDSW 1
+      ldtrack: {MOTA: ">= 0.64", IDF1: ">= 0.73", HOTA: ">= 0.60", IDSW: "<= 3"}  # measured MOTA 0.747, IDF1 0.835, HOTA 0.706, IDSW 0

@@ -50,7 +50,7 @@ expectations:
   sort: {MOTA: ">= 0.65", IDF1: ">= 0.52", HOTA: ">= 0.44", IDSW: "<= 20"}  # measured MOTA 0.755, IDF1 0.626, HOTA 0.547, IDSW 13
   bytetrack: {MOTA: ">= 0.72", IDF1: ">= 0.58", HOTA: ">= 0.46", IDSW: "<= 11"}  # measured MOTA 0.823, IDF1 0.687, HOTA 0.570, IDSW 7
   deepsort: {MOTA: ">= 0.74", IDF1: ">= 0.76", HOTA: ">= 0.58", IDSW: "<= 6"}  # measured MOTA 0.849, IDF1 0.867, HOTA 0.686, IDSW 3
-  ldtrack: {MOTA: ">= 0.62", IDF1: ">= 0.59", HOTA: ">= 0.45", IDSW: "<= 11"}  # measured MOTA 0.726, IDF1 0.695, HOTA 0.559, IDSW 7
+  ldtrack: {MOTA: ">= 0.62", IDF1: ">= 0.59", HOTA: ">= 0.45", IDSW: "<= 9"}  # measured MOTA 0.726, IDF1 0.693, HOTA 0.557, IDSW 6
 tiers:
   short:
     frames: 120

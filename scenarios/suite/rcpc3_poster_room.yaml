@@ -56,7 +56,7 @@ expectations:
   deepsort: {MOTA: ">= 0.66", IDF1: ">= 0.68", HOTA: ">= 0.53", IDSW: "<= 30"}  # measured MOTA 0.770, IDF1 0.782, HOTA 0.634, IDSW 20
   # ldtrack's lines, here and in tiers.short, only detect change: at MOTA 0.1-0.2 they say
   # nothing about quality (its detector misses most of the poster room's crowd; MODEL_CARD.md)
-  ldtrack: {MOTA: ">= 0.17", IDF1: ">= 0.27", HOTA: ">= 0.20", IDSW: "<= 48"}  # measured MOTA 0.279, IDF1 0.380, HOTA 0.306, IDSW 32
+  ldtrack: {MOTA: ">= 0.18", IDF1: ">= 0.29", HOTA: ">= 0.21", IDSW: "<= 48"}  # measured MOTA 0.282, IDF1 0.391, HOTA 0.315, IDSW 32
 tiers:
   short:
     frames: 120
@@ -66,4 +66,6 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.20", IDF1: ">= 0.28", HOTA: ">= 0.30", IDSW: "<= 50"}  # measured MOTA 0.308, IDF1 0.382, HOTA 0.403, IDSW 33
       bytetrack: {MOTA: ">= 0.36", IDF1: ">= 0.49", HOTA: ">= 0.39", IDSW: "<= 8"}  # measured MOTA 0.461, IDF1 0.598, HOTA 0.499, IDSW 5
-      ldtrack: {MOTA: ">= 0.03", IDF1: ">= 0.21", HOTA: ">= 0.20", IDSW: "<= 17"}  # measured MOTA 0.139, IDF1 0.313, HOTA 0.300, IDSW 11
+      # ldtrack's line only detects change: at MOTA 0.13 (320 x 240, front camera) a threshold of
+      # 0.02 says that the tracker still runs, not that it tracks (MODEL_CARD.md: resolution)
+      ldtrack: {MOTA: ">= 0.02", IDF1: ">= 0.19", HOTA: ">= 0.19", IDSW: "<= 17"}  # measured MOTA 0.127, IDF1 0.297, HOTA 0.298, IDSW 11

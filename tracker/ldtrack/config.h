@@ -47,6 +47,11 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
     "query, starts a track only when a support box (score > sigma_cls) overlaps it at IoU >= "
     "support_iou in that frame: the plain detection sees a person there too (0: off; with "
     "support_iou 0 there are no support boxes, and birth_ioa stops such boxes)");
+  v("birth_support_frames", &s.birth_support_frames, AtLeast(1),
+    "with birth_support: a track that a support box let through (one birth_ioa stopped, or with "
+    "birth_ioa 0 any) stays tentative, unreported, until a support box has overlapped it in this "
+    "many frames, its birth frame included; it is dropped if it turns inactive before (1: "
+    "reported from its birth frame)");
   v("birth_frames", &s.birth_frames, AtLeast(1),
     "a new track is reported once active in this many consecutive frames; a tentative track that "
     "turns inactive before that is dropped (1: reported from its first frame)");
@@ -126,6 +131,7 @@ struct TrackManagementConfig {
   int birth_frames = 1;
   double birth_ioa = 0.0;
   int birth_support = 0;
+  int birth_support_frames = 1;
   double adopt_iou = 0.0;
   double reid_iou = 0.0;
   int active_first = 0;
@@ -150,7 +156,7 @@ struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
       reid_iou, zoom_crop, zoom_sigma, support_iou, support_score, birth_ioa, nms_min_px;
   std::optional<int> n_reid, birth_frames, active_first, continuity_first, zoom_every,
-      support_frames, support_hold, support_every, birth_support;
+      support_frames, support_hold, support_every, birth_support, birth_support_frames;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);

@@ -206,7 +206,8 @@ bool Supported(const Box& box, const std::vector<Box>& support,
 
 // 4. new tracks from the box queries marked in `candidate`, suppressed by active tracks and by
 // each other (and, with birth_ioa, by lying inside an active track's box; with birth_support, such
-// a box, or every box when birth_ioa is 0, needs one of `support`, the SupportBoxes, over it);
+// a box, or every box when birth_ioa is 0, needs one of `support`, the SupportBoxes, over it, and
+// with birth_support_frames N > 1 such a track is tentative until supported in N frames);
 // appended to *next (after the continuing tracks) with their scores
 void BirthTracks(const std::vector<QueryOutput>& boxes, const std::vector<Box>& support,
                  const std::vector<bool>& candidate, const TrackManagementConfig& config,
@@ -227,7 +228,8 @@ void BirthTracks(const std::vector<QueryOutput>& boxes, const std::vector<Box>& 
     t.box = out.box;
     t.embedding = out.embedding;
     t.active_frames = 1;
-    t.confirmed = config.birth_frames <= 1;
+    t.support_needed = gated ? config.birth_support_frames - 1 : 0;  // its birth frame counts
+    t.confirmed = config.birth_frames <= 1 && t.support_needed == 0;
     next->push_back(std::move(t));
     next_scores->push_back(out.score);
   }
@@ -241,7 +243,9 @@ void BirthTracks(const std::vector<QueryOutput>& boxes, const std::vector<Box>& 
 // query misses, and is reported again once supported). With support_score, a track whose own
 // score this frame is above it counts as supported too. `found` are the frame's SupportBoxes. In a
 // frame whose support pass was `skipped` (support_every > 1) no track is checked: each keeps its
-// count, and one at the limit stays inactive; a failed check counts support_every frames.
+// count, and one at the limit stays inactive; a failed check counts support_every frames. A
+// tentative track waiting for support (birth_support_frames) counts its supported frames down and
+// is confirmed at 0.
 void ApplyDetectionSupport(const std::vector<Box>& found, bool skipped,
                            const TrackManagementConfig& config, std::vector<TrackQuery>* next,
                            std::vector<double>* next_scores) {
@@ -255,6 +259,9 @@ void ApplyDetectionSupport(const std::vector<Box>& found, bool skipped,
             (config.support_score > 0.0 && (*next_scores)[i] > config.support_score) ||
             Supported(t.box, found, config);
         t.unsupported_frames = supported ? 0 : t.unsupported_frames + config.support_every;
+        if (supported && t.support_needed > 0) --t.support_needed;
+        if (!t.confirmed && t.support_needed == 0 && t.active_frames >= config.birth_frames)
+          t.confirmed = true;
       }
       if (t.unsupported_frames >= config.support_frames) {
         t.active = false;
@@ -292,7 +299,8 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
       t.inactive_frames = 0;
       t.box = now;
       t.embedding = outputs.tracks[i].embedding;
-      if (!t.confirmed && ++t.active_frames >= config_.birth_frames) t.confirmed = true;
+      if (!t.confirmed && ++t.active_frames >= config_.birth_frames && t.support_needed == 0)
+        t.confirmed = true;
     } else {
       if (!t.confirmed) continue;  // 5. a tentative track lost before confirmation
       t.active = false;

@@ -26,7 +26,8 @@
 //     unless their box has IoU >= sigma_iou with an active track or an already accepted new box,
 //     or (birth_ioa > 0) has at least that share of its area inside an active track's box; with
 //     birth_support such a box (every box, when birth_ioa is 0) starts a track after all when a
-//     support box overlaps it at IoU >= support_iou.
+//     support box overlaps it at IoU >= support_iou (and, with birth_support_frames N > 1, stays
+//     tentative until supported in N frames).
 //  5. a new track is tentative until it has been active in birth_frames consecutive frames; a
 //     tentative track that turns inactive is removed at once; only confirmed tracks are reported.
 //     (sigma_birth 0 and birth_frames 1, the defaults, are the paper's rule.)
@@ -83,6 +84,7 @@ struct TrackQuery {
   bool confirmed = true;       // reported (active for birth_frames frames)
   double vx = 0.0, vy = 0.0;   // box centre velocity, px/frame (EMA over its active frames)
   int unsupported_frames = 0;  // consecutive active frames no support box overlapped it
+  int support_needed = 0;      // supported frames still needed to be confirmed (birth_support)
 };
 
 /// The reference box of a track query for the next frame: its last box moved by motion_prior times

@@ -600,6 +600,25 @@ TEST(TrackManager, NmsMinPxSuppressesDuplicatesOnASmallPerson) {
   }
 }
 
+// A manager with birth_support on (Config() with support boxes at IoU >= 0.5 and the given
+// birth_ioa, support_frames and birth_support_frames) after one frame that started a track on
+// `near`, supported
+TrackManager TrackingNear(const QueryOutput& near, double birth_ioa, int support_frames,
+                          int birth_support_frames = 1) {
+  TrackManagementConfig c = Config();
+  c.birth_ioa = birth_ioa;
+  c.birth_support = 1;
+  c.birth_support_frames = birth_support_frames;
+  c.support_iou = 0.5;
+  c.support_frames = support_frames;
+  TrackManager m(c);
+  FrameOutputs f;
+  f.boxes = {near};
+  f.support = {near};
+  EXPECT_EQ(m.Step(f).size(), 1u);
+  return m;
+}
+
 // birth_support: a box inside an active track's box starts a track after all when a support box
 // (score > sigma_cls, IoU >= support_iou) is over it; with birth_ioa 0 every birth needs one
 TEST(TrackManager, BirthSupportLetsOnlySupportedBoxesStartTracks) {
@@ -615,16 +634,8 @@ TEST(TrackManager, BirthSupportLetsOnlySupportedBoxesStartTracks) {
   };
   for (const Case& k : {Case{0.8, {}, 2u}, Case{0.8, {weak}, 2u}, Case{0.8, {strong}, 3u},
                         Case{0.0, {strong}, 2u}, Case{0.0, {}, 1u}}) {
-    TrackManagementConfig c = Config();
-    c.birth_ioa = k.birth_ioa;
-    c.birth_support = 1;
-    c.support_iou = 0.5;
-    c.support_frames = 5;
-    TrackManager m(c);
-    FrameOutputs f;
-    f.boxes = {near};
-    f.support = {near};
-    ASSERT_EQ(m.Step(f).size(), 1u);
+    TrackManager m = TrackingNear(near, k.birth_ioa, /*support_frames=*/5);
+    ASSERT_EQ(m.Queries().size(), 1u);
     FrameOutputs g = TracksAt(m, 0.9);
     g.boxes = {part, apart};
     g.support = k.support;
@@ -731,6 +742,39 @@ TEST(TrackManagementOverrides, MergeLetsTheLaterWinAndKeepsTheRest) {
   EXPECT_EQ(first.n_reid, std::optional<int>(9));
   EXPECT_FALSE(first.birth_frames.has_value());
   EXPECT_FALSE(first.sigma_birth.has_value());
+}
+
+// birth_support_frames 3: a part box that support lets through is tentative (unreported) until a
+// support box has overlapped it in 3 frames, its birth frame included, then reported with its id;
+// one supported only at birth is dropped when support ends it (support_frames 2); a box outside
+// every track is reported at once
+TEST(TrackManager, BirthSupportFramesKeepsASupportedPartTentativeUntilSupportedAgain) {
+  const QueryOutput near{Box{0.0, 0.0, 100.0, 200.0}, 0.9, {0.0f}};
+  const QueryOutput part{Box{60.0, 100.0, 20.0, 50.0}, 0.9, {1.0f}};    // inside near: IoU 0.05
+  const QueryOutput apart{Box{300.0, 100.0, 20.0, 50.0}, 0.9, {2.0f}};  // outside every track
+  for (const bool supported_later : {true, false}) {
+    TrackManager m = TrackingNear(near, /*birth_ioa=*/0.8, /*support_frames=*/2,
+                                  /*birth_support_frames=*/3);
+    ASSERT_EQ(m.Queries().size(), 1u);
+    FrameOutputs g = TracksAt(m, 0.9);
+    g.boxes = {part, apart};
+    g.support = {near, part, apart};
+    ASSERT_EQ(m.Step(g).size(), 2u) << "the part is tentative, the apart box is reported";
+    ASSERT_EQ(m.Queries().size(), 3u);
+    std::vector<size_t> reported;
+    for (int frame = 0; frame < 3; ++frame) {
+      FrameOutputs h = TracksAt(m, 0.9);
+      h.support = {near, apart};
+      if (supported_later) h.support.push_back(part);
+      reported.push_back(m.Step(h).size());
+    }
+    if (supported_later) {
+      EXPECT_EQ(reported, (std::vector<size_t>{2u, 3u, 3u})) << "confirmed at its third support";
+    } else {
+      EXPECT_EQ(reported, (std::vector<size_t>{2u, 2u, 2u}));
+      EXPECT_EQ(m.Queries().size(), 2u) << "dropped once support ended it";
+    }
+  }
 }
 
 }  // namespace
