@@ -50,8 +50,8 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
   v("birth_support_frames", &s.birth_support_frames, AtLeast(1),
     "with birth_support: a track that a support box let through (one birth_ioa stopped, or with "
     "birth_ioa 0 any) stays tentative, unreported, until a support box has overlapped it in this "
-    "many frames, its birth frame included; it is dropped if it turns inactive before (1: "
-    "reported from its birth frame)");
+    "many frames, its birth frame included (with support_score, a frame its own score supports "
+    "counts too); it is dropped if it turns inactive before (1: reported from its birth frame)");
   v("birth_frames", &s.birth_frames, AtLeast(1),
     "a new track is reported once active in this many consecutive frames; a tentative track that "
     "turns inactive before that is dropped (1: reported from its first frame)");

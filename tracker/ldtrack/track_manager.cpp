@@ -176,6 +176,12 @@ void AssociateBoxQueries(const std::vector<QueryOutput>& boxes, const TrackManag
   match(false, config.reid_iou);
 }
 
+// Whether a tentative track may be reported: active in birth_frames consecutive frames and, when
+// born under birth_support_frames, supported in that many.
+bool ReadyToConfirm(const TrackQuery& t, const TrackManagementConfig& config) {
+  return t.active_frames >= config.birth_frames && t.support_needed == 0;
+}
+
 // Whether at least `share` of `box`'s area lies inside one of `others` (a box of no area: false).
 bool InsideAny(const Box& box, const std::vector<Box>& others, double share) {
   const double area = box.Area();
@@ -260,8 +266,7 @@ void ApplyDetectionSupport(const std::vector<Box>& found, bool skipped,
             Supported(t.box, found, config);
         t.unsupported_frames = supported ? 0 : t.unsupported_frames + config.support_every;
         if (supported && t.support_needed > 0) --t.support_needed;
-        if (!t.confirmed && t.support_needed == 0 && t.active_frames >= config.birth_frames)
-          t.confirmed = true;
+        if (!t.confirmed) t.confirmed = ReadyToConfirm(t, config);
       }
       if (t.unsupported_frames >= config.support_frames) {
         t.active = false;
@@ -299,8 +304,10 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
       t.inactive_frames = 0;
       t.box = now;
       t.embedding = outputs.tracks[i].embedding;
-      if (!t.confirmed && ++t.active_frames >= config_.birth_frames && t.support_needed == 0)
-        t.confirmed = true;
+      if (!t.confirmed) {
+        ++t.active_frames;
+        t.confirmed = ReadyToConfirm(t, config_);
+      }
     } else {
       if (!t.confirmed) continue;  // 5. a tentative track lost before confirmation
       t.active = false;
