@@ -44,7 +44,7 @@ expectations:
   sort: {MOTA: ">= 0.76", IDF1: ">= 0.68", HOTA: ">= 0.59", IDSW: "<= 8"}  # measured MOTA 0.867, IDF1 0.784, HOTA 0.693, IDSW 5
   bytetrack: {MOTA: ">= 0.82", IDF1: ">= 0.86", HOTA: ">= 0.65", IDSW: "<= 3"}  # measured MOTA 0.926, IDF1 0.962, HOTA 0.754, IDSW 0
   deepsort: {MOTA: ">= 0.83", IDF1: ">= 0.72", HOTA: ">= 0.55", IDSW: "<= 6"}  # measured MOTA 0.930, IDF1 0.821, HOTA 0.657, IDSW 3
-  ldtrack: {MOTA: ">= 0.64", IDF1: ">= 0.69", HOTA: ">= 0.53", IDSW: "<= 6"}  # measured MOTA 0.744, IDF1 0.792, HOTA 0.634, IDSW 3
+  ldtrack: {MOTA: ">= 0.64", IDF1: ">= 0.68", HOTA: ">= 0.53", IDSW: "<= 6"}  # measured MOTA 0.741, IDF1 0.789, HOTA 0.632, IDSW 3
 tiers:
   short:
     frames: 120

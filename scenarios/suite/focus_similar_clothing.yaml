@@ -41,7 +41,7 @@ expectations:
   sort: {MOTA: ">= 0.79", IDF1: ">= 0.84", HOTA: ">= 0.70", IDSW: "<= 3"}  # measured MOTA 0.894, IDF1 0.944, HOTA 0.809, IDSW 0
   bytetrack: {MOTA: ">= 0.84", IDF1: ">= 0.87", HOTA: ">= 0.74", IDSW: "<= 3"}  # measured MOTA 0.946, IDF1 0.973, HOTA 0.846, IDSW 0
   deepsort: {MOTA: ">= 0.86", IDF1: ">= 0.88", HOTA: ">= 0.75", IDSW: "<= 3"}  # measured MOTA 0.963, IDF1 0.981, HOTA 0.855, IDSW 0
-  ldtrack: {MOTA: ">= 0.75", IDF1: ">= 0.67", HOTA: ">= 0.59", IDSW: "<= 20"}  # measured MOTA 0.854, IDF1 0.772, HOTA 0.694, IDSW 13
+  ldtrack: {MOTA: ">= 0.75", IDF1: ">= 0.80", HOTA: ">= 0.65", IDSW: "<= 11"}  # measured MOTA 0.858, IDF1 0.907, HOTA 0.759, IDSW 7
 tiers:
   short:
     frames: 120

@@ -50,7 +50,7 @@ expectations:
   sort: {MOTA: ">= 0.70", IDF1: ">= 0.45", HOTA: ">= 0.50", IDSW: "<= 9"}  # measured MOTA 0.805, IDF1 0.560, HOTA 0.600, IDSW 6
   bytetrack: {MOTA: ">= 0.76", IDF1: ">= 0.82", HOTA: ">= 0.68", IDSW: "<= 3"}  # measured MOTA 0.868, IDF1 0.930, HOTA 0.780, IDSW 0
   deepsort: {MOTA: ">= 0.79", IDF1: ">= 0.72", HOTA: ">= 0.63", IDSW: "<= 5"}  # measured MOTA 0.892, IDF1 0.820, HOTA 0.739, IDSW 2
-  ldtrack: {MOTA: ">= 0.41", IDF1: ">= 0.36", HOTA: ">= 0.34", IDSW: "<= 14"}  # measured MOTA 0.512, IDF1 0.469, HOTA 0.448, IDSW 9
+  ldtrack: {MOTA: ">= 0.40", IDF1: ">= 0.36", HOTA: ">= 0.34", IDSW: "<= 14"}  # measured MOTA 0.503, IDF1 0.467, HOTA 0.446, IDSW 9
 tiers:
   short:
     frames: 120

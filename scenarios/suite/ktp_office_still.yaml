@@ -47,7 +47,7 @@ expectations:
   sort: {MOTA: ">= 0.74", IDF1: ">= 0.57", HOTA: ">= 0.52", IDSW: "<= 7"}  # measured MOTA 0.843, IDF1 0.672, HOTA 0.621, IDSW 4
   bytetrack: {MOTA: ">= 0.79", IDF1: ">= 0.84", HOTA: ">= 0.66", IDSW: "<= 3"}  # measured MOTA 0.892, IDF1 0.944, HOTA 0.768, IDSW 0
   deepsort: {MOTA: ">= 0.81", IDF1: ">= 0.85", HOTA: ">= 0.68", IDSW: "<= 3"}  # measured MOTA 0.914, IDF1 0.956, HOTA 0.789, IDSW 0
-  ldtrack: {MOTA: ">= 0.72", IDF1: ">= 0.59", HOTA: ">= 0.52", IDSW: "<= 12"}  # measured MOTA 0.826, IDF1 0.692, HOTA 0.624, IDSW 8
+  ldtrack: {MOTA: ">= 0.72", IDF1: ">= 0.59", HOTA: ">= 0.52", IDSW: "<= 12"}  # measured MOTA 0.826, IDF1 0.692, HOTA 0.623, IDSW 8
 tiers:
   short:
     frames: 120

@@ -58,7 +58,7 @@ expectations:
   sort: {MOTA: ">= 0.71", IDF1: ">= 0.70", HOTA: ">= 0.60", IDSW: "<= 41"}  # measured MOTA 0.814, IDF1 0.805, HOTA 0.705, IDSW 27
   bytetrack: {MOTA: ">= 0.78", IDF1: ">= 0.80", HOTA: ">= 0.67", IDSW: "<= 12"}  # measured MOTA 0.881, IDF1 0.905, HOTA 0.770, IDSW 8
   deepsort: {MOTA: ">= 0.81", IDF1: ">= 0.75", HOTA: ">= 0.64", IDSW: "<= 27"}  # measured MOTA 0.910, IDF1 0.858, HOTA 0.748, IDSW 18
-  ldtrack: {MOTA: ">= 0.44", IDF1: ">= 0.51", HOTA: ">= 0.39", IDSW: "<= 44"}  # measured MOTA 0.543, IDF1 0.617, HOTA 0.491, IDSW 29
+  ldtrack: {MOTA: ">= 0.44", IDF1: ">= 0.51", HOTA: ">= 0.39", IDSW: "<= 38"}  # measured MOTA 0.542, IDF1 0.612, HOTA 0.490, IDSW 25
 tiers:
   short:
     frames: 120
@@ -68,4 +68,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.21", IDF1: ">= 0.27", HOTA: ">= 0.28", IDSW: "<= 20"}  # measured MOTA 0.315, IDF1 0.377, HOTA 0.386, IDSW 13
       bytetrack: {MOTA: ">= 0.51", IDF1: ">= 0.66", HOTA: ">= 0.48", IDSW: "<= 3"}  # measured MOTA 0.619, IDF1 0.763, HOTA 0.588, IDSW 0
-      ldtrack: {MOTA: ">= 0.57", IDF1: ">= 0.63", HOTA: ">= 0.42", IDSW: "<= 14"}  # measured MOTA 0.672, IDF1 0.734, HOTA 0.530, IDSW 9
+      ldtrack: {MOTA: ">= 0.56", IDF1: ">= 0.59", HOTA: ">= 0.41", IDSW: "<= 15"}  # measured MOTA 0.665, IDF1 0.692, HOTA 0.517, IDSW 10

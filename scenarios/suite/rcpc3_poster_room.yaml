@@ -54,9 +54,9 @@ expectations:
   sort: {MOTA: ">= 0.56", IDF1: ">= 0.58", HOTA: ">= 0.47", IDSW: "<= 51"}  # measured MOTA 0.663, IDF1 0.680, HOTA 0.572, IDSW 34
   bytetrack: {MOTA: ">= 0.63", IDF1: ">= 0.70", HOTA: ">= 0.52", IDSW: "<= 24"}  # measured MOTA 0.731, IDF1 0.806, HOTA 0.628, IDSW 16
   deepsort: {MOTA: ">= 0.66", IDF1: ">= 0.68", HOTA: ">= 0.53", IDSW: "<= 30"}  # measured MOTA 0.770, IDF1 0.782, HOTA 0.634, IDSW 20
-  # ldtrack's lines, here and in tiers.short, only detect change: at MOTA 0.1-0.2 they say
+  # ldtrack's lines, here and in tiers.short, only detect change: at MOTA 0.17-0.30 they say
   # nothing about quality (its detector misses most of the poster room's crowd; MODEL_CARD.md)
-  ldtrack: {MOTA: ">= 0.18", IDF1: ">= 0.29", HOTA: ">= 0.21", IDSW: "<= 48"}  # measured MOTA 0.282, IDF1 0.391, HOTA 0.315, IDSW 32
+  ldtrack: {MOTA: ">= 0.19", IDF1: ">= 0.31", HOTA: ">= 0.21", IDSW: "<= 35"}  # measured MOTA 0.297, IDF1 0.413, HOTA 0.316, IDSW 23
 tiers:
   short:
     frames: 120
@@ -66,6 +66,6 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.20", IDF1: ">= 0.28", HOTA: ">= 0.30", IDSW: "<= 50"}  # measured MOTA 0.308, IDF1 0.382, HOTA 0.403, IDSW 33
       bytetrack: {MOTA: ">= 0.36", IDF1: ">= 0.49", HOTA: ">= 0.39", IDSW: "<= 8"}  # measured MOTA 0.461, IDF1 0.598, HOTA 0.499, IDSW 5
-      # ldtrack's line only detects change: at MOTA 0.13 (320 x 240, front camera) a threshold of
-      # 0.02 says that the tracker still runs, not that it tracks (MODEL_CARD.md: resolution)
-      ldtrack: {MOTA: ">= 0.02", IDF1: ">= 0.19", HOTA: ">= 0.19", IDSW: "<= 17"}  # measured MOTA 0.127, IDF1 0.297, HOTA 0.298, IDSW 11
+      # ldtrack's line only detects change: at MOTA 0.17 (320 x 240, front camera) a threshold of
+      # 0.07 says that the tracker still runs, not that it tracks (MODEL_CARD.md: resolution)
+      ldtrack: {MOTA: ">= 0.07", IDF1: ">= 0.24", HOTA: ">= 0.23", IDSW: "<= 5"}  # measured MOTA 0.172, IDF1 0.349, HOTA 0.336, IDSW 2

@@ -64,6 +64,15 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
   v("reid_iou", &s.reid_iou, ClosedOpen(0, 1),
     "an inactive track whose last box overlaps an unclaimed box query (one that could start a "
     "track) at IoU >= this is reactivated on it, keeping its id (0: off)");
+  // Small boxes in the association (not in TransTrack): a track query on a far person 12 px wide
+  // that drifts 7 px toward a neighbour overlaps the box query that found the person again at IoU
+  // 0.2, so that box query starts a new track while the drifted one stays between the two people.
+  // The size is in px of the network's input, where the drift happens.
+  v("match_min_px", &s.match_min_px, AtLeast(0),
+    "for the adopt_iou and reid_iou matches, the track's box and the box query's are grown about "
+    "their centres to at least this many px of the network's input (model.input_width wide; in a "
+    "frame twice that wide, twice as many frame px) before their IoU is taken (0: the boxes as "
+    "they are)");
   // Reactivation after the active tracks (not in the paper, whose NMS ranks all tracks by score):
   // an inactive track whose own query finds a person again cannot take that person from the
   // active track that holds it.
@@ -134,6 +143,7 @@ struct TrackManagementConfig {
   int birth_support_frames = 1;
   double adopt_iou = 0.0;
   double reid_iou = 0.0;
+  double match_min_px = 0.0;
   int active_first = 0;
   int continuity_first = 0;
   double zoom_crop = 0.0;
@@ -154,7 +164,8 @@ struct TrackManagementConfig {
 /// each set field replaces the weights' value, the unset ones keep it.
 struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
-      reid_iou, zoom_crop, zoom_sigma, support_iou, support_score, birth_ioa, nms_min_px;
+      reid_iou, zoom_crop, zoom_sigma, support_iou, support_score, birth_ioa, nms_min_px,
+      match_min_px;
   std::optional<int> n_reid, birth_frames, active_first, continuity_first, zoom_every,
       support_frames, support_hold, support_every, birth_support, birth_support_frames;
   template <class Visitor>

@@ -110,6 +110,7 @@ std::vector<Track> LdTracker::UpdateFromMemory(const Memory& memory, int width, 
 FrameOutputs LdTracker::TrackingOutputs(const Memory& memory, int width, int height,
                                         int frame_index) {
   FrameOutputs outputs = InferFromMemory(memory, width, height, manager_.Queries());
+  outputs.input_px = static_cast<double>(width) / config_.model.input_width;
   outputs.support_skipped = !SupportsFrame(frame_index);
   if (!outputs.support_skipped) outputs.support = InferFromMemory(memory, width, height, {}).boxes;
   return outputs;

@@ -135,9 +135,11 @@ Assignment MatchByIou(const std::vector<Box>& tracks, const std::vector<Box>& qu
 // Track-box association (adopt_iou, reid_iou): the birth candidates are reduced by NMS among
 // themselves; active tracks in *next take the box of their best match (keeping their embedding and
 // score), then inactive ones are reactivated on a remaining match (taking its box, embedding and
-// score). Matched box queries are cleared in *candidate, so they start no track.
+// score); both matches take the IoU of boxes grown to at least `min_px` (match_min_px in frame px).
+// Matched box queries
+// are cleared in *candidate, so they start no track.
 void AssociateBoxQueries(const std::vector<QueryOutput>& boxes, const TrackManagementConfig& config,
-                         std::vector<bool>* candidate, std::vector<TrackQuery>* next,
+                         double min_px, std::vector<bool>* candidate, std::vector<TrackQuery>* next,
                          std::vector<double>* next_scores) {
   // indices into boxes, after NMS among the candidates
   std::vector<size_t> free = MarkedSurvivors(boxes, *candidate, config);
@@ -149,9 +151,9 @@ void AssociateBoxQueries(const std::vector<QueryOutput>& boxes, const TrackManag
       const TrackQuery& t = (*next)[i];
       if (t.active != active) continue;
       tracks.push_back(i);
-      track_boxes.push_back(t.box);
+      track_boxes.push_back(GrownTo(t.box, min_px));
     }
-    for (size_t j : free) query_boxes.push_back(boxes[j].box);
+    for (size_t j : free) query_boxes.push_back(GrownTo(boxes[j].box, min_px));
     std::vector<bool> used(free.size(), false);
     for (const auto& [r, c] : MatchByIou(track_boxes, query_boxes, min_iou)) {
       TrackQuery& t = (*next)[tracks[r]];
@@ -319,7 +321,8 @@ std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
   }
   std::vector<bool> birth = BirthCandidates(outputs.boxes, config_);
   if (config_.adopt_iou > 0.0 || config_.reid_iou > 0.0)
-    AssociateBoxQueries(outputs.boxes, config_, &birth, &next, &next_scores);
+    AssociateBoxQueries(outputs.boxes, config_, config_.match_min_px * outputs.input_px, &birth,
+                        &next, &next_scores);
   const std::vector<Box> support =
       config_.support_iou > 0.0 ? SupportBoxes(outputs, config_) : std::vector<Box>{};
   if (config_.support_iou > 0.0)

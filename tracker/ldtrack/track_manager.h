@@ -71,6 +71,9 @@ struct FrameOutputs {
   /// With support_iou > 0: true in a frame the support pass did not run (support_every > 1), so
   /// support is not checked and every track keeps its unsupported count.
   bool support_skipped = false;
+  /// Frame px per px of the network's input (frame width / model.input_width); sizes given in
+  /// px of the input (match_min_px) are multiplied by it.
+  double input_px = 1.0;
 };
 
 /// A live track (active or inactive) as fed to the next frame's decoder.

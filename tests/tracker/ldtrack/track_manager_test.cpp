@@ -11,6 +11,11 @@ QueryOutput Out(double left, double score, float tag = 0.0f) {
   return QueryOutput{Box{left, 10.0, 20.0, 50.0}, score, {tag}};
 }
 
+// a query output on a far person, 12 x 34 px, at `left`
+QueryOutput Far(double left, double score, float tag = 0.0f) {
+  return QueryOutput{Box{left, 50.0, 12.0, 34.0}, score, {tag}};
+}
+
 // track outputs for every live query, all with the given score at their current box
 FrameOutputs TracksAt(const TrackManager& m, double score) {
   FrameOutputs f;
@@ -343,6 +348,45 @@ TEST(TrackManager, BoxQueriesBelowAdoptIouOrBelowTheBirthThresholdAreNotAdopted)
   EXPECT_DOUBLE_EQ(tracks[1].box.left, 12.0);
 }
 
+// match_min_px: two far people 12 x 34 px, 24 px apart; the left one's track drifts 7 px toward
+// the right one (IoU 5 / 19 = 0.26 with the box query that finds the left person again), so at
+// adopt_iou 0.5 that box query starts a third track. match_min_px is in px of the network's input:
+// 15 of them in a frame twice the input's width grow both boxes to 30 px (IoU 23 / 37 = 0.62),
+// and the drifted track adopts the box query and keeps its id on the left person; in a frame of
+// the input's width they grow to 15 px only (IoU 8 / 22 = 0.36)
+TEST(TrackManager, MatchMinPxLetsADriftedTrackOnASmallPersonAdoptItsBoxQuery) {
+  struct Case {
+    double min_px, input_px;
+    bool adopts;
+  };
+  for (const Case& k : {Case{0.0, 2.0, false}, Case{15.0, 2.0, true}, Case{15.0, 1.0, false}}) {
+    TrackManagementConfig c = Associating(0.5, 0.0);
+    c.match_min_px = k.min_px;
+    TrackManager m(c);
+    FrameOutputs f;
+    f.boxes = {Far(284.0, 0.9, 1.0f), Far(308.0, 0.8, 2.0f)};
+    ASSERT_EQ(m.Step(f).size(), 2u);
+    FrameOutputs g;
+    g.input_px = k.input_px;
+    g.tracks = {Far(291.0, 0.7, 1.0f), Far(308.0, 0.7, 2.0f)};
+    g.boxes = {Far(284.0, 0.9, 3.0f)};
+    const auto tracks = m.Step(g);
+    SCOPED_TRACE(testing::Message() << "match_min_px " << k.min_px << ", input_px " << k.input_px);
+    if (k.adopts) {
+      ASSERT_EQ(tracks.size(), 2u);
+      EXPECT_EQ(tracks[0].id, 1);
+      EXPECT_DOUBLE_EQ(tracks[0].box.left, 284.0);  // reported, and the next reference, there
+      EXPECT_DOUBLE_EQ(m.Queries()[0].box.left, 284.0);
+      EXPECT_EQ(tracks[1].id, 2);
+      EXPECT_DOUBLE_EQ(tracks[1].box.left, 308.0);  // its neighbour's box query is not taken
+    } else {
+      ASSERT_EQ(tracks.size(), 3u);
+      EXPECT_DOUBLE_EQ(tracks[0].box.left, 291.0);
+      EXPECT_EQ(tracks[2].id, 3);
+    }
+  }
+}
+
 TEST(TrackManager, InactiveTrackIsReactivatedOnABoxQueryOverItsLastBox) {
   for (double reid_iou : {0.0, 0.5}) {
     TrackManager m = WithOneTrackAt(0, Associating(0.0, reid_iou));
@@ -588,13 +632,11 @@ TEST(TrackManager, NmsMinPxSuppressesDuplicatesOnASmallPerson) {
     c.nms_min_px = min_px;
     TrackManager m(c);
     FrameOutputs f;
-    f.boxes = {QueryOutput{Box{100.0, 50.0, 12.0, 34.0}, 0.9, {0.0f}},
-               QueryOutput{Box{200.0, 50.0, 12.0, 34.0}, 0.8, {1.0f}}};
+    f.boxes = {Far(100.0, 0.9, 0.0f), Far(200.0, 0.8, 1.0f)};
     ASSERT_EQ(m.Step(f).size(), 2u);
     FrameOutputs g;  // both tracks move onto one person, 6 px apart
-    g.tracks = {QueryOutput{Box{100.0, 50.0, 12.0, 34.0}, 0.9, {0.0f}},
-                QueryOutput{Box{106.0, 50.0, 12.0, 34.0}, 0.8, {1.0f}}};
-    g.boxes = {QueryOutput{Box{94.0, 50.0, 12.0, 34.0}, 0.9, {2.0f}}};
+    g.tracks = {Far(100.0, 0.9, 0.0f), Far(106.0, 0.8, 1.0f)};
+    g.boxes = {Far(94.0, 0.9, 2.0f)};
     const auto tracks = m.Step(g);
     EXPECT_EQ(tracks.size(), min_px > 0.0 ? 1u : 3u) << "nms_min_px " << min_px;
   }
