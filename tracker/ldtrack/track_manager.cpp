@@ -135,9 +135,8 @@ Assignment MatchByIou(const std::vector<Box>& tracks, const std::vector<Box>& qu
 // Track-box association (adopt_iou, reid_iou): the birth candidates are reduced by NMS among
 // themselves; active tracks in *next take the box of their best match (keeping their embedding and
 // score), then inactive ones are reactivated on a remaining match (taking its box, embedding and
-// score); both matches take the IoU of boxes grown to at least `min_px` (match_min_px in frame px).
-// Matched box queries
-// are cleared in *candidate, so they start no track.
+// score); both matches take the IoU of boxes grown to at least `min_px` (match_min_px in frame
+// px). Matched box queries are cleared in *candidate, so they start no track.
 void AssociateBoxQueries(const std::vector<QueryOutput>& boxes, const TrackManagementConfig& config,
                          double min_px, std::vector<bool>* candidate, std::vector<TrackQuery>* next,
                          std::vector<double>* next_scores) {
