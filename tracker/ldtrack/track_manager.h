@@ -22,6 +22,8 @@
 //     last boxes are then matched to the remaining ones (>= reid_iou): a matched track is
 //     reactivated with the box query's box, embedding and score. A matched box query starts no
 //     track. This keeps the id of a person whose track query lags behind a fast image motion.
+//     With match_min_px > 0 both matches take the IoU of boxes grown to at least that many px of
+//     the network's input (FrameOutputs::input_px), so a far person's drifted track still matches.
 //  4. box queries with score > max(sigma_cls, sigma_birth), by descending score, start new tracks
 //     unless their box has IoU >= sigma_iou with an active track or an already accepted new box,
 //     or (birth_ioa > 0) has at least that share of its area inside an active track's box; with
