@@ -46,6 +46,7 @@ struct TrainArgs {
   double crop_min_scale = -1.0;
   double overlap_weight = -1.0;
   double overlap_iou = -1.0;
+  double track_jitter = -1.0;
   bool reset_inference = false;
   std::optional<int> inference_boxes;
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, adopt_iou, reid_iou;
@@ -80,6 +81,7 @@ void RunTrain(const TrainArgs& a) {
   if (a.crop_prob >= 0.0) o.config.train.crop_prob = a.crop_prob;
   if (a.crop_min_scale >= 0.0) o.config.train.crop_min_scale = a.crop_min_scale;
   if (a.overlap_weight >= 0.0) o.config.train.overlap_weight = a.overlap_weight;
+  if (a.track_jitter >= 0.0) o.config.train.track_box_jitter = a.track_jitter;
   if (a.overlap_iou >= 0.0) o.config.train.overlap_iou = a.overlap_iou;
   o.config.Validate();
   for (const std::string& d : a.data) o.data.emplace_back(d);
@@ -133,6 +135,11 @@ void AddRecipeOptions(CLI::App* cmd, TrainArgs* args) {
                   "each added layer starts as a copy of its last one")
       ->check(CLI::Range(1, 24));
   cmd->add_option("--max-gap", args->max_gap, "largest frame gap between T-1 and T (default 3)");
+  cmd->add_option("--track-jitter", args->track_jitter,
+                  "track reference jitter: each track query's box at T moved by N(0, J) of its "
+                  "sides and its sides scaled by exp(N(0, J)), as a lagging or drifted track's "
+                  "(default 0: off)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--high-noise", args->high_noise,
                   "share of pairs with diffusion step from the noisiest 20% (default 0: uniform)")
       ->check(CLI::Range(0.0, 1.0));

@@ -263,7 +263,11 @@ struct TrainConfig {
   int max_frame_gap = 3;
   double track_drop_prob = 0.4;   // drop a true track query
   double track_false_prob = 0.1;  // add a false track query (per true one)
-  double track_min_iou = 0.2;   // matched T-1 output kept as track query if IoU with its GT >= this
+  double track_min_iou = 0.2;  // matched T-1 output kept as track query if IoU with its GT >= this
+  // track reference jitter (not in the paper): each track query's reference box at T is moved
+  // by N(0, j) of its width and height and its sides scaled by exp(N(0, j)), so the decoder learns
+  // to pull a lagging, drifted or ill-shaped track box back onto its person. 0: off
+  double track_box_jitter = 0.0;
   double min_visibility = 0.1;  // ground-truth rows below this visibility are ignored
   // share of pairs whose diffusion step s is drawn from the noisiest 20% of the schedule instead
   // of uniformly (DiffusionDet: 0, uniform). One-step inference starts from pure noise, so a short
@@ -334,6 +338,8 @@ struct TrainConfig {
       "add a false track query (per true one)");
     v("track_min_iou", &track_min_iou, Closed(0, 1),
       "IoU a T-1 output needs with its GT to be a track query");
+    v("track_box_jitter", &track_box_jitter, Closed(0, 1),
+      "track reference boxes moved by N(0, j) of their sides, sides scaled by exp(N(0, j))");
     v("min_visibility", &min_visibility, Closed(0, 1),
       "ground-truth rows below this visibility are ignored");
     v("high_noise_fraction", &high_noise_fraction, Closed(0, 1),

@@ -62,6 +62,22 @@ std::vector<int64_t> SampleFalseTracks(int true_tracks, std::vector<int64_t> unm
   return drawn;
 }
 
+torch::Tensor JitterTrackReferenceBoxes(const torch::Tensor& cxcywh, double jitter,
+                                        std::mt19937_64& rng) {
+  if (jitter <= 0.0) return cxcywh;
+  auto b = cxcywh.detach().to(torch::kCPU).to(torch::kFloat).contiguous().view({-1, 4}).clone();
+  std::normal_distribution<double> n(0.0, jitter);
+  float* p = b.data_ptr<float>();
+  for (int64_t i = 0; i < b.size(0); ++i, p += 4) {
+    const double dx = n(rng), dy = n(rng), sw = n(rng), sh = n(rng);
+    p[0] = static_cast<float>(p[0] + dx * p[2]);
+    p[1] = static_cast<float>(p[1] + dy * p[3]);
+    p[2] = static_cast<float>(p[2] * std::exp(sw));
+    p[3] = static_cast<float>(p[3] * std::exp(sh));
+  }
+  return b.to(cxcywh.device());
+}
+
 Trainer::Trainer(const LdTrackConfig& config, const torch::Device& device)
     : config_(config), device_(device), rng_(config.train.seed) {
   config_.Validate();
@@ -122,9 +138,11 @@ TrainingTrackQueries Trainer::SelectTrackQueries(const torch::Tensor& boxes,
     result.boxes = torch::zeros({0, 4}, boxes.options());
   } else {
     const auto rows = torch::tensor(result.rows).to(boxes.device());
-    // the reference boxes inference would feed back: clipped to the image
-    result.boxes = ClipTrackReferenceBoxes(boxes.index_select(0, rows), config_.model.input_width,
-                                           config_.model.input_height);
+    // the reference boxes inference would feed back (jittered: a lagging or drifted track's),
+    // clipped to the image
+    result.boxes = ClipTrackReferenceBoxes(
+        JitterTrackReferenceBoxes(boxes.index_select(0, rows), c.track_box_jitter, rng_),
+        config_.model.input_width, config_.model.input_height);
   }
   return result;
 }

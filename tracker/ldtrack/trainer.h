@@ -42,13 +42,21 @@ struct StepLoss {
 std::vector<int64_t> SampleFalseTracks(int true_tracks, std::vector<int64_t> unmatched,
                                        double false_prob, std::mt19937_64& rng);
 
+/// Track reference jitter (train.track_box_jitter): each row of `cxcywh` [N, 4] (normalised)
+/// gets its centre moved by N(0, jitter) times its width and height and its width and height
+/// scaled by exp(N(0, jitter)), four draws per row in that order. Returns a new tensor; `jitter`
+/// 0 returns the input unchanged and draws nothing.
+torch::Tensor JitterTrackReferenceBoxes(const torch::Tensor& cxcywh, double jitter,
+                                        std::mt19937_64& rng);
+
 /// The track queries that training carries from T-1 to T.
 struct TrainingTrackQueries {
   std::vector<int64_t>
       rows;              // rows of the T-1 decoder output: the true tracks, then the false ones
   std::vector<int> ids;  // ground-truth identity of each row, -1 for a false track
-  torch::Tensor boxes;   // [rows, 4] reference boxes (normalised cxcywh): the T-1 output boxes
-                         // clipped to the image as at inference (ClipTrackReferenceBoxes)
+  torch::Tensor boxes;   // [rows, 4] reference boxes (normalised cxcywh): the T-1 output boxes,
+                         // jittered (JitterTrackReferenceBoxes), then clipped to the image as
+                         // at inference (ClipTrackReferenceBoxes)
 };
 
 class Trainer {
@@ -89,7 +97,8 @@ class Trainer {
   /// Picks the track queries from the T-1 decoder output `boxes` [N_bx, 4] and its matching
   /// `match` to `targets` (MatchQueries): a matched query whose box has IoU >= track_min_iou with
   /// its ground truth is kept unless dropped (track_drop_prob), then SampleFalseTracks adds false
-  /// tracks from all unmatched queries. Draws from the trainer's generator. (Public for tests.)
+  /// tracks from all unmatched queries; their boxes are jittered (track_box_jitter) and clipped.
+  /// Draws from the trainer's generator. (Public for tests.)
   TrainingTrackQueries SelectTrackQueries(const torch::Tensor& boxes, const std::vector<int>& match,
                                           const FrameTargets& targets);
 

@@ -91,16 +91,18 @@ TEST(LdTrackConfig, JsonRecordsEveryTrainingOption) {
   t.crop_min_scale = 0.5;
   t.overlap_weight = 2.5;
   t.overlap_iou = 0.45;
+  t.track_box_jitter = 0.15;
   t.log_every = 5;
   t.checkpoint_every = 20;
   t.seed = 12345678901234ull;
   const nlohmann::json j = ToJson(c);
-  EXPECT_EQ(j["train"].size(), 36u) << j["train"].dump();
+  EXPECT_EQ(j["train"].size(), 37u) << j["train"].dump();
   for (const char* key :
-       {"contrast_jitter", "horizontal_flip", "cost_class", "cost_l1", "cost_giou", "focal_alpha",
-        "focal_gamma", "aux_loss", "heatmap_weight", "quality_weight", "extra_positives",
-        "extra_positive_iou", "hard_negatives", "crop_prob", "crop_min_scale", "overlap_weight",
-        "overlap_iou", "log_every", "checkpoint_every"}) {
+       {"contrast_jitter", "horizontal_flip",  "cost_class",      "cost_l1",
+        "cost_giou",       "focal_alpha",      "focal_gamma",     "aux_loss",
+        "heatmap_weight",  "quality_weight",   "extra_positives", "extra_positive_iou",
+        "hard_negatives",  "crop_prob",        "crop_min_scale",  "overlap_weight",
+        "overlap_iou",     "track_box_jitter", "log_every",       "checkpoint_every"}) {
     EXPECT_TRUE(j["train"].contains(key)) << key;
   }
   const LdTrackConfig back = ConfigFromJson(j);
@@ -116,6 +118,7 @@ TEST(LdTrackConfig, JsonRecordsEveryTrainingOption) {
   EXPECT_DOUBLE_EQ(back.train.crop_min_scale, 0.5);
   EXPECT_DOUBLE_EQ(back.train.overlap_weight, 2.5);
   EXPECT_DOUBLE_EQ(back.train.overlap_iou, 0.45);
+  EXPECT_DOUBLE_EQ(back.train.track_box_jitter, 0.15);
   EXPECT_EQ(back.train.seed, 12345678901234ull);
 }
 

@@ -593,6 +593,51 @@ TEST(TrackAugmentation, TrackReferenceBoxesAreClippedToTheImageAsAtInference) {
   EXPECT_TRUE(torch::equal(q.boxes, ClipTrackReferenceBoxes(boxes.narrow(0, 0, 1), 64, 48)));
 }
 
+// track_box_jitter: the reference boxes of track queries are moved and rescaled by the drawn
+// amounts, relative to each box's own sides; 0 leaves them as they are and draws nothing
+TEST(TrackAugmentation, TrackBoxJitterMovesAndScalesReferenceBoxesRelativeToTheirSides) {
+  const int n = 4000;
+  auto boxes = torch::empty({n, 4});
+  for (int i = 0; i < n; ++i) {
+    boxes[i].copy_(i % 2 ? torch::tensor({0.5f, 0.5f, 0.1f, 0.3f})
+                         : torch::tensor({0.3f, 0.6f, 0.04f, 0.1f}));
+  }
+  std::mt19937_64 rng(7), untouched(7);
+  EXPECT_TRUE(torch::equal(JitterTrackReferenceBoxes(boxes, 0.0, rng), boxes));
+  EXPECT_EQ(rng(), untouched());  // nothing drawn at 0
+  const auto jittered = JitterTrackReferenceBoxes(boxes, 0.1, rng);
+  ASSERT_EQ(jittered.sizes(), boxes.sizes());
+  // in units of each box's sides: centre offsets ~ N(0, 0.1), log side ratios ~ N(0, 0.1)
+  const auto dx = (jittered.select(1, 0) - boxes.select(1, 0)) / boxes.select(1, 2);
+  const auto dy = (jittered.select(1, 1) - boxes.select(1, 1)) / boxes.select(1, 3);
+  const auto sw = (jittered.select(1, 2) / boxes.select(1, 2)).log();
+  const auto sh = (jittered.select(1, 3) / boxes.select(1, 3)).log();
+  for (const auto& d : {dx, dy, sw, sh}) {
+    EXPECT_NEAR(d.mean().item<double>(), 0.0, 0.01);
+    EXPECT_NEAR(d.std().item<double>(), 0.1, 0.01);
+  }
+  // the four draws of a row are independent of each other
+  EXPECT_LT(std::abs(((dx * sw).mean() / (dx.std() * sw.std())).item<double>()), 0.06);
+  // the trainer jitters its track queries' boxes before clipping them
+  LdTrackConfig c = LdTrackConfig::Profile("tiny");
+  c.train.track_drop_prob = 0.0;
+  c.train.track_min_iou = 0.0;
+  c.train.track_false_prob = 0.0;
+  c.train.track_box_jitter = 0.2;
+  Trainer trainer(c, torch::kCPU);
+  FrameTargets targets;
+  targets.boxes = torch::tensor({0.5f, 0.5f, 0.2f, 0.4f}).view({1, 4});
+  targets.ids = {3};
+  auto out = torch::full({12, 4}, 0.1f);
+  out[0].copy_(targets.boxes[0]);
+  std::vector<int> match(12, -1);
+  match[0] = 0;
+  const TrainingTrackQueries q = trainer.SelectTrackQueries(out, match, targets);
+  ASSERT_EQ(q.rows, (std::vector<int64_t>{0}));
+  EXPECT_FALSE(torch::allclose(q.boxes, targets.boxes, 0.0, 1e-4)) << q.boxes;
+  EXPECT_TRUE(torch::allclose(q.boxes, targets.boxes, 0.0, 0.3)) << q.boxes;
+}
+
 // (c) a resumed run must use the checkpoint's training options, except the resumable ones
 TEST(Training, ResumeRefusesOtherTrainingOptionsNamingEachAndAllowsTheResumableOnes) {
   const fs::path dir = TempDir("resume_opts");
