@@ -12,6 +12,9 @@
 # and that continuation (OUT/stage10/small.pt: the committed weights; its JSON gets the inference
 # settings chosen on validation afterwards: the zoomed crop and detection support). Stage 8 was an
 # experiment that did not pay.
+# It reproduces the recipe, not the bytes: run again on 2026-12-25 (fresh data, that session's
+# binary), stage 10's last run gave other weights, 0.029 validation MOTA below the committed ones
+# (MODEL_CARD.md, "sixteenth session"); the committed weights are one lucky draw of it.
 # Usage: tracker/ldtrack/weights/train_small.sh DATA OUT [STEPS=14000] [DROP=10500]
 #                                               [STEPS6=25000] [DROP6=21500]
 #   DATA: folder for the generated sequences (about 1.5 GB); OUT: run folder (OUT/small.pt ...)
