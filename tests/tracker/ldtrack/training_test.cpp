@@ -550,6 +550,16 @@ TEST(BoxOps, CxcywhToBoxKeepsNormalisedUnitsUnclipped) {
   EXPECT_DOUBLE_EQ(d.Bottom(), 0.75);
 }
 
+// The tiny profile with every matched query kept as a track query (no drop, no IoU floor) and no
+// false tracks, so SelectTrackQueries returns exactly the matched rows.
+LdTrackConfig KeepEveryMatchedTrack() {
+  LdTrackConfig c = LdTrackConfig::Profile("tiny");
+  c.train.track_drop_prob = 0.0;
+  c.train.track_min_iou = 0.0;
+  c.train.track_false_prob = 0.0;
+  return c;
+}
+
 // (e) the reference boxes of training's track queries are clipped to the image as at inference
 TEST(TrackAugmentation, TrackReferenceBoxesAreClippedToTheImageAsAtInference) {
   // the shared function: corners clipped to the image, sizes kept >= 1e-4
@@ -569,11 +579,7 @@ TEST(TrackAugmentation, TrackReferenceBoxesAreClippedToTheImageAsAtInference) {
       torch::allclose(TrackReferenceBoxes({px}, 640, 480), expected.narrow(0, 0, 1), 0.0, 1e-6));
 
   // the trainer: a matched box reaching past the right and bottom edges
-  LdTrackConfig c = LdTrackConfig::Profile("tiny");
-  c.train.track_drop_prob = 0.0;
-  c.train.track_min_iou = 0.0;
-  c.train.track_false_prob = 0.0;
-  Trainer trainer(c, torch::kCPU);
+  Trainer trainer(KeepEveryMatchedTrack(), torch::kCPU);
   FrameTargets targets;
   targets.boxes = torch::tensor({0.9f, 0.9f, 0.3f, 0.4f}).view({1, 4});
   targets.ids = {2};
@@ -619,10 +625,7 @@ TEST(TrackAugmentation, TrackBoxJitterMovesAndScalesReferenceBoxesRelativeToThei
   // the four draws of a row are independent of each other
   EXPECT_LT(std::abs(((dx * sw).mean() / (dx.std() * sw.std())).item<double>()), 0.06);
   // the trainer jitters its track queries' boxes before clipping them
-  LdTrackConfig c = LdTrackConfig::Profile("tiny");
-  c.train.track_drop_prob = 0.0;
-  c.train.track_min_iou = 0.0;
-  c.train.track_false_prob = 0.0;
+  LdTrackConfig c = KeepEveryMatchedTrack();
   c.train.track_box_jitter = 0.2;
   Trainer trainer(c, torch::kCPU);
   FrameTargets targets;
