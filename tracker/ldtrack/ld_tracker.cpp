@@ -110,7 +110,6 @@ std::vector<Track> LdTracker::UpdateFromMemory(const Memory& memory, int width, 
 FrameOutputs LdTracker::TrackingOutputs(const Memory& memory, int width, int height,
                                         int frame_index) {
   FrameOutputs outputs = InferFromMemory(memory, width, height, manager_.Queries());
-  outputs.input_px = static_cast<double>(width) / config_.model.input_width;
   outputs.support_skipped = !SupportsFrame(frame_index);
   if (!outputs.support_skipped) outputs.support = InferFromMemory(memory, width, height, {}).boxes;
   return outputs;
@@ -147,6 +146,7 @@ FrameOutputs LdTracker::InferFromMemory(const Memory& memory, int width, int hei
   FrameOutputs out;
   out.boxes = ToOutputs(p.box_scores, p.boxes, p.box_embeddings, width, height);
   out.tracks = ToOutputs(p.track_scores, p.track_boxes, p.track_embeddings, width, height);
+  out.input_px = static_cast<double>(width) / config_.model.input_width;
   return out;
 }
 

@@ -42,7 +42,8 @@ class LdTracker : public Tracker {
   /// score, in px of `image`. Does not touch the tracks.
   std::vector<Detection> Detect(const cv::Mat& image);
   /// The raw per-frame outputs for the given track queries (what TrackManager::Step consumes),
-  /// boxes in px of `image`. Advances the noise generator like Update.
+  /// boxes in px of `image`, input_px = image width / model.input_width. Advances the noise
+  /// generator like Update.
   FrameOutputs Infer(const cv::Mat& image, const std::vector<TrackQuery>& queries);
   /// SFEN on one image (no gradients): the part of a frame's inference that does not depend on
   /// the tracks, so a tuning run can compute it once per frame and reuse it for every threshold.

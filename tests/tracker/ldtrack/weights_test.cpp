@@ -293,6 +293,9 @@ TEST(LdTracker, DetectReturnsScoredBoxesAndNeedsNoTracks) {
     EXPECT_LE(d.box.Right(), 128 + 1e-6);
   }
   EXPECT_TRUE(tracker.Manager().Queries().empty());
+  // the raw outputs say how many frame px one px of the network's input is (match_min_px's unit)
+  EXPECT_DOUBLE_EQ(tracker.Infer(frame, {}).input_px,
+                   static_cast<double>(frame.cols) / c.model.input_width);
   FrameInput no_image;
   try {
     tracker.Update(no_image);
