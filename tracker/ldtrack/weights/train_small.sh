@@ -14,7 +14,10 @@
 # experiment that did not pay.
 # It reproduces the recipe, not the bytes: run again on 2026-12-25 (fresh data, that session's
 # binary), stage 10's last run gave other weights, 0.029 validation MOTA below the committed ones
-# (MODEL_CARD.md, "sixteenth session"); the committed weights are one lucky draw of it.
+# (MODEL_CARD.md, "sixteenth session"). The float rounding of a training step differs between
+# machines and between binaries from the first step on, and training amplifies it into another
+# draw of the recipe ("seventeenth session"); the committed weights are one draw, and the inference
+# settings chosen on them since fit them better than other draws.
 # Usage: tracker/ldtrack/weights/train_small.sh DATA OUT [STEPS=14000] [DROP=10500]
 #                                               [STEPS6=25000] [DROP6=21500]
 #   DATA: folder for the generated sequences (about 1.5 GB); OUT: run folder (OUT/small.pt ...)
