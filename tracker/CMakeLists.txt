@@ -7,8 +7,9 @@ ldtrack_add_library(ldtrack_tracker_core
 target_link_libraries(ldtrack_tracker_core PUBLIC ldtrack_common)
 
 # ldtrack_baselines: the detectors (simulator, HOG), the Kalman filters and the baseline trackers
-# (SORT, ByteTrack, DeepSORT with a pluggable appearance embedder and the colour-histogram one);
-# OpenCV and Eigen, no LibTorch, so their tests and tools build and link without it.
+# (SORT, ByteTrack, DeepSORT with a pluggable appearance embedder and the colour-histogram one)
+# and the camera-motion estimate; OpenCV and Eigen, no LibTorch, so their tests and tools build
+# and link without it.
 ldtrack_add_library(ldtrack_baselines
   kalman/sort_kalman.cpp
   kalman/xyah_kalman.cpp
@@ -18,9 +19,10 @@ ldtrack_add_library(ldtrack_baselines
   reid/color_histogram_embedder.cpp
   reid/embedding_separation.cpp
   detection/sim_detector.cpp
-  detection/hog_detector.cpp)
+  detection/hog_detector.cpp
+  motion/camera_motion.cpp)
 target_link_libraries(ldtrack_baselines PUBLIC ldtrack_tracker_core ldtrack_common Eigen3::Eigen
-  opencv_core opencv_imgproc opencv_objdetect)
+  opencv_core opencv_imgproc opencv_objdetect opencv_video opencv_calib3d)
 
 # ldtrack_tracker_config: LDTrack's configuration (the weights' JSON, the track-management
 # overrides a run config gives) without LibTorch, so the run-config reader builds without it.

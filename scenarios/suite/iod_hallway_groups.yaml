@@ -61,7 +61,7 @@ expectations:
   sort: {MOTA: ">= 0.67", IDF1: ">= 0.70", HOTA: ">= 0.58", IDSW: "<= 24"}  # measured MOTA 0.779, IDF1 0.810, HOTA 0.689, IDSW 16
   bytetrack: {MOTA: ">= 0.74", IDF1: ">= 0.79", HOTA: ">= 0.62", IDSW: "<= 8"}  # measured MOTA 0.844, IDF1 0.891, HOTA 0.724, IDSW 5
   deepsort: {MOTA: ">= 0.77", IDF1: ">= 0.78", HOTA: ">= 0.63", IDSW: "<= 24"}  # measured MOTA 0.875, IDF1 0.887, HOTA 0.738, IDSW 16
-  ldtrack: {MOTA: ">= 0.50", IDF1: ">= 0.59", HOTA: ">= 0.44", IDSW: "<= 27"}  # measured MOTA 0.604, IDF1 0.690, HOTA 0.545, IDSW 18
+  ldtrack: {MOTA: ">= 0.50", IDF1: ">= 0.59", HOTA: ">= 0.44", IDSW: "<= 27"}  # measured MOTA 0.604, IDF1 0.691, HOTA 0.546, IDSW 18
 tiers:
   short:
     frames: 120

@@ -54,7 +54,7 @@ expectations:
   sort: {MOTA: ">= 0.66", IDF1: ">= 0.66", HOTA: ">= 0.53", IDSW: "<= 15"}  # measured MOTA 0.764, IDF1 0.760, HOTA 0.637, IDSW 10
   bytetrack: {MOTA: ">= 0.73", IDF1: ">= 0.78", HOTA: ">= 0.60", IDSW: "<= 7"}  # measured MOTA 0.836, IDF1 0.886, HOTA 0.706, IDSW 4
   deepsort: {MOTA: ">= 0.74", IDF1: ">= 0.68", HOTA: ">= 0.53", IDSW: "<= 18"}  # measured MOTA 0.846, IDF1 0.787, HOTA 0.633, IDSW 12
-  ldtrack: {MOTA: ">= 0.58", IDF1: ">= 0.66", HOTA: ">= 0.54", IDSW: "<= 7"}  # measured MOTA 0.690, IDF1 0.763, HOTA 0.647, IDSW 4
+  ldtrack: {MOTA: ">= 0.58", IDF1: ">= 0.66", HOTA: ">= 0.54", IDSW: "<= 7"}  # measured MOTA 0.690, IDF1 0.762, HOTA 0.647, IDSW 4
 tiers:
   short:
     frames: 120

@@ -58,7 +58,7 @@ expectations:
   sort: {MOTA: ">= 0.71", IDF1: ">= 0.70", HOTA: ">= 0.60", IDSW: "<= 41"}  # measured MOTA 0.814, IDF1 0.805, HOTA 0.705, IDSW 27
   bytetrack: {MOTA: ">= 0.78", IDF1: ">= 0.80", HOTA: ">= 0.67", IDSW: "<= 12"}  # measured MOTA 0.881, IDF1 0.905, HOTA 0.770, IDSW 8
   deepsort: {MOTA: ">= 0.81", IDF1: ">= 0.75", HOTA: ">= 0.64", IDSW: "<= 27"}  # measured MOTA 0.910, IDF1 0.858, HOTA 0.748, IDSW 18
-  ldtrack: {MOTA: ">= 0.44", IDF1: ">= 0.51", HOTA: ">= 0.39", IDSW: "<= 38"}  # measured MOTA 0.542, IDF1 0.612, HOTA 0.490, IDSW 25
+  ldtrack: {MOTA: ">= 0.44", IDF1: ">= 0.51", HOTA: ">= 0.39", IDSW: "<= 38"}  # measured MOTA 0.543, IDF1 0.612, HOTA 0.490, IDSW 25
 tiers:
   short:
     frames: 120

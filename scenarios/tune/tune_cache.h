@@ -16,6 +16,7 @@
 #include "scenarios/scenario/scenario_spec.h"
 #include "tracker/core/types.h"
 #include "tracker/ldtrack/network.h"
+#include "tracker/motion/camera_motion.h"
 
 namespace ldt::scenarios {
 
@@ -28,6 +29,9 @@ struct CachedSequence {
   // [frame] SFEN on the zoomed crop (tracking.zoom_crop): undefined tokens in frames no grid
   // point zooms, and empty without the crop
   std::vector<tracker::ldtrack::Memory> crop_memories;
+  // [frame] the frame as the camera-motion estimate reads it (LdTracker::PrepareMotionFrame:
+  // grey, 160 px wide), for the grid points with tracking.motion_compensation
+  std::vector<tracker::MotionFrame> motion_frames;
 };
 
 /// One scenario's cached inputs.

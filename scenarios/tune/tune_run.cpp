@@ -67,7 +67,7 @@ std::vector<metrics::SequenceInput> TrackScenario(const CachedScenario& c, const
       const std::vector<tracker::Track> tracks =
           ld != nullptr && !seq.memories.empty()
               ? ld->UpdateFromMemory(seq.memories[f], seq.desc.width, seq.desc.height,
-                                     static_cast<int>(f), crop)
+                                     static_cast<int>(f), crop, &seq.motion_frames[f])
               : t->Update(input);
       for (const tracker::Track& track : tracks)
         mot::AppendResultRow(&rows, static_cast<int>(f) + 1, track.id, track.box, track.score);
@@ -172,14 +172,16 @@ bool Varies(const std::vector<GridAxis>& axes, const std::string& name) {
 
 // LDTrack: SFEN once per frame (the images are replaced by their memories), and with
 // tracking.zoom_crop once more on the crop of every frame that `model`'s zoom_every zooms (of
-// every frame with `every_frame`, when the grid varies zoom_every); the decoder and the track
-// manager run per point
+// every frame with `every_frame`, when the grid varies zoom_every); each frame kept small and grey
+// for the camera-motion estimate (19 kB, so whether or not a point uses it); the decoder, the
+// motion estimate and the track manager run per point
 void EncodeFrames(const LdModel& model, bool every_frame, std::vector<CachedScenario>* cached) {
   const bool crop = model.config.tracking.zoom_crop > 0.0;
   for (CachedScenario& c : *cached) {
     tracker::ldtrack::LdTracker encoder(model.net, model.config, tracker::ComputeDevice(), c.seed);
     for (CachedSequence& seq : c.sequences) {
       for (size_t f = 0; f < seq.images.size(); ++f) {
+        seq.motion_frames.push_back(encoder.PrepareMotionFrame(seq.images[f]));
         seq.memories.push_back(encoder.Encode(seq.images[f]));
         if (!crop) continue;
         const bool zoomed = every_frame || encoder.ZoomsFrame(static_cast<int>(f));

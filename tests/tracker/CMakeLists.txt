@@ -3,6 +3,7 @@ ldtrack_add_test(tracker_kalman_test SOURCES kalman/kalman_test.cpp LIBS ldtrack
 ldtrack_add_test(tracker_sort_test SOURCES sort/sort_test.cpp LIBS ldtrack_baselines)
 ldtrack_add_test(tracker_deepsort_test SOURCES deepsort/deepsort_test.cpp LIBS ldtrack_baselines)
 ldtrack_add_test(tracker_bytetrack_test SOURCES bytetrack/bytetrack_test.cpp LIBS ldtrack_baselines)
+ldtrack_add_test(tracker_motion_test SOURCES motion/camera_motion_test.cpp LIBS ldtrack_baselines)
 ldtrack_add_test(tracker_detection_test SOURCES detection/sim_detector_test.cpp detection/hog_detector_test.cpp LIBS ldtrack_baselines opencv_imgcodecs)
 if(NOT LDTRACK_WITH_TORCH)
   return()

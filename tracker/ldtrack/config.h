@@ -37,6 +37,20 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
     "share of a track's image velocity (px/frame, smoothed over its active frames) by which its "
     "track query's reference box leads its last box, per frame since that box (0: the last box, "
     "the paper's rule)");
+  // Camera-motion compensation (not in the paper; BoT-SORT's global motion compensation): a
+  // turning robot moves the people in its side cameras by tens of px per frame, more than a track
+  // query follows, so each track's query would be placed where the person was, not where the
+  // camera now sees them.
+  v("motion_compensation", &s.motion_compensation, Closed(0, 1),
+    "1: before each frame's track queries, every live track's box is moved by the image motion "
+    "from the last frame (a homography fitted to background features tracked by optical flow, "
+    "the tracks' boxes left out; tracker/motion/camera_motion.h), so the track queries, the "
+    "association and re-identification see the tracks where the camera now sees them; 0: off, "
+    "the paper's rule");
+  v("motion_min_px", &s.motion_min_px, AtLeast(0),
+    "with motion_compensation, a frame's image motion is applied only when it moves the image "
+    "centre by at least this many px of the network's input (model.input_width wide), so the "
+    "small motions a track query follows by itself are left to it (0: every estimate applied)");
   // Part detections (not in the paper): a box query that fires on a part of a near person (a leg,
   // an arm) starts a small track inside that person's box, which IoU-based NMS lets through.
   v("birth_ioa", &s.birth_ioa, ClosedOpen(0, 1),
@@ -137,6 +151,8 @@ struct TrackManagementConfig {
   double detect_nms_iou = 0.5;
   double sigma_birth = 0.0;
   double motion_prior = 0.0;
+  int motion_compensation = 0;
+  double motion_min_px = 0.0;
   int birth_frames = 1;
   double birth_ioa = 0.0;
   int birth_support = 0;
@@ -165,9 +181,9 @@ struct TrackManagementConfig {
 struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
       reid_iou, zoom_crop, zoom_sigma, support_iou, support_score, birth_ioa, nms_min_px,
-      match_min_px;
-  std::optional<int> n_reid, birth_frames, active_first, continuity_first, zoom_every,
-      support_frames, support_hold, support_every, birth_support, birth_support_frames;
+      match_min_px, motion_min_px;
+  std::optional<int> n_reid, motion_compensation, birth_frames, active_first, continuity_first,
+      zoom_every, support_frames, support_hold, support_every, birth_support, birth_support_frames;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);

@@ -66,7 +66,22 @@ LdTracker::LdTracker(LdTrackNet net, const LdTrackConfig& config, const torch::D
 
 void LdTracker::Reset() {
   manager_.Reset();
+  camera_motion_.Reset();
   rng_.seed(seed_);
+}
+
+MotionFrame LdTracker::PrepareMotionFrame(const cv::Mat& image) const {
+  return camera_motion_.Prepare(image);
+}
+
+void LdTracker::CompensateMotion(const MotionFrame& frame) {
+  std::vector<Box> tracked;
+  for (const TrackQuery& t : manager_.Queries()) tracked.push_back(t.box);
+  const ImageMotion motion = camera_motion_.Next(frame, tracked);
+  const double input_px = static_cast<double>(frame.frame_width) / config_.model.input_width;
+  if (motion.CentreShift(frame.frame_width, frame.frame_height) >=
+      config_.tracking.motion_min_px * input_px)
+    manager_.CompensateMotion(motion);
 }
 
 FrameOutputs LdTracker::Infer(const cv::Mat& image, const std::vector<TrackQuery>& queries) {
@@ -95,12 +110,22 @@ bool LdTracker::SupportsFrame(int frame_index) const {
 }
 
 std::vector<Track> LdTracker::UpdateFromMemory(const Memory& memory, int width, int height,
-                                               int frame_index, const Memory* crop_memory) {
+                                               int frame_index, const Memory* crop_memory,
+                                               const MotionFrame* motion_frame) {
   const bool zoom = ZoomsFrame(frame_index);
   if (zoom && crop_memory == nullptr) {
     throw InputError("ldtrack: tracking.zoom_crop detects in a crop of frame " +
                      std::to_string(frame_index) +
                      ", and no encoding of that crop was given (EncodeZoomedCrop)");
+  }
+  if (config_.tracking.motion_compensation != 0) {
+    if (motion_frame == nullptr) {
+      throw InputError(
+          "ldtrack: tracking.motion_compensation moves the tracks by the camera's "
+          "motion into frame " +
+          std::to_string(frame_index) + ", and that frame was not given (PrepareMotionFrame)");
+    }
+    CompensateMotion(*motion_frame);
   }
   FrameOutputs outputs = TrackingOutputs(memory, width, height, frame_index);
   if (zoom) AddZoomedCropBoxes(*crop_memory, width, height, &outputs);
@@ -156,6 +181,8 @@ std::vector<Track> LdTracker::Update(const FrameInput& frame) {
                      " has no image (LDTrack tracks from RGB images)");
   }
   const int width = frame.image->cols, height = frame.image->rows;
+  if (config_.tracking.motion_compensation != 0)
+    CompensateMotion(camera_motion_.Prepare(*frame.image));
   FrameOutputs outputs = TrackingOutputs(Encode(*frame.image), width, height, frame.frame_index);
   if (ZoomsFrame(frame.frame_index))
     AddZoomedCropBoxes(EncodeZoomedCrop(*frame.image), width, height, &outputs);

@@ -13,6 +13,7 @@
 #include "tracker/ldtrack/config.h"
 #include "tracker/ldtrack/network.h"
 #include "tracker/ldtrack/track_manager.h"
+#include "tracker/motion/camera_motion.h"
 
 namespace ldt::tracker::ldtrack {
 
@@ -61,12 +62,17 @@ class LdTracker : public Tracker {
   /// Whether the frame with index `frame_index` gets the detection-support pass
   /// (tracking.support_iou > 0 and frame_index a multiple of tracking.support_every).
   bool SupportsFrame(int frame_index) const;
+  /// `image` as the camera-motion estimate reads it (tracking.motion_compensation): small and
+  /// grey, so a tuning run can keep one per frame in place of the image.
+  MotionFrame PrepareMotionFrame(const cv::Mat& image) const;
   /// Update from an encoded frame (identical tracks to Update on the image it came from):
   /// `memory` = Encode(image) of a `width` x `height` px image with index `frame_index`, and, in
-  /// frames that ZoomsFrame, `crop_memory` = EncodeZoomedCrop(image) (ignored elsewhere; nullptr
-  /// where it is needed throws ldt::InputError before any state changes).
+  /// frames that ZoomsFrame, `crop_memory` = EncodeZoomedCrop(image) (ignored elsewhere), and with
+  /// tracking.motion_compensation `motion_frame` = PrepareMotionFrame(image) (ignored without
+  /// it). A nullptr where one is needed throws ldt::InputError before any state changes.
   std::vector<Track> UpdateFromMemory(const Memory& memory, int width, int height,
-                                      int frame_index = 0, const Memory* crop_memory = nullptr);
+                                      int frame_index = 0, const Memory* crop_memory = nullptr,
+                                      const MotionFrame* motion_frame = nullptr);
 
   const LdTrackConfig& Config() const { return config_; }
   const TrackManager& Manager() const { return manager_; }
@@ -79,6 +85,10 @@ class LdTracker : public Tracker {
   /// The tracking pass over an encoded frame (the live tracks' queries), and with
   /// tracking.support_iou a detection pass without track queries into its `support`.
   FrameOutputs TrackingOutputs(const Memory& memory, int width, int height, int frame_index);
+  /// tracking.motion_compensation: estimates the camera's motion from the last frame into
+  /// `frame` (the live tracks' boxes left out of the features) and moves the live tracks by it,
+  /// when it moves the frame's centre by at least tracking.motion_min_px (px of the input).
+  void CompensateMotion(const MotionFrame& frame);
   /// One track-management step on `outputs`: the reported tracks.
   std::vector<Track> Step(const FrameOutputs& outputs);
 
@@ -88,6 +98,7 @@ class LdTracker : public Tracker {
   uint64_t seed_;
   std::mt19937_64 rng_;
   TrackManager manager_;
+  CameraMotionEstimator camera_motion_;
 };
 
 }  // namespace ldt::tracker::ldtrack

@@ -285,6 +285,11 @@ void ApplyDetectionSupport(const std::vector<Box>& found, bool skipped,
 
 }  // namespace
 
+void TrackManager::CompensateMotion(const ImageMotion& motion) {
+  if (motion.IsIdentity()) return;
+  for (TrackQuery& t : tracks_) t.box = motion.Apply(t.box);
+}
+
 std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {
   LDT_CHECK(outputs.tracks.size() == tracks_.size(), "got " << outputs.tracks.size()
                                                             << " track outputs for "

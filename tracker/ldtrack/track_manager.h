@@ -3,6 +3,9 @@
 // outputs, so that tests can script outputs and a tuning tool can re-run only this step.
 //
 // Per frame, in order:
+//  0. with motion_compensation, LdTracker first moves every live track's box by the camera's image
+//     motion since the last frame (CompensateMotion), so steps 1-6 see each track where the
+//     camera now sees its person.
 //  1. track queries: an active track stays active if its score >= sigma_cls, else it becomes
 //     inactive (keeping its last box and embedding); an inactive track is reactivated if its
 //     score > sigma_cls.
@@ -52,6 +55,7 @@
 
 #include "tracker/core/box.h"
 #include "tracker/ldtrack/config.h"
+#include "tracker/motion/camera_motion.h"
 
 namespace ldt::tracker::ldtrack {
 
@@ -111,6 +115,9 @@ class TrackManager {
   /// Applies one frame's outputs (outputs.tracks.size() must equal Queries().size()) and returns
   /// the active confirmed tracks, by ascending id.
   std::vector<ManagedTrack> Step(const FrameOutputs& outputs);
+  /// Moves every live track's box (active and inactive; px of the last frame) by `motion` into
+  /// the next frame's px, before that frame's queries are built (velocities are kept).
+  void CompensateMotion(const ImageMotion& motion);
   /// Forgets every track; ids start again at 1.
   void Reset();
 

@@ -137,6 +137,26 @@ TEST(TrackManager, RemovesTracksInactiveForMoreThanNReidFrames) {
   EXPECT_EQ(tracks[0].id, 2);
 }
 
+// the camera's motion moves every live track, active and inactive, before the next queries (a
+// camera turning left moves the people 40 px right); the box sizes stay
+TEST(TrackManager, CompensateMotionMovesActiveAndInactiveTracks) {
+  TrackManager m(Config(2));
+  BirthTwoTracks(&m);
+  FrameOutputs g = TracksAtExcept(m, 0.9, 2, 0.1);  // track 2 turns inactive
+  ASSERT_EQ(m.Step(g).size(), 1u);
+  ASSERT_FALSE(m.Queries()[1].active);
+  ImageMotion shift;
+  shift.h = {1, 0, 40, 0, 1, 0, 0, 0, 1};
+  m.CompensateMotion(shift);
+  ASSERT_EQ(m.Queries().size(), 2u);
+  EXPECT_DOUBLE_EQ(m.Queries()[0].box.left, 40.0);
+  EXPECT_DOUBLE_EQ(m.Queries()[1].box.left, 240.0);
+  EXPECT_DOUBLE_EQ(m.Queries()[0].box.width, 20.0);
+  EXPECT_FALSE(m.Queries()[1].active);
+  m.CompensateMotion(ImageMotion{});  // the identity changes nothing
+  EXPECT_DOUBLE_EQ(m.Queries()[1].box.left, 240.0);
+}
+
 TEST(TrackManager, NReidZeroRemovesAtOnce) {
   TrackManager m(Config(0));
   FrameOutputs f;

@@ -402,6 +402,41 @@ TEST(LdTracker, ZoomCropTracksTheSameFromImagesAndFromEncodings) {
   EXPECT_GT(tracks, 0u);
 }
 
+// tracking.motion_compensation from encodings and prepared motion frames gives the same tracks as
+// Update on the images (so ldtrack tune scores what ldtrack run tracks), a frame without its
+// motion frame is refused, and on a textured scene that the camera pans across, the compensation
+// changes where the tracks' queries look
+TEST(LdTracker, MotionCompensationTracksTheSameFromImagesAndFromEncodings) {
+  LdTrackConfig c = TinyConfig();
+  c.tracking.motion_compensation = 1;
+  LdTrackConfig off = c;
+  off.tracking.motion_compensation = 0;
+  torch::manual_seed(3);
+  LdTrackNet net(c.model);
+  LdTracker a(net, c, torch::kCPU, 1), b(net, c, torch::kCPU, 1), plain(net, off, torch::kCPU, 1);
+  cv::Mat noise(24, 32, CV_8UC3);
+  cv::RNG rng(5);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 255);
+  cv::Mat scene;
+  cv::resize(noise, scene, cv::Size(256, 96), 0, 0, cv::INTER_NEAREST);
+  cv::GaussianBlur(scene, scene, cv::Size(5, 5), 1.5);
+  size_t tracks = 0, moved = 0;
+  for (int f = 0; f < 4; ++f) {
+    const cv::Mat frame = scene(cv::Rect(8 * f, 0, 128, 96)).clone();  // the camera pans 8 px
+    EXPECT_THROW(b.UpdateFromMemory(b.Encode(frame), frame.cols, frame.rows, f), InputError);
+    const MotionFrame motion = b.PrepareMotionFrame(frame);
+    const auto from_images = a.Update(FrameInput{&frame, {}, f});
+    tracks += from_images.size();
+    ExpectSameTracks(from_images, b.UpdateFromMemory(b.Encode(frame), frame.cols, frame.rows, f,
+                                                     nullptr, &motion));
+    const auto without = plain.Update(FrameInput{&frame, {}, f});
+    for (size_t i = 0; i < std::min(without.size(), from_images.size()); ++i)
+      moved += without[i].box.left != from_images[i].box.left;
+  }
+  EXPECT_GT(tracks, 0u);
+  EXPECT_GT(moved, 0u);
+}
+
 // tracking.zoom_every skips the crop in frames whose index is no multiple of it, and
 // tracking.zoom_sigma drops the crop's boxes at or below it: with every box dropped, the zoomed
 // tracker detects what the plain one does
