@@ -60,10 +60,10 @@ MotionFrame CameraMotionEstimator::Prepare(const cv::Mat& bgr) const {
   if (bgr.channels() == 3) {
     cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
   } else {
-    grey = bgr.clone();
+    grey = bgr;  // a view: copied below, by the resize or the clone
   }
   if (grey.cols <= options_.width) {
-    frame.grey = grey;
+    frame.grey = bgr.channels() == 3 ? grey : grey.clone();
     return frame;
   }
   frame.scale = static_cast<double>(grey.cols) / options_.width;
@@ -99,7 +99,6 @@ ImageMotion CameraMotionEstimator::Next(const MotionFrame& frame,
   if (previous.grey.empty() || previous.grey.size() != frame.grey.size() ||
       previous.scale != frame.scale)
     return motion;
-  const cv::Mat& current = frame.grey;
   const double scale = frame.scale;
 
   std::vector<cv::Point2f> from, to;
@@ -108,12 +107,12 @@ ImageMotion CameraMotionEstimator::Next(const MotionFrame& frame,
   if (static_cast<int>(from.size()) < options_.min_matches) return motion;
   std::vector<unsigned char> found;
   std::vector<float> error;
-  cv::calcOpticalFlowPyrLK(previous.grey, current, from, to, found, error, cv::Size(21, 21), 3);
+  cv::calcOpticalFlowPyrLK(previous.grey, frame.grey, from, to, found, error, cv::Size(21, 21), 3);
   // forward-backward check: a corner on a straight edge or in flat noise slides along it, and
   // tracked back it does not return to where it started
   std::vector<cv::Point2f> back;
   std::vector<unsigned char> found_back;
-  cv::calcOpticalFlowPyrLK(current, previous.grey, to, back, found_back, error, cv::Size(21, 21),
+  cv::calcOpticalFlowPyrLK(frame.grey, previous.grey, to, back, found_back, error, cv::Size(21, 21),
                            3);
   std::vector<cv::Point2f> a, b;
   for (size_t i = 0; i < from.size(); ++i) {
@@ -144,10 +143,9 @@ ImageMotion CameraMotionEstimator::Next(const MotionFrame& frame,
   for (double& v : estimate.h) v /= norm;
 
   // plausibility: the centre's displacement and the local scale
-  const double width = current.cols * scale;
   const double shift = estimate.CentreShift(frame.frame_width, frame.frame_height);
   const double det = estimate.h[0] * estimate.h[4] - estimate.h[1] * estimate.h[3];
-  if (!std::isfinite(shift) || shift > options_.max_shift * width ||
+  if (!std::isfinite(shift) || shift > options_.max_shift * frame.frame_width ||
       !(std::abs(std::sqrt(std::abs(det)) - 1.0) <= options_.max_scale))
     return motion;
   return estimate;
