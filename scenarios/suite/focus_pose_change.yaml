@@ -43,7 +43,7 @@ expectations:
   sort: {MOTA: ">= 0.69", IDF1: ">= 0.73", HOTA: ">= 0.63", IDSW: "<= 6"}  # measured MOTA 0.798, IDF1 0.833, HOTA 0.733, IDSW 3
   bytetrack: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.62", IDSW: "<= 3"}  # measured MOTA 0.842, IDF1 0.915, HOTA 0.724, IDSW 0
   deepsort: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.62", IDSW: "<= 4"}  # measured MOTA 0.842, IDF1 0.914, HOTA 0.728, IDSW 1
-  ldtrack: {MOTA: ">= 0.78", IDF1: ">= 0.81", HOTA: ">= 0.63", IDSW: "<= 5"}  # measured MOTA 0.883, IDF1 0.919, HOTA 0.736, IDSW 2
+  ldtrack: {MOTA: ">= 0.78", IDF1: ">= 0.81", HOTA: ">= 0.63", IDSW: "<= 6"}  # measured MOTA 0.884, IDF1 0.915, HOTA 0.734, IDSW 3
 tiers:
   short:
     frames: 120

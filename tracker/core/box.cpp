@@ -1,9 +1,32 @@
 #include "tracker/core/box.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace ldt::tracker {
+
+PixelRect CoveringPixels(const Box& box, int width, int height, double scale) {
+  const double left = box.left / scale, top = box.top / scale;
+  const double right = box.Right() / scale, bottom = box.Bottom() / scale;
+  if (!(std::isfinite(left) && std::isfinite(top) && std::isfinite(right) && std::isfinite(bottom)))
+    return {};
+  // clamped as doubles first, so that a far-off box cannot overflow the int conversion
+  const auto pixel = [](double v, int limit) {
+    return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(limit)));
+  };
+  PixelRect r{pixel(std::floor(left), width), pixel(std::floor(top), height),
+              pixel(std::ceil(right), width), pixel(std::ceil(bottom), height)};
+  if (r.x2 < r.x1) r.x2 = r.x1;
+  if (r.y2 < r.y1) r.y2 = r.y1;
+  return r;
+}
+
+double IntersectionArea(const Box& a, const Box& b) {
+  const double w = std::min(a.Right(), b.Right()) - std::max(a.left, b.left);
+  const double h = std::min(a.Bottom(), b.Bottom()) - std::max(a.top, b.top);
+  return w > 0.0 && h > 0.0 ? w * h : 0.0;
+}
 
 double IoU(const Box& a, const Box& b) {
   // same operation order as TrackEval's _calculate_box_ious (ltrb corners, eps guards)

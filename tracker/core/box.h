@@ -23,6 +23,23 @@ struct Box {
   }
 };
 
+/// A rectangle of whole pixels, [x1, x2) x [y1, y2) (column and row indices).
+struct PixelRect {
+  int x1 = 0, y1 = 0, x2 = 0, y2 = 0;
+
+  int Width() const { return x2 - x1; }
+  int Height() const { return y2 - y1; }
+};
+
+/// The pixels that `box` (px, divided by `scale` first: px of an image downscaled by it) touches,
+/// clipped to a `width` x `height` image: floor of its left / top, ceil of its right / bottom.
+/// A box outside the image, or with a side that is not finite, gives an empty rectangle (Width()
+/// or Height() 0). `scale` > 0.
+PixelRect CoveringPixels(const Box& box, int width, int height, double scale = 1.0);
+
+/// Area of the overlap of `a` and `b`, px^2 (0 when they do not overlap).
+double IntersectionArea(const Box& a, const Box& b);
+
 /// Intersection over union with TrackEval's conventions: a box of area <= machine epsilon has IoU 0
 /// with everything; a union <= epsilon gives 0. Result in [0, 1].
 double IoU(const Box& a, const Box& b);

@@ -51,6 +51,16 @@ void VisitTrackManagementFields(Self& s, Visitor& v) {
     "with motion_compensation, a frame's image motion is applied only when it moves the image "
     "centre by at least this many px of the network's input (model.input_width wide), so the "
     "small motions a track query follows by itself are left to it (0: every estimate applied)");
+  v("motion_soft", &s.motion_soft, Closed(0, 1),
+    "with motion_compensation, 1: only the share of a frame's image motion beyond motion_min_px "
+    "is applied (the homography blended toward the identity by (shift - motion_min_px) / shift), "
+    "so a motion near the gate is not applied fully in one frame and not at all in the next; 0: "
+    "the whole motion once it passes the gate");
+  v("motion_exit", &s.motion_exit, ClosedOpen(0, 1),
+    "with motion_compensation, a track whose compensated box keeps less than this share of its "
+    "area inside the frame has left the camera's view and is forgotten (a query on the clipped "
+    "sliver of such a box still finds the edge of a person, and reports a box a few px wide for "
+    "frames; 0: off)");
   // Part detections (not in the paper): a box query that fires on a part of a near person (a leg,
   // an arm) starts a small track inside that person's box, which IoU-based NMS lets through.
   v("birth_ioa", &s.birth_ioa, ClosedOpen(0, 1),
@@ -153,6 +163,8 @@ struct TrackManagementConfig {
   double motion_prior = 0.0;
   int motion_compensation = 0;
   double motion_min_px = 0.0;
+  int motion_soft = 0;
+  double motion_exit = 0.0;
   int birth_frames = 1;
   double birth_ioa = 0.0;
   int birth_support = 0;
@@ -181,9 +193,10 @@ struct TrackManagementConfig {
 struct TrackManagementOverrides {
   std::optional<double> sigma_cls, sigma_iou, detect_nms_iou, sigma_birth, motion_prior, adopt_iou,
       reid_iou, zoom_crop, zoom_sigma, support_iou, support_score, birth_ioa, nms_min_px,
-      match_min_px, motion_min_px;
-  std::optional<int> n_reid, motion_compensation, birth_frames, active_first, continuity_first,
-      zoom_every, support_frames, support_hold, support_every, birth_support, birth_support_frames;
+      match_min_px, motion_min_px, motion_exit;
+  std::optional<int> n_reid, motion_compensation, motion_soft, birth_frames, active_first,
+      continuity_first, zoom_every, support_frames, support_hold, support_every, birth_support,
+      birth_support_frames;
   template <class Visitor>
   void VisitFields(Visitor& v) {
     VisitTrackManagementFields(*this, v);

@@ -79,9 +79,13 @@ void LdTracker::CompensateMotion(const MotionFrame& frame) {
   for (const TrackQuery& t : manager_.Queries()) tracked.push_back(t.box);
   const ImageMotion motion = camera_motion_.Next(frame, tracked);
   const double input_px = static_cast<double>(frame.frame_width) / config_.model.input_width;
-  if (motion.CentreShift(frame.frame_width, frame.frame_height) >=
-      config_.tracking.motion_min_px * input_px)
-    manager_.CompensateMotion(motion);
+  const double gate = config_.tracking.motion_min_px * input_px;
+  const double shift = motion.CentreShift(frame.frame_width, frame.frame_height);
+  if (shift < gate) return;
+  // motion_soft: the share beyond the gate (all of it at gate 0, or when the centre stays put)
+  const double share = shift > 0.0 ? (shift - gate) / shift : 1.0;
+  manager_.CompensateMotion(config_.tracking.motion_soft != 0 ? motion.Blend(share) : motion,
+                            frame.frame_width, frame.frame_height);
 }
 
 FrameOutputs LdTracker::Infer(const cv::Mat& image, const std::vector<TrackQuery>& queries) {

@@ -87,7 +87,8 @@ class LdTracker : public Tracker {
   FrameOutputs TrackingOutputs(const Memory& memory, int width, int height, int frame_index);
   /// tracking.motion_compensation: estimates the camera's motion from the last frame into
   /// `frame` (the live tracks' boxes left out of the features) and moves the live tracks by it,
-  /// when it moves the frame's centre by at least tracking.motion_min_px (px of the input).
+  /// when it moves the frame's centre by at least tracking.motion_min_px (px of the input);
+  /// with tracking.motion_soft only the share of the motion beyond that gate.
   void CompensateMotion(const MotionFrame& frame);
   /// One track-management step on `outputs`: the reported tracks.
   std::vector<Track> Step(const FrameOutputs& outputs);

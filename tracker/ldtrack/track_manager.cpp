@@ -188,9 +188,8 @@ bool InsideAny(const Box& box, const std::vector<Box>& others, double share) {
   const double area = box.Area();
   if (!(area > 0.0)) return false;
   return std::any_of(others.begin(), others.end(), [&](const Box& o) {
-    const double w = std::min(box.Right(), o.Right()) - std::max(box.left, o.left);
-    const double h = std::min(box.Bottom(), o.Bottom()) - std::max(box.top, o.top);
-    return w > 0.0 && h > 0.0 && w * h >= share * area;
+    const double overlap = IntersectionArea(box, o);
+    return overlap > 0.0 && overlap >= share * area;
   });
 }
 
@@ -285,9 +284,24 @@ void ApplyDetectionSupport(const std::vector<Box>& found, bool skipped,
 
 }  // namespace
 
-void TrackManager::CompensateMotion(const ImageMotion& motion) {
+void TrackManager::CompensateMotion(const ImageMotion& motion, int image_width, int image_height) {
   if (motion.IsIdentity()) return;
   for (TrackQuery& t : tracks_) t.box = motion.Apply(t.box);
+  if (config_.motion_exit <= 0.0) return;
+  // the camera turned away from these people: a query on the clipped sliver of such a box still
+  // finds the edge of someone, and would report a box a few px wide for frames
+  const Box image{0.0, 0.0, static_cast<double>(image_width), static_cast<double>(image_height)};
+  std::vector<TrackQuery> kept;
+  std::vector<double> kept_scores;
+  for (size_t i = 0; i < tracks_.size(); ++i) {
+    const Box& b = tracks_[i].box;
+    const double inside = b.Area() > 0.0 ? IntersectionArea(b, image) / b.Area() : 0.0;
+    if (inside < config_.motion_exit) continue;
+    kept.push_back(tracks_[i]);
+    if (i < scores_.size()) kept_scores.push_back(scores_[i]);
+  }
+  tracks_ = std::move(kept);
+  scores_ = std::move(kept_scores);
 }
 
 std::vector<ManagedTrack> TrackManager::Step(const FrameOutputs& outputs) {

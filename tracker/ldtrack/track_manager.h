@@ -5,7 +5,7 @@
 // Per frame, in order:
 //  0. with motion_compensation, LdTracker first moves every live track's box by the camera's image
 //     motion since the last frame (CompensateMotion), so steps 1-6 see each track where the
-//     camera now sees its person.
+//     camera now sees its person; with motion_exit, a track moved out of the frame is forgotten.
 //  1. track queries: an active track stays active if its score >= sigma_cls, else it becomes
 //     inactive (keeping its last box and embedding); an inactive track is reactivated if its
 //     score > sigma_cls.
@@ -116,8 +116,10 @@ class TrackManager {
   /// the active confirmed tracks, by ascending id.
   std::vector<ManagedTrack> Step(const FrameOutputs& outputs);
   /// Moves every live track's box (active and inactive; px of the last frame) by `motion` into
-  /// the next frame's px, before that frame's queries are built (velocities are kept).
-  void CompensateMotion(const ImageMotion& motion);
+  /// the next frame's px, before that frame's queries are built (velocities are kept). With
+  /// motion_exit > 0, a track whose moved box keeps less than that share of its area inside the
+  /// `image_width` x `image_height` px frame has left the camera's view and is forgotten.
+  void CompensateMotion(const ImageMotion& motion, int image_width, int image_height);
   /// Forgets every track; ids start again at 1.
   void Reset();
 

@@ -39,6 +39,15 @@ Box ImageMotion::Apply(const Box& box) const {
                           0.5 * (y[2] + y[3]));
 }
 
+ImageMotion ImageMotion::Blend(double share) const {
+  LDT_CHECK(share >= 0.0 && share <= 1.0 && std::abs(h[8]) > 1e-12,
+            "camera motion: a blend needs a share in [0, 1] and h[8] != 0");
+  const std::array<double, 9> identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  ImageMotion out;
+  for (int i = 0; i < 9; ++i) out.h[i] = identity[i] + share * (h[i] / h[8] - identity[i]);
+  return out;
+}
+
 CameraMotionEstimator::CameraMotionEstimator(const CameraMotionOptions& options)
     : options_(options) {
   LDT_CHECK(options_.width >= 16 && options_.max_corners >= options_.min_matches &&
@@ -78,11 +87,8 @@ namespace {
 cv::Mat FeatureMask(cv::Size size, const std::vector<Box>& boxes, double scale) {
   cv::Mat mask(size, CV_8U, cv::Scalar(255));
   for (const Box& b : boxes) {
-    const int x1 = std::clamp(static_cast<int>(std::floor(b.left / scale)), 0, size.width);
-    const int y1 = std::clamp(static_cast<int>(std::floor(b.top / scale)), 0, size.height);
-    const int x2 = std::clamp(static_cast<int>(std::ceil(b.Right() / scale)), 0, size.width);
-    const int y2 = std::clamp(static_cast<int>(std::ceil(b.Bottom() / scale)), 0, size.height);
-    if (x2 > x1 && y2 > y1) mask(cv::Rect(x1, y1, x2 - x1, y2 - y1)).setTo(0);
+    const PixelRect r = CoveringPixels(b, size.width, size.height, scale);
+    if (r.Width() > 0 && r.Height() > 0) mask(cv::Rect(r.x1, r.y1, r.Width(), r.Height())).setTo(0);
   }
   return mask;
 }

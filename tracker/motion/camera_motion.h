@@ -39,6 +39,10 @@ struct ImageMotion {
   /// `box` (previous-frame px) in the current frame: each side is the mean of its two mapped
   /// corners' coordinate (a box stays axis-aligned and keeps its centre's motion).
   Box Apply(const Box& box) const;
+  /// The map a share `share` (0..1) of the way from the identity to this one: each entry of H
+  /// (normalised so that h[8] = 1) blended linearly, which for the small per-frame motions of a
+  /// camera scales its shift, rotation and zoom alike (0: the identity, 1: this map).
+  ImageMotion Blend(double share) const;
 };
 
 /// Settings of the estimator (the defaults were measured on the simulator's 640x480 frames).

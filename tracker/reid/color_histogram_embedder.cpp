@@ -31,16 +31,13 @@ std::vector<std::vector<float>> ColorHistogramEmbedder::Embed(const cv::Mat& ima
   for (const Box& box : boxes) {
     std::vector<float> v(Dimension(), 0.0f);
     // integer crop clipped to the image
-    const int x1 = std::max(0, static_cast<int>(std::floor(box.left)));
-    const int y1 = std::max(0, static_cast<int>(std::floor(box.top)));
-    const int x2 = std::min(image.cols, static_cast<int>(std::ceil(box.Right())));
-    const int y2 = std::min(image.rows, static_cast<int>(std::ceil(box.Bottom())));
-    if (image.empty() || x2 - x1 < 1 || y2 - y1 < 2) {
+    const PixelRect r = CoveringPixels(box, image.cols, image.rows);
+    if (image.empty() || r.Width() < 1 || r.Height() < 2) {
       out.push_back(std::move(v));
       continue;
     }
     cv::Mat hsv;
-    cv::cvtColor(image(cv::Rect(x1, y1, x2 - x1, y2 - y1)), hsv, cv::COLOR_BGR2HSV);
+    cv::cvtColor(image(cv::Rect(r.x1, r.y1, r.Width(), r.Height())), hsv, cv::COLOR_BGR2HSV);
     // count each half's pixels into (h, s, v) bins
     const int mid = hsv.rows / 2;
     for (int y = 0; y < hsv.rows; ++y) {

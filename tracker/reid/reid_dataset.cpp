@@ -10,6 +10,7 @@
 #include "common/error.h"
 #include "motchallenge/mot_file.h"
 #include "motchallenge/sequence_folders.h"
+#include "tracker/core/box.h"
 
 namespace ldt::tracker {
 namespace {
@@ -17,7 +18,7 @@ namespace {
 struct GtRow {
   int frame;
   int id;
-  double left, top, width, height;
+  Box box;  // px
 };
 
 std::string FrameFileName(int frame) {
@@ -61,8 +62,7 @@ std::vector<ReidSample> LoadMotReidSamples(const std::vector<std::filesystem::pa
         continue;
       if (row.box.height < config.min_height_px || row.box.width < 1.0) continue;
       if ((row.frame - 1) % config.frame_stride != 0) continue;
-      rows_by_frame[row.frame].push_back(GtRow{row.frame, static_cast<int>(row.id), row.box.left,
-                                               row.box.top, row.box.width, row.box.height});
+      rows_by_frame[row.frame].push_back(GtRow{row.frame, static_cast<int>(row.id), row.box});
     }
 
     // crop each kept row from its frame image
@@ -71,11 +71,8 @@ std::vector<ReidSample> LoadMotReidSamples(const std::vector<std::filesystem::pa
       const cv::Mat image = cv::imread(image_path.string(), cv::IMREAD_COLOR);
       if (image.empty()) throw InputError(image_path.string() + ": cannot read image");
       for (const GtRow& r : rows) {
-        const int x1 = std::max(0, static_cast<int>(std::floor(r.left)));
-        const int y1 = std::max(0, static_cast<int>(std::floor(r.top)));
-        const int x2 = std::min(image.cols, static_cast<int>(std::ceil(r.left + r.width)));
-        const int y2 = std::min(image.rows, static_cast<int>(std::ceil(r.top + r.height)));
-        if (x2 - x1 < 2 || y2 - y1 < 2) continue;
+        const PixelRect px = CoveringPixels(r.box, image.cols, image.rows);
+        if (px.Width() < 2 || px.Height() < 2) continue;
         const auto key = std::make_pair(s, r.id);
         auto it = labels.find(key);
         if (it == labels.end()) it = labels.emplace(key, static_cast<int>(labels.size())).first;
@@ -85,7 +82,7 @@ std::vector<ReidSample> LoadMotReidSamples(const std::vector<std::filesystem::pa
           continue;
         ++per_identity[identity];
         ReidSample sample;
-        cv::resize(image(cv::Rect(x1, y1, x2 - x1, y2 - y1)), sample.crop,
+        cv::resize(image(cv::Rect(px.x1, px.y1, px.Width(), px.Height())), sample.crop,
                    cv::Size(config.crop_width, config.crop_height), 0, 0, cv::INTER_LINEAR);
         sample.identity = identity;
         samples.push_back(std::move(sample));

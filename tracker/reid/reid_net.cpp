@@ -68,17 +68,13 @@ torch::Tensor CropsToTensor(const cv::Mat& image, const std::vector<Box>& boxes,
       torch::zeros({static_cast<int64_t>(boxes.size()), 3, kReidCropHeight, kReidCropWidth});
   if (empty) empty->assign(boxes.size(), 0);
   for (size_t k = 0; k < boxes.size(); ++k) {
-    const Box& b = boxes[k];
-    const int x1 = std::max(0, static_cast<int>(std::floor(b.left)));
-    const int y1 = std::max(0, static_cast<int>(std::floor(b.top)));
-    const int x2 = std::min(image.cols, static_cast<int>(std::ceil(b.Right())));
-    const int y2 = std::min(image.rows, static_cast<int>(std::ceil(b.Bottom())));
-    if (x2 - x1 < 1 || y2 - y1 < 1) {
+    const PixelRect r = CoveringPixels(boxes[k], image.cols, image.rows);
+    if (r.Width() < 1 || r.Height() < 1) {
       if (empty) (*empty)[k] = 1;
       continue;
     }
     cv::Mat crop;
-    cv::resize(image(cv::Rect(x1, y1, x2 - x1, y2 - y1)), crop,
+    cv::resize(image(cv::Rect(r.x1, r.y1, r.Width(), r.Height())), crop,
                cv::Size(kReidCropWidth, kReidCropHeight), 0, 0, cv::INTER_LINEAR);
     WriteCrop(crop, out[static_cast<int64_t>(k)]);
   }

@@ -147,14 +147,37 @@ TEST(TrackManager, CompensateMotionMovesActiveAndInactiveTracks) {
   ASSERT_FALSE(m.Queries()[1].active);
   ImageMotion shift;
   shift.h = {1, 0, 40, 0, 1, 0, 0, 0, 1};
-  m.CompensateMotion(shift);
+  m.CompensateMotion(shift, 640, 480);
   ASSERT_EQ(m.Queries().size(), 2u);
   EXPECT_DOUBLE_EQ(m.Queries()[0].box.left, 40.0);
   EXPECT_DOUBLE_EQ(m.Queries()[1].box.left, 240.0);
   EXPECT_DOUBLE_EQ(m.Queries()[0].box.width, 20.0);
   EXPECT_FALSE(m.Queries()[1].active);
-  m.CompensateMotion(ImageMotion{});  // the identity changes nothing
+  m.CompensateMotion(ImageMotion{}, 640, 480);  // the identity changes nothing
   EXPECT_DOUBLE_EQ(m.Queries()[1].box.left, 240.0);
+}
+
+// motion_exit: a camera turning right moves the people left; the track moved mostly out of the
+// 640 px frame is forgotten (active or not), the one still inside keeps its box; at 0 none goes
+TEST(TrackManager, CompensateMotionForgetsTracksMovedOutOfTheFrame) {
+  TrackManagementConfig c = Config(2);
+  c.motion_exit = 0.5;
+  TrackManager m(c);
+  BirthTwoTracks(&m);  // boxes at left 0 and 200, 20 px wide
+  ImageMotion shift;
+  shift.h = {1, 0, -15, 0, 1, 0, 0, 0, 1};  // the first box keeps 5 of its 20 px inside
+  m.CompensateMotion(shift, 640, 480);
+  ASSERT_EQ(m.Queries().size(), 1u);
+  EXPECT_EQ(m.Queries()[0].id, 2);
+  EXPECT_DOUBLE_EQ(m.Queries()[0].box.left, 185.0);
+  const auto tracks = m.Step(TracksAt(m, 0.9));
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_EQ(tracks[0].id, 2);
+
+  TrackManager keep(Config(2));  // motion_exit 0: off
+  BirthTwoTracks(&keep);
+  keep.CompensateMotion(shift, 640, 480);
+  EXPECT_EQ(keep.Queries().size(), 2u);
 }
 
 TEST(TrackManager, NReidZeroRemovesAtOnce) {

@@ -84,6 +84,27 @@ TEST(ImageMotion, RotationHomographyMapsBoxesByTheirCorners) {
   EXPECT_NEAR(a.height, 80, 1.0);
 }
 
+// the soft gate's partial map: a share of a shift and zoom moves the box that share of the way,
+// an unnormalised H (h[8] != 1) blends as the same map, and a share outside [0, 1] is refused
+TEST(ImageMotion, BlendScalesTheMotionTowardTheIdentity) {
+  ImageMotion m;
+  m.h = {2, 0, 10, 0, 2, -6, 0, 0, 2};  // x' = x + 5, y' = y - 3 (h[8] = 2)
+  EXPECT_TRUE(m.Blend(0.0).IsIdentity());
+  const Box full = m.Blend(1.0).Apply(Box{10, 20, 30, 40});
+  EXPECT_DOUBLE_EQ(full.left, 15);
+  EXPECT_DOUBLE_EQ(full.top, 17);
+  const Box part = m.Blend(0.4).Apply(Box{10, 20, 30, 40});
+  EXPECT_NEAR(part.left, 12, 1e-12);
+  EXPECT_NEAR(part.top, 18.8, 1e-12);
+  EXPECT_NEAR(part.width, 30, 1e-12);
+  EXPECT_NEAR(m.Blend(0.4).CentreShift(100, 100), 0.4 * std::hypot(5.0, 3.0), 1e-12);
+  ImageMotion zoom;
+  zoom.h = {1.5, 0, 0, 0, 1.5, 0, 0, 0, 1};
+  EXPECT_NEAR(zoom.Blend(0.5).Apply(Box{0, 0, 40, 40}).width, 50, 1e-12);
+  EXPECT_THROW(m.Blend(1.5), InternalError);
+  EXPECT_THROW(m.Blend(-0.1), InternalError);
+}
+
 TEST(CameraMotionEstimator, FindsAKnownShift) {
   CameraMotionEstimator e;
   const cv::Mat scene = TexturedScene();
