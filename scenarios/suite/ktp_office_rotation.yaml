@@ -48,7 +48,7 @@ expectations:
   sort: {MOTA: ">= 0.73", IDF1: ">= 0.81", HOTA: ">= 0.64", IDSW: "<= 3"}  # measured MOTA 0.838, IDF1 0.912, HOTA 0.742, IDSW 0
   bytetrack: {MOTA: ">= 0.78", IDF1: ">= 0.83", HOTA: ">= 0.64", IDSW: "<= 3"}  # measured MOTA 0.884, IDF1 0.939, HOTA 0.741, IDSW 0
   deepsort: {MOTA: ">= 0.77", IDF1: ">= 0.83", HOTA: ">= 0.64", IDSW: "<= 3"}  # measured MOTA 0.876, IDF1 0.937, HOTA 0.747, IDSW 0
-  ldtrack: {MOTA: ">= 0.84", IDF1: ">= 0.87", HOTA: ">= 0.74", IDSW: "<= 3"}  # measured MOTA 0.945, IDF1 0.972, HOTA 0.845, IDSW 0
+  ldtrack: {MOTA: ">= 0.86", IDF1: ">= 0.87", HOTA: ">= 0.76", IDSW: "<= 3"}  # measured MOTA 0.960, IDF1 0.980, HOTA 0.864, IDSW 0
 tiers:
   short:
     frames: 120
@@ -58,4 +58,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.74", IDF1: ">= 0.81", HOTA: ">= 0.67", IDSW: "<= 3"}  # measured MOTA 0.842, IDF1 0.914, HOTA 0.772, IDSW 0
       bytetrack: {MOTA: ">= 0.81", IDF1: ">= 0.85", HOTA: ">= 0.67", IDSW: "<= 3"}  # measured MOTA 0.912, IDF1 0.954, HOTA 0.771, IDSW 0
-      ldtrack: {MOTA: ">= 0.89", IDF1: ">= 0.89", HOTA: ">= 0.80", IDSW: "<= 3"}  # measured MOTA 0.994, IDF1 0.997, HOTA 0.901, IDSW 0
+      ldtrack: {MOTA: ">= 0.89", IDF1: ">= 0.89", HOTA: ">= 0.80", IDSW: "<= 3"}  # measured MOTA 0.994, IDF1 0.997, HOTA 0.905, IDSW 0

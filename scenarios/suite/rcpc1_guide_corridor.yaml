@@ -53,7 +53,7 @@ expectations:
   sort: {MOTA: ">= 0.61", IDF1: ">= 0.46", HOTA: ">= 0.42", IDSW: "<= 107"}  # measured MOTA 0.714, IDF1 0.563, HOTA 0.523, IDSW 71
   bytetrack: {MOTA: ">= 0.68", IDF1: ">= 0.61", HOTA: ">= 0.49", IDSW: "<= 90"}  # measured MOTA 0.784, IDF1 0.711, HOTA 0.595, IDSW 60
   deepsort: {MOTA: ">= 0.69", IDF1: ">= 0.57", HOTA: ">= 0.47", IDSW: "<= 95"}  # measured MOTA 0.798, IDF1 0.673, HOTA 0.574, IDSW 63
-  ldtrack: {MOTA: ">= 0.52", IDF1: ">= 0.48", HOTA: ">= 0.40", IDSW: "<= 77"}  # measured MOTA 0.627, IDF1 0.589, HOTA 0.506, IDSW 51
+  ldtrack: {MOTA: ">= 0.54", IDF1: ">= 0.49", HOTA: ">= 0.41", IDSW: "<= 74"}  # measured MOTA 0.640, IDF1 0.598, HOTA 0.510, IDSW 49
 tiers:
   short:
     frames: 120
@@ -63,4 +63,4 @@ tiers:
     expectations:
       sort: {MOTA: ">= 0.55", IDF1: ">= 0.60", HOTA: ">= 0.50", IDSW: "<= 7"}  # measured MOTA 0.653, IDF1 0.709, HOTA 0.602, IDSW 4
       bytetrack: {MOTA: ">= 0.58", IDF1: ">= 0.70", HOTA: ">= 0.54", IDSW: "<= 4"}  # measured MOTA 0.683, IDF1 0.805, HOTA 0.644, IDSW 1
-      ldtrack: {MOTA: ">= 0.57", IDF1: ">= 0.67", HOTA: ">= 0.52", IDSW: "<= 5"}  # measured MOTA 0.670, IDF1 0.775, HOTA 0.629, IDSW 2
+      ldtrack: {MOTA: ">= 0.58", IDF1: ">= 0.68", HOTA: ">= 0.53", IDSW: "<= 5"}  # measured MOTA 0.683, IDF1 0.783, HOTA 0.635, IDSW 2

@@ -56,7 +56,7 @@ expectations:
   deepsort: {MOTA: ">= 0.66", IDF1: ">= 0.68", HOTA: ">= 0.53", IDSW: "<= 30"}  # measured MOTA 0.770, IDF1 0.782, HOTA 0.634, IDSW 20
   # ldtrack's lines, here and in tiers.short, only detect change: at MOTA 0.17-0.30 they say
   # nothing about quality (its detector misses most of the poster room's crowd; MODEL_CARD.md)
-  ldtrack: {MOTA: ">= 0.19", IDF1: ">= 0.31", HOTA: ">= 0.21", IDSW: "<= 35"}  # measured MOTA 0.297, IDF1 0.413, HOTA 0.316, IDSW 23
+  ldtrack: {MOTA: ">= 0.19", IDF1: ">= 0.31", HOTA: ">= 0.21", IDSW: "<= 35"}  # measured MOTA 0.296, IDF1 0.412, HOTA 0.316, IDSW 23
 tiers:
   short:
     frames: 120
