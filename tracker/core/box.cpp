@@ -28,6 +28,11 @@ double IntersectionArea(const Box& a, const Box& b) {
   return w > 0.0 && h > 0.0 ? w * h : 0.0;
 }
 
+double ShareInside(const Box& box, const Box& region) {
+  const double area = box.width * box.height;
+  return area > 0.0 ? IntersectionArea(box, region) / area : 0.0;
+}
+
 double IoU(const Box& a, const Box& b) {
   // same operation order as TrackEval's _calculate_box_ious (ltrb corners, eps guards)
   constexpr double kEps = std::numeric_limits<double>::epsilon();

@@ -40,6 +40,9 @@ PixelRect CoveringPixels(const Box& box, int width, int height, double scale = 1
 /// Area of the overlap of `a` and `b`, px^2 (0 when they do not overlap).
 double IntersectionArea(const Box& a, const Box& b);
 
+/// Share of `box`'s area that lies inside `region`, in [0, 1] (0 for a box of no area).
+double ShareInside(const Box& box, const Box& region);
+
 /// Intersection over union with TrackEval's conventions: a box of area <= machine epsilon has IoU 0
 /// with everything; a union <= epsilon gives 0. Result in [0, 1].
 double IoU(const Box& a, const Box& b);

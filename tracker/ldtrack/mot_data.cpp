@@ -99,10 +99,7 @@ std::pair<cv::Mat, std::vector<GtPerson>> CropToWindow(const cv::Mat& bgr,
     GtPerson q = p;
     q.box.left -= x0;
     q.box.top -= y0;
-    const double iw = std::max(0.0, std::min(q.box.Right(), double(w)) - std::max(q.box.left, 0.0));
-    const double ih = std::max(0.0, std::min(q.box.Bottom(), double(h)) - std::max(q.box.top, 0.0));
-    const double area = p.box.width * p.box.height;
-    q.visibility *= area > 0.0 ? iw * ih / area : 0.0;
+    q.visibility *= ShareInside(q.box, Box{0.0, 0.0, double(w), double(h)});
     moved.push_back(q);
   }
   return {bgr(cv::Rect(x0, y0, w, h)), std::move(moved)};

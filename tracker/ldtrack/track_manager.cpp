@@ -294,9 +294,7 @@ void TrackManager::CompensateMotion(const ImageMotion& motion, int image_width, 
   std::vector<TrackQuery> kept;
   std::vector<double> kept_scores;
   for (size_t i = 0; i < tracks_.size(); ++i) {
-    const Box& b = tracks_[i].box;
-    const double inside = b.Area() > 0.0 ? IntersectionArea(b, image) / b.Area() : 0.0;
-    if (inside < config_.motion_exit) continue;
+    if (ShareInside(tracks_[i].box, image) < config_.motion_exit) continue;
     kept.push_back(tracks_[i]);
     if (i < scores_.size()) kept_scores.push_back(scores_[i]);
   }

@@ -52,3 +52,13 @@ TEST(CoveringPixels, EmptyForBoxesOutsideOrNotFinite) {
     EXPECT_LE(r.x2, 100);
   }
 }
+
+// the share of a box inside a region: half a box over the region's edge, all, none, no area
+TEST(ShareInside, HalfAllNoneAndEmpty) {
+  using ldt::tracker::ShareInside;
+  const Box frame{0, 0, 640, 480};
+  EXPECT_DOUBLE_EQ(ShareInside(Box{-10, 100, 20, 50}, frame), 0.5);
+  EXPECT_DOUBLE_EQ(ShareInside(Box{10, 100, 20, 50}, frame), 1.0);
+  EXPECT_DOUBLE_EQ(ShareInside(Box{700, 100, 20, 50}, frame), 0.0);
+  EXPECT_DOUBLE_EQ(ShareInside(Box{10, 100, 0, 50}, frame), 0.0);
+}
