@@ -18,6 +18,11 @@
 #   FRAMES           frames per scenario (default 90)
 #   CAMERAS          camera subset, comma-separated (default front; "all": every camera of each
 #                    scenario, about four times as long)
+#   SCENARIOS        suite scenario names, space-separated, instead of the 11 above, e.g. the robot
+#                    motion set that chooses the camera-motion rules (none of the 11 turns within
+#                    90 frames): SCENARIOS="rcpc1_guide_corridor ktp_office_rotation
+#                    ktp_office_arc ktp_office_translation isrt_campus_poses" FRAMES=150
+#                    CAMERAS=all (rcpc1's robot turns at its corner in frames 98-120)
 # One seed takes about 4 minutes on one core of a 2-core machine at one grid point.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -46,10 +51,13 @@ except (OSError, ValueError, KeyError, TypeError) as e:
 fi
 cameras=(--cameras "${CAMERAS:-front}")
 [ "${CAMERAS:-front}" = all ] && cameras=()
+names=(rcpc1_guide_corridor rcpc2_conference_crowd rcpc3_poster_room iod_hallway_groups
+  isrt_campus_poses focus_crossing_occlusion focus_furniture_occlusion focus_lighting_step
+  ktp_office_still focus_similar_clothing default)
+[ -n "${SCENARIOS:-}" ] && read -r -a names <<< "$SCENARIOS"
 yaml=()
-for name in rcpc1_guide_corridor rcpc2_conference_crowd rcpc3_poster_room iod_hallway_groups \
-  isrt_campus_poses focus_crossing_occlusion focus_furniture_occlusion focus_lighting_step \
-  ktp_office_still focus_similar_clothing default; do
+for name in "${names[@]}"; do
+  [ -f "$here/$name.yaml" ] || { echo "$0: SCENARIOS: '$name' is not a suite scenario (no $here/$name.yaml)" >&2; exit 2; }
   yaml+=("$here/$name.yaml")
 done
 mkdir -p "$out"
