@@ -9,7 +9,7 @@
 #   OUT/validation.md     per grid point: MOTA per seed, the seed means of MOTA, IDF1 and HOTA,
 #                         the sums of FP, FN and IDSW
 # A seed whose tune.csv exists is kept (delete it, or use a new OUT, to redo), so an interrupted
-# run resumes where it stopped.
+# run resumes where it stopped; kept seeds of another grid or other scenarios are refused.
 # Environment:
 #   LDTRACK_WEIGHTS  other LDTrack weights (default: the committed ones)
 #   LDTRACK_BIN      the binary (default build/ldtrack)
@@ -54,7 +54,10 @@ cameras=(--cameras "${CAMERAS:-front}")
 names=(rcpc1_guide_corridor rcpc2_conference_crowd rcpc3_poster_room iod_hallway_groups
   isrt_campus_poses focus_crossing_occlusion focus_furniture_occlusion focus_lighting_step
   ktp_office_still focus_similar_clothing default)
-[ -n "${SCENARIOS:-}" ] && read -r -a names <<< "$SCENARIOS"
+if [ -n "${SCENARIOS:-}" ]; then
+  read -r -a names <<< "$SCENARIOS"
+  [ ${#names[@]} -gt 0 ] || { echo "$0: SCENARIOS names no scenario" >&2; exit 2; }
+fi
 yaml=()
 for name in "${names[@]}"; do
   [ -f "$here/$name.yaml" ] || { echo "$0: SCENARIOS: '$name' is not a suite scenario (no $here/$name.yaml)" >&2; exit 2; }
@@ -71,8 +74,8 @@ for seed in "${seeds[@]}"; do
   rm -rf "$out/s$seed"
   mv "$out/s$seed.tmp" "$out/s$seed"
 done
-python3 - "$out" "${seeds[@]}" > "$out/validation.md.tmp" <<'EOF'
-import csv, pathlib, sys
+VALIDATE_YAML="${yaml[*]}" python3 - "$out" "${seeds[@]}" > "$out/validation.md.tmp" <<'EOF'
+import csv, os, pathlib, re, sys
 out, seeds = pathlib.Path(sys.argv[1]), sys.argv[2:]
 runs = {s: list(csv.DictReader(open(out / f"s{s}" / "tune.csv"))) for s in seeds}
 metrics = {"point", "HOTA", "MOTA", "IDF1", "MOTP", "IDSW", "FP", "FN"}
@@ -84,6 +87,21 @@ for s in seeds[1:]:
         sys.exit("%s: grid points differ from %s (kept from an earlier run with another GRID?); "
                  "delete it or use a new OUT" % (out / f"s{s}" / "tune.csv",
                                                  out / f"s{seeds[0]}" / "tune.csv"))
+# ... or other scenarios (SCENARIOS): tune.json names them as name@seed
+import json
+def scenario_names(s):
+    return [n.rsplit("@", 1)[0] for n in json.load(open(out / f"s{s}" / "tune.json"))["scenarios"]]
+asked = [re.search(r"^name:\s*(\S+)", open(y).read(), re.M).group(1)
+         for y in os.environ["VALIDATE_YAML"].split()]
+if scenario_names(seeds[0]) != asked:
+    sys.exit("%s: its scenarios (%s) are not the ones asked for (%s): delete it or use a new OUT"
+             % (out / f"s{seeds[0]}" / "tune.json", " ".join(scenario_names(seeds[0])),
+                " ".join(asked)))
+for s in seeds[1:]:
+    if scenario_names(s) != scenario_names(seeds[0]):
+        sys.exit("%s: scenarios differ from %s (kept from an earlier run with other SCENARIOS?); "
+                 "delete it or use a new OUT" % (out / f"s{s}" / "tune.json",
+                                                 out / f"s{seeds[0]}" / "tune.json"))
 print("| " + " | ".join(params) + " | " + " | ".join(f"MOTA s{s}" for s in seeds) +
       " | mean MOTA | IDF1 | HOTA | FP | FN | IDSW |")
 print("|" + "---|" * len(params) + "---:|" * (len(seeds) + 6))
