@@ -75,7 +75,7 @@ for seed in "${seeds[@]}"; do
   mv "$out/s$seed.tmp" "$out/s$seed"
 done
 VALIDATE_YAML="${yaml[*]}" python3 - "$out" "${seeds[@]}" > "$out/validation.md.tmp" <<'EOF'
-import csv, os, pathlib, re, sys
+import csv, json, os, pathlib, re, sys
 out, seeds = pathlib.Path(sys.argv[1]), sys.argv[2:]
 runs = {s: list(csv.DictReader(open(out / f"s{s}" / "tune.csv"))) for s in seeds}
 metrics = {"point", "HOTA", "MOTA", "IDF1", "MOTP", "IDSW", "FP", "FN"}
@@ -87,12 +87,15 @@ for s in seeds[1:]:
         sys.exit("%s: grid points differ from %s (kept from an earlier run with another GRID?); "
                  "delete it or use a new OUT" % (out / f"s{s}" / "tune.csv",
                                                  out / f"s{seeds[0]}" / "tune.csv"))
-# ... or other scenarios (SCENARIOS): tune.json names them as name@seed
-import json
+# ... or other scenarios (SCENARIOS): tune.json names them as name@seed, by their `name:` field
 def scenario_names(s):
     return [n.rsplit("@", 1)[0] for n in json.load(open(out / f"s{s}" / "tune.json"))["scenarios"]]
-asked = [re.search(r"^name:\s*(\S+)", open(y).read(), re.M).group(1)
-         for y in os.environ["VALIDATE_YAML"].split()]
+def declared_name(yaml):
+    found = re.search(r"^name:\s*(\S+)", open(yaml).read(), re.M)
+    if not found:
+        sys.exit("%s: no top-level `name:` field" % yaml)
+    return found.group(1)
+asked = [declared_name(y) for y in os.environ["VALIDATE_YAML"].split()]
 if scenario_names(seeds[0]) != asked:
     sys.exit("%s: its scenarios (%s) are not the ones asked for (%s): delete it or use a new OUT"
              % (out / f"s{seeds[0]}" / "tune.json", " ".join(scenario_names(seeds[0])),

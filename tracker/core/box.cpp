@@ -29,7 +29,7 @@ double IntersectionArea(const Box& a, const Box& b) {
 }
 
 double ShareInside(const Box& box, const Box& region) {
-  const double area = box.width * box.height;
+  const double area = box.Area();
   return area > 0.0 ? IntersectionArea(box, region) / area : 0.0;
 }
 
