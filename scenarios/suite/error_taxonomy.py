@@ -1,18 +1,27 @@
 #!/usr/bin/env python3
-"""What a tracker's errors are, and where the detector's scores put the missed people.
+"""What a tracker's errors are, where the detector's scores put the missed people, and the most a
+per-frame choice of the detector's boxes could score.
 
-Usage: scenarios/suite/error_taxonomy.py [--tracker ldtrack] RUN_OUT...
-  RUN_OUT: an `ldtrack run ... --save-detections` output folder (one camera is enough). For the
-  score table, run the detector at a low threshold, e.g. `--config low.yaml` with
-  `ldtrack: {sigma_cls: 0.05}`, so that the saved detections hold the low-score boxes too.
+Usage: scenarios/suite/error_taxonomy.py [--tracker ldtrack] [--ceiling] RUN_OUT...
+  RUN_OUT: an `ldtrack run ... --save-detections` output folder; every sequence in it that has
+  gt/<seq>/gt/gt.txt is counted (summed over the sequences). For the score table and the ceiling,
+  run the detector at a low threshold and with a loose NMS, so that the saved detections hold the
+  low-score and overlapping boxes too: `--detector ldtrack --save-detections --config low.yaml`
+  with `ldtrack: {sigma_cls: 0.05, zoom_sigma: 0.05, detect_nms_iou: 0.95}`.
 
-Prints two Markdown tables (boxes matched one-to-one at IoU >= 0.5, greedily by IoU; gt rows that
+Prints Markdown tables (boxes matched one-to-one at IoU >= 0.5, greedily by IoU; gt rows that
 MOT17 preprocessing ignores, i.e. conf 0 or class != 1, are neither TP nor FN, and a box on one
 is not an FP, as TrackEval removes it):
   1. per scenario, the tracker's TP, its FP split into duplicates (IoU >= 0.5 with an already
      matched person), mislocalised (best IoU 0.1-0.5 with a person) and background (< 0.1), and its
      FN split by visibility and by box height;
-  2. per scenario, the saved detections per score bin as TP / FP.
+  2. per scenario, the saved detections per score bin as TP / FP;
+  3. with --ceiling, per scenario, the detection ceiling: the highest 1 - (FP + FN) / GT (MODA,
+     MOTA without identity switches) that keeping each frame's saved boxes above a score threshold
+     and then greedy NMS at an IoU threshold reaches, over the grid CEILING_SCORES x CEILING_NMS.
+     A tracker that chooses boxes frame by frame (thresholds, NMS) cannot score above it; only one
+     that carries people through frames where their box scores low can. Compare it with the
+     tracker's MODA from a run at the tracker's own settings (detection_ceiling.sh does both).
 """
 import argparse
 import collections
@@ -20,6 +29,8 @@ import glob
 import os
 
 SCORE_BINS = (0.05, 0.1, 0.2, 0.3, 0.35, 0.4, 0.45, 1.01)
+CEILING_SCORES = (0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6)
+CEILING_NMS = (0.3, 0.4, 0.5, 0.6, 0.7, 0.8)
 
 
 def load_rows(path):
@@ -63,17 +74,32 @@ def match(boxes, people):
     return mb, mp
 
 
-def one_file(pattern):
-    files = glob.glob(pattern)
-    if not files:
-        raise SystemExit(f"error_taxonomy: no file matches {pattern}")
-    return files[0]
+def sequences(run, folder):
+    """(gt rows, rows of OUT/<folder>/<seq>.txt) per sequence of a run that has both files."""
+    gts = sorted(glob.glob(os.path.join(run, 'gt', '*', 'gt', 'gt.txt')))
+    if not gts:
+        raise SystemExit(f"error_taxonomy: {run} has no gt/<seq>/gt/gt.txt (not an `ldtrack run` output?)")
+    pairs = []
+    for gt in gts:
+        seq = os.path.basename(os.path.dirname(os.path.dirname(gt)))
+        res = os.path.join(run, folder, seq + '.txt')
+        if os.path.exists(res):
+            pairs.append((load_rows(gt), load_rows(res)))
+    if not pairs:
+        raise SystemExit(f"error_taxonomy: {run}/{folder} has no <seq>.txt for any sequence in {run}/gt")
+    return pairs
 
 
 def tracker_errors(run, tracker):
-    gt = load_rows(one_file(os.path.join(run, 'gt', '*', 'gt', 'gt.txt')))
-    tracks = load_rows(one_file(os.path.join(run, 'trackers', tracker, 'data', '*.txt')))
+    """Counter of the tracker's TP, FP (dup, loc, bg) and FN (by visibility and height), all sequences."""
     c = collections.Counter()
+    for gt, tracks in sequences(run, os.path.join('trackers', tracker, 'data')):
+        count_tracker_errors(gt, tracks, c)
+    return c
+
+
+def count_tracker_errors(gt, tracks, c):
+    """Adds one sequence's tracker errors to Counter c."""
     for frame in set(gt) | set(tracks):
         scored, ignored = split_gt(gt.get(frame, []))
         boxes = tracks.get(frame, [])
@@ -101,9 +127,15 @@ def tracker_errors(run, tracker):
 
 
 def score_bins(run):
-    gt = load_rows(one_file(os.path.join(run, 'gt', '*', 'gt', 'gt.txt')))
-    dets = load_rows(one_file(os.path.join(run, 'detections', '*.txt')))
+    """(TP, FP) Counters of the saved detections by SCORE_BINS index, all sequences."""
     tp, fp = collections.Counter(), collections.Counter()
+    for gt, dets in sequences(run, 'detections'):
+        count_score_bins(gt, dets, tp, fp)
+    return tp, fp
+
+
+def count_score_bins(gt, dets, tp, fp):
+    """Adds one sequence's detections per score bin to the Counters tp and fp."""
     for frame, boxes in dets.items():
         scored, ignored = split_gt(gt.get(frame, []))
         used = set()
@@ -117,12 +149,76 @@ def score_bins(run):
                 tp[k] += 1
             elif not any(iou(d, g) >= 0.5 for g in ignored):
                 fp[k] += 1
-    return tp, fp
+
+
+def greedy_nms(boxes, threshold):
+    """Indices of `boxes` (rows, score in column 6) kept by greedy NMS at IoU >= threshold."""
+    order = sorted(range(len(boxes)), key=lambda i: -boxes[i][6])
+    keep = []
+    for i in order:
+        if all(iou(boxes[i], boxes[k]) < threshold for k in keep):
+            keep.append(i)
+    return keep
+
+
+def frame_counts(boxes, scored, ignored):
+    """(TP, FP) of one frame's boxes: one-to-one matches, and the rest not on an ignored row."""
+    mb, _ = match(boxes, scored)
+    fp = sum(1 for i, b in enumerate(boxes)
+             if i not in mb and not any(iou(b, g) >= 0.5 for g in ignored))
+    return len(mb), fp
+
+
+def ceiling_grid(run):
+    """({(score threshold, NMS IoU): (TP, FP)} over CEILING_SCORES x CEILING_NMS, number of scored
+    gt rows) of the saved detections, all sequences. Keeping boxes above a score after NMS equals
+    NMS after keeping them (greedy NMS only lets higher scores suppress), so NMS runs once per IoU."""
+    return _grid(run, CEILING_SCORES, CEILING_NMS)
+
+
+def _grid(run, scores, ious):
+    """ceiling_grid over the given score thresholds and NMS IoUs."""
+    tp, fp = collections.Counter(), collections.Counter()
+    n_gt = 0
+    for gt, dets in sequences(run, 'detections'):
+        for frame in set(gt) | set(dets):
+            scored, ignored = split_gt(gt.get(frame, []))
+            n_gt += len(scored)
+            boxes = [d for d in dets.get(frame, []) if d[6] >= min(scores)]
+            for n in ious:
+                kept = [boxes[i] for i in greedy_nms(boxes, n)]
+                for s in scores:
+                    t, f = frame_counts([b for b in kept if b[6] >= s], scored, ignored)
+                    tp[(s, n)] += t
+                    fp[(s, n)] += f
+    return {k: (tp[k], fp[k]) for k in tp}, n_gt
+
+
+def moda_at(run, score, nms):
+    """(MODA, TP, FP, FN) of the saved detections kept above `score` after greedy NMS at `nms`, or
+    None when the run has no scored gt row."""
+    grid, n_gt = _grid(run, (score,), (nms,))
+    if n_gt == 0:
+        return None
+    tp, fp = grid[(score, nms)]
+    return 1.0 - (fp + n_gt - tp) / n_gt, tp, fp, n_gt - tp
+
+
+def detection_ceiling(run):
+    """The best (MODA, score threshold, NMS IoU, TP, FP, FN) over CEILING_SCORES x CEILING_NMS of
+    the saved detections, all sequences; None when the run has no scored gt row."""
+    grid, n_gt = ceiling_grid(run)
+    if n_gt == 0:
+        return None
+    return max((1.0 - (fp + n_gt - tp) / n_gt, k[0], k[1], tp, fp, n_gt - tp)
+               for k, (tp, fp) in grid.items())
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--tracker', default='ldtrack')
+    parser.add_argument('--ceiling', action='store_true',
+                        help='also the detection ceiling of the saved detections (slower)')
     parser.add_argument('runs', nargs='+')
     a = parser.parse_args()
     print('| scenario | TP | FP | FP dup | FP mislocalised | FP background | FN | FN vis<0.4 | '
@@ -140,6 +236,19 @@ def main():
         tp, fp = score_bins(run)
         print(f'| {os.path.basename(run.rstrip("/"))} | ' +
               ' | '.join(f'{tp[k]}/{fp[k]}' for k in range(len(edges))) + ' |')
+
+    if not a.ceiling:
+        return
+    print()
+    print('| scenario | GT | ceiling MODA | at score / NMS IoU | TP | FP | FN |')
+    print('|---|---:|---:|---|---:|---:|---:|')
+    for run in a.runs:
+        best = detection_ceiling(run)
+        if best is None:
+            continue
+        moda, score, nms, tp, fp, fn = best
+        print(f'| {os.path.basename(run.rstrip("/"))} | {tp + fn} | {moda:.3f} | {score} / {nms} | '
+              f'{tp} | {fp} | {fn} |')
 
 
 if __name__ == '__main__':
