@@ -225,6 +225,9 @@ def main():
           'vis 0.4-0.7 | vis>=0.7 | FN h<60 px | h>=60 px |')
     print('|---|' + '---:|' * 11)
     for run in a.runs:
+        if not os.path.isdir(os.path.join(run, 'trackers', a.tracker, 'data')):
+            print(f'| {os.path.basename(run.rstrip("/"))} | no trackers/{a.tracker} in this run |')
+            continue
         c = tracker_errors(run, a.tracker)
         keys = ['TP', 'FP', 'dup', 'loc', 'bg', 'FN', 'vis<0.4', 'vis<0.7', 'vis>=0.7', 'h<60', 'h>=60']
         print(f'| {os.path.basename(run.rstrip("/"))} | ' + ' | '.join(str(c[k]) for k in keys) + ' |')
