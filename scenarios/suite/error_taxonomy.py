@@ -169,15 +169,10 @@ def frame_counts(boxes, scored, ignored):
     return len(mb), fp
 
 
-def ceiling_grid(run):
-    """({(score threshold, NMS IoU): (TP, FP)} over CEILING_SCORES x CEILING_NMS, number of scored
-    gt rows) of the saved detections, all sequences. Keeping boxes above a score after NMS equals
-    NMS after keeping them (greedy NMS only lets higher scores suppress), so NMS runs once per IoU."""
-    return _grid(run, CEILING_SCORES, CEILING_NMS)
-
-
-def _grid(run, scores, ious):
-    """ceiling_grid over the given score thresholds and NMS IoUs."""
+def score_nms_grid(run, scores, ious):
+    """({(score threshold, NMS IoU): (TP, FP)} over scores x ious, number of scored gt rows) of the
+    saved detections, all sequences. Keeping boxes above a score after NMS equals NMS after
+    keeping them (greedy NMS only lets higher scores suppress), so NMS runs once per IoU."""
     tp, fp = collections.Counter(), collections.Counter()
     n_gt = 0
     for gt, dets in sequences(run, 'detections'):
@@ -197,7 +192,7 @@ def _grid(run, scores, ious):
 def moda_at(run, score, nms):
     """(MODA, TP, FP, FN) of the saved detections kept above `score` after greedy NMS at `nms`, or
     None when the run has no scored gt row."""
-    grid, n_gt = _grid(run, (score,), (nms,))
+    grid, n_gt = score_nms_grid(run, (score,), (nms,))
     if n_gt == 0:
         return None
     tp, fp = grid[(score, nms)]
@@ -207,7 +202,7 @@ def moda_at(run, score, nms):
 def detection_ceiling(run):
     """The best (MODA, score threshold, NMS IoU, TP, FP, FN) over CEILING_SCORES x CEILING_NMS of
     the saved detections, all sequences; None when the run has no scored gt row."""
-    grid, n_gt = ceiling_grid(run)
+    grid, n_gt = score_nms_grid(run, CEILING_SCORES, CEILING_NMS)
     if n_gt == 0:
         return None
     return max((1.0 - (fp + n_gt - tp) / n_gt, k[0], k[1], tp, fp, n_gt - tp)
